@@ -1,0 +1,110 @@
+/**
+ * The windshield as a surface. A tilted plane bent around an axis that runs up the slope: a piece
+ * of a cylinder of radius `curvatureRadius` (0 = flat). The surface is developable, so the
+ * surface coordinates (u, v) are arc lengths and motion integrated in (u, v) stays exactly on the
+ * glass: the normal force is the constraint that this parametrisation enforces.
+ *
+ * Surface coordinates, metres: u across the glass in [−W/2, W/2] (+u = driver's right),
+ * v up the slope in [0, H] (v = 0 the bottom edge at the hood, v = H the top edge at the roof).
+ *
+ * World (car) frame, metres: origin at the middle of the bottom edge, x to the right, y up,
+ * z towards the back of the car (the driver sits at +z; the car drives towards −z).
+ */
+
+export interface Vec3 {
+  x: number;
+  y: number;
+  z: number;
+}
+
+export interface GlassShape {
+  /** Tilt from horizontal, radians. */
+  tilt: number;
+  width: number;
+  height: number;
+  /** Horizontal curvature radius, m; 0 = flat. */
+  curvatureRadius: number;
+}
+
+/** Unit vector up the slope (v direction): (0, sin α, cos α). */
+export function slopeDirection(shape: GlassShape, out: Vec3): Vec3 {
+  out.x = 0;
+  out.y = Math.sin(shape.tilt);
+  out.z = Math.cos(shape.tilt);
+  return out;
+}
+
+/** Bend angle φ = u / R_c of the cross-section at u (0 on flat glass), radians. */
+export function bendAngle(shape: GlassShape, u: number): number {
+  return shape.curvatureRadius > 0 ? u / shape.curvatureRadius : 0;
+}
+
+/**
+ * World position of the surface point (u, v). The glass bulges forward: its middle is the front-most
+ * line and its sides bend back towards the driver.
+ */
+export function surfacePoint(shape: GlassShape, u: number, v: number, out: Vec3): Vec3 {
+  const sa = Math.sin(shape.tilt);
+  const ca = Math.cos(shape.tilt);
+  let across = u; // along x
+  let back = 0; // along −n0 (into the car)
+  const rc = shape.curvatureRadius;
+  if (rc > 0) {
+    const phi = u / rc;
+    across = rc * Math.sin(phi);
+    back = rc * (1 - Math.cos(phi));
+  }
+  // n0 = (0, cos α, −sin α) is the outward normal of the untilted-across plane.
+  out.x = across;
+  out.y = v * sa - back * ca;
+  out.z = v * ca + back * sa;
+  return out;
+}
+
+/**
+ * Local frame at u (it does not depend on v): tangent across (∂P/∂u), tangent up the slope
+ * (∂P/∂v) and the outward unit normal (pointing forward-up, away from the driver).
+ */
+export function surfaceFrame(shape: GlassShape, u: number, tangentU: Vec3, tangentV: Vec3, normal: Vec3): void {
+  const sa = Math.sin(shape.tilt);
+  const ca = Math.cos(shape.tilt);
+  const phi = bendAngle(shape, u);
+  const sp = Math.sin(phi);
+  const cp = Math.cos(phi);
+  // t_u = cos φ x̂ − sin φ n0, n = sin φ x̂ + cos φ n0, n0 = (0, cos α, −sin α)
+  tangentU.x = cp;
+  tangentU.y = -sp * ca;
+  tangentU.z = sp * sa;
+  slopeDirection(shape, tangentV);
+  normal.x = sp;
+  normal.y = cp * ca;
+  normal.z = -cp * sa;
+}
+
+/**
+ * Gravity per unit mass projected on the tangent plane at u, in surface components (m/s²):
+ * g_u = g sin φ cos α pulls towards the lower sides of the bulged glass, g_v = −g sin α down the
+ * slope. The normal component −g cos φ cos α presses the drop onto the glass and is carried by the
+ * normal force.
+ */
+export function tangentialGravity(shape: GlassShape, g: number, u: number, out: { u: number; v: number }): void {
+  const phi = bendAngle(shape, u);
+  out.u = g * Math.sin(phi) * Math.cos(shape.tilt);
+  out.v = -g * Math.sin(shape.tilt);
+}
+
+/**
+ * Normal force on a drop of mass m at u moving across the bend at du/dt (N): it balances the
+ * normal component of gravity and supplies the centripetal acceleration (du/dt)²/R_c of a drop
+ * following the convex cross-section. A value ≤ 0 would mean the drop leaves the glass.
+ */
+export function normalForce(shape: GlassShape, g: number, mass: number, u: number, speedU: number): number {
+  const phi = bendAngle(shape, u);
+  const centripetal = shape.curvatureRadius > 0 ? (speedU * speedU) / shape.curvatureRadius : 0;
+  return mass * (g * Math.cos(phi) * Math.cos(shape.tilt) - centripetal);
+}
+
+/** Is (u, v) on the glass? */
+export function onGlass(shape: GlassShape, u: number, v: number): boolean {
+  return u >= -0.5 * shape.width && u <= 0.5 * shape.width && v >= 0 && v <= shape.height;
+}

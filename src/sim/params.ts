@@ -1,0 +1,229 @@
+/**
+ * The one flat parameter object of the simulation, its documented defaults and units, the glass
+ * presets of PHYSICS.md, and validation. Parameters are in the units a user thinks in (km/h, mm/h,
+ * degrees, mm); the simulation converts them to SI once when they change, never per step.
+ */
+
+export type WiperMode = 'off' | 'intermittent' | 'low' | 'high';
+export const WIPER_MODES: readonly WiperMode[] = ['off', 'intermittent', 'low', 'high'];
+
+export interface SimParams {
+  /** Seed of the random stream (rain positions and sizes). Integer ≥ 0. */
+  seed: number;
+  /** Fixed simulation time step, s. */
+  timeStep: number;
+  /** Most fixed steps one `update()` may take; the rest of a long frame is dropped. */
+  maxSubsteps: number;
+  /** Frame deltas above this are clamped (the tab was hidden), s. */
+  maxFrameDelta: number;
+  /** Simulated seconds per real second. */
+  timeScale: number;
+
+  /** Windshield tilt from horizontal, degrees. */
+  tilt: number;
+  /** Glass width (arc length across), m. */
+  glassWidth: number;
+  /** Glass height (length along the slope), m. */
+  glassHeight: number;
+  /** Horizontal curvature radius, m; 0 means flat glass. */
+  curvatureRadius: number;
+
+  /** Advancing contact angle θ_a, degrees. */
+  advancingAngle: number;
+  /** Receding contact angle θ_r, degrees (≤ θ_a). */
+  recedingAngle: number;
+  /** k of the retention force F = k γ w (cos θ_r − cos θ_a) (π/4: Carré & Shanahan). */
+  retentionCoefficient: number;
+  /** c_roll of the rolling resistance F = c_roll μ_w |v| R, dimensionless. */
+  rollingCoefficient: number;
+
+  /** Car speed, km/h; the air flows up the glass (hood → roof) at this speed × airflowFactor. */
+  carSpeed: number;
+  /** Crosswind across the glass (+ = towards +u, the driver's right), km/h. */
+  crosswind: number;
+  /** Air speed over the glass relative to the car speed (1 = free stream). */
+  airflowFactor: number;
+  /** Boundary-layer height δ, mm. */
+  boundaryLayerHeight: number;
+  /** Boundary-layer profile exponent n in V' = V (y/δ)^n (paper: 1/2; turbulent: 1/7). */
+  boundaryLayerExponent: number;
+
+  /** Rain rate, mm/h (0 = dry). */
+  rainRate: number;
+  /** Smallest raindrop diameter sampled, mm. */
+  dropDiameterMin: number;
+  /** Largest raindrop diameter sampled, mm. */
+  dropDiameterMax: number;
+  /** Impacts below this diameter feed the micro-droplet (mist) layer instead of particles, mm. */
+  mistDiameter: number;
+
+  /** Wiper mode. */
+  wiperMode: WiperMode;
+  /** Pause between strokes in intermittent mode, s. */
+  wiperInterval: number;
+  /** Wiper pivot, across the glass (u), m. */
+  wiperPivotU: number;
+  /** Wiper pivot, along the slope from the bottom edge (v), m (negative: below the glass). */
+  wiperPivotV: number;
+  /** Distance from the pivot to the blade's inner end, m. */
+  wiperInnerRadius: number;
+  /** Blade length, m. */
+  wiperLength: number;
+  /** Sweep angle of a stroke, degrees. */
+  wiperSweep: number;
+  /** Parked blade angle measured from +u (across the glass), degrees. */
+  wiperParkAngle: number;
+
+  /** Drop elongation per unit speed for rendering (fig. 12): stretch = 1 + this × |v|, s/m. */
+  stretchPerSpeed: number;
+  /** Cap on the elongation factor. */
+  maxStretch: number;
+}
+
+export type ParamName = keyof SimParams;
+
+export interface NumberSpec {
+  kind: 'number';
+  default: number;
+  min: number;
+  max: number;
+  /** Unit as shown to a user, '' for dimensionless. */
+  unit: string;
+  /** Integer-valued. */
+  integer?: boolean;
+  group: 'simulation' | 'glass' | 'air' | 'rain' | 'wiper' | 'look';
+  description: string;
+}
+export interface ChoiceSpec {
+  kind: 'choice';
+  default: string;
+  options: readonly string[];
+  unit: '';
+  group: NumberSpec['group'];
+  description: string;
+}
+export type ParamSpec = NumberSpec | ChoiceSpec;
+
+const n = (
+  group: NumberSpec['group'],
+  def: number,
+  min: number,
+  max: number,
+  unit: string,
+  description: string,
+  integer = false,
+): NumberSpec => ({ kind: 'number', default: def, min, max, unit, group, description, integer });
+
+/** Every parameter: default, range, unit, group and meaning. The README table is this table. */
+export const PARAM_SPECS: { readonly [K in ParamName]: SimParams[K] extends number ? NumberSpec : ChoiceSpec } = {
+  seed: n('simulation', 1, 0, 2 ** 32 - 1, '', 'random seed (rain sizes and positions)', true),
+  timeStep: n('simulation', 1 / 240, 1 / 2000, 1 / 30, 's', 'fixed simulation time step'),
+  maxSubsteps: n('simulation', 24, 1, 240, '', 'most fixed steps per update(); the rest of a long frame is dropped', true),
+  maxFrameDelta: n('simulation', 0.1, 0.001, 1, 's', 'frame deltas above this are clamped'),
+  timeScale: n('simulation', 1, 0, 10, '', 'simulated seconds per real second'),
+
+  tilt: n('glass', 45, 0, 90, '°', 'windshield tilt from horizontal'),
+  glassWidth: n('glass', 1, 0.05, 5, 'm', 'glass width (arc length across)'),
+  glassHeight: n('glass', 0.5, 0.05, 5, 'm', 'glass height along the slope'),
+  curvatureRadius: n('glass', 5, 0, 1000, 'm', 'horizontal curvature radius (0 = flat); at least width/π'),
+
+  advancingAngle: n('glass', 105, 0, 180, '°', 'advancing contact angle θ_a'),
+  recedingAngle: n('glass', 90, 0, 180, '°', 'receding contact angle θ_r (≤ θ_a)'),
+  retentionCoefficient: n('glass', Math.PI / 4, 0, 2, '', 'k in F_ret = k γ 2R (cos θ_r − cos θ_a)'),
+  rollingCoefficient: n('glass', 100, 0, 10000, '', 'c_roll in F_vis = c_roll μ_w |v| R'),
+
+  carSpeed: n('air', 0, 0, 400, 'km/h', 'car speed; air flows up the glass'),
+  crosswind: n('air', 0, -200, 200, 'km/h', 'crosswind across the glass (+ = to the right)'),
+  airflowFactor: n('air', 1, 0, 2, '', 'air speed over the glass / car speed'),
+  boundaryLayerHeight: n('air', 2.5, 0.01, 100, 'mm', 'boundary-layer height δ'),
+  boundaryLayerExponent: n('air', 0.5, 0, 2, '', 'profile exponent n in V′ = V (y/δ)^n'),
+
+  rainRate: n('rain', 0, 0, 500, 'mm/h', 'rain rate (Marshall–Palmer)'),
+  dropDiameterMin: n('rain', 0.1, 0.01, 10, 'mm', 'smallest raindrop diameter sampled'),
+  dropDiameterMax: n('rain', 6, 0.02, 10, 'mm', 'largest raindrop diameter sampled'),
+  mistDiameter: n('rain', 1, 0, 10, 'mm', 'impacts below this diameter go to the micro-droplet layer'),
+
+  wiperMode: { kind: 'choice', default: 'off', options: WIPER_MODES, unit: '', group: 'wiper', description: 'wiper mode' },
+  wiperInterval: n('wiper', 4, 0, 60, 's', 'pause between strokes in intermittent mode'),
+  wiperPivotU: n('wiper', 0, -5, 5, 'm', 'pivot across the glass (u)'),
+  wiperPivotV: n('wiper', -0.05, -5, 5, 'm', 'pivot along the slope from the bottom edge (v)'),
+  wiperInnerRadius: n('wiper', 0.05, 0, 5, 'm', 'pivot to the blade’s inner end'),
+  wiperLength: n('wiper', 0.5, 0.01, 5, 'm', 'blade length'),
+  wiperSweep: n('wiper', 150, 1, 180, '°', 'sweep angle of a stroke'),
+  wiperParkAngle: n('wiper', 15, -180, 180, '°', 'parked blade angle from +u'),
+
+  stretchPerSpeed: n('look', 0.5, 0, 100, 's/m', 'drop elongation per unit speed (fig. 12)'),
+  maxStretch: n('look', 3, 1, 20, '', 'cap on the elongation factor'),
+};
+
+export const PARAM_NAMES = Object.keys(PARAM_SPECS) as ParamName[];
+
+/** A fresh parameter object holding every default. */
+export function defaultParams(): SimParams {
+  const p = {} as Record<string, unknown>;
+  for (const name of PARAM_NAMES) p[name] = PARAM_SPECS[name].default;
+  return p as unknown as SimParams;
+}
+
+/** Glass presets (PHYSICS.md): typical advancing / receding contact angles, degrees. */
+export interface GlassPreset {
+  label: string;
+  advancingAngle: number;
+  recedingAngle: number;
+}
+export const GLASS_PRESETS = {
+  untreated: { label: 'clean untreated glass', advancingAngle: 30, recedingAngle: 12 },
+  silicone: { label: 'silicone repellent coating', advancingAngle: 105, recedingAngle: 80 },
+  fas: { label: 'fluoroalkylsilane (FAS) coating', advancingAngle: 115, recedingAngle: 95 },
+  ods: { label: 'ODS monolayer (the experiment)', advancingAngle: 105, recedingAngle: 90 },
+  superhydrophobic: { label: 'superhydrophobic coating', advancingAngle: 155, recedingAngle: 148 },
+} as const satisfies Record<string, GlassPreset>;
+export type GlassPresetName = keyof typeof GLASS_PRESETS;
+
+export type ValidationResult = { ok: true } | { ok: false; message: string };
+
+/** Checks one value against its spec (not cross-parameter rules). */
+export function validateParam(name: string, value: unknown): ValidationResult {
+  if (!Object.prototype.hasOwnProperty.call(PARAM_SPECS, name)) {
+    return { ok: false, message: `unknown parameter "${name}"` };
+  }
+  const spec = PARAM_SPECS[name as ParamName] as ParamSpec;
+  if (spec.kind === 'choice') {
+    if (typeof value !== 'string' || !spec.options.includes(value)) {
+      return {
+        ok: false,
+        message: `${name}: ${JSON.stringify(value)} is not one of ${spec.options.join(', ')}`,
+      };
+    }
+    return { ok: true };
+  }
+  if (typeof value !== 'number' || !Number.isFinite(value)) {
+    return { ok: false, message: `${name}: ${String(value)} is not a finite number` };
+  }
+  if (value < spec.min || value > spec.max) {
+    const unit = spec.unit ? ` ${spec.unit}` : '';
+    return { ok: false, message: `${name}: ${value}${unit} is outside [${spec.min}, ${spec.max}]${unit}` };
+  }
+  if (spec.integer && !Number.isInteger(value)) {
+    return { ok: false, message: `${name}: ${value} is not an integer` };
+  }
+  return { ok: true };
+}
+
+/** Cross-parameter rules, checked on the whole candidate object. */
+export function validateParams(p: SimParams): ValidationResult {
+  for (const name of PARAM_NAMES) {
+    const r = validateParam(name, p[name]);
+    if (!r.ok) return r;
+  }
+  if (p.recedingAngle > p.advancingAngle) {
+    return { ok: false, message: `recedingAngle (${p.recedingAngle}°) must not exceed advancingAngle (${p.advancingAngle}°)` };
+  }
+  if (p.dropDiameterMin >= p.dropDiameterMax) {
+    return { ok: false, message: `dropDiameterMin (${p.dropDiameterMin} mm) must be below dropDiameterMax (${p.dropDiameterMax} mm)` };
+  }
+  if (p.curvatureRadius !== 0 && p.curvatureRadius < p.glassWidth / Math.PI) {
+    return { ok: false, message: `curvatureRadius (${p.curvatureRadius} m) must be 0 (flat) or at least glassWidth/π (${(p.glassWidth / Math.PI).toFixed(3)} m)` };
+  }
+  return { ok: true };
+}

@@ -1,0 +1,117 @@
+/**
+ * The drop pool: structure of arrays, allocated once at a fixed capacity, with a live `count`.
+ * Drops 0 … count−1 are live; a removal swaps the last live drop into the hole, so indices are not
+ * stable across steps: use `id` to follow a drop. All quantities SI (m, m/s, m³, s).
+ *
+ * Renderers read these arrays directly and must never write them.
+ */
+export class DropPool {
+  readonly capacity: number;
+  /** Number of live drops. */
+  count = 0;
+
+  /** Position on the glass, surface coordinates (m): u across, v up the slope. */
+  readonly posU: Float64Array;
+  readonly posV: Float64Array;
+  /** Velocity in surface coordinates, m/s. */
+  readonly velU: Float64Array;
+  readonly velV: Float64Array;
+  /** Volume, m³. */
+  readonly volume: Float64Array;
+  /** Hemisphere radius (= contact radius = height), m: V = (2/3) π R³. */
+  readonly radius: Float64Array;
+  /** Mass, kg. */
+  readonly mass: Float64Array;
+  /** 1 while contact-angle hysteresis holds the drop still, else 0. */
+  readonly pinned: Uint8Array;
+  /** |velocity|, m/s (for rendering). */
+  readonly speed: Float32Array;
+  /** Elongation along the velocity for rendering (1 = round), fig. 12. */
+  readonly stretch: Float32Array;
+  /** Seconds since the drop appeared. */
+  readonly age: Float32Array;
+  /** Stable identity, unique for the life of the simulation. */
+  readonly id: Uint32Array;
+  /** 1 while a wiper blade carries the drop. */
+  readonly wiped: Uint8Array;
+
+  /** Per-drop constants cached when the volume or the parameters change (not per step). */
+  /** Retention force magnitude k γ 2R Δcos, N. */
+  readonly retention: Float64Array;
+  /** Drag prefactor ½ ρ_a S (R/δ)^{2n}, kg/m (multiply by C_D |V| to get the linear drag coefficient). */
+  readonly dragFactor: Float64Array;
+  /** Boundary-layer speed factor (R/δ)^n (or 1 above δ). */
+  readonly windFactor: Float64Array;
+  /** Rolling resistance coefficient c_roll μ_w R, kg/s. */
+  readonly rolling: Float64Array;
+
+  private nextId = 1;
+
+  constructor(capacity: number) {
+    if (!Number.isInteger(capacity) || capacity < 1) throw new RangeError(`capacity must be a positive integer, got ${capacity}`);
+    this.capacity = capacity;
+    this.posU = new Float64Array(capacity);
+    this.posV = new Float64Array(capacity);
+    this.velU = new Float64Array(capacity);
+    this.velV = new Float64Array(capacity);
+    this.volume = new Float64Array(capacity);
+    this.radius = new Float64Array(capacity);
+    this.mass = new Float64Array(capacity);
+    this.pinned = new Uint8Array(capacity);
+    this.speed = new Float32Array(capacity);
+    this.stretch = new Float32Array(capacity);
+    this.age = new Float32Array(capacity);
+    this.id = new Uint32Array(capacity);
+    this.wiped = new Uint8Array(capacity);
+    this.retention = new Float64Array(capacity);
+    this.dragFactor = new Float64Array(capacity);
+    this.windFactor = new Float64Array(capacity);
+    this.rolling = new Float64Array(capacity);
+  }
+
+  /** Appends a drop and returns its index, or −1 when the pool is full. Caller fills derived fields. */
+  push(u: number, v: number, velU: number, velV: number, volume: number): number {
+    if (this.count >= this.capacity) return -1;
+    const i = this.count++;
+    this.posU[i] = u;
+    this.posV[i] = v;
+    this.velU[i] = velU;
+    this.velV[i] = velV;
+    this.volume[i] = volume;
+    this.pinned[i] = velU === 0 && velV === 0 ? 1 : 0;
+    this.speed[i] = Math.hypot(velU, velV);
+    this.stretch[i] = 1;
+    this.age[i] = 0;
+    this.wiped[i] = 0;
+    this.id[i] = this.nextId++;
+    if (this.nextId > 0xffffffff) this.nextId = 1;
+    return i;
+  }
+
+  /** Removes drop i by moving the last live drop into its slot. */
+  swapRemove(i: number): void {
+    const last = --this.count;
+    if (i === last) return;
+    this.posU[i] = this.posU[last];
+    this.posV[i] = this.posV[last];
+    this.velU[i] = this.velU[last];
+    this.velV[i] = this.velV[last];
+    this.volume[i] = this.volume[last];
+    this.radius[i] = this.radius[last];
+    this.mass[i] = this.mass[last];
+    this.pinned[i] = this.pinned[last];
+    this.speed[i] = this.speed[last];
+    this.stretch[i] = this.stretch[last];
+    this.age[i] = this.age[last];
+    this.id[i] = this.id[last];
+    this.wiped[i] = this.wiped[last];
+    this.retention[i] = this.retention[last];
+    this.dragFactor[i] = this.dragFactor[last];
+    this.windFactor[i] = this.windFactor[last];
+    this.rolling[i] = this.rolling[last];
+  }
+
+  clear(): void {
+    this.count = 0;
+  }
+}
