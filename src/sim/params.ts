@@ -4,6 +4,9 @@
  * degrees, mm); the simulation converts them to SI once when they change, never per step.
  */
 
+export type DropShape = 'hemisphere' | 'cap';
+export const DROP_SHAPES: readonly DropShape[] = ['hemisphere', 'cap'];
+
 export type WiperMode = 'off' | 'intermittent' | 'low' | 'high';
 export const WIPER_MODES: readonly WiperMode[] = ['off', 'intermittent', 'low', 'high'];
 
@@ -32,6 +35,11 @@ export interface SimParams {
   advancingAngle: number;
   /** Receding contact angle θ_r, degrees (≤ θ_a). */
   recedingAngle: number;
+  /**
+   * Drop shape: the paper's hemisphere, or a spherical cap at the static contact angle
+   * (θ_a + θ_r)/2 — needed for hydrophilic glass, where drops spread flat and wide.
+   */
+  dropShape: DropShape;
   /** k of the retention force F = k γ w (cos θ_r − cos θ_a) (π/4: Carré & Shanahan). */
   retentionCoefficient: number;
   /** c_roll of the rolling resistance F = c_roll μ_w |v| R, dimensionless. */
@@ -129,6 +137,7 @@ export const PARAM_SPECS: { readonly [K in ParamName]: SimParams[K] extends numb
 
   advancingAngle: n('glass', 105, 0, 180, '°', 'advancing contact angle θ_a'),
   recedingAngle: n('glass', 90, 0, 180, '°', 'receding contact angle θ_r (≤ θ_a)'),
+  dropShape: { kind: 'choice', default: 'hemisphere', options: DROP_SHAPES, unit: '', group: 'glass', description: 'drop shape: hemisphere (paper) or spherical cap at the static angle (θ_a+θ_r)/2' },
   retentionCoefficient: n('glass', Math.PI / 4, 0, 2, '', 'k in F_ret = k γ 2R (cos θ_r − cos θ_a)'),
   rollingCoefficient: n('glass', 100, 0, 10000, '', 'c_roll in F_vis = c_roll μ_w |v| R'),
 
@@ -172,7 +181,7 @@ export interface GlassPreset {
   recedingAngle: number;
 }
 export const GLASS_PRESETS = {
-  untreated: { label: 'clean untreated glass', advancingAngle: 30, recedingAngle: 12 },
+  untreated: { label: 'clean untreated glass', advancingAngle: 40, recedingAngle: 8 },
   silicone: { label: 'silicone repellent coating', advancingAngle: 105, recedingAngle: 80 },
   fas: { label: 'fluoroalkylsilane (FAS) coating', advancingAngle: 115, recedingAngle: 95 },
   ods: { label: 'ODS monolayer (the experiment)', advancingAngle: 105, recedingAngle: 90 },

@@ -18,8 +18,10 @@ export class DropPool {
   readonly velV: Float64Array;
   /** Volume, m³. */
   readonly volume: Float64Array;
-  /** Hemisphere radius (= contact radius = height), m: V = (2/3) π R³. */
+  /** Footprint radius seen from above, m (hemisphere: R with V = (2/3) π R³). Merging and drawing use it. */
   readonly radius: Float64Array;
+  /** Apex height, m (hemisphere: = radius). */
+  readonly height: Float64Array;
   /** Mass, kg. */
   readonly mass: Float64Array;
   /** 1 while contact-angle hysteresis holds the drop still, else 0. */
@@ -36,13 +38,13 @@ export class DropPool {
   readonly wiped: Uint8Array;
 
   /** Per-drop constants cached when the volume or the parameters change (not per step). */
-  /** Retention force magnitude k γ 2R Δcos, N. */
+  /** Retention force magnitude k γ 2R_c Δcos, N. */
   readonly retention: Float64Array;
-  /** Drag prefactor ½ ρ_a S (R/δ)^{2n}, kg/m (multiply by C_D |V| to get the linear drag coefficient). */
+  /** Drag prefactor ½ ρ_a S (h/δ)^{2n}, kg/m (multiply by C_D |V| to get the linear drag coefficient). */
   readonly dragFactor: Float64Array;
-  /** Boundary-layer speed factor (R/δ)^n (or 1 above δ). */
+  /** Boundary-layer speed factor (h/δ)^n (or 1 above δ), h the drop height. */
   readonly windFactor: Float64Array;
-  /** Rolling resistance coefficient c_roll μ_w R, kg/s. */
+  /** Rolling resistance coefficient c_roll μ_w h, kg/s (h the drop height, eq. 5). */
   readonly rolling: Float64Array;
 
   private nextId = 1;
@@ -56,6 +58,7 @@ export class DropPool {
     this.velV = new Float64Array(capacity);
     this.volume = new Float64Array(capacity);
     this.radius = new Float64Array(capacity);
+    this.height = new Float64Array(capacity);
     this.mass = new Float64Array(capacity);
     this.pinned = new Uint8Array(capacity);
     this.speed = new Float32Array(capacity);
@@ -98,6 +101,7 @@ export class DropPool {
     this.velV[i] = this.velV[last];
     this.volume[i] = this.volume[last];
     this.radius[i] = this.radius[last];
+    this.height[i] = this.height[last];
     this.mass[i] = this.mass[last];
     this.pinned[i] = this.pinned[last];
     this.speed[i] = this.speed[last];

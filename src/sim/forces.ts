@@ -1,0 +1,162 @@
+/**
+ * The forces of the paper (§3.2–3.5), each a small function in SI units, and the hemisphere shape
+ * (§3.1). The simulation caches the per-drop constants of these formulas and evaluates them in its
+ * hot loop; these functions are the reference the tests check and the validation page plots.
+ */
+import { AIR_DENSITY, AIR_VISCOSITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
+
+/** Hemisphere radius R (= contact radius = height, m) of a drop of volume V = (2/3) π R³ (m³). */
+export function hemisphereRadius(volume: number): number {
+  return Math.cbrt((1.5 * volume) / Math.PI);
+}
+
+/** Volume of a hemisphere of radius R (m → m³). */
+export function hemisphereVolume(radius: number): number {
+  return (2 / 3) * Math.PI * radius * radius * radius;
+}
+
+/**
+ * Spherical-cap drop of volume V (m³) with static contact angle θ (rad): contact radius, height and
+ * the frontal area the air flow sees (a circular segment of the sphere). θ = π/2 is the hemisphere.
+ * V = (π/3) ρ³ (2 + cos θ)(1 − cos θ)², contact radius ρ sin θ, height ρ (1 − cos θ), where ρ is
+ * the sphere radius; frontal area ρ² (θ − sin θ cos θ).
+ */
+export interface CapGeometry {
+  /** Radius of the wetted circle, m. */
+  contactRadius: number;
+  /** Radius of the drop seen from above (= ρ beyond 90°, where the bulge overhangs), m. */
+  footprintRadius: number;
+  /** Apex height, m. */
+  height: number;
+  /** Projected area facing the air flow, m². */
+  frontalArea: number;
+}
+export function capGeometry(volume: number, contactAngle: number, out: CapGeometry): CapGeometry {
+  const c = Math.cos(contactAngle);
+  const s = Math.sin(contactAngle);
+  const rho = Math.cbrt((3 * volume) / (Math.PI * (2 + c) * (1 - c) * (1 - c)));
+  out.contactRadius = rho * s;
+  out.footprintRadius = contactAngle >= Math.PI / 2 ? rho : rho * s;
+  out.height = rho * (1 - c);
+  out.frontalArea = rho * rho * (contactAngle - s * c);
+  return out;
+}
+
+/** Mass of a drop of volume V (m³ → kg). */
+export function dropMass(volume: number): number {
+  return WATER_DENSITY * volume;
+}
+
+/** Projected frontal area of the hemisphere facing the air flow, S = π R² / 2 (m²). */
+export function frontalArea(radius: number): number {
+  return 0.5 * Math.PI * radius * radius;
+}
+
+/** Reynolds number of the drop in air, Re = ρ_a |V'| 2R / μ_a. */
+export function reynolds(speed: number, radius: number): number {
+  return (AIR_DENSITY * speed * 2 * radius) / AIR_VISCOSITY;
+}
+
+/**
+ * Drag coefficient of a smooth sphere, Morrison (2013), valid for Re 0.1 … 1e6. Below Re = 1e-6 the
+ * Stokes term alone is used (the other terms are negligible and the power terms would overflow).
+ */
+export function dragCoefficient(re: number): number {
+  if (!(re > 1e-6)) return 24 / 1e-6;
+  const a = re / 5;
+  const b = re / 2.63e5;
+  const c = re / 1e6;
+  return (
+    24 / re +
+    (2.6 * a) / (1 + Math.pow(a, 1.52)) +
+    (0.411 * Math.pow(b, -7.94)) / (1 + Math.pow(b, -8)) +
+    (0.25 * c) / (1 + c)
+  );
+}
+
+/**
+ * Boundary-layer factor of eq. 4: the wind a drop of height y feels is V' = V (y/δ)^n below δ and
+ * V above it.
+ */
+export function boundaryLayerFactor(height: number, delta: number, exponent: number): number {
+  return height < delta ? Math.pow(height / delta, exponent) : 1;
+}
+
+/**
+ * Drag force magnitude D = ½ ρ_a C_D(Re) S V'² (eq. 3, N) on a hemisphere of radius R in a flow of
+ * relative speed V (m/s) outside the boundary layer, with V' from eq. 4.
+ */
+export function dragForce(relativeSpeed: number, radius: number, delta: number, exponent: number): number {
+  const vEff = relativeSpeed * boundaryLayerFactor(radius, delta, exponent);
+  const cd = dragCoefficient(reynolds(vEff, radius));
+  return 0.5 * AIR_DENSITY * cd * frontalArea(radius) * vEff * vEff;
+}
+
+/**
+ * Contact-angle-hysteresis retention force (paper eq. 2 corrected in PHYSICS.md, N):
+ * F = k γ w (cos θ_r − cos θ_a), w = 2R the contact-line width. Angles in radians.
+ */
+export function retentionForce(radius: number, advancing: number, receding: number, k: number): number {
+  return k * SURFACE_TENSION * 2 * radius * (Math.cos(receding) - Math.cos(advancing));
+}
+
+/** Rolling resistance (paper eq. 5), F_vis = c_roll μ_w |v| R, opposing the drop's velocity (N). */
+export function rollingResistance(speed: number, radius: number, cRoll: number): number {
+  return cRoll * WATER_VISCOSITY * speed * radius;
+}
+
+/** Laplace pressure ΔP = 2γ/R (Pa): the smaller of two touching drops empties into the larger. */
+export function laplacePressure(radius: number): number {
+  return (2 * SURFACE_TENSION) / radius;
+}
+
+/**
+ * Critical volume (m³) above which a drop at rest slides on glass tilted by `tilt` (rad) with no
+ * wind: m g sin α = F_ret ⇒ ρ (2/3)π R³ g sin α = k γ 2R Δcos ⇒ R² = 3 k γ Δcos / (π ρ g sin α).
+ */
+export function criticalVolume(tilt: number, advancing: number, receding: number, k: number, g: number): number {
+  const s = Math.sin(tilt);
+  if (s <= 0) return Infinity;
+  const r2 = (3 * k * SURFACE_TENSION * (Math.cos(receding) - Math.cos(advancing))) / (Math.PI * WATER_DENSITY * g * s);
+  return hemisphereVolume(Math.sqrt(Math.max(r2, 0)));
+}
+
+/**
+ * Critical sliding angle (rad) of a drop of volume V with no wind: sin α = F_ret / (m g); π/2 when
+ * the drop sticks even on vertical glass.
+ */
+export function criticalAngle(volume: number, advancing: number, receding: number, k: number, g: number): number {
+  const r = hemisphereRadius(volume);
+  const s = retentionForce(r, advancing, receding, k) / (dropMass(volume) * g);
+  return s >= 1 ? Math.PI / 2 : Math.asin(Math.max(s, 0));
+}
+
+/**
+ * Drag coefficient lookup over log10(Re) ∈ [−1, 6], 128 samples per decade, linear interpolation
+ * (relative error < 0.1 % against Morrison). The hot loop uses it instead of three pow() calls.
+ */
+export class DragTable {
+  private static readonly MIN_LOG = -1;
+  private static readonly PER_DECADE = 128;
+  private static readonly SIZE = 7 * 128 + 2;
+  private readonly values = new Float64Array(DragTable.SIZE);
+
+  constructor() {
+    for (let i = 0; i < DragTable.SIZE; i++) {
+      this.values[i] = dragCoefficient(Math.pow(10, DragTable.MIN_LOG + i / DragTable.PER_DECADE));
+    }
+  }
+
+  /** C_D(Re); exact Morrison below Re 0.1 (Stokes-dominated), clamped above 1e6. */
+  lookup(re: number): number {
+    if (re < 0.1) return dragCoefficient(re);
+    let x = (Math.log10(re) - DragTable.MIN_LOG) * DragTable.PER_DECADE;
+    const last = DragTable.SIZE - 2;
+    if (x >= last) x = last;
+    const i = x | 0;
+    const f = x - i;
+    return this.values[i] + f * (this.values[i + 1] - this.values[i]);
+  }
+}
+
+export { AIR_DENSITY, AIR_VISCOSITY, WATER_VISCOSITY };

@@ -1,0 +1,71 @@
+/**
+ * Uniform grid over the glass's (u, v) rectangle for neighbour queries, built each step by counting
+ * sort into preallocated Int32Arrays (count → prefix sum → fill), after Ten Minute Physics
+ * "11-hashing". cellStart has one guard entry past the last cell.
+ */
+export class DropGrid {
+  /** Upper bound on the number of cells; the cell size grows to stay under it. */
+  readonly maxCells: number;
+  cellSize = 1;
+  cols = 1;
+  rows = 1;
+  originU = 0;
+  originV = 0;
+  /** cellStart[c] … cellStart[c+1]−1 index into `sorted` for cell c. */
+  readonly cellStart: Int32Array;
+  /** Drop indices sorted by cell. */
+  readonly sorted: Int32Array;
+  /** Cell of each drop. */
+  readonly cellOf: Int32Array;
+
+  constructor(capacity: number, maxCells = 1 << 18) {
+    this.maxCells = maxCells;
+    this.cellStart = new Int32Array(maxCells + 1);
+    this.sorted = new Int32Array(capacity);
+    this.cellOf = new Int32Array(capacity);
+  }
+
+  /** Cell index of a point, clamped to the grid. */
+  cellIndex(u: number, v: number): number {
+    let cx = Math.floor((u - this.originU) / this.cellSize);
+    let cy = Math.floor((v - this.originV) / this.cellSize);
+    if (cx < 0) cx = 0;
+    else if (cx >= this.cols) cx = this.cols - 1;
+    if (cy < 0) cy = 0;
+    else if (cy >= this.rows) cy = this.rows - 1;
+    return cy * this.cols + cx;
+  }
+
+  /**
+   * Sorts the first `count` points into cells of at least `minCellSize` over the rectangle
+   * [u0, u0 + width] × [v0, v0 + height].
+   */
+  build(posU: Float64Array, posV: Float64Array, count: number, u0: number, v0: number, width: number, height: number, minCellSize: number): void {
+    let size = Math.max(minCellSize, 1e-4);
+    while (Math.ceil(width / size) * Math.ceil(height / size) > this.maxCells) size *= 1.25;
+    this.cellSize = size;
+    this.cols = Math.max(1, Math.ceil(width / size));
+    this.rows = Math.max(1, Math.ceil(height / size));
+    this.originU = u0;
+    this.originV = v0;
+    const cells = this.cols * this.rows;
+    const start = this.cellStart;
+    start.fill(0, 0, cells + 1);
+    for (let i = 0; i < count; i++) {
+      const c = this.cellIndex(posU[i], posV[i]);
+      this.cellOf[i] = c;
+      start[c]++;
+    }
+    // Exclusive prefix sums shifted by one: after the fill loop start[c] is the first slot of c.
+    let sum = 0;
+    for (let c = 0; c < cells; c++) {
+      sum += start[c];
+      start[c] = sum;
+    }
+    start[cells] = sum;
+    for (let i = count - 1; i >= 0; i--) {
+      const c = this.cellOf[i];
+      this.sorted[--start[c]] = i;
+    }
+  }
+}

@@ -1,0 +1,668 @@
+/**
+ * The droplet simulation of Nakata, Kakimoto & Nishita on a hydrophobic windshield. Each drop is a
+ * mass point (a hemisphere) on the glass under gravity, air drag with a boundary layer,
+ * contact-angle-hysteresis retention, rolling resistance and the normal force (the surface
+ * constraint); drops merge on contact, rain arrives with Marshall–Palmer sizes, a wiper sweeps.
+ *
+ * A fixed step is a list of stages: wiper kinematics → forces + integrate → wiper push → hash →
+ * merge → spawn rain → cull. Pure TypeScript: no DOM, no three.js, no allocation per step.
+ */
+import { AIR_DENSITY, AIR_VISCOSITY, GRAVITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
+import { capGeometry, DragTable, hemisphereRadius, type CapGeometry } from './forces';
+import type { GlassShape } from './glass';
+import { DropGrid } from './grid';
+import { defaultParams, PARAM_NAMES, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
+import { DropPool } from './pool';
+import { impactIntegral, mpLambda, sampleImpactDiameter } from './rain';
+import { Random } from './random';
+import { DEG, kmh } from './units';
+import { Wiper } from './wiper';
+
+/** Water bookkeeping, volumes in m³. added + rained = onGlass + removed, always. */
+export interface WaterBudget {
+  /** Drops placed through addDrop(). */
+  addedCount: number;
+  addedVolume: number;
+  /** Rain impacts that became drops. */
+  rainedCount: number;
+  rainedVolume: number;
+  /** Rain impacts below the mist diameter, fed to the micro-droplet layer. */
+  mistCount: number;
+  mistVolume: number;
+  /** Particle impacts lost because the pool was full. */
+  overflowCount: number;
+  overflowVolume: number;
+  /** Drops that left the glass (over an edge, or pushed off by the wiper). */
+  removedCount: number;
+  removedVolume: number;
+  /** Of those, drops the wiper pushed off. */
+  wipedOffCount: number;
+  /** Merges, and the volume of the smaller drops absorbed into larger ones. */
+  mergedCount: number;
+  mergedVolume: number;
+  /** Drops now on the glass and their total volume (summed each step). */
+  onGlassCount: number;
+  onGlassVolume: number;
+}
+
+/** What the renderer needs to restore the micro-droplet layer under the current rain. */
+export interface MistRate {
+  /** Fraction of glass area newly covered by micro-droplets per second, 1/s. */
+  coverageRate: number;
+  /** Micro-droplet water deposited per unit area and time, m³ m⁻² s⁻¹ (= m/s). */
+  volumeRate: number;
+  /** Micro-droplet impacts per unit area and time, m⁻² s⁻¹. */
+  impactRate: number;
+}
+
+/** One drop as a plain object (the pool arrays are the fast path). */
+export interface DropState {
+  id: number;
+  u: number;
+  v: number;
+  velocityU: number;
+  velocityV: number;
+  volume: number;
+  radius: number;
+  pinned: boolean;
+}
+
+export interface AddDropOptions {
+  /** Across the glass, m, in [−W/2, W/2]. */
+  u: number;
+  /** Up the slope from the bottom edge, m, in [0, H]. */
+  v: number;
+  /** Volume, m³ (use `microliters()`). */
+  volume: number;
+  /** Initial velocity, m/s (default 0: at rest). */
+  velocityU?: number;
+  velocityV?: number;
+}
+
+export interface SimulationOptions {
+  /** Pool capacity, drops (default 16384). */
+  capacity?: number;
+  /** Receives every warning (rejected parameter, bad input); default console.warn. */
+  onWarning?: (message: string) => void;
+}
+
+export type SetResult = ValidationResult;
+
+export class Simulation {
+  readonly pool: DropPool;
+  readonly wiper = new Wiper();
+  /** Geometry in SI (tilt in radians); read-only for callers. */
+  readonly glass: GlassShape = { tilt: 0, width: 1, height: 0.5, curvatureRadius: 0 };
+  readonly budget: WaterBudget = {
+    addedCount: 0, addedVolume: 0, rainedCount: 0, rainedVolume: 0, mistCount: 0, mistVolume: 0,
+    overflowCount: 0, overflowVolume: 0, removedCount: 0, removedVolume: 0, wipedOffCount: 0,
+    mergedCount: 0, mergedVolume: 0, onGlassCount: 0, onGlassVolume: 0,
+  };
+  readonly mist: MistRate = { coverageRate: 0, volumeRate: 0, impactRate: 0 };
+  /** Simulated time, s. */
+  time = 0;
+  /** Fixed steps taken. */
+  steps = 0;
+  /** Largest drop radius after the last step, m. */
+  maxRadius = 0;
+
+  private readonly current: SimParams;
+  private readonly rng: Random;
+  private readonly grid: DropGrid;
+  private readonly dragTable = new DragTable();
+  private readonly dead: Uint8Array;
+  private readonly warn: (message: string) => void;
+  private accumulator = 0;
+  private readonly shape: CapGeometry = { contactRadius: 0, footprintRadius: 0, height: 0, frontalArea: 0 };
+
+  // SI constants derived from the parameters when they change.
+  private dt = 1 / 240;
+  private sinTilt = 0;
+  private cosTilt = 1;
+  private airU = 0;
+  private airV = 0;
+  private impactRatePerArea = 0;
+  private lambda = 1;
+
+  constructor(params: Partial<SimParams> = {}, options: SimulationOptions = {}) {
+    this.warn = options.onWarning ?? ((m) => console.warn(`[windshield sim] ${m}`));
+    const capacity = options.capacity ?? 16384;
+    this.pool = new DropPool(capacity);
+    this.grid = new DropGrid(capacity);
+    this.dead = new Uint8Array(capacity);
+    this.current = defaultParams();
+    // Apply the caller's values one by one so a bad one is reported and the default kept.
+    for (const name of Object.keys(params)) {
+      const r = this.trySet(this.current, name, (params as Record<string, unknown>)[name]);
+      if (!r.ok) this.warn(`${r.message}; keeping ${JSON.stringify(this.current[name as ParamName])}`);
+    }
+    this.rng = new Random(this.current.seed);
+    this.derive();
+    this.wiper.reset();
+  }
+
+  /** The parameters in force (read-only; change them with set()). */
+  get params(): Readonly<SimParams> {
+    return this.current;
+  }
+
+  /**
+   * Sets one parameter. An invalid value (NaN, wrong type, out of range, breaking a cross rule) is
+   * rejected with a message, reported through onWarning, and the previous value is kept.
+   * Changing `seed` restarts the random stream.
+   */
+  set<K extends ParamName>(name: K, value: SimParams[K]): SetResult;
+  set(name: string, value: unknown): SetResult;
+  set(name: string, value: unknown): SetResult {
+    const r = this.trySet(this.current, name, value);
+    if (!r.ok) {
+      this.warn(`${r.message}; keeping ${JSON.stringify((this.current as unknown as Record<string, unknown>)[name])}`);
+      return r;
+    }
+    if (name === 'seed') this.rng.reseed(this.current.seed);
+    this.derive();
+    return r;
+  }
+
+  /** Sets several parameters; each is validated on its own, and the results are returned by name. */
+  setParams(values: Partial<SimParams> | Record<string, unknown>): Record<string, SetResult> {
+    const out: Record<string, SetResult> = {};
+    for (const name of Object.keys(values)) out[name] = this.set(name, (values as Record<string, unknown>)[name]);
+    return out;
+  }
+
+  private trySet(target: SimParams, name: string, value: unknown): ValidationResult {
+    const single = validateParam(name, value);
+    if (!single.ok) return single;
+    const key = name as ParamName;
+    const record = target as unknown as Record<string, unknown>;
+    const previous = record[key];
+    record[key] = value;
+    const all = validateParams(target);
+    if (!all.ok) {
+      record[key] = previous;
+      return all;
+    }
+    return single;
+  }
+
+  /** Recomputes SI constants, rain rates and every drop's cached coefficients. */
+  private derive(): void {
+    const p = this.current;
+    this.dt = p.timeStep;
+    const g = this.glass;
+    g.tilt = p.tilt * DEG;
+    g.width = p.glassWidth;
+    g.height = p.glassHeight;
+    g.curvatureRadius = p.curvatureRadius;
+    this.sinTilt = Math.sin(g.tilt);
+    this.cosTilt = Math.cos(g.tilt);
+    this.airU = kmh(p.crosswind);
+    this.airV = kmh(p.carSpeed) * p.airflowFactor;
+    const u = kmh(p.carSpeed);
+    this.lambda = mpLambda(Math.max(p.rainRate, 1e-9));
+    this.impactRatePerArea = impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, p.dropDiameterMax);
+    const mistTop = Math.min(p.mistDiameter, p.dropDiameterMax);
+    const r3 = Math.cbrt(4); // raindrop of diameter D → hemisphere radius D / ∛4
+    this.mist.impactRate = impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop);
+    this.mist.volumeRate = impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop, (d) => (Math.PI / 6) * (d * 1e-3) ** 3);
+    this.mist.coverageRate = impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop, (d) => Math.PI * ((d * 1e-3) / r3) ** 2);
+    this.wiper.configure(p.wiperMode, p.wiperPivotU, p.wiperPivotV, p.wiperInnerRadius, p.wiperLength, p.wiperParkAngle * DEG, p.wiperSweep * DEG, p.wiperInterval);
+    for (let i = 0; i < this.pool.count; i++) this.refreshDrop(i);
+  }
+
+  /** Caches drop i's radius, mass and force coefficients from its volume. */
+  private refreshDrop(i: number): void {
+    const p = this.current;
+    const pool = this.pool;
+    const vol = pool.volume[i];
+    const shape = this.shape;
+    if (p.dropShape === 'cap') {
+      capGeometry(vol, 0.5 * (p.advancingAngle + p.recedingAngle) * DEG, shape);
+    } else {
+      const r = hemisphereRadius(vol);
+      shape.contactRadius = shape.footprintRadius = shape.height = r;
+      shape.frontalArea = 0.5 * Math.PI * r * r;
+    }
+    const h = shape.height;
+    pool.radius[i] = shape.footprintRadius;
+    pool.height[i] = h;
+    pool.mass[i] = WATER_DENSITY * vol;
+    // retention k γ 2R_c (cos θ_r − cos θ_a), N
+    pool.retention[i] = p.retentionCoefficient * SURFACE_TENSION * 2 * shape.contactRadius * (Math.cos(p.recedingAngle * DEG) - Math.cos(p.advancingAngle * DEG));
+    const delta = p.boundaryLayerHeight * 1e-3;
+    const s = h < delta ? Math.pow(h / delta, p.boundaryLayerExponent) : 1;
+    pool.windFactor[i] = s;
+    // D = ½ ρ_a C_D S s² |V| V with S the frontal area (π R²/2 for the hemisphere)
+    pool.dragFactor[i] = 0.5 * AIR_DENSITY * shape.frontalArea * s * s;
+    pool.rolling[i] = p.rollingCoefficient * WATER_VISCOSITY * h;
+  }
+
+  /**
+   * Adds a drop; returns its id, or −1 (with a warning) when the input is invalid or the pool is
+   * full. Volumes in m³, positions in m, velocities in m/s.
+   */
+  addDrop(options: AddDropOptions): number {
+    const { u, v, volume } = options;
+    const vu = options.velocityU ?? 0;
+    const vv = options.velocityV ?? 0;
+    if (![u, v, volume, vu, vv].every(Number.isFinite) || !(volume > 0)) {
+      this.warn(`addDrop: u, v, volume and velocity must be finite and volume > 0 (got u=${u}, v=${v}, volume=${volume}, velocity=(${vu}, ${vv}))`);
+      return -1;
+    }
+    const g = this.glass;
+    if (u < -0.5 * g.width || u > 0.5 * g.width || v < 0 || v > g.height) {
+      this.warn(`addDrop: (${u}, ${v}) m is off the glass [${-0.5 * g.width}, ${0.5 * g.width}] × [0, ${g.height}]`);
+      return -1;
+    }
+    const i = this.pool.push(u, v, vu, vv, volume);
+    if (i < 0) {
+      this.warn(`addDrop: the pool is full (${this.pool.capacity} drops)`);
+      return -1;
+    }
+    this.refreshDrop(i);
+    this.budget.addedCount++;
+    this.budget.addedVolume += volume;
+    this.budget.onGlassCount = this.pool.count;
+    this.budget.onGlassVolume += volume;
+    this.maxRadius = Math.max(this.maxRadius, this.pool.radius[i]);
+    return this.pool.id[i];
+  }
+
+  /** Drop i (0 ≤ i < pool.count) as a plain object, written into `out` when given. */
+  getDrop(i: number, out: DropState = { id: 0, u: 0, v: 0, velocityU: 0, velocityV: 0, volume: 0, radius: 0, pinned: false }): DropState {
+    const p = this.pool;
+    out.id = p.id[i];
+    out.u = p.posU[i];
+    out.v = p.posV[i];
+    out.velocityU = p.velU[i];
+    out.velocityV = p.velV[i];
+    out.volume = p.volume[i];
+    out.radius = p.radius[i];
+    out.pinned = p.pinned[i] === 1;
+    return out;
+  }
+
+  /** Index of the drop with this id, or −1 (O(n)). */
+  indexOf(id: number): number {
+    const ids = this.pool.id;
+    for (let i = 0; i < this.pool.count; i++) if (ids[i] === id) return i;
+    return -1;
+  }
+
+  /** Removes every drop, zeroes the budget and time, parks the wiper and restarts the seed's stream. */
+  reset(): void {
+    this.pool.clear();
+    for (const k of Object.keys(this.budget) as (keyof WaterBudget)[]) this.budget[k] = 0;
+    this.time = 0;
+    this.steps = 0;
+    this.accumulator = 0;
+    this.maxRadius = 0;
+    this.rng.reseed(this.current.seed);
+    this.wiper.reset();
+  }
+
+  /**
+   * Advances by a frame's duration (s): fixed steps from an accumulator, at most maxSubsteps per
+   * call; a delta above maxFrameDelta is clamped and a bad one (NaN, negative) counts as 0.
+   * Returns the number of steps taken.
+   */
+  update(frameSeconds: number): number {
+    const p = this.current;
+    let delta = frameSeconds;
+    if (!Number.isFinite(delta) || delta < 0) {
+      this.warn(`update: frame delta ${frameSeconds} is not a finite non-negative number; using 0`);
+      delta = 0;
+    }
+    if (delta > p.maxFrameDelta) delta = p.maxFrameDelta;
+    this.accumulator += delta * p.timeScale;
+    const threshold = this.dt * (1 - 1e-9); // absorbs round-off so equal totals give equal steps
+    let n = 0;
+    while (this.accumulator >= threshold && n < p.maxSubsteps) {
+      this.step();
+      this.accumulator -= this.dt;
+      n++;
+    }
+    if (this.accumulator >= threshold) this.accumulator = 0; // over the substep cap: drop the rest
+    if (this.accumulator < 0) this.accumulator = 0;
+    return n;
+  }
+
+  /** One fixed step of `timeStep` seconds. Never throws; a failure is reported and the step skipped. */
+  step(): void {
+    try {
+      const dt = this.dt;
+      this.wiper.advance(dt); // wiper kinematics
+      this.integrate(dt); // forces → semi-implicit integration on the surface
+      this.wipe(dt); // the blade pushes the drops it meets
+      this.hash(); // counting-sort grid of drop centres
+      this.merge(dt); // coalescence of touching drops
+      this.spawn(dt); // rain impacts
+      this.cull(dt); // remove dead and departed drops, update render fields and the budget
+      this.time += dt;
+      this.steps++;
+    } catch (error) {
+      this.warn(`step failed and was skipped: ${(error as Error)?.message ?? String(error)}`);
+    }
+  }
+
+  /**
+   * Forces and integration. Tangential gravity and drag drive the drop; hysteresis pins it while
+   * the driving force stays below the retention force (static friction) and opposes its motion
+   * otherwise (kinetic friction). Drag and rolling resistance are integrated implicitly (linear
+   * in the velocity over a step), so tiny drops are stable at any step.
+   */
+  private integrate(dt: number): void {
+    const pool = this.pool;
+    const n = pool.count;
+    const { posU, posV, velU, velV, mass, retention, dragFactor, windFactor, rolling, radius, height, pinned, wiped } = pool;
+    const rc = this.glass.curvatureRadius;
+    const gCosTilt = GRAVITY * this.cosTilt;
+    const gv = -GRAVITY * this.sinTilt;
+    const airU = this.airU;
+    const airV = this.airV;
+    const reScale = (2 * AIR_DENSITY) / AIR_VISCOSITY;
+    const table = this.dragTable;
+    let maxR = 0;
+    for (let i = 0; i < n; i++) {
+      const r = radius[i];
+      if (r > maxR) maxR = r;
+      if (wiped[i] === 1) continue; // the blade moves it
+      const m = mass[i];
+      const gu = rc > 0 ? gCosTilt * Math.sin(posU[i] / rc) : 0; // towards the lower sides of the bulge
+      let vu = velU[i];
+      let vv = velV[i];
+      // air velocity relative to the drop; eq. 4 scales it inside the boundary layer
+      const relU = airU - vu;
+      const relV = airV - vv;
+      const rel = Math.sqrt(relU * relU + relV * relV);
+      const re = reScale * rel * windFactor[i] * height[i]; // Re = ρ_a V' 2h / μ_a
+      const kDrag = rel > 0 ? dragFactor[i] * table.lookup(re) * rel : 0; // kg/s: D = kDrag (V_air − v)
+      // driving force on the drop as it moves now, N
+      const fu = m * gu + kDrag * relU;
+      const fv = m * gv + kDrag * relV;
+      const fRet = retention[i];
+      let dirU: number;
+      let dirV: number;
+      const speed = Math.sqrt(vu * vu + vv * vv);
+      if (speed === 0 || pinned[i] === 1) {
+        // hysteresis pins the drop until gravity + drag exceed the retention force (N)
+        const f = Math.sqrt(fu * fu + fv * fv);
+        if (f <= fRet) {
+          velU[i] = 0;
+          velV[i] = 0;
+          pinned[i] = 1;
+          continue;
+        }
+        dirU = fu / f;
+        dirV = fv / f;
+        vu = 0;
+        vv = 0;
+        pinned[i] = 0;
+      } else {
+        dirU = vu / speed;
+        dirV = vv / speed;
+      }
+      // v' = (v + dt/m (m g + kDrag V_air − F_ret dir)) / (1 + dt/m (kDrag + c μ R))
+      const invM = dt / m;
+      const denom = 1 + invM * (kDrag + rolling[i]);
+      const nu = (vu + invM * (m * gu + kDrag * airU - fRet * dirU)) / denom;
+      const nv = (vv + invM * (m * gv + kDrag * airV - fRet * dirV)) / denom;
+      if (nu * dirU + nv * dirV <= 0) {
+        // retention stopped the drop within the step: it is pinned until the drive beats it again
+        velU[i] = 0;
+        velV[i] = 0;
+        pinned[i] = 1;
+        continue;
+      }
+      velU[i] = nu;
+      velV[i] = nv;
+      posU[i] += nu * dt;
+      posV[i] += nv * dt;
+    }
+    this.maxRadius = maxR;
+  }
+
+  /** Drops the moving blade meets are carried just ahead of it at its speed; at a reversal or stop they are left behind (shed). */
+  private wipe(dt: number): void {
+    const w = this.wiper;
+    const pool = this.pool;
+    const n = pool.count;
+    const { posU, posV, velU, velV, radius, pinned, wiped } = pool;
+    const sweep = w.angle - w.previousAngle;
+    if (sweep === 0) {
+      for (let i = 0; i < n; i++) {
+        if (wiped[i] === 1) {
+          wiped[i] = 0;
+          velU[i] = 0;
+          velV[i] = 0;
+          pinned[i] = 1;
+        }
+      }
+      return;
+    }
+    const dir = sweep > 0 ? 1 : -1;
+    const omega = sweep / dt;
+    const pu = w.pivotU;
+    const pv = w.pivotV;
+    const rIn = w.innerRadius;
+    const rOut = w.outerRadius;
+    for (let i = 0; i < n; i++) {
+      const du = posU[i] - pu;
+      const dv = posV[i] - pv;
+      const r = Math.sqrt(du * du + dv * dv);
+      const rad = radius[i];
+      const carried = wiped[i] === 1;
+      if (r < rIn - rad || r > rOut + rad || r === 0) {
+        if (carried) this.release(i);
+        continue;
+      }
+      // angle of the drop relative to where the blade was, wrapped to (−π, π], in the sweep's sense
+      let rel = Math.atan2(dv, du) - w.previousAngle;
+      rel -= 2 * Math.PI * Math.round(rel / (2 * Math.PI));
+      rel *= dir;
+      const margin = rad / r;
+      if (rel < -margin || rel > Math.abs(sweep) + margin) {
+        if (carried) this.release(i);
+        continue;
+      }
+      const a = w.angle + dir * margin * 1.05;
+      const ca = Math.cos(a);
+      const sa = Math.sin(a);
+      posU[i] = pu + r * ca;
+      posV[i] = pv + r * sa;
+      velU[i] = -omega * r * sa;
+      velV[i] = omega * r * ca;
+      pinned[i] = 0;
+      wiped[i] = 1;
+    }
+  }
+
+  private release(i: number): void {
+    const pool = this.pool;
+    pool.wiped[i] = 0;
+    pool.velU[i] = 0;
+    pool.velV[i] = 0;
+    pool.pinned[i] = 1;
+  }
+
+  /** Sorts drop centres into a grid whose cells are at least one largest-drop diameter wide. */
+  private hash(): void {
+    const g = this.glass;
+    const pool = this.pool;
+    this.grid.build(pool.posU, pool.posV, pool.count, -0.5 * g.width, 0, g.width, g.height, 2 * this.maxRadius);
+  }
+
+  /**
+   * Coalescence (§3.7): drops whose contact circles overlap — or that a fast drop swept over
+   * during the step — merge. Laplace pressure 2γ/R is higher in the smaller drop, so it empties
+   * into the larger: volume conserved exactly, momentum conserved, centre at the centre of mass.
+   */
+  private merge(dt: number): void {
+    const pool = this.pool;
+    const n = pool.count;
+    const grid = this.grid;
+    const { posU, posV, velU, velV, radius, volume, mass } = pool;
+    const dead = this.dead;
+    dead.fill(0, 0, n);
+    const { cellStart, sorted, cols, rows, cellSize, originU, originV } = grid;
+    const maxR = this.maxRadius;
+    for (let i = 0; i < n; i++) {
+      if (dead[i]) continue;
+      // the segment the drop covered this step (start = where it was before integrating)
+      let u1 = posU[i];
+      let v1 = posV[i];
+      let u0 = u1 - velU[i] * dt;
+      let v0 = v1 - velV[i] * dt;
+      let reach = radius[i] + maxR;
+      let cx0 = Math.floor((Math.min(u0, u1) - reach - originU) / cellSize);
+      let cx1 = Math.floor((Math.max(u0, u1) + reach - originU) / cellSize);
+      let cy0 = Math.floor((Math.min(v0, v1) - reach - originV) / cellSize);
+      let cy1 = Math.floor((Math.max(v0, v1) + reach - originV) / cellSize);
+      if (cx0 < 0) cx0 = 0;
+      if (cy0 < 0) cy0 = 0;
+      if (cx1 >= cols) cx1 = cols - 1;
+      if (cy1 >= rows) cy1 = rows - 1;
+      for (let cy = cy0; cy <= cy1; cy++) {
+        for (let cx = cx0; cx <= cx1; cx++) {
+          const c = cy * cols + cx;
+          const end = cellStart[c + 1];
+          for (let s = cellStart[c]; s < end; s++) {
+            const j = sorted[s];
+            if (j === i || dead[j] || dead[i]) continue;
+            // distance from j's centre to i's swept segment
+            const su = u1 - u0;
+            const sv = v1 - v0;
+            const len2 = su * su + sv * sv;
+            let t = len2 > 0 ? ((posU[j] - u0) * su + (posV[j] - v0) * sv) / len2 : 1;
+            if (t < 0) t = 0;
+            else if (t > 1) t = 1;
+            const du = posU[j] - (u0 + t * su);
+            const dv = posV[j] - (v0 + t * sv);
+            const touch = radius[i] + radius[j];
+            if (du * du + dv * dv >= touch * touch) continue;
+            // the smaller drop (higher Laplace pressure) empties into the larger
+            const big = volume[i] >= volume[j] ? i : j;
+            const small = big === i ? j : i;
+            const mb = mass[big];
+            const ms = mass[small];
+            const mt = mb + ms;
+            // the small drop joins where it touched the big one (for the sweeping drop: at t)
+            const uSmall = small === i ? u0 + t * su : posU[small];
+            const vSmall = small === i ? v0 + t * sv : posV[small];
+            const uBig = big === i ? u0 + t * su : posU[big];
+            const vBig = big === i ? v0 + t * sv : posV[big];
+            posU[big] = (mb * uBig + ms * uSmall) / mt;
+            posV[big] = (mb * vBig + ms * vSmall) / mt;
+            velU[big] = (mb * velU[big] + ms * velU[small]) / mt;
+            velV[big] = (mb * velV[big] + ms * velV[small]) / mt;
+            volume[big] += volume[small];
+            pool.pinned[big] = pool.pinned[big] & pool.pinned[small];
+            pool.wiped[big] = pool.wiped[big] | pool.wiped[small];
+            this.budget.mergedCount++;
+            this.budget.mergedVolume += volume[small];
+            volume[small] = 0;
+            dead[small] = 1;
+            this.refreshDrop(big);
+            if (radius[big] > this.maxRadius) this.maxRadius = radius[big];
+            if (big === i) {
+              // i grew and moved: keep testing its remaining neighbours from where it is now
+              u1 = posU[i];
+              v1 = posV[i];
+              u0 = u1 - velU[i] * dt;
+              v0 = v1 - velV[i] * dt;
+              reach = radius[i] + maxR;
+            }
+          }
+        }
+      }
+    }
+  }
+
+  /**
+   * Rain (§3.8): a Poisson number of impacts on the glass this step; sizes follow N(D) v_n(D).
+   * Impacts below the mist diameter feed the micro-droplet layer, larger ones become drops at
+   * rest at uniformly random points.
+   */
+  private spawn(dt: number): void {
+    const p = this.current;
+    if (!(p.rainRate > 0) || !(this.impactRatePerArea > 0)) return;
+    const g = this.glass;
+    const rng = this.rng;
+    const count = rng.poisson(this.impactRatePerArea * g.width * g.height * dt);
+    const carSpeed = kmh(p.carSpeed);
+    const pool = this.pool;
+    const b = this.budget;
+    for (let k = 0; k < count; k++) {
+      const d = sampleImpactDiameter(rng, this.lambda, p.dropDiameterMin, p.dropDiameterMax, carSpeed, g.tilt);
+      if (!(d > 0)) continue;
+      const dm = d * 1e-3;
+      const vol = (Math.PI / 6) * dm * dm * dm;
+      const u = (rng.next() - 0.5) * g.width;
+      const v = rng.next() * g.height;
+      if (d < p.mistDiameter) {
+        b.mistCount++;
+        b.mistVolume += vol;
+        continue;
+      }
+      const i = pool.push(u, v, 0, 0, vol);
+      if (i < 0) {
+        b.overflowCount++;
+        b.overflowVolume += vol;
+        continue;
+      }
+      this.dead[i] = 0;
+      this.refreshDrop(i);
+      if (pool.radius[i] > this.maxRadius) this.maxRadius = pool.radius[i];
+      b.rainedCount++;
+      b.rainedVolume += vol;
+    }
+  }
+
+  /** Removes merged-away and departed drops (swap with the last), updates render fields and the budget. */
+  private cull(dt: number): void {
+    const pool = this.pool;
+    const g = this.glass;
+    const b = this.budget;
+    const p = this.current;
+    const halfW = 0.5 * g.width;
+    const h = g.height;
+    const { posU, posV, velU, velV, volume, speed, stretch, age, wiped } = pool;
+    const dead = this.dead;
+    let onGlass = 0;
+    for (let i = pool.count - 1; i >= 0; i--) {
+      if (dead[i]) {
+        dead[i] = dead[pool.count - 1];
+        pool.swapRemove(i);
+        continue;
+      }
+      const u = posU[i];
+      const v = posV[i];
+      const finite = Number.isFinite(u + v + velU[i] + velV[i] + volume[i]);
+      if (!finite || u < -halfW || u > halfW || v < 0 || v > h) {
+        b.removedCount++;
+        b.removedVolume += finite ? volume[i] : 0;
+        if (wiped[i]) b.wipedOffCount++;
+        if (!finite) this.warn(`drop ${pool.id[i]} had a non-finite state and was removed`);
+        dead[i] = dead[pool.count - 1];
+        pool.swapRemove(i);
+        continue;
+      }
+      const s = Math.sqrt(velU[i] * velU[i] + velV[i] * velV[i]);
+      speed[i] = s;
+      const st = 1 + p.stretchPerSpeed * s;
+      stretch[i] = st < p.maxStretch ? st : p.maxStretch;
+      age[i] += dt;
+      onGlass += volume[i];
+    }
+    b.onGlassCount = pool.count;
+    b.onGlassVolume = onGlass;
+  }
+}
+
+/** Creates a simulation. Unknown or invalid parameters are reported and their defaults kept. */
+export function createSimulation(params: Partial<SimParams> = {}, options: SimulationOptions = {}): Simulation {
+  return new Simulation(params, options);
+}
+
+export { PARAM_NAMES };

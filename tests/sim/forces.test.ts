@@ -1,0 +1,85 @@
+import { describe, expect, it } from 'vitest';
+import {
+  AIR_DENSITY, AIR_VISCOSITY, DragTable, SURFACE_TENSION, WATER_VISCOSITY, boundaryLayerFactor, dragCoefficient,
+  dragForce, frontalArea, hemisphereRadius, hemisphereVolume, laplacePressure, retentionForce, reynolds,
+  rollingResistance, microliters, DEG, CAPILLARY_LENGTH,
+} from '../../src/sim';
+
+describe('sphere drag coefficient (Morrison 2013)', () => {
+  // PHYSICS.md reference values; Morrison's fit is within a few per cent of the standard curve
+  it.each([
+    [1, 24.7],
+    [10, 3.97],
+    [100, 1.04],
+    [1000, 0.48],
+  ])('C_D(%d) ≈ %f within 4 %%', (re, expected) => {
+    expect(Math.abs(dragCoefficient(re) - expected) / expected).toBeLessThan(0.04);
+  });
+
+  it('approaches Stokes 24/Re at low Re and stays smooth and decreasing up to the drag crisis', () => {
+    expect(dragCoefficient(0.1) / (24 / 0.1)).toBeGreaterThan(0.99);
+    let prev = Infinity;
+    for (let lg = -1; lg <= 5; lg += 0.05) {
+      const cd = dragCoefficient(10 ** lg);
+      expect(Number.isFinite(cd)).toBe(true);
+      expect(cd).toBeLessThan(prev * 1.02); // monotone up to the small Newton-regime bump
+      prev = cd;
+    }
+  });
+
+  it('the lookup table used in the hot loop matches the formula to 0.2 % over Re 0.01 … 1e6', () => {
+    const table = new DragTable();
+    for (let lg = -2; lg <= 6; lg += 0.013) {
+      const re = 10 ** lg;
+      expect(Math.abs(table.lookup(re) / dragCoefficient(re) - 1)).toBeLessThan(0.002);
+    }
+  });
+});
+
+describe('drop shape and forces', () => {
+  it('hemisphere radius inverts V = (2/3) π R³', () => {
+    const r = hemisphereRadius(microliters(20));
+    expect(hemisphereVolume(r)).toBeCloseTo(20e-9, 20);
+    expect(r * 1e3).toBeCloseTo(2.1216, 3); // (3·20 mm³ / 2π)^(1/3)
+    expect(CAPILLARY_LENGTH * 1e3).toBeCloseTo(2.73, 2);
+  });
+
+  it('boundary layer (eq. 4): V\' = V (y/δ)^n below δ, V above', () => {
+    expect(boundaryLayerFactor(1e-3, 4e-3, 0.5)).toBeCloseTo(0.5, 12);
+    expect(boundaryLayerFactor(1e-3, 8e-3, 1 / 3)).toBeCloseTo(0.5, 12);
+    expect(boundaryLayerFactor(5e-3, 4e-3, 0.5)).toBe(1);
+  });
+
+  it('drag (eq. 3) = ½ ρ_a C_D(Re) S V\'², with S = πR²/2 and Re from V\'', () => {
+    const r = 1.5e-3;
+    const v = 10;
+    const delta = 3e-3;
+    const vEff = v * Math.sqrt(r / delta);
+    const re = (AIR_DENSITY * vEff * 2 * r) / AIR_VISCOSITY;
+    expect(reynolds(vEff, r)).toBeCloseTo(re, 9);
+    const expected = 0.5 * AIR_DENSITY * dragCoefficient(re) * (Math.PI * r * r * 0.5) * vEff * vEff;
+    expect(dragForce(v, r, delta, 0.5)).toBeCloseTo(expected, 15);
+    expect(frontalArea(r)).toBeCloseTo(Math.PI * r * r / 2, 15);
+    // numerically: a 1.5 mm drop in a 10 m/s wind feels tens of µN
+    expect(dragForce(v, r, delta, 0.5)).toBeGreaterThan(2e-5);
+    expect(dragForce(v, r, delta, 0.5)).toBeLessThan(6e-5);
+  });
+
+  it('retention (corrected eq. 2) with k = π/4 equals Carré & Shanahan (π/2) R γ Δcos', () => {
+    const r = 2e-3;
+    const ta = 105 * DEG;
+    const tr = 90 * DEG;
+    const carre = (Math.PI / 2) * r * SURFACE_TENSION * (Math.cos(tr) - Math.cos(ta));
+    expect(retentionForce(r, ta, tr, Math.PI / 4)).toBeCloseTo(carre, 15);
+    expect(retentionForce(r, ta, tr, 1)).toBeCloseTo(SURFACE_TENSION * 2 * r * (Math.cos(tr) - Math.cos(ta)), 15);
+    // ≈ 59 µN for a 2 mm drop on ODS
+    expect(retentionForce(r, ta, tr, Math.PI / 4) * 1e6).toBeCloseTo(59.2, 0);
+    expect(retentionForce(r, ta, ta, Math.PI / 4)).toBe(0);
+  });
+
+  it('rolling resistance (eq. 5) = c μ_w |v| R and Laplace pressure 2γ/R', () => {
+    expect(rollingResistance(0.2, 1e-3, 100)).toBeCloseTo(100 * WATER_VISCOSITY * 0.2 * 1e-3, 15);
+    expect(laplacePressure(1e-3)).toBeCloseTo(145.6, 6);
+    expect(laplacePressure(0.5e-3)).toBeGreaterThan(laplacePressure(1e-3));
+  });
+});

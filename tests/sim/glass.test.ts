@@ -1,0 +1,53 @@
+import { describe, expect, it } from 'vitest';
+import { DEG, GRAVITY, surfaceFrame, surfacePoint, tangentialGravity, normalForce, type GlassShape, type Vec3 } from '../../src/sim';
+
+const curved: GlassShape = { tilt: 45 * DEG, width: 1, height: 0.5, curvatureRadius: 5 };
+const v3 = (): Vec3 => ({ x: 0, y: 0, z: 0 });
+const dot = (a: Vec3, b: Vec3) => a.x * b.x + a.y * b.y + a.z * b.z;
+
+describe('windshield surface', () => {
+  it('(u, v) are arc lengths: |∂P/∂u| = |∂P/∂v| = 1 and they match the frame', () => {
+    const h = 1e-6;
+    const a = v3(), b = v3(), tu = v3(), tv = v3(), n = v3();
+    for (const u of [-0.5, -0.2, 0, 0.3, 0.5]) {
+      surfacePoint(curved, u - h, 0.2, a);
+      surfacePoint(curved, u + h, 0.2, b);
+      const du = { x: (b.x - a.x) / (2 * h), y: (b.y - a.y) / (2 * h), z: (b.z - a.z) / (2 * h) };
+      surfaceFrame(curved, u, tu, tv, n);
+      expect(Math.hypot(du.x, du.y, du.z)).toBeCloseTo(1, 6);
+      expect(du.x).toBeCloseTo(tu.x, 6);
+      expect(du.y).toBeCloseTo(tu.y, 6);
+      expect(du.z).toBeCloseTo(tu.z, 6);
+      expect(dot(tu, tv)).toBeCloseTo(0, 12);
+      expect(dot(tu, n)).toBeCloseTo(0, 12);
+      expect(dot(tv, n)).toBeCloseTo(0, 12);
+      expect(Math.hypot(n.x, n.y, n.z)).toBeCloseTo(1, 12);
+    }
+  });
+
+  it('is tilted 45° and bulges forward: the sides bend back towards the driver', () => {
+    const top = surfacePoint(curved, 0, 0.5, v3());
+    expect(Math.atan2(top.y, top.z) / DEG).toBeCloseTo(45, 9);
+    const side = surfacePoint(curved, 0.5, 0, v3());
+    expect(side.z).toBeGreaterThan(0); // behind the middle of the bottom edge
+    expect(side.x).toBeCloseTo(5 * Math.sin(0.1), 12);
+    const n = v3();
+    surfaceFrame(curved, 0, v3(), v3(), n);
+    expect(n.y).toBeGreaterThan(0);
+    expect(n.z).toBeLessThan(0); // outward normal faces forward-up
+  });
+
+  it('tangential gravity is the projection of (0, −g, 0) on the local frame', () => {
+    const tu = v3(), tv = v3(), n = v3();
+    const out = { u: 0, v: 0 };
+    for (const u of [-0.5, 0, 0.4]) {
+      surfaceFrame(curved, u, tu, tv, n);
+      tangentialGravity(curved, GRAVITY, u, out);
+      expect(out.u).toBeCloseTo(-GRAVITY * tu.y, 12);
+      expect(out.v).toBeCloseTo(-GRAVITY * tv.y, 12);
+      // the normal force carries the rest
+      expect(normalForce(curved, GRAVITY, 1, u, 0)).toBeCloseTo(GRAVITY * n.y, 12);
+    }
+    expect(out.u).toBeGreaterThan(0); // right of centre, gravity pulls further right (downhill)
+  });
+});
