@@ -1,0 +1,81 @@
+import {
+  GLSL3,
+  HalfFloatType,
+  LessEqualDepth,
+  Mesh,
+  NearestFilter,
+  NoBlending,
+  RGBAFormat,
+  ShaderMaterial,
+  WebGLRenderTarget,
+  type PerspectiveCamera,
+  type Texture,
+  type WebGLRenderer,
+} from 'three';
+import type { DropInstances } from './dropInstances';
+import { GLASS_GLSL, type GlassUniforms } from './glassUniforms';
+import vertexShader from './dropNormal.vert?raw';
+import fragmentShader from './dropNormal.frag?raw';
+
+/**
+ * The drop normal map, in screen space (one texel per drawing-buffer pixel, so the composite reads
+ * it with texelFetch at gl_FragCoord and drops are resolved exactly at the screen's resolution).
+ * All drops go in one instanced draw call; each is a hemisphere stretched along its velocity.
+ */
+export class DropNormalMap {
+  /** HalfFloat RGBA, screen space: RG = normal along the glass tangents (u, v), B = thickness mm, A = coverage. */
+  readonly target: WebGLRenderTarget;
+  private readonly material: ShaderMaterial;
+  private readonly mesh: Mesh;
+  private readonly uPixelAngle = { value: 0.001 };
+
+  constructor(instances: DropInstances, glass: GlassUniforms, width = 1, height = 1) {
+    this.target = new WebGLRenderTarget(width, height, {
+      type: HalfFloatType,
+      format: RGBAFormat,
+      minFilter: NearestFilter,
+      magFilter: NearestFilter,
+      depthBuffer: true,
+      generateMipmaps: false,
+    });
+    this.target.texture.name = 'dropNormalMap';
+    this.material = new ShaderMaterial({
+      name: 'DropNormalMap',
+      glslVersion: GLSL3,
+      vertexShader: GLASS_GLSL + vertexShader,
+      fragmentShader,
+      uniforms: { uGlassShape: glass.uGlassShape, uGlassSize: glass.uGlassSize, uPixelAngle: this.uPixelAngle },
+      blending: NoBlending,
+      depthTest: true,
+      depthWrite: true,
+      depthFunc: LessEqualDepth,
+    });
+    this.mesh = new Mesh(instances.geometry, this.material);
+    this.mesh.frustumCulled = false;
+    this.mesh.matrixAutoUpdate = false;
+  }
+
+  get texture(): Texture {
+    return this.target.texture;
+  }
+
+  /** Follows the drawing buffer (device pixels). */
+  setSize(width: number, height: number): void {
+    this.target.setSize(Math.max(1, width), Math.max(1, height));
+  }
+
+  /** Draws every drop with `camera`. Changes the render target, clear colour and autoClear: the caller saves state. */
+  render(renderer: WebGLRenderer, camera: PerspectiveCamera): void {
+    this.uPixelAngle.value = (2 * Math.tan((camera.fov * Math.PI) / 360)) / (this.target.height * camera.zoom);
+    renderer.autoClear = false;
+    renderer.setRenderTarget(this.target);
+    renderer.setClearColor(0x000000, 0);
+    renderer.clear(true, true, false);
+    renderer.render(this.mesh, camera);
+  }
+
+  dispose(): void {
+    this.target.dispose();
+    this.material.dispose();
+  }
+}

@@ -1,0 +1,7 @@
+// The shared full-screen triangle: uv runs 0…1 over the viewport.
+out vec2 vUv;
+
+void main() {
+  vUv = uv;
+  gl_Position = vec4(position.xy, 0.0, 1.0);
+}

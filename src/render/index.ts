@@ -1,0 +1,16 @@
+/** The WebGL2 renderer of the windshield: reads the simulation, never writes it. */
+export { WindshieldRenderer, defaultWindshieldSettings, type WindshieldSettings, type WindshieldRendererOptions } from './windshieldRenderer';
+export { followCanvasSize, type Resizable, type CanvasSizeOptions } from './canvasSize';
+export type { DebugView } from './composite';
+export type { WindshieldSim, WiperView, MistView } from './types';
+export { MicroDropletMap, defaultMicroDropletUrl, type MicroDropletOptions } from './microDroplets';
+export { DropInstances } from './dropInstances';
+export { DropNormalMap } from './dropNormalMap';
+export { TrailMap, type TrailMapOptions } from './trailMap';
+export { GlassComposite } from './composite';
+export { WiperMesh } from './wiperMesh';
+export { BackgroundBlur } from './backgroundBlur';
+export { FullScreenTriangle } from './fullScreenTriangle';
+export { GlassUniforms, GLASS_GLSL } from './glassUniforms';
+export { RendererStateGuard } from './renderState';
+export { placeWindshieldCamera, type ViewOptions } from './view';

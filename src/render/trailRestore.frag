@@ -1,0 +1,14 @@
+// Rain refills the micro-droplet layer: density relaxes toward 1 by the fraction uRefill this frame.
+precision highp float;
+
+uniform sampler2D uPrevious; // trail map of the last frame: R = micro-droplet density
+uniform float uRefill;       // 1 − exp(−coverageRate · dt · gain)
+
+in vec2 vUv;
+out vec4 fragColor;
+
+void main() {
+  float density = texture(uPrevious, vUv).r;
+  density += (1.0 - density) * uRefill;
+  fragColor = vec4(density, density, density, 1.0);
+}

@@ -1,0 +1,236 @@
+import {
+  Color,
+  DataTexture,
+  PerspectiveCamera,
+  RGBAFormat,
+  SRGBColorSpace,
+  Scene,
+  UnsignedByteType,
+  Vector2,
+  Vector3,
+  type Texture,
+  type WebGLRenderer,
+} from 'three';
+import type { BackgroundSource } from '../background/types';
+import { BackgroundBlur } from './backgroundBlur';
+import { GlassComposite, type DebugView } from './composite';
+import { DropInstances } from './dropInstances';
+import { DropNormalMap } from './dropNormalMap';
+import { FullScreenTriangle } from './fullScreenTriangle';
+import { GlassUniforms } from './glassUniforms';
+import { MicroDropletMap, type MicroDropletOptions } from './microDroplets';
+import { RendererStateGuard } from './renderState';
+import { TrailMap, type TrailMapOptions } from './trailMap';
+import type { WindshieldSim } from './types';
+import { placeWindshieldCamera } from './view';
+import { WiperMesh } from './wiperMesh';
+
+/** The look, bound directly by a GUI; read every frame. */
+export interface WindshieldSettings {
+  /** Contrast of the image refracted by the drops (1 = as is), paper §4.3. */
+  refractionContrast: number;
+  /** Brightness of the image refracted by the drops (1 = as is; > 1: lenses gather light). */
+  brightness: number;
+  /** Draw the micro-droplet (mist) layer. */
+  mist: boolean;
+  /** Draw the sun glint the drops focus. */
+  specular: boolean;
+  /** Show a layer instead of the final image. */
+  debugView: DebugView;
+}
+
+export function defaultWindshieldSettings(): WindshieldSettings {
+  return { refractionContrast: 1.25, brightness: 1.3, mist: true, specular: true, debugView: 'none' };
+}
+
+export interface WindshieldRendererOptions {
+  settings?: Partial<WindshieldSettings>;
+  /** Vertical field of view, degrees. Default 75. */
+  fov?: number;
+  /** Eye distance from the glass centre along its inward normal, m. Default 0.5. */
+  cameraDistance?: number;
+  /** The micro-droplet map (URL, injected texture, tile size). */
+  microDroplets?: MicroDropletOptions;
+  /** Resolution and thresholds of the Lotus trail map. */
+  trail?: TrailMapOptions;
+  /** Multiplies sim.mist.coverageRate when rain refills the trail map. Default 1. */
+  mistRefillGain?: number;
+  /** Instance capacity; default the pool's capacity. */
+  capacity?: number;
+}
+
+/** Linear colour of what surrounds the glass (roof lining, dashboard). */
+const INTERIOR = new Color(0.012, 0.011, 0.01);
+
+/**
+ * Draws the simulation as seen from the driver's seat: the paper's camera (75°, 50 cm from a 45°
+ * windshield), the background refracted through the drops and the micro-droplet layer, the Lotus
+ * trails, and the wiper. A frame is a handful of passes:
+ *   background blur (2 tiny) → drop normal map (1 instanced) → trail map (refill, drops, wiper)
+ *   → composite (glass + wiper) into the current target.
+ * It reads the simulation and never writes it, except `sim.wiper.consumeSweep()` once the swept
+ * sector has been cleared from the trail map. No frame allocates.
+ */
+export class WindshieldRenderer {
+  /** The view camera; its aspect follows setSize(). */
+  readonly camera: PerspectiveCamera;
+  /** The look; change the fields directly. */
+  readonly settings: WindshieldSettings;
+  readonly dropNormals: DropNormalMap;
+  readonly trail: TrailMap;
+  readonly microDroplets: MicroDropletMap;
+  readonly composite: GlassComposite;
+  readonly wiper: WiperMesh;
+  /** Sun direction for the glint, world (unit, towards the sun). */
+  readonly sunDirection: Vector3;
+  /** Multiplies sim.mist.coverageRate when rain refills the trail map. */
+  mistRefillGain: number;
+
+  private readonly renderer: WebGLRenderer;
+  private readonly sim: WindshieldSim;
+  private readonly quad = new FullScreenTriangle();
+  private readonly glass = new GlassUniforms();
+  private readonly instances: DropInstances;
+  private readonly blur: BackgroundBlur;
+  private readonly scene = new Scene();
+  private readonly state = new RendererStateGuard();
+  private readonly fallbackBackground: DataTexture;
+  private readonly drawingBuffer = new Vector2();
+  private readonly cameraDistance: number;
+  private background: BackgroundSource | null = null;
+  private lastTilt = NaN;
+  private lastWidth = NaN;
+  private lastHeight = NaN;
+  private lastCurvature = NaN;
+
+  constructor(renderer: WebGLRenderer, sim: WindshieldSim, options: WindshieldRendererOptions = {}) {
+    this.renderer = renderer;
+    this.sim = sim;
+    this.settings = { ...defaultWindshieldSettings(), ...options.settings };
+    this.mistRefillGain = options.mistRefillGain ?? 1;
+    this.cameraDistance = options.cameraDistance ?? 0.5;
+    this.glass.update(sim.glass);
+
+    const size = renderer.getDrawingBufferSize(this.drawingBuffer);
+    this.camera = new PerspectiveCamera(options.fov ?? 75, size.x / Math.max(size.y, 1), 0.01, 20);
+    this.instances = new DropInstances(options.capacity ?? sim.pool.capacity);
+    this.dropNormals = new DropNormalMap(this.instances, this.glass, size.x, size.y);
+    this.trail = new TrailMap(this.quad, this.instances, this.glass, options.trail);
+    this.microDroplets = new MicroDropletMap(options.microDroplets);
+    this.blur = new BackgroundBlur(this.quad);
+    this.composite = new GlassComposite(this.glass);
+    this.wiper = new WiperMesh(this.glass, this.composite.fritSolid);
+    // up and ahead of the view direction: the drops show it near their lower edge (inverted)
+    this.sunDirection = new Vector3(0, 0.94, -0.34).normalize();
+    this.scene.add(this.composite.mesh, this.wiper.mesh);
+    this.scene.matrixWorldAutoUpdate = false;
+
+    // a dull overcast grey until a background is set
+    this.fallbackBackground = new DataTexture(new Uint8Array([118, 124, 132, 255]), 1, 1, RGBAFormat, UnsignedByteType);
+    this.fallbackBackground.colorSpace = SRGBColorSpace;
+    this.fallbackBackground.needsUpdate = true;
+    this.placeCamera();
+  }
+
+  /** The picture seen through the glass (not owned: the caller disposes it); null for plain grey. */
+  setBackground(source: BackgroundSource | null): void {
+    this.background = source;
+  }
+
+  /** Sizes the canvas (CSS pixels, at the renderer's pixel ratio), the screen-space targets and the camera. */
+  setSize(width: number, height: number): void {
+    this.renderer.setSize(width, height, false);
+    this.fitToDrawingBuffer();
+  }
+
+  private fitToDrawingBuffer(): void {
+    const size = this.renderer.getDrawingBufferSize(this.drawingBuffer);
+    if (size.x !== this.dropNormals.target.width || size.y !== this.dropNormals.target.height) {
+      this.dropNormals.setSize(size.x, size.y);
+    }
+    const aspect = size.x / Math.max(size.y, 1);
+    if (aspect !== this.camera.aspect) {
+      this.camera.aspect = aspect;
+      this.camera.updateProjectionMatrix();
+    }
+  }
+
+  /** Vertical field of view, degrees. */
+  get fov(): number {
+    return this.camera.fov;
+  }
+
+  set fov(degrees: number) {
+    this.camera.fov = degrees;
+    this.camera.updateProjectionMatrix();
+  }
+
+  private placeCamera(): void {
+    const g = this.sim.glass;
+    if (g.tilt === this.lastTilt && g.width === this.lastWidth && g.height === this.lastHeight && g.curvatureRadius === this.lastCurvature) return;
+    this.lastTilt = g.tilt;
+    this.lastWidth = g.width;
+    this.lastHeight = g.height;
+    this.lastCurvature = g.curvatureRadius;
+    this.glass.update(g);
+    placeWindshieldCamera(this.camera, g, this.cameraDistance);
+  }
+
+  /**
+   * Draws one frame into the renderer's current target (normally the canvas) after `dt` seconds:
+   * advances the background, accumulates the trail map, and composites. Renderer state (target,
+   * clear colour, autoClear) is as before afterwards.
+   */
+  render(dt: number): void {
+    const renderer = this.renderer;
+    const sim = this.sim;
+    const s = this.settings;
+    this.state.save(renderer);
+    const output = renderer.getRenderTarget();
+    renderer.autoClear = false;
+
+    this.placeCamera();
+    this.fitToDrawingBuffer();
+    this.instances.update(sim.pool);
+    this.wiper.update(sim.wiper);
+
+    const source = this.background;
+    if (source) source.update(renderer, dt, sim.params.carSpeed / 3.6);
+    const ready = source !== null && source.ready;
+    const picture: Texture = ready ? source.texture : this.fallbackBackground;
+    const pictureAspect = ready ? source.aspect : 1;
+    if (s.mist) this.blur.update(renderer, picture, pictureAspect);
+
+    this.dropNormals.render(renderer, this.camera);
+    this.trail.update(renderer, dt, sim.mist.coverageRate, this.mistRefillGain, sim.wiper, this.glass);
+
+    const c = this.composite;
+    c.setLayers(this.dropNormals.texture, this.trail.texture, this.microDroplets.texture, this.blur.fine.texture, this.blur.coarse.texture);
+    c.setBackground(picture, pictureAspect, this.camera.aspect);
+    c.setCamera(this.camera);
+    c.setRefraction(s.refractionContrast, s.brightness);
+    c.setMist(s.mist ? 1 : 0, this.microDroplets.tileSize, this.microDroplets.texelsPerTile);
+    c.setSpecular(s.specular ? 1 : 0, this.sunDirection);
+    c.setDebugView(s.debugView);
+
+    renderer.setRenderTarget(output);
+    renderer.setClearColor(INTERIOR, 1);
+    renderer.clear(true, true, false);
+    renderer.render(this.scene, this.camera);
+    this.state.restore(renderer);
+  }
+
+  /** Frees every GPU resource this renderer created (not the background source). */
+  dispose(): void {
+    this.dropNormals.dispose();
+    this.trail.dispose();
+    this.microDroplets.dispose();
+    this.blur.dispose();
+    this.composite.dispose();
+    this.wiper.dispose();
+    this.instances.dispose();
+    this.quad.dispose();
+    this.fallbackBackground.dispose();
+    this.scene.clear();
+  }
+}

@@ -1,0 +1,114 @@
+// Shared fixtures of the renderer tests: a small WebGL2 canvas, a hand-filled simulation view and
+// a texture background.
+import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, WebGLRenderer, type Texture } from 'three';
+import type { BackgroundSource } from '../../src/background/types';
+import { DropPool } from '../../src/sim/pool';
+import type { WindshieldSim } from '../../src/render/types';
+
+export function createTestRenderer(width: number, height: number): WebGLRenderer {
+  const canvas = document.createElement('canvas');
+  canvas.style.width = `${width}px`;
+  canvas.style.height = `${height}px`;
+  document.body.appendChild(canvas);
+  const renderer = new WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(1);
+  renderer.setSize(width, height, false);
+  return renderer;
+}
+
+export function destroyTestRenderer(renderer: WebGLRenderer): void {
+  renderer.dispose();
+  renderer.domElement.remove();
+}
+
+/** A wiper as the renderer reads it, with the sweep interval the simulation would accumulate. */
+export class TestWiper {
+  pivotU = 0;
+  pivotV = -0.05;
+  innerRadius = 0.05;
+  outerRadius = 0.55;
+  angle = (15 * Math.PI) / 180;
+  sweptFrom = NaN;
+  sweptTo = NaN;
+  consumeSweep(): void {
+    this.sweptFrom = NaN;
+    this.sweptTo = NaN;
+  }
+  /** Moves the blade to `angle`, widening the swept interval. */
+  moveTo(angle: number): void {
+    const lo = Math.min(angle, this.angle);
+    const hi = Math.max(angle, this.angle);
+    this.sweptFrom = Number.isNaN(this.sweptFrom) ? lo : Math.min(this.sweptFrom, lo);
+    this.sweptTo = Number.isNaN(this.sweptTo) ? hi : Math.max(this.sweptTo, hi);
+    this.angle = angle;
+  }
+}
+
+export interface TestSim extends WindshieldSim {
+  readonly pool: DropPool;
+  readonly wiper: TestWiper;
+  readonly mist: { coverageRate: number };
+  readonly params: { carSpeed: number };
+}
+
+/** The paper's glass (45°, 1 m × 0.5 m, 5 m radius) with an empty pool. */
+export function createTestSim(capacity = 256): TestSim {
+  return {
+    pool: new DropPool(capacity),
+    glass: { tilt: Math.PI / 4, width: 1, height: 0.5, curvatureRadius: 5 },
+    wiper: new TestWiper(),
+    mist: { coverageRate: 0 },
+    params: { carSpeed: 0 },
+  };
+}
+
+/** Appends a drop of hemisphere radius `radius` (m); moving drops get `stretch`. */
+export function addDrop(pool: DropPool, u: number, v: number, radius: number, velU = 0, velV = 0, stretch = 1): number {
+  const i = pool.push(u, v, velU, velV, (2 / 3) * Math.PI * radius ** 3);
+  pool.radius[i] = radius;
+  pool.stretch[i] = stretch;
+  return i;
+}
+
+/** A colourful, detailed sRGB test picture: a sky-to-road gradient with a checkerboard and stripes. */
+export function createTestPicture(width = 128, height = 72): DataTexture {
+  const data = new Uint8Array(width * height * 4);
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const k = 4 * (y * width + x);
+      const t = y / (height - 1); // 0 bottom row … 1 top row (DataTexture rows go up)
+      const checker = ((x >> 3) + (y >> 3)) & 1;
+      data[k] = Math.round(40 + 150 * t + 50 * checker);
+      data[k + 1] = Math.round(60 + 120 * t * (x / width) + 30 * checker);
+      data[k + 2] = Math.round(90 + 160 * t);
+      data[k + 3] = 255;
+    }
+  }
+  const texture = new DataTexture(data, width, height, RGBAFormat, UnsignedByteType);
+  texture.colorSpace = SRGBColorSpace;
+  texture.needsUpdate = true;
+  return texture;
+}
+
+/** A BackgroundSource around a texture it owns. */
+export class TextureBackground implements BackgroundSource {
+  readonly ready = true;
+  updates = 0;
+  constructor(readonly texture: Texture, readonly aspect: number) {}
+  update(): void {
+    this.updates++;
+  }
+  dispose(): void {
+    this.texture.dispose();
+  }
+}
+
+/** The canvas as RGBA8 rows, bottom row first. */
+export function readCanvas(renderer: WebGLRenderer): Uint8Array {
+  const gl = renderer.getContext();
+  const { drawingBufferWidth: w, drawingBufferHeight: h } = gl;
+  const pixels = new Uint8Array(w * h * 4);
+  renderer.setRenderTarget(null);
+  gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+  return pixels;
+}
