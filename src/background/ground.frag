@@ -4,6 +4,7 @@
 #include <fog_pars_fragment>
 
 // uNoise channels (tileable, 256²): r = fine grain, g = large blotches, b = medium mottling.
+// Tiles: r 4 m, g 8 m across × 24 m along, b 6 m (uTravel wraps at a multiple of 24 and 18).
 uniform sampler2D uNoise;
 // Distance travelled along the road, m, wrapped to a multiple of every pattern period.
 uniform float uTravel;
@@ -51,7 +52,7 @@ void main() {
   vec2 fw = max(fwidth(vec2(x, s)), vec2(1e-4));
 
   float grain = texture2D(uNoise, vec2(x, s) * 0.25).r;
-  float blotch = texture2D(uNoise, vec2(x, s) / 24.0).g;
+  float blotch = texture2D(uNoise, vec2(x / 8.0, s / 24.0)).g;
   float mottle = texture2D(uNoise, vec2(x * 0.9, s) / 6.0).b;
 
   // --- surfaces -------------------------------------------------------------------------------
@@ -81,7 +82,7 @@ void main() {
     float centre = lane == 0 ? -1.8 : 1.8;
     ruts += pulse(abs(x - centre) - 0.85, 0.25, max(fw.x, 0.3));
   }
-  float puddles = smoothstep(0.6, 0.8, blotch);
+  float puddles = smoothstep(0.58, 0.85, blotch);
   float wet = asphaltMask * (0.28 + 0.1 * ruts + 0.45 * puddles) * (0.85 + 0.3 * grain);
   wet = max(wet, 0.1);
 

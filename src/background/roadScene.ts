@@ -106,7 +106,7 @@ interface Car {
 const CARS: readonly Car[] = [
   { x: 1.8, z: -24, phase: 0, scaleY: 1 },
   { x: -1.7, z: -52, phase: 2.1, scaleY: 1.25 },
-  { x: 1.9, z: -105, phase: 4.3, scaleY: 1 },
+  { x: -1.9, z: -118, phase: 4.3, scaleY: 1 },
 ];
 const CAR_COLOURS = ['#5a5f66', '#2b3038', '#7a2a26'];
 
@@ -325,6 +325,7 @@ export class RoadSceneSource implements BackgroundSource {
   private readonly spray: InstancedMesh | null = null;
   private readonly fogColour = new Color(SKY_HORIZON);
   private rendered = false;
+  private renderedTravel = Number.NaN;
   private disposed = false;
 
   constructor(options: RoadSceneOptions = {}) {
@@ -458,7 +459,7 @@ export class RoadSceneSource implements BackgroundSource {
           fog: false,
         }),
       );
-      this.halos = new InstancedMesh(this.own(new PlaneGeometry(1.3, 1.0)), haloMaterial, LIGHT_COUNT);
+      this.halos = new InstancedMesh(this.own(new PlaneGeometry(1.7, 1.3)), haloMaterial, LIGHT_COUNT);
       // road spray thrown up behind each car, lit grey by the overcast sky
       const sprayMaterial = this.own(
         new MeshBasicMaterial({
@@ -507,12 +508,22 @@ export class RoadSceneSource implements BackgroundSource {
     this.rendered = false;
   }
 
-  /** Drives `speed` m/s for `dt` s and renders the scene into the target. */
+  /**
+   * Drives `speed` m/s for `dt` s and renders the scene into the target. A car standing still
+   * costs nothing: the picture is only redrawn when the travelled distance changed.
+   */
   update(renderer: WebGLRenderer, dt: number, speed: number): void {
     if (this.disposed) return;
     if (dt > 0 && Number.isFinite(dt) && Number.isFinite(speed)) this.travel += speed * dt;
+    if (this.rendered && this.travel === this.renderedTravel) return;
     this.scroll();
     this.render(renderer);
+    this.renderedTravel = this.travel;
+  }
+
+  /** Forces a redraw on the next update() (e.g. after the WebGL context was restored). */
+  invalidate(): void {
+    this.rendered = false;
   }
 
   /** Frees the render target and every geometry, material and texture the scene created. */

@@ -163,6 +163,7 @@ describe('RoadSceneSource', () => {
     const road = new RoadSceneSource({ width: 160, height: 90 });
     road.update(renderer, 1 / 30, 0);
     const first = readTarget(road.renderTarget);
+    road.invalidate(); // redraw, not just skip: the picture itself must not change
     road.update(renderer, 1 / 30, 0);
     const still = readTarget(road.renderTarget);
     expect(difference(first, still)).toBe(0);
