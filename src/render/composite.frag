@@ -9,7 +9,7 @@ uniform sampler2D uMistMap;     // tiled: RG = micro-droplet normal xy × ½ + �
 uniform sampler2D uBackground;  // background picture, RGB colour (decoded to linear by the sampler)
 uniform sampler2D uBlurFine;    // background UV: RGB = background blurred over ~1/128 of its width
 uniform sampler2D uBlurCoarse;  // background UV: RGB = background blurred over ~1/32 of its width
-uniform mat4 uViewProjection;   // the view camera's projection × view: maps a direction to the picture
+uniform mat4 uViewProjection;   // projection × view of the camera the picture was taken with: direction → picture
 uniform vec2 uBackgroundScale;  // cover fit of the picture to the viewport, ≤ 1 per axis
 uniform vec2 uRefraction;       // (contrast, brightness) of the refracted image (paper §4.3)
 uniform vec3 uMist;             // (amount 0…1, m per tile, texels per tile)
@@ -29,7 +29,7 @@ const vec3 INTERIOR = vec3(0.012, 0.011, 0.010); // the dark car interior a rim 
 const vec3 SUN = vec3(9.0, 8.4, 7.4);
 
 // Picture UV of a world direction: the background is the environment at infinity, laid out as
-// the view camera sees it, so dry glass shows the picture exactly as it is.
+// the default view camera sees it, so dry glass shows the picture exactly as it is.
 vec2 backgroundUv(vec3 direction) {
   vec4 clip = uViewProjection * vec4(direction, 0.0);
   vec2 ndc = clip.xy / max(clip.w, 1e-3);
@@ -74,16 +74,21 @@ vec3 linearToSrgb(vec3 c) {
   return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
 }
 
-// Halftone frit: a solid black band along the edges that breaks into shrinking dots.
+// Halftone frit: a solid black band along the edges that breaks into shrinking dots (4 mm pitch);
+// where a dot cell is only a few pixels wide the dots give way to their average cover.
 float frit(vec2 s) {
   float edge = min(min(0.5 * uGlassSize.x - abs(s.x), s.y), uGlassSize.y - s.y);
-  float solid = 1.0 - smoothstep(uFrit.x - 0.0005, uFrit.x, edge);
+  float edgeAa = max(fwidth(edge), 1e-5);
+  float solid = 1.0 - smoothstep(uFrit.x - edgeAa, uFrit.x + edgeAa, edge);
   float fade = clamp(1.0 - (edge - uFrit.x) / max(uFrit.y, 1e-4), 0.0, 1.0);
-  vec2 cell = fract(s / 0.004) - 0.5;
+  vec2 cellCoord = s / 0.004;
+  vec2 cell = fract(cellCoord) - 0.5;
   float r = length(cell);
   float dotRadius = 0.5 * fade * fade;
   float aa = max(fwidth(r), 1e-4);
   float dots = fade > 0.0 ? 1.0 - smoothstep(dotRadius - aa, dotRadius + aa, r) : 0.0;
+  float cellsPerPixel = length(fwidth(cellCoord));
+  dots = mix(dots, 3.14159 * dotRadius * dotRadius, smoothstep(0.12, 0.3, cellsPerPixel));
   return max(solid, dots);
 }
 

@@ -122,8 +122,8 @@ export class GlassComposite {
     this.uniforms.uBackgroundScale.value.set(Math.min(1, ratio), Math.min(1, 1 / ratio));
   }
 
-  /** The view camera (after its matrices are up to date). */
-  setCamera(camera: PerspectiveCamera): void {
+  /** The camera whose image the background picture is (after its matrices are up to date). */
+  setBackgroundCamera(camera: PerspectiveCamera): void {
     this.uniforms.uViewProjection.value.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
   }
 

@@ -74,6 +74,11 @@ const INTERIOR = new Color(0.012, 0.011, 0.01);
 export class WindshieldRenderer {
   /** The view camera; its aspect follows setSize(). */
   readonly camera: PerspectiveCamera;
+  /**
+   * Lays the background picture out over directions: the view camera at the default field of
+   * view, so narrowing `fov` zooms into the picture and the drops alike, like a real lens.
+   */
+  readonly backgroundCamera: PerspectiveCamera;
   /** The look; change the fields directly. */
   readonly settings: WindshieldSettings;
   readonly dropNormals: DropNormalMap;
@@ -113,6 +118,7 @@ export class WindshieldRenderer {
 
     const size = renderer.getDrawingBufferSize(this.drawingBuffer);
     this.camera = new PerspectiveCamera(options.fov ?? 75, size.x / Math.max(size.y, 1), 0.01, 20);
+    this.backgroundCamera = this.camera.clone();
     this.instances = new DropInstances(options.capacity ?? sim.pool.capacity);
     this.dropNormals = new DropNormalMap(this.instances, this.glass, size.x, size.y);
     this.trail = new TrailMap(this.quad, this.instances, this.glass, options.trail);
@@ -152,6 +158,8 @@ export class WindshieldRenderer {
     if (aspect !== this.camera.aspect) {
       this.camera.aspect = aspect;
       this.camera.updateProjectionMatrix();
+      this.backgroundCamera.aspect = aspect;
+      this.backgroundCamera.updateProjectionMatrix();
     }
   }
 
@@ -174,6 +182,7 @@ export class WindshieldRenderer {
     this.lastCurvature = g.curvatureRadius;
     this.glass.update(g);
     placeWindshieldCamera(this.camera, g, this.cameraDistance);
+    placeWindshieldCamera(this.backgroundCamera, g, this.cameraDistance);
   }
 
   /**
@@ -193,6 +202,7 @@ export class WindshieldRenderer {
     this.fitToDrawingBuffer();
     this.instances.update(sim.pool);
     this.wiper.update(sim.wiper);
+    if (s.debugView !== 'none') this.wiper.mesh.visible = false;
 
     const source = this.background;
     if (source) source.update(renderer, dt, sim.params.carSpeed / 3.6);
@@ -207,7 +217,7 @@ export class WindshieldRenderer {
     const c = this.composite;
     c.setLayers(this.dropNormals.texture, this.trail.texture, this.microDroplets.texture, this.blur.fine.texture, this.blur.coarse.texture);
     c.setBackground(picture, pictureAspect, this.camera.aspect);
-    c.setCamera(this.camera);
+    c.setBackgroundCamera(this.backgroundCamera);
     c.setRefraction(s.refractionContrast, s.brightness);
     c.setMist(s.mist ? 1 : 0, this.microDroplets.tileSize, this.microDroplets.texelsPerTile);
     c.setSpecular(s.specular ? 1 : 0, this.sunDirection);

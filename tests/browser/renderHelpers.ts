@@ -4,6 +4,7 @@ import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, WebGLRendere
 import type { BackgroundSource } from '../../src/background/types';
 import { DropPool } from '../../src/sim/pool';
 import type { WindshieldSim } from '../../src/render/types';
+import { MicroDropletMap } from '../../src/render/microDroplets';
 
 export function createTestRenderer(width: number, height: number): WebGLRenderer {
   const canvas = document.createElement('canvas');
@@ -111,4 +112,42 @@ export function readCanvas(renderer: WebGLRenderer): Uint8Array {
   renderer.setRenderTarget(null);
   gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
   return pixels;
+}
+
+/**
+ * A stand-in micro-droplet map in the layout of public/textures/microdroplets.png (RG = normal xy
+ * × ½ + ½, B = thickness, A = coverage): random non-overlapping-ish hemispherical caps on a
+ * periodic tile, `size` texels across.
+ */
+export function createTestMicroDroplets(size = 256, drops = 1400, seed = 3): DataTexture {
+  let s = seed;
+  const random = (): number => ((s = (s * 16807) % 2147483647) / 2147483647);
+  const data = new Uint8Array(size * size * 4);
+  for (let k = 0; k < size * size; k++) {
+    data[4 * k] = 128;
+    data[4 * k + 1] = 128;
+  }
+  for (let n = 0; n < drops; n++) {
+    const cx = random() * size;
+    const cy = random() * size;
+    const r = 0.8 + 3.2 * random() ** 2;
+    for (let dy = -Math.ceil(r); dy <= Math.ceil(r); dy++) {
+      for (let dx = -Math.ceil(r); dx <= Math.ceil(r); dx++) {
+        const px = Math.floor(cx) + dx;
+        const py = Math.floor(cy) + dy;
+        const qx = (px + 0.5 - cx) / r;
+        const qy = (py + 0.5 - cy) / r;
+        const q2 = qx * qx + qy * qy;
+        if (q2 >= 1) continue;
+        const k = 4 * (((py + size) % size) * size + ((px + size) % size));
+        data[k] = Math.round((qx * 0.5 + 0.5) * 255);
+        data[k + 1] = Math.round((qy * 0.5 + 0.5) * 255);
+        data[k + 2] = Math.round(Math.sqrt(1 - q2) * (r / 4) * 255);
+        data[k + 3] = 255;
+      }
+    }
+  }
+  const texture = new DataTexture(data, size, size, RGBAFormat, UnsignedByteType);
+  MicroDropletMap.configure(texture);
+  return texture;
 }

@@ -1,0 +1,105 @@
+// Screenshots of the look, saved to test-results/screenshots/ for a person to judge.
+import { afterEach, describe, expect, it, vi } from 'vitest';
+import { page } from 'vitest/browser';
+import { RoadSceneSource } from '../../src/background/roadScene';
+import { WindshieldRenderer } from '../../src/render';
+import { createSimulation, type Simulation } from '../../src/sim';
+import { createTestMicroDroplets, createTestRenderer, destroyTestRenderer } from './renderHelpers';
+
+const WIDTH = 640;
+const HEIGHT = 360;
+
+function scatterDrops(sim: Simulation, count: number, seed = 7): void {
+  let s = seed;
+  const random = (): number => ((s = (s * 16807) % 2147483647) / 2147483647);
+  for (let i = 0; i < count; i++) {
+    // diameters 1.5 … 6 mm, more small ones than large
+    const radius = 0.00075 + 0.00225 * random() ** 2;
+    sim.addDrop({ u: -0.48 + 0.96 * random(), v: 0.02 + 0.46 * random(), volume: (2 / 3) * Math.PI * radius ** 3 });
+  }
+}
+
+async function shoot(renderer: { domElement: HTMLCanvasElement }, name: string): Promise<void> {
+  await page.screenshot({ element: renderer.domElement, path: `../../test-results/screenshots/${name}.png` });
+}
+
+describe('the look (screenshots)', () => {
+  const cleanups: (() => void)[] = [];
+  afterEach(() => {
+    for (const c of cleanups.splice(0)) c();
+  });
+
+  async function setup(params: Parameters<typeof createSimulation>[0]) {
+    await page.viewport(WIDTH + 40, HEIGHT + 40);
+    const renderer = createTestRenderer(WIDTH, HEIGHT);
+    const sim = createSimulation(params, { capacity: 4096 });
+    const mist = createTestMicroDroplets();
+    const view = new WindshieldRenderer(renderer, sim, { microDroplets: { texture: mist } });
+    const background = new RoadSceneSource({ width: 512, height: 256, samples: 0 });
+    view.setBackground(background);
+    view.setSize(WIDTH, HEIGHT);
+    cleanups.push(() => {
+      view.dispose();
+      background.dispose();
+      mist.dispose();
+      destroyTestRenderer(renderer);
+    });
+    return { renderer, sim, view };
+  }
+
+  it('drops at rest', async () => {
+    const errors = vi.spyOn(console, 'error');
+    const { renderer, sim, view } = await setup({ carSpeed: 0 });
+    const big = 0.0025; // a 5 mm drop in the middle, for the macro shot
+    sim.addDrop({ u: 0, v: 0.25, volume: (2 / 3) * Math.PI * big ** 3 });
+    scatterDrops(sim, 600);
+    for (let i = 0; i < 3; i++) {
+      sim.update(1 / 30);
+      view.render(1 / 30);
+    }
+    await shoot(renderer, 'drops-at-rest');
+    view.fov = 14; // close-up on the middle of the glass
+    view.render(1 / 30);
+    await shoot(renderer, 'drops-at-rest-closeup');
+    view.fov = 1.6; // a few drops, magnified
+    view.render(1 / 30);
+    await shoot(renderer, 'drops-at-rest-macro');
+    view.settings.debugView = 'drops';
+    view.render(1 / 30);
+    await shoot(renderer, 'debug-drops-macro');
+    expect(errors).not.toHaveBeenCalled();
+  });
+
+  it('drops blown up the glass at speed', async () => {
+    const { renderer, sim, view } = await setup({ carSpeed: 110, rainRate: 0 });
+    scatterDrops(sim, 600, 11);
+    for (let i = 0; i < 20; i++) {
+      sim.update(1 / 30);
+      view.render(1 / 30);
+    }
+    await shoot(renderer, 'drops-at-speed');
+    view.settings.debugView = 'trail';
+    view.render(0);
+    await shoot(renderer, 'debug-trail-at-speed');
+    view.settings.debugView = 'none';
+    view.fov = 20;
+    view.render(0);
+    await shoot(renderer, 'drops-at-speed-closeup');
+  });
+
+  it('after a wiper stroke', async () => {
+    const { renderer, sim, view } = await setup({ carSpeed: 30, rainRate: 8, wiperMode: 'high' });
+    scatterDrops(sim, 800, 5);
+    for (let i = 0; i < 16; i++) {
+      sim.update(1 / 30);
+      view.render(1 / 30);
+    }
+    sim.set('wiperMode', 'off');
+    await shoot(renderer, 'wiper-mid-stroke');
+    for (let i = 0; i < 20; i++) {
+      sim.update(1 / 30);
+      view.render(1 / 30);
+    }
+    await shoot(renderer, 'after-wiper-stroke');
+  });
+});
