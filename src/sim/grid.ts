@@ -48,12 +48,23 @@ export class DropGrid {
     this.rows = Math.max(1, Math.ceil(height / size));
     this.originU = u0;
     this.originV = v0;
-    const cells = this.cols * this.rows;
+    const cols = this.cols;
+    const rows = this.rows;
+    const cells = cols * rows;
     const start = this.cellStart;
+    const cellOf = this.cellOf;
+    const inv = 1 / size;
     start.fill(0, 0, cells + 1);
     for (let i = 0; i < count; i++) {
-      const c = this.cellIndex(posU[i], posV[i]);
-      this.cellOf[i] = c;
+      // inlined cellIndex(): truncation is floor for the non-negative offsets, clamped below
+      let cx = ((posU[i] - u0) * inv) | 0;
+      let cy = ((posV[i] - v0) * inv) | 0;
+      if (cx < 0) cx = 0;
+      else if (cx >= cols) cx = cols - 1;
+      if (cy < 0) cy = 0;
+      else if (cy >= rows) cy = rows - 1;
+      const c = cy * cols + cx;
+      cellOf[i] = c;
       start[c]++;
     }
     // Exclusive prefix sums shifted by one: after the fill loop start[c] is the first slot of c.
@@ -63,9 +74,7 @@ export class DropGrid {
       start[c] = sum;
     }
     start[cells] = sum;
-    for (let i = count - 1; i >= 0; i--) {
-      const c = this.cellOf[i];
-      this.sorted[--start[c]] = i;
-    }
+    const sorted = this.sorted;
+    for (let i = count - 1; i >= 0; i--) sorted[--start[cellOf[i]]] = i;
   }
 }

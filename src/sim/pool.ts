@@ -36,6 +36,11 @@ export class DropPool {
   readonly id: Uint32Array;
   /** 1 while a wiper blade carries the drop. */
   readonly wiped: Uint8Array;
+  /**
+   * 1 for a pinned drop whose balance was checked under the current parameters and that nothing
+   * has touched since: it stays pinned, so the step skips its forces and neighbour search.
+   */
+  readonly settled: Uint8Array;
 
   /** Per-drop constants cached when the volume or the parameters change (not per step). */
   /** Retention force magnitude k γ 2R_c Δcos, N. */
@@ -66,6 +71,7 @@ export class DropPool {
     this.age = new Float32Array(capacity);
     this.id = new Uint32Array(capacity);
     this.wiped = new Uint8Array(capacity);
+    this.settled = new Uint8Array(capacity);
     this.retention = new Float64Array(capacity);
     this.dragFactor = new Float64Array(capacity);
     this.windFactor = new Float64Array(capacity);
@@ -86,6 +92,7 @@ export class DropPool {
     this.stretch[i] = 1;
     this.age[i] = 0;
     this.wiped[i] = 0;
+    this.settled[i] = 0;
     this.id[i] = this.nextId++;
     if (this.nextId > 0xffffffff) this.nextId = 1;
     return i;
@@ -109,6 +116,7 @@ export class DropPool {
     this.age[i] = this.age[last];
     this.id[i] = this.id[last];
     this.wiped[i] = this.wiped[last];
+    this.settled[i] = this.settled[last];
     this.retention[i] = this.retention[last];
     this.dragFactor[i] = this.dragFactor[last];
     this.windFactor[i] = this.windFactor[last];

@@ -27,7 +27,7 @@ export function mpInverseCdf(u: number, lambda: number, dMin: number, dMax: numb
 
 /** Mean diameter of the truncated MP population on [Dmin, Dmax], mm (analytic). */
 export function mpMeanDiameter(lambda: number, dMin: number, dMax: number): number {
-  const f = (d: number): number => -Math.exp(-lambda * d) * (d + 1 / lambda); // ∫ D e^(−ΛD) dD
+  const f = (d: number): number => (-Math.exp(-lambda * d) * (d + 1 / lambda)) / lambda; // ∫ D e^(−ΛD) dD
   const num = f(dMax) - f(dMin);
   const den = (Math.exp(-lambda * dMin) - Math.exp(-lambda * dMax)) / lambda;
   return num / den;

@@ -113,6 +113,8 @@ export class Simulation {
   private readonly dead: Uint8Array;
   private readonly warn: (message: string) => void;
   private accumulator = 0;
+  /** Radius below which a drop counts as small for the neighbour search (set each step), m. */
+  private smallRadius = 1e-3;
   private readonly shape: CapGeometry = { contactRadius: 0, footprintRadius: 0, height: 0, frontalArea: 0 };
 
   // SI constants derived from the parameters when they change.
@@ -211,7 +213,7 @@ export class Simulation {
     for (let i = 0; i < this.pool.count; i++) this.refreshDrop(i);
   }
 
-  /** Caches drop i's radius, mass and force coefficients from its volume. */
+  /** Caches drop i's radius, mass and force coefficients from its volume (and unsettles it). */
   private refreshDrop(i: number): void {
     const p = this.current;
     const pool = this.pool;
@@ -236,6 +238,7 @@ export class Simulation {
     // D = ½ ρ_a C_D S s² |V| V with S the frontal area (π R²/2 for the hemisphere)
     pool.dragFactor[i] = 0.5 * AIR_DENSITY * shape.frontalArea * s * s;
     pool.rolling[i] = p.rollingCoefficient * WATER_VISCOSITY * h;
+    pool.settled[i] = 0;
   }
 
   /**
@@ -355,7 +358,7 @@ export class Simulation {
   private integrate(dt: number): void {
     const pool = this.pool;
     const n = pool.count;
-    const { posU, posV, velU, velV, mass, retention, dragFactor, windFactor, rolling, radius, height, pinned, wiped } = pool;
+    const { posU, posV, velU, velV, mass, retention, dragFactor, windFactor, rolling, radius, height, pinned, wiped, settled } = pool;
     const rc = this.glass.curvatureRadius;
     const gCosTilt = GRAVITY * this.cosTilt;
     const gv = -GRAVITY * this.sinTilt;
@@ -364,10 +367,12 @@ export class Simulation {
     const reScale = (2 * AIR_DENSITY) / AIR_VISCOSITY;
     const table = this.dragTable;
     let maxR = 0;
+    let sumR = 0;
     for (let i = 0; i < n; i++) {
       const r = radius[i];
       if (r > maxR) maxR = r;
-      if (wiped[i] === 1) continue; // the blade moves it
+      sumR += r;
+      if (settled[i] !== 0 || wiped[i] === 1) continue; // still pinned as last checked / the blade moves it
       const m = mass[i];
       const gu = rc > 0 ? gCosTilt * Math.sin(posU[i] / rc) : 0; // towards the lower sides of the bulge
       let vu = velU[i];
@@ -392,6 +397,7 @@ export class Simulation {
           velU[i] = 0;
           velV[i] = 0;
           pinned[i] = 1;
+          settled[i] = 2; // held this step; settles at the end of it, after its neighbour search
           continue;
         }
         dirU = fu / f;
@@ -421,6 +427,8 @@ export class Simulation {
       posV[i] += nv * dt;
     }
     this.maxRadius = maxR;
+    // drops up to twice the mean radius are "small": the grid cells fit two of them
+    this.smallRadius = Math.max(n > 0 ? (2 * sumR) / n : 0, 2e-4);
   }
 
   /** Drops the moving blade meets are carried just ahead of it at its speed; at a reversal or stop they are left behind (shed). */
@@ -475,108 +483,160 @@ export class Simulation {
       velV[i] = omega * r * ca;
       pinned[i] = 0;
       wiped[i] = 1;
+      pool.settled[i] = 0;
     }
   }
 
   private release(i: number): void {
     const pool = this.pool;
     pool.wiped[i] = 0;
+    pool.settled[i] = 0;
     pool.velU[i] = 0;
     pool.velV[i] = 0;
     pool.pinned[i] = 1;
   }
 
-  /** Sorts drop centres into a grid whose cells are at least one largest-drop diameter wide. */
+  /**
+   * Sorts drop centres into a grid whose cells are two small-drop diameters wide: few drops search
+   * (only active and large ones), so coarse cells that are cheap to rebuild win.
+   */
   private hash(): void {
     const g = this.glass;
     const pool = this.pool;
-    this.grid.build(pool.posU, pool.posV, pool.count, -0.5 * g.width, 0, g.width, g.height, 2 * this.maxRadius);
+    this.grid.build(pool.posU, pool.posV, pool.count, -0.5 * g.width, 0, g.width, g.height, 4 * this.smallRadius);
   }
 
   /**
    * Coalescence (§3.7): drops whose contact circles overlap — or that a fast drop swept over
    * during the step — merge. Laplace pressure 2γ/R is higher in the smaller drop, so it empties
    * into the larger: volume conserved exactly, momentum conserved, centre at the centre of mass.
+   *
+   * Settled drops have neither moved nor grown, so two of them cannot have come into contact: only
+   * active drops search. An active drop searches for small neighbours (radius ≤ smallRadius) around
+   * the segment it covered this step; a large drop, settled or not, searches for every neighbour
+   * whose segment may reach it. Every touching pair is thus found in O(active · cells).
    */
   private merge(dt: number): void {
     const pool = this.pool;
     const n = pool.count;
-    const grid = this.grid;
-    const { posU, posV, velU, velV, radius, volume, mass } = pool;
+    const { velU, velV, radius, settled } = pool;
     const dead = this.dead;
     dead.fill(0, 0, n);
-    const { cellStart, sorted, cols, rows, cellSize, originU, originV } = grid;
-    const maxR = this.maxRadius;
+    const small = this.smallRadius;
+    // the longest distance an active drop covered this step
+    let maxSweep = 0;
+    for (let i = 0; i < n; i++) {
+      if (settled[i] !== 0) continue;
+      const s = Math.sqrt(velU[i] * velU[i] + velV[i] * velV[i]) * dt;
+      if (s > maxSweep) maxSweep = s;
+    }
     for (let i = 0; i < n; i++) {
       if (dead[i]) continue;
-      // the segment the drop covered this step (start = where it was before integrating)
-      let u1 = posU[i];
-      let v1 = posV[i];
-      let u0 = u1 - velU[i] * dt;
-      let v0 = v1 - velV[i] * dt;
-      let reach = radius[i] + maxR;
-      let cx0 = Math.floor((Math.min(u0, u1) - reach - originU) / cellSize);
-      let cx1 = Math.floor((Math.max(u0, u1) + reach - originU) / cellSize);
-      let cy0 = Math.floor((Math.min(v0, v1) - reach - originV) / cellSize);
-      let cy1 = Math.floor((Math.max(v0, v1) + reach - originV) / cellSize);
-      if (cx0 < 0) cx0 = 0;
-      if (cy0 < 0) cy0 = 0;
-      if (cx1 >= cols) cx1 = cols - 1;
-      if (cy1 >= rows) cy1 = rows - 1;
-      for (let cy = cy0; cy <= cy1; cy++) {
-        for (let cx = cx0; cx <= cx1; cx++) {
-          const c = cy * cols + cx;
-          const end = cellStart[c + 1];
-          for (let s = cellStart[c]; s < end; s++) {
-            const j = sorted[s];
-            if (j === i || dead[j] || dead[i]) continue;
-            // distance from j's centre to i's swept segment
-            const su = u1 - u0;
-            const sv = v1 - v0;
-            const len2 = su * su + sv * sv;
-            let t = len2 > 0 ? ((posU[j] - u0) * su + (posV[j] - v0) * sv) / len2 : 1;
-            if (t < 0) t = 0;
-            else if (t > 1) t = 1;
-            const du = posU[j] - (u0 + t * su);
-            const dv = posV[j] - (v0 + t * sv);
-            const touch = radius[i] + radius[j];
-            if (du * du + dv * dv >= touch * touch) continue;
-            // the smaller drop (higher Laplace pressure) empties into the larger
-            const big = volume[i] >= volume[j] ? i : j;
-            const small = big === i ? j : i;
-            const mb = mass[big];
-            const ms = mass[small];
-            const mt = mb + ms;
-            // the small drop joins where it touched the big one (for the sweeping drop: at t)
-            const uSmall = small === i ? u0 + t * su : posU[small];
-            const vSmall = small === i ? v0 + t * sv : posV[small];
-            const uBig = big === i ? u0 + t * su : posU[big];
-            const vBig = big === i ? v0 + t * sv : posV[big];
-            posU[big] = (mb * uBig + ms * uSmall) / mt;
-            posV[big] = (mb * vBig + ms * vSmall) / mt;
-            velU[big] = (mb * velU[big] + ms * velU[small]) / mt;
-            velV[big] = (mb * velV[big] + ms * velV[small]) / mt;
-            volume[big] += volume[small];
-            pool.pinned[big] = pool.pinned[big] & pool.pinned[small];
-            pool.wiped[big] = pool.wiped[big] | pool.wiped[small];
-            this.budget.mergedCount++;
-            this.budget.mergedVolume += volume[small];
-            volume[small] = 0;
-            dead[small] = 1;
-            this.refreshDrop(big);
-            if (radius[big] > this.maxRadius) this.maxRadius = radius[big];
-            if (big === i) {
-              // i grew and moved: keep testing its remaining neighbours from where it is now
-              u1 = posU[i];
-              v1 = posV[i];
-              u0 = u1 - velU[i] * dt;
-              v0 = v1 - velV[i] * dt;
-              reach = radius[i] + maxR;
-            }
+      const r = radius[i];
+      const active = settled[i] !== 1;
+      if (!active && r <= small) continue;
+      const sweep = Math.sqrt(velU[i] * velU[i] + velV[i] * velV[i]) * dt;
+      // small neighbours are within r + small of the segment; a large drop also waits for any
+      // active drop whose segment ends up to maxSweep away
+      const reach = r > small ? 2 * r + sweep + maxSweep + small : r + small + sweep;
+      this.searchAround(i, reach, dt);
+    }
+  }
+
+  /** Tests drop i against every drop with a centre within `reach` of its current centre (m). */
+  private searchAround(i: number, reach: number, dt: number): void {
+    const { posU, posV, velU, velV } = this.pool;
+    const dead = this.dead;
+    const grid = this.grid;
+    const { cellStart, sorted, cols, rows, cellSize, originU, originV } = grid;
+    // the bounding box of i's own segment, grown by the reach
+    const u1 = posU[i];
+    const v1 = posV[i];
+    const u0 = u1 - velU[i] * dt;
+    const v0 = v1 - velV[i] * dt;
+    let cx0 = Math.floor((Math.min(u0, u1) - reach - originU) / cellSize);
+    let cx1 = Math.floor((Math.max(u0, u1) + reach - originU) / cellSize);
+    let cy0 = Math.floor((Math.min(v0, v1) - reach - originV) / cellSize);
+    let cy1 = Math.floor((Math.max(v0, v1) + reach - originV) / cellSize);
+    if (cx0 < 0) cx0 = 0;
+    if (cy0 < 0) cy0 = 0;
+    if (cx1 >= cols) cx1 = cols - 1;
+    if (cy1 >= rows) cy1 = rows - 1;
+    for (let cy = cy0; cy <= cy1; cy++) {
+      for (let cx = cx0; cx <= cx1; cx++) {
+        const c = cy * cols + cx;
+        const end = cellStart[c + 1];
+        for (let s = cellStart[c]; s < end; s++) {
+          const j = sorted[s];
+          if (j === i || dead[j]) continue;
+          if (this.touching(i, j, dt)) {
+            const survivor = this.coalesce(i, j);
+            if (survivor !== i) return; // i emptied into j
           }
         }
       }
     }
+  }
+
+  /** Do drops a and b touch, now or along the segment the faster of them covered this step? */
+  private touching(a: number, b: number, dt: number): boolean {
+    const { posU, posV, velU, velV, radius } = this.pool;
+    const sa = velU[a] * velU[a] + velV[a] * velV[a];
+    const sb = velU[b] * velU[b] + velV[b] * velV[b];
+    const m = sa >= sb ? a : b; // the one whose path we follow
+    const o = m === a ? b : a;
+    const su = velU[m] * dt;
+    const sv = velV[m] * dt;
+    const u0 = posU[m] - su;
+    const v0 = posV[m] - sv;
+    const len2 = su * su + sv * sv;
+    let t = len2 > 0 ? ((posU[o] - u0) * su + (posV[o] - v0) * sv) / len2 : 1;
+    if (t < 0) t = 0;
+    else if (t > 1) t = 1;
+    const du = posU[o] - (u0 + t * su);
+    const dv = posV[o] - (v0 + t * sv);
+    const touch = radius[a] + radius[b];
+    if (du * du + dv * dv >= touch * touch) return false;
+    // the moving drop met the other at t along its path: merge there
+    this.contactU = u0 + t * su;
+    this.contactV = v0 + t * sv;
+    this.contactOf = m;
+    return true;
+  }
+
+  private contactU = 0;
+  private contactV = 0;
+  private contactOf = -1;
+
+  /** Merges a and b (touching() found them) into the larger; returns the survivor's index. */
+  private coalesce(a: number, b: number): number {
+    const pool = this.pool;
+    const { posU, posV, velU, velV, volume, mass } = pool;
+    // the smaller drop (higher Laplace pressure) empties into the larger
+    const big = volume[a] >= volume[b] ? a : b;
+    const small = big === a ? b : a;
+    const mb = mass[big];
+    const ms = mass[small];
+    const mt = mb + ms;
+    const uBig = big === this.contactOf ? this.contactU : posU[big];
+    const vBig = big === this.contactOf ? this.contactV : posV[big];
+    const uSmall = small === this.contactOf ? this.contactU : posU[small];
+    const vSmall = small === this.contactOf ? this.contactV : posV[small];
+    posU[big] = (mb * uBig + ms * uSmall) / mt;
+    posV[big] = (mb * vBig + ms * vSmall) / mt;
+    velU[big] = (mb * velU[big] + ms * velU[small]) / mt;
+    velV[big] = (mb * velV[big] + ms * velV[small]) / mt;
+    volume[big] += volume[small];
+    pool.pinned[big] = pool.pinned[big] & pool.pinned[small];
+    pool.wiped[big] = pool.wiped[big] | pool.wiped[small];
+    pool.settled[big] = 0;
+    this.budget.mergedCount++;
+    this.budget.mergedVolume += volume[small];
+    volume[small] = 0;
+    this.dead[small] = 1;
+    this.refreshDrop(big);
+    if (pool.radius[big] > this.maxRadius) this.maxRadius = pool.radius[big];
+    return big;
   }
 
   /**
@@ -624,14 +684,21 @@ export class Simulation {
     const pool = this.pool;
     const g = this.glass;
     const b = this.budget;
-    const p = this.current;
     const halfW = 0.5 * g.width;
     const h = g.height;
-    const { posU, posV, velU, velV, volume, speed, stretch, age, wiped } = pool;
+    const stretchPerSpeed = this.current.stretchPerSpeed;
+    const maxStretch = this.current.maxStretch;
+    const { posU, posV, velU, velV, volume, speed, stretch, age, wiped, settled } = pool;
     const dead = this.dead;
     let onGlass = 0;
     for (let i = pool.count - 1; i >= 0; i--) {
-      if (dead[i]) {
+      age[i] += dt;
+      if (settled[i] === 1) {
+        // has not moved since it was last checked: on the glass, at rest, finite
+        onGlass += volume[i];
+        continue;
+      }
+      if (dead[i] === 1) {
         dead[i] = dead[pool.count - 1];
         pool.swapRemove(i);
         continue;
@@ -648,11 +715,11 @@ export class Simulation {
         pool.swapRemove(i);
         continue;
       }
+      if (settled[i] === 2) settled[i] = 1; // searched once while pinned: nothing new can touch it
       const s = Math.sqrt(velU[i] * velU[i] + velV[i] * velV[i]);
       speed[i] = s;
-      const st = 1 + p.stretchPerSpeed * s;
-      stretch[i] = st < p.maxStretch ? st : p.maxStretch;
-      age[i] += dt;
+      const st = 1 + stretchPerSpeed * s;
+      stretch[i] = st < maxStretch ? st : maxStretch;
       onGlass += volume[i];
     }
     b.onGlassCount = pool.count;
