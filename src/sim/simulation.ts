@@ -692,15 +692,15 @@ export class Simulation {
     const dead = this.dead;
     let onGlass = 0;
     for (let i = pool.count - 1; i >= 0; i--) {
+      if (dead[i] === 1) {
+        dead[i] = dead[pool.count - 1];
+        pool.swapRemove(i);
+        continue;
+      }
       age[i] += dt;
       if (settled[i] === 1) {
         // has not moved since it was last checked: on the glass, at rest, finite
         onGlass += volume[i];
-        continue;
-      }
-      if (dead[i] === 1) {
-        dead[i] = dead[pool.count - 1];
-        pool.swapRemove(i);
         continue;
       }
       const u = posU[i];
