@@ -139,7 +139,7 @@ export const PARAM_SPECS: { readonly [K in ParamName]: SimParams[K] extends numb
   recedingAngle: n('glass', 90, 0, 180, '°', 'receding contact angle θ_r (≤ θ_a)'),
   dropShape: { kind: 'choice', default: 'hemisphere', options: DROP_SHAPES, unit: '', group: 'glass', description: 'drop shape: hemisphere (paper) or spherical cap at the static angle (θ_a+θ_r)/2' },
   retentionCoefficient: n('glass', Math.PI / 4, 0, 2, '', 'k in F_ret = k γ 2R (cos θ_r − cos θ_a)'),
-  rollingCoefficient: n('glass', 100, 0, 10000, '', 'c_roll in F_vis = c_roll μ_w |v| R'),
+  rollingCoefficient: n('glass', 100, 0, 10000, '', 'c_roll in F_vis = c_roll μ_w v R (v the drop speed, R its height)'),
 
   carSpeed: n('air', 0, 0, 400, 'km/h', 'car speed; air flows up the glass'),
   crosswind: n('air', 0, -200, 200, 'km/h', 'crosswind across the glass (+ = to the right)'),

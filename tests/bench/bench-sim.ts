@@ -4,7 +4,7 @@
  * step (median of many steps), ns per drop, and bytes allocated per step (heap growth over a long
  * run of steps after a forced GC).
  */
-import { createSimulation, type Simulation } from '../src/sim';
+import { createSimulation, type Simulation } from '../../src/sim';
 
 const gc = (globalThis as { gc?: () => void }).gc;
 if (!gc) console.error('run with node --expose-gc for the allocation figure');

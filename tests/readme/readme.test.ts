@@ -1,0 +1,40 @@
+import { readFileSync, writeFileSync, rmSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { describe, expect, it, vi } from 'vitest';
+import { paramTableRows } from './param-table';
+
+const root = resolve(__dirname, '../..');
+const readme = readFileSync(resolve(root, 'README.md'), 'utf8');
+
+describe('README tells the truth', () => {
+  it('lists every parameter with its unit, default and range exactly as PARAM_SPECS defines them', () => {
+    const table = readme.slice(readme.indexOf('<!-- params:start -->'), readme.indexOf('<!-- params:end -->'));
+    for (const row of paramTableRows()) expect(table).toContain(row);
+  });
+
+  it('the Simulation API example runs as printed', async () => {
+    const block = /<!-- example:start -->\s*```ts\n([\s\S]*?)```/.exec(readme);
+    expect(block).not.toBeNull();
+    const code = block![1].replace("from './src/sim'", `from '${resolve(root, 'src/sim').replaceAll('\\', '/')}'`);
+    const file = resolve(__dirname, 'example.generated.ts');
+    writeFileSync(file, code);
+    const log = vi.spyOn(console, 'log').mockImplementation(() => {});
+    const warn = vi.spyOn(console, 'warn').mockImplementation(() => {});
+    try {
+      await import(/* @vite-ignore */ file);
+      expect(log).toHaveBeenCalled();
+      // the example's deliberate bad value is the only warning
+      expect(warn).toHaveBeenCalledTimes(1);
+      expect(String(warn.mock.calls[0][0])).toContain('rainRate: -1 mm/h is outside [0, 500] mm/h');
+    } finally {
+      log.mockRestore();
+      warn.mockRestore();
+      rmSync(file, { force: true });
+    }
+  });
+
+  it('quotes the quick-start commands', () => {
+    expect(readme).toContain('npm install && npm start');
+    expect(readme).toContain('npm test');
+  });
+});
