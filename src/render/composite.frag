@@ -21,6 +21,8 @@ uniform vec2 uFrit;             // black ceramic border: (solid width, dotted fa
 in vec3 vWorld;
 in vec2 vSurf;
 in vec2 vGlassUv;
+in vec3 vNormal;
+in vec3 vTangentU;
 out vec4 fragColor;
 
 const float WATER_IOR = 1.333;
@@ -76,28 +78,28 @@ vec3 linearToSrgb(vec3 c) {
 
 // Halftone frit: a solid black band along the edges that breaks into shrinking dots (4 mm pitch);
 // where a dot cell is only a few pixels wide the dots give way to their average cover.
-float frit(vec2 s) {
+// pixel = the pixel's footprint on the glass, m (taken outside any branch).
+float frit(vec2 s, float pixel) {
   float edge = min(min(0.5 * uGlassSize.x - abs(s.x), s.y), uGlassSize.y - s.y);
-  float edgeAa = max(fwidth(edge), 1e-5);
-  float solid = 1.0 - smoothstep(uFrit.x - edgeAa, uFrit.x + edgeAa, edge);
+  if (edge > uFrit.x + uFrit.y + pixel) return 0.0;
+  float solid = 1.0 - smoothstep(uFrit.x - pixel, uFrit.x + pixel, edge);
   float fade = clamp(1.0 - (edge - uFrit.x) / max(uFrit.y, 1e-4), 0.0, 1.0);
-  vec2 cellCoord = s / 0.004;
-  vec2 cell = fract(cellCoord) - 0.5;
-  float r = length(cell);
+  const float PITCH = 0.004;
+  float r = length(fract(s / PITCH) - 0.5);
   float dotRadius = 0.5 * fade * fade;
-  float aa = max(fwidth(r), 1e-4);
-  float dots = fade > 0.0 ? 1.0 - smoothstep(dotRadius - aa, dotRadius + aa, r) : 0.0;
-  float cellsPerPixel = length(fwidth(cellCoord));
-  dots = mix(dots, 3.14159 * dotRadius * dotRadius, smoothstep(0.12, 0.3, cellsPerPixel));
+  float aa = pixel / PITCH;
+  float dots = 1.0 - smoothstep(dotRadius - aa, dotRadius + aa, r);
+  dots = mix(dots, 3.14159 * dotRadius * dotRadius, smoothstep(0.12, 0.3, aa));
   return max(solid, dots);
 }
 
 void main() {
   vec3 V = normalize(vWorld - cameraPosition);
-  vec3 N = glassNormal(vSurf.x);
-  vec3 Tu = glassTangentU(vSurf.x);
+  vec3 N = normalize(vNormal);
+  vec3 Tu = normalize(vTangentU);
   vec3 Tv = glassTangentV();
 
+  float pixel = length(fwidth(vSurf)); // footprint of this pixel on the glass, m
   vec4 drop = texelFetch(uDropMap, ivec2(gl_FragCoord.xy), 0);
   float density = texture(uTrailMap, vGlassUv).r;
   vec4 mist = texture(uMistMap, vSurf / uMist.y);
@@ -122,16 +124,19 @@ void main() {
   // micro-droplets: resolved ones refract like the drops, unresolved ones (many per pixel) average
   // the scene around the view direction into a haze
   if (mistCover > 1e-3) {
-    vec2 mn = mist.rg * 2.0 - 1.0;
-    vec3 nMist = normalize(mn.x * Tu + mn.y * Tv + sqrt(max(1.0 - dot(mn, mn), 0.0)) * N);
-    float t;
-    vec3 lens = throughWater(V, N, nMist, t);
     vec2 bgUv = backgroundUv(V);
     vec3 haze = 0.45 * texture(uBlurFine, bgUv).rgb + 0.55 * texture(uBlurCoarse, bgUv).rgb;
     haze = uRefraction.y * mix(haze, vec3(dot(haze, vec3(0.2126, 0.7152, 0.0722))), 0.25) * 0.92;
-    float texelsPerPixel = length(fwidth(vSurf)) / uMist.y * uMist.z;
+    float texelsPerPixel = pixel / uMist.y * uMist.z;
     float unresolved = smoothstep(0.5, 3.0, texelsPerPixel);
-    color = mix(color, mix(lens, haze, unresolved), mistCover);
+    vec3 mistColor = haze;
+    if (unresolved < 1.0) {
+      vec2 mn = mist.rg * 2.0 - 1.0;
+      vec3 nMist = normalize(mn.x * Tu + mn.y * Tv + sqrt(max(1.0 - dot(mn, mn), 0.0)) * N);
+      float t;
+      mistColor = mix(throughWater(V, N, nMist, t), haze, unresolved);
+    }
+    color = mix(color, mistColor, mistCover);
   }
 
   // drops
@@ -142,6 +147,6 @@ void main() {
     color = mix(color, lens, drop.a);
   }
 
-  color = mix(color, INTERIOR, frit(vSurf));
+  color = mix(color, INTERIOR, frit(vSurf, pixel));
   fragColor = vec4(linearToSrgb(color), 1.0);
 }

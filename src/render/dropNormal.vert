@@ -1,9 +1,7 @@
 // One drop per instance, drawn with the view camera into the screen-space drop normal map.
-// Needs glass.glsl. Drop shape: a hemisphere of radius R (paper §3.1) stretched along its motion
+// Needs glass.glsl and dropData.glsl. Drop shape: a hemisphere of radius R (paper §3.1) stretched along its motion
 // into a teardrop of the same volume: semi-axes R·(1 + 0.4(s−1)) ahead and R·(1 + 1.6(s−1))
 // behind (total length 2Rs), half-width R/√s and apex height R/√s.
-in vec4 aDrop;   // (u m, v m, radius m, stretch s ≥ 1)
-in vec4 aMotion; // (velocity u m/s, velocity v m/s, speed m/s, pinned)
 
 uniform float uPixelAngle; // radians per pixel at the image centre (2 tan(fov/2) / height)
 
@@ -14,6 +12,7 @@ out vec2 vAxis;           // unit motion direction in (u, v)
 out float vCoverageScale; // < 1 for sub-pixel drops drawn a pixel wide
 
 void main() {
+  fetchDrop();
   float radius = aDrop.z;
   float s = max(aDrop.w, 1.0);
   vec2 e = aMotion.z > 1e-4 ? aMotion.xy / aMotion.z : vec2(0.0, 1.0);
@@ -31,7 +30,7 @@ void main() {
   vCoverageScale = 1.0 / (grow * grow);
 
   float margin = 1.5 * pixel;
-  vec2 local = vec2(position.x > 0.0 ? axes.x + margin : -(axes.y + margin), position.y * (axes.z + margin));
+  vec2 local = vec2(corner.x > 0.0 ? axes.x + margin : -(axes.y + margin), corner.y * (axes.z + margin));
   vec3 world = glassPoint(aDrop.xy + local.x * e + local.y * p);
   gl_Position = projectionMatrix * viewMatrix * vec4(world, 1.0);
 

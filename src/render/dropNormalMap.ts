@@ -12,7 +12,7 @@ import {
   type Texture,
   type WebGLRenderer,
 } from 'three';
-import type { DropInstances } from './dropInstances';
+import { DROP_DATA_GLSL, type DropBuffer } from './dropBuffer';
 import { GLASS_GLSL, type GlassUniforms } from './glassUniforms';
 import vertexShader from './dropNormal.vert?raw';
 import fragmentShader from './dropNormal.frag?raw';
@@ -20,7 +20,7 @@ import fragmentShader from './dropNormal.frag?raw';
 /**
  * The drop normal map, in screen space (one texel per drawing-buffer pixel, so the composite reads
  * it with texelFetch at gl_FragCoord and drops are resolved exactly at the screen's resolution).
- * All drops go in one instanced draw call; each is a hemisphere stretched along its velocity.
+ * All drops go in one draw call (see DropBuffer); each is a hemisphere stretched along its velocity.
  */
 export class DropNormalMap {
   /** HalfFloat RGBA, screen space: RG = normal along the glass tangents (u, v), B = thickness mm, A = coverage. */
@@ -29,7 +29,7 @@ export class DropNormalMap {
   private readonly mesh: Mesh;
   private readonly uPixelAngle = { value: 0.001 };
 
-  constructor(instances: DropInstances, glass: GlassUniforms, width = 1, height = 1) {
+  constructor(drops: DropBuffer, glass: GlassUniforms, width = 1, height = 1) {
     this.target = new WebGLRenderTarget(width, height, {
       type: HalfFloatType,
       format: RGBAFormat,
@@ -42,15 +42,15 @@ export class DropNormalMap {
     this.material = new ShaderMaterial({
       name: 'DropNormalMap',
       glslVersion: GLSL3,
-      vertexShader: GLASS_GLSL + vertexShader,
+      vertexShader: GLASS_GLSL + DROP_DATA_GLSL + vertexShader,
       fragmentShader,
-      uniforms: { uGlassShape: glass.uGlassShape, uGlassSize: glass.uGlassSize, uPixelAngle: this.uPixelAngle },
+      uniforms: { ...drops.uniforms, uGlassShape: glass.uGlassShape, uGlassSize: glass.uGlassSize, uPixelAngle: this.uPixelAngle },
       blending: NoBlending,
       depthTest: true,
       depthWrite: true,
       depthFunc: LessEqualDepth,
     });
-    this.mesh = new Mesh(instances.geometry, this.material);
+    this.mesh = new Mesh(drops.geometry, this.material);
     this.mesh.frustumCulled = false;
     this.mesh.matrixAutoUpdate = false;
   }

@@ -4,7 +4,7 @@ export { followCanvasSize, type Resizable, type CanvasSizeOptions } from './canv
 export type { DebugView } from './composite';
 export type { WindshieldSim, WiperView, MistView } from './types';
 export { MicroDropletMap, defaultMicroDropletUrl, type MicroDropletOptions } from './microDroplets';
-export { DropInstances } from './dropInstances';
+export { DropBuffer, DROP_DATA_GLSL } from './dropBuffer';
 export { DropNormalMap } from './dropNormalMap';
 export { TrailMap, type TrailMapOptions } from './trailMap';
 export { GlassComposite } from './composite';

@@ -1,7 +1,5 @@
 // A moving drop's footprint over the last frame, drawn in glass UV space: a capsule from where the
-// drop was dt ago to where it is, as wide as the drop's contact line. Needs glass.glsl.
-in vec4 aDrop;   // (u m, v m, radius m, stretch s ≥ 1)
-in vec4 aMotion; // (velocity u m/s, velocity v m/s, speed m/s, pinned)
+// drop was dt ago to where it is, as wide as the drop's contact line. Needs glass.glsl and dropData.glsl.
 
 uniform float uDt;       // s
 uniform float uMinSpeed; // m/s; slower drops leave no trail
@@ -13,6 +11,7 @@ out vec2 vEnd;
 out float vHalfWidth;
 
 void main() {
+  fetchDrop();
   float speed = aMotion.z;
   if (speed < uMinSpeed || aMotion.w > 0.5) {
     gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume: nothing is drawn
@@ -23,8 +22,8 @@ void main() {
   float halfWidth = aDrop.z * inversesqrt(max(aDrop.w, 1.0));
   float len = speed * uDt;
   float margin = 1.5 * max(uTexel.x, uTexel.y);
-  float x = position.x > 0.0 ? halfWidth + margin : -(len + halfWidth + margin);
-  vec2 surf = aDrop.xy + x * e + position.y * (halfWidth + margin) * p;
+  float x = corner.x > 0.0 ? halfWidth + margin : -(len + halfWidth + margin);
+  vec2 surf = aDrop.xy + x * e + corner.y * (halfWidth + margin) * p;
   gl_Position = vec4(glassUv(surf) * 2.0 - 1.0, 0.0, 1.0);
   vSurf = surf;
   vStart = aDrop.xy - len * e;

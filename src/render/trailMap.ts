@@ -15,7 +15,7 @@ import {
   type Texture,
   type WebGLRenderer,
 } from 'three';
-import type { DropInstances } from './dropInstances';
+import { DROP_DATA_GLSL, type DropBuffer } from './dropBuffer';
 import type { FullScreenTriangle } from './fullScreenTriangle';
 import { GLASS_GLSL, type GlassUniforms } from './glassUniforms';
 import type { WiperView } from './types';
@@ -32,12 +32,16 @@ export interface TrailMapOptions {
   minSpeed?: number;
   /** Wiper blade half-width added to the swept sector, m. Default 0.008. */
   bladeHalfWidth?: number;
+  /** Seconds between refill passes (rain refills slowly; the clearing runs every frame). Default 1/20. */
+  refillInterval?: number;
 }
 
 /**
  * The Lotus-effect trail map (paper §4.2, fig. 10): the density of micro-droplets over the glass,
- * accumulated frame by frame in two ping-pong targets. Each frame rain refills it toward 1, then
- * the moving drops' paths and the wiper's swept sector clear it (MIN blending). Starts full.
+ * accumulated frame by frame in two ping-pong targets. Rain refills it toward 1 (read → write, swap;
+ * every `refillInterval` s with the time accumulated since, as refilling is slow), and every frame
+ * the moving drops' paths and the wiper's swept sector clear it in place (MIN blending needs no
+ * ping-pong). Starts full.
  * Its resolution is fixed (it holds state), independent of the canvas size.
  */
 export class TrailMap {
@@ -56,9 +60,12 @@ export class TrailMap {
   private readonly uWiper = { value: new Vector4() };
   private readonly uSweep = { value: new Vector2() };
   private needsReset = true;
+  private readonly refillInterval: number;
+  private refillTime = 0;
 
-  constructor(quad: FullScreenTriangle, instances: DropInstances, glass: GlassUniforms, options: TrailMapOptions = {}) {
+  constructor(quad: FullScreenTriangle, drops: DropBuffer, glass: GlassUniforms, options: TrailMapOptions = {}) {
     this.quad = quad;
+    this.refillInterval = Math.max(0, options.refillInterval ?? 1 / 20);
     const width = Math.max(2, Math.round(options.resolution ?? 1024));
     const aspect = glass.uGlassSize.value.y / glass.uGlassSize.value.x;
     const height = Math.max(2, Math.round(width * aspect));
@@ -87,9 +94,10 @@ export class TrailMap {
     this.dropMaterial = new ShaderMaterial({
       name: 'TrailDrops',
       glslVersion: GLSL3,
-      vertexShader: GLASS_GLSL + dropVert,
+      vertexShader: GLASS_GLSL + DROP_DATA_GLSL + dropVert,
       fragmentShader: dropFrag,
       uniforms: {
+        ...drops.uniforms,
         uGlassShape: glass.uGlassShape,
         uGlassSize: glass.uGlassSize,
         uDt: this.uDt,
@@ -111,7 +119,7 @@ export class TrailMap {
       },
       ...minBlend,
     });
-    this.dropMesh = new Mesh(instances.geometry, this.dropMaterial);
+    this.dropMesh = new Mesh(drops.geometry, this.dropMaterial);
     this.dropMesh.frustumCulled = false;
     this.dropMesh.matrixAutoUpdate = false;
   }
@@ -153,8 +161,8 @@ export class TrailMap {
   }
 
   /**
-   * One frame: refill by rain at `coverageRate` (1/s) × gain, clear under the drops that moved in
-   * the last `dt` seconds and under the wiper's swept sector, then swap. Changes the render target
+   * One frame: refill by rain at `coverageRate` (1/s) × gain when a refill is due, then clear under
+   * the drops that moved in the last `dt` seconds and under the wiper's swept sector. Changes the render target
    * clear colour and autoClear: the caller saves state.
    */
   update(renderer: WebGLRenderer, dt: number, coverageRate: number, gain: number, wiper: WiperView | null, glass: GlassUniforms): void {
@@ -167,12 +175,23 @@ export class TrailMap {
     }
     const size = glass.uGlassSize.value;
     this.uTexel.value.set(size.x / this.read.width, size.y / this.read.height);
-    this.uPrevious.value = this.read.texture;
-    this.uRefill.value = 1 - Math.exp(-Math.max(0, coverageRate) * Math.max(0, dt) * gain);
-    this.uDt.value = Math.max(0, dt);
+    const step = Math.max(0, dt);
+    this.refillTime += step;
+    if (this.refillTime >= this.refillInterval && coverageRate > 0) {
+      this.uPrevious.value = this.read.texture;
+      this.uRefill.value = 1 - Math.exp(-coverageRate * this.refillTime * gain);
+      renderer.setRenderTarget(this.write);
+      this.quad.render(renderer, this.restoreMaterial);
+      const swap = this.read;
+      this.read = this.write;
+      this.write = swap;
+      this.refillTime = 0;
+    } else if (coverageRate <= 0) {
+      this.refillTime = 0;
+    }
 
-    renderer.setRenderTarget(this.write);
-    this.quad.render(renderer, this.restoreMaterial);
+    this.uDt.value = step;
+    renderer.setRenderTarget(this.read);
     renderer.render(this.dropMesh, this.quad.camera);
 
     if (wiper && wiper.sweptTo >= wiper.sweptFrom) {
@@ -181,10 +200,6 @@ export class TrailMap {
       this.quad.render(renderer, this.wiperMaterial);
       wiper.consumeSweep();
     }
-
-    const swap = this.read;
-    this.read = this.write;
-    this.write = swap;
   }
 
   dispose(): void {

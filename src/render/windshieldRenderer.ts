@@ -14,7 +14,7 @@ import {
 import type { BackgroundSource } from '../background/types';
 import { BackgroundBlur } from './backgroundBlur';
 import { GlassComposite, type DebugView } from './composite';
-import { DropInstances } from './dropInstances';
+import { DropBuffer } from './dropBuffer';
 import { DropNormalMap } from './dropNormalMap';
 import { FullScreenTriangle } from './fullScreenTriangle';
 import { GlassUniforms } from './glassUniforms';
@@ -55,7 +55,7 @@ export interface WindshieldRendererOptions {
   trail?: TrailMapOptions;
   /** Multiplies sim.mist.coverageRate when rain refills the trail map. Default 1. */
   mistRefillGain?: number;
-  /** Instance capacity; default the pool's capacity. */
+  /** Drops drawn at most; default the pool's capacity. */
   capacity?: number;
 }
 
@@ -66,7 +66,7 @@ const INTERIOR = new Color(0.012, 0.011, 0.01);
  * Draws the simulation as seen from the driver's seat: the paper's camera (75°, 50 cm from a 45°
  * windshield), the background refracted through the drops and the micro-droplet layer, the Lotus
  * trails, and the wiper. A frame is a handful of passes:
- *   background blur (2 tiny) → drop normal map (1 instanced) → trail map (refill, drops, wiper)
+ *   background blur (2 tiny) → drop normal map (1 draw) → trail map (refill, drops, wiper)
  *   → composite (glass + wiper) into the current target.
  * It reads the simulation and never writes it, except `sim.wiper.consumeSweep()` once the swept
  * sector has been cleared from the trail map. No frame allocates.
@@ -95,7 +95,7 @@ export class WindshieldRenderer {
   private readonly sim: WindshieldSim;
   private readonly quad = new FullScreenTriangle();
   private readonly glass = new GlassUniforms();
-  private readonly instances: DropInstances;
+  private readonly drops: DropBuffer;
   private readonly blur: BackgroundBlur;
   private readonly scene = new Scene();
   private readonly state = new RendererStateGuard();
@@ -119,9 +119,9 @@ export class WindshieldRenderer {
     const size = renderer.getDrawingBufferSize(this.drawingBuffer);
     this.camera = new PerspectiveCamera(options.fov ?? 75, size.x / Math.max(size.y, 1), 0.01, 20);
     this.backgroundCamera = this.camera.clone();
-    this.instances = new DropInstances(options.capacity ?? sim.pool.capacity);
-    this.dropNormals = new DropNormalMap(this.instances, this.glass, size.x, size.y);
-    this.trail = new TrailMap(this.quad, this.instances, this.glass, options.trail);
+    this.drops = new DropBuffer(options.capacity ?? sim.pool.capacity);
+    this.dropNormals = new DropNormalMap(this.drops, this.glass, size.x, size.y);
+    this.trail = new TrailMap(this.quad, this.drops, this.glass, options.trail);
     this.microDroplets = new MicroDropletMap(options.microDroplets);
     this.blur = new BackgroundBlur(this.quad);
     this.composite = new GlassComposite(this.glass);
@@ -200,7 +200,7 @@ export class WindshieldRenderer {
 
     this.placeCamera();
     this.fitToDrawingBuffer();
-    this.instances.update(sim.pool);
+    this.drops.update(sim.pool);
     this.wiper.update(sim.wiper);
     if (s.debugView !== 'none') this.wiper.mesh.visible = false;
 
@@ -238,7 +238,7 @@ export class WindshieldRenderer {
     this.blur.dispose();
     this.composite.dispose();
     this.wiper.dispose();
-    this.instances.dispose();
+    this.drops.dispose();
     this.quad.dispose();
     this.fallbackBackground.dispose();
     this.scene.clear();

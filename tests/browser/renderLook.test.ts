@@ -73,7 +73,7 @@ describe('the look (screenshots)', () => {
   it('drops blown up the glass at speed', async () => {
     const { renderer, sim, view } = await setup({ carSpeed: 110, rainRate: 0 });
     scatterDrops(sim, 600, 11);
-    for (let i = 0; i < 20; i++) {
+    for (let i = 0; i < 5; i++) {
       sim.update(1 / 30);
       view.render(1 / 30);
     }

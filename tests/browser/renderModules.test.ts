@@ -4,7 +4,7 @@ import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { Color, DataTexture, PerspectiveCamera, Scene, type WebGLRenderer } from 'three';
 import {
   BackgroundBlur,
-  DropInstances,
+  DropBuffer,
   DropNormalMap,
   FullScreenTriangle,
   GlassComposite,
@@ -44,17 +44,17 @@ describe('render modules: create, draw, dispose', () => {
     return c;
   }
 
-  it('DropInstances + DropNormalMap', () => {
+  it('DropBuffer + DropNormalMap', () => {
     const before = memory(renderer);
     const glass = new GlassUniforms();
     glass.update(sim.glass);
-    const instances = new DropInstances(64);
-    const map = new DropNormalMap(instances, glass, 128, 96);
-    instances.update(sim.pool);
+    const drops = new DropBuffer(64);
+    const map = new DropNormalMap(drops, glass, 128, 96);
+    drops.update(sim.pool);
     map.render(renderer, camera());
     expect(memory(renderer).textures).toBeGreaterThan(before.textures);
     map.dispose();
-    instances.dispose();
+    drops.dispose();
     expect(memory(renderer)).toEqual(before);
   });
 
@@ -63,14 +63,14 @@ describe('render modules: create, draw, dispose', () => {
     const glass = new GlassUniforms();
     glass.update(sim.glass);
     const quad = new FullScreenTriangle();
-    const instances = new DropInstances(64);
-    const trail = new TrailMap(quad, instances, glass, { resolution: 64 });
-    instances.update(sim.pool);
+    const drops = new DropBuffer(64);
+    const trail = new TrailMap(quad, drops, glass, { resolution: 64 });
+    drops.update(sim.pool);
     sim.wiper.moveTo(1);
     trail.update(renderer, 1 / 30, 0.5, 1, sim.wiper, glass);
     expect(memory(renderer).textures).toBeGreaterThanOrEqual(before.textures + 2);
     trail.dispose();
-    instances.dispose();
+    drops.dispose();
     quad.dispose();
     expect(memory(renderer)).toEqual(before);
   });

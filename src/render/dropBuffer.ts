@@ -1,0 +1,84 @@
+import { BufferAttribute, BufferGeometry, DataTexture, FloatType, NearestFilter, RGBAFormat } from 'three';
+import type { DropPool } from '../sim/pool';
+import dropDataChunk from './dropData.glsl?raw';
+
+/** GLSL of the drop fetch (fetchDrop(), aDrop, aMotion, corner); prepend it to a drop vertex shader. */
+export const DROP_DATA_GLSL = dropDataChunk;
+
+/** Texels per row of the drop data texture (two per drop). */
+const ROW_TEXELS = 1024;
+
+/**
+ * The live drops for the GPU, allocated once at the pool's capacity and shared by every pass that
+ * draws drops (normal map, trail clearing): a float texture the vertex shader reads ("vertex
+ * pulling") and a static index buffer of one quad per drop. A frame copies only the `count` live
+ * drops, uploads only the rows they fill, and draws them all in one call (draw range 6·count).
+ *
+ * Why not InstancedBufferGeometry: software WebGL (SwiftShader, the test and CI renderer) runs an
+ * instanced draw as one internal draw per instance, ~10 µs each, which made 10k drops cost
+ * ~150 ms a pass; pulling from a texture costs the same on a GPU and nothing extra there.
+ */
+export class DropBuffer {
+  readonly geometry = new BufferGeometry();
+  /** RGBA32F, 2 texels per drop i at texel 2i, 2i+1: (u m, v m, radius m, stretch ≥ 1), (vel u m/s, vel v m/s, speed m/s, pinned 0/1). */
+  readonly texture: DataTexture;
+  /** The uniform of dropData.glsl. */
+  readonly uniforms: { uDropData: { value: DataTexture } };
+  readonly capacity: number;
+  /** Drops uploaded by the last update(). */
+  count = 0;
+  private readonly data: Float32Array;
+
+  constructor(capacity: number) {
+    this.capacity = Math.max(1, capacity);
+    const height = Math.ceil((2 * this.capacity) / ROW_TEXELS);
+    this.data = new Float32Array(ROW_TEXELS * height * 4);
+    this.texture = new DataTexture(this.data, ROW_TEXELS, height, RGBAFormat, FloatType);
+    this.texture.minFilter = this.texture.magFilter = NearestFilter;
+    this.texture.generateMipmaps = false;
+    this.texture.name = 'dropData';
+    this.texture.needsUpdate = true;
+    this.uniforms = { uDropData: { value: this.texture } };
+
+    const index = new Uint32Array(this.capacity * 6);
+    for (let i = 0; i < this.capacity; i++) {
+      const v = 4 * i;
+      index.set([v, v + 1, v + 2, v, v + 2, v + 3], 6 * i);
+    }
+    this.geometry.setIndex(new BufferAttribute(index, 1));
+    this.geometry.setDrawRange(0, 0);
+  }
+
+  /** Copies the live drops of `pool` (at most `capacity`) and marks the rows they fill for upload. */
+  update(pool: DropPool): void {
+    const n = Math.min(pool.count, this.capacity);
+    const d = this.data;
+    const { posU, posV, radius, stretch, velU, velV, speed, pinned } = pool;
+    for (let i = 0, k = 0; i < n; i++, k += 8) {
+      d[k] = posU[i];
+      d[k + 1] = posV[i];
+      d[k + 2] = radius[i];
+      d[k + 3] = stretch[i];
+      d[k + 4] = velU[i];
+      d[k + 5] = velV[i];
+      d[k + 6] = speed[i];
+      d[k + 7] = pinned[i];
+    }
+    this.count = n;
+    this.geometry.setDrawRange(0, 6 * n);
+    if (n > 0) {
+      // texSubImage2D one row at a time (three uploads each range as a single row)
+      const texels = 2 * n;
+      this.texture.clearUpdateRanges();
+      for (let start = 0; start < texels; start += ROW_TEXELS) {
+        this.texture.addUpdateRange(start * 4, Math.min(ROW_TEXELS, texels - start) * 4);
+      }
+      this.texture.needsUpdate = true;
+    }
+  }
+
+  dispose(): void {
+    this.geometry.dispose();
+    this.texture.dispose();
+  }
+}

@@ -1,0 +1,18 @@
+// The live drops, pulled by the vertex shader from a float texture: vertex 4i + c is corner c of
+// drop i's quad (one indexed draw call for every drop, no per-instance work in the driver).
+uniform highp sampler2D uDropData; // 2 texels per drop: (u m, v m, radius m, stretch ≥ 1), (vel u m/s, vel v m/s, speed m/s, pinned 0/1)
+
+vec4 aDrop;   // (u m, v m, radius m, stretch s ≥ 1)
+vec4 aMotion; // (velocity u m/s, velocity v m/s, speed m/s, pinned)
+vec2 corner;  // this vertex's quad corner in {−1, 1}²
+
+void fetchDrop() {
+  int drop = gl_VertexID >> 2;
+  int c = gl_VertexID & 3;
+  int width = textureSize(uDropData, 0).x;
+  int texel = 2 * drop;
+  ivec2 p = ivec2(texel % width, texel / width);
+  aDrop = texelFetch(uDropData, p, 0);
+  aMotion = texelFetch(uDropData, p + ivec2(1, 0), 0);
+  corner = vec2(c == 1 || c == 2 ? 1.0 : -1.0, c >= 2 ? 1.0 : -1.0);
+}
