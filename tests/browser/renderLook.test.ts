@@ -34,7 +34,7 @@ describe('the look (screenshots)', () => {
     const renderer = createTestRenderer(WIDTH, HEIGHT);
     const sim = createSimulation(params, { capacity: 4096 });
     const mist = createTestMicroDroplets();
-    const view = new WindshieldRenderer(renderer, sim, { microDroplets: { texture: mist } });
+    const view = new WindshieldRenderer(renderer, sim, { microDroplets: { texture: mist, tileSize: 0.02 } }); // stand-in caps of 60–300 µm
     const background = new RoadSceneSource({ width: 512, height: 256, samples: 0 });
     view.setBackground(background);
     view.setSize(WIDTH, HEIGHT);
@@ -50,7 +50,7 @@ describe('the look (screenshots)', () => {
   it('drops at rest', async () => {
     const errors = vi.spyOn(console, 'error');
     const { renderer, sim, view } = await setup({ carSpeed: 0 });
-    const big = 0.0025; // a 5 mm drop in the middle, for the macro shot
+    const big = 0.0016; // a 3 mm drop in the middle, for the macro shot
     sim.addDrop({ u: 0, v: 0.25, volume: (2 / 3) * Math.PI * big ** 3 });
     scatterDrops(sim, 600);
     for (let i = 0; i < 3; i++) {
