@@ -113,6 +113,10 @@ export class Simulation {
   private readonly dead: Uint8Array;
   private readonly warn: (message: string) => void;
   private accumulator = 0;
+  /** Drops the wiper carried in the last step (a merge may have absorbed some). */
+  private carried = 0;
+  /** Longest distance an active drop covered in the last integration, m. */
+  private maxSweep = 0;
   /** Radius below which a drop counts as small for the neighbour search (set each step), m. */
   private smallRadius = 1e-3;
   private readonly shape: CapGeometry = { contactRadius: 0, footprintRadius: 0, height: 0, frontalArea: 0 };
@@ -301,6 +305,8 @@ export class Simulation {
     this.steps = 0;
     this.accumulator = 0;
     this.maxRadius = 0;
+    this.maxSweep = 0;
+    this.carried = 0;
     this.rng.reseed(this.current.seed);
     this.wiper.reset();
   }
@@ -368,6 +374,7 @@ export class Simulation {
     const table = this.dragTable;
     let maxR = 0;
     let sumR = 0;
+    let maxSweep2 = 0;
     for (let i = 0; i < n; i++) {
       const r = radius[i];
       if (r > maxR) maxR = r;
@@ -425,8 +432,11 @@ export class Simulation {
       velV[i] = nv;
       posU[i] += nu * dt;
       posV[i] += nv * dt;
+      const sweep2 = nu * nu + nv * nv;
+      if (sweep2 > maxSweep2) maxSweep2 = sweep2;
     }
     this.maxRadius = maxR;
+    this.maxSweep = Math.sqrt(maxSweep2) * dt;
     // drops up to twice the mean radius are "small": the grid cells fit two of them
     this.smallRadius = Math.max(n > 0 ? (2 * sumR) / n : 0, 2e-4);
   }
@@ -439,16 +449,12 @@ export class Simulation {
     const { posU, posV, velU, velV, radius, pinned, wiped } = pool;
     const sweep = w.angle - w.previousAngle;
     if (sweep === 0) {
-      for (let i = 0; i < n; i++) {
-        if (wiped[i] === 1) {
-          wiped[i] = 0;
-          velU[i] = 0;
-          velV[i] = 0;
-          pinned[i] = 1;
-        }
-      }
+      // parked or at a reversal: the blade sheds what it carried
+      if (this.carried > 0) for (let i = 0; i < n; i++) if (wiped[i] === 1) this.release(i);
+      this.carried = 0;
       return;
     }
+    let carriedNow = 0;
     const dir = sweep > 0 ? 1 : -1;
     const omega = sweep / dt;
     const pu = w.pivotU;
@@ -460,9 +466,9 @@ export class Simulation {
       const dv = posV[i] - pv;
       const r = Math.sqrt(du * du + dv * dv);
       const rad = radius[i];
-      const carried = wiped[i] === 1;
+      const wasCarried = wiped[i] === 1;
       if (r < rIn - rad || r > rOut + rad || r === 0) {
-        if (carried) this.release(i);
+        if (wasCarried) this.release(i);
         continue;
       }
       // angle of the drop relative to where the blade was, wrapped to (−π, π], in the sweep's sense
@@ -471,7 +477,7 @@ export class Simulation {
       rel *= dir;
       const margin = rad / r;
       if (rel < -margin || rel > Math.abs(sweep) + margin) {
-        if (carried) this.release(i);
+        if (wasCarried) this.release(i);
         continue;
       }
       const a = w.angle + dir * margin * 1.05;
@@ -484,7 +490,9 @@ export class Simulation {
       pinned[i] = 0;
       wiped[i] = 1;
       pool.settled[i] = 0;
+      carriedNow++;
     }
+    this.carried = carriedNow;
   }
 
   private release(i: number): void {
@@ -523,13 +531,10 @@ export class Simulation {
     const dead = this.dead;
     dead.fill(0, 0, n);
     const small = this.smallRadius;
-    // the longest distance an active drop covered this step
-    let maxSweep = 0;
-    for (let i = 0; i < n; i++) {
-      if (settled[i] !== 0) continue;
-      const s = Math.sqrt(velU[i] * velU[i] + velV[i] * velV[i]) * dt;
-      if (s > maxSweep) maxSweep = s;
-    }
+    // the longest distance a drop covered this step: integrated ones, and those the blade carried
+    const w = this.wiper;
+    const bladeSweep = this.carried > 0 ? Math.abs(w.angle - w.previousAngle) * w.outerRadius : 0;
+    const maxSweep = Math.max(this.maxSweep, bladeSweep);
     for (let i = 0; i < n; i++) {
       if (dead[i]) continue;
       const r = radius[i];
