@@ -1,0 +1,477 @@
+/**
+ * The series the validation page plots, as pure functions (no DOM): the simulated drop
+ * acceleration vs wind speed of the paper's fig. 4 with its slide / stop / climb zones, the
+ * critical sliding angle vs drop volume for each glass preset, and sampled raindrop size
+ * histograms against Marshall–Palmer with their χ² statistics.
+ */
+import {
+  accelerationCurve,
+  capGeometry,
+  criticalAngle,
+  DEG,
+  GLASS_PRESETS,
+  GRAVITY,
+  impactIntegral,
+  microliters,
+  mpDensity,
+  mpInverseCdf,
+  mpLambda,
+  normalClosingSpeed,
+  PARAM_SPECS,
+  Random,
+  sampleImpactDiameter,
+  SURFACE_TENSION,
+  WATER_DENSITY,
+  zoneBoundaries,
+  kmh,
+  type CapGeometry,
+  type GlassPresetName,
+  type SimParams,
+} from '../sim';
+
+/** What the page's controls set. Units as a user thinks in them. */
+export interface ValidationSettings {
+  /** Rain rate for the size histogram, mm/h. */
+  rainRate: number;
+  /** Car speed for the impact-size histogram, km/h. */
+  carSpeed: number;
+  /** Glass of the acceleration chart. */
+  glass: GlassPresetName;
+  /** Boundary-layer height δ, mm. */
+  boundaryLayerHeight: number;
+  /** Boundary-layer profile exponent n. */
+  boundaryLayerExponent: number;
+}
+
+export const DEFAULT_SETTINGS: Readonly<ValidationSettings> = {
+  rainRate: 10,
+  carSpeed: 100,
+  glass: 'ods',
+  boundaryLayerHeight: PARAM_SPECS.boundaryLayerHeight.default,
+  boundaryLayerExponent: PARAM_SPECS.boundaryLayerExponent.default,
+};
+
+/** Drop volumes of the acceleration chart, µL (the experiment's range). */
+export const DROP_VOLUMES_UL: readonly number[] = [10, 20, 30, 40];
+
+/** Zone boundaries read off Hashimoto et al. 2008 fig. 3 (ODS under airflow), m/s. */
+export const EXPERIMENT_BOUNDARIES = { stop: 7, climb: 11 } as const;
+
+/** Windshield tilt of the paper, degrees: the reference line of the critical-angle chart. */
+export const WINDSHIELD_TILT = PARAM_SPECS.tilt.default;
+
+/** `count` evenly spaced values from `from` to `to` inclusive. */
+export function linspace(from: number, to: number, count: number): number[] {
+  if (count < 2) return [from];
+  return Array.from({ length: count }, (_, i) => from + ((to - from) * i) / (count - 1));
+}
+
+/** `count` log-spaced values from `from` to `to` inclusive. */
+export function logspace(from: number, to: number, count: number): number[] {
+  return linspace(Math.log10(from), Math.log10(to), count).map((e) => 10 ** e);
+}
+
+/**
+ * Contact angles as a parameter object whose key order survives the simulation's one-by-one
+ * validation: createSimulation applies keys in order and rejects any intermediate θ_r > θ_a
+ * against the defaults (105°/90°), so lowering θ_a below 90° must set θ_r first, and raising θ_r
+ * above 105° must set θ_a first.
+ */
+export function contactAngleParams(advancingAngle: number, recedingAngle: number): Partial<SimParams> {
+  return advancingAngle >= PARAM_SPECS.recedingAngle.default
+    ? { advancingAngle, recedingAngle }
+    : { recedingAngle, advancingAngle };
+}
+
+/** The simulation parameters the settings imply for the acceleration experiment. */
+export function simParamsFor(settings: ValidationSettings): Partial<SimParams> {
+  const glass = GLASS_PRESETS[settings.glass];
+  return {
+    ...contactAngleParams(glass.advancingAngle, glass.recedingAngle),
+    boundaryLayerHeight: settings.boundaryLayerHeight,
+    boundaryLayerExponent: settings.boundaryLayerExponent,
+  };
+}
+
+// ---------------------------------------------------------------------------------------------
+// Chart 1: acceleration vs wind speed (paper fig. 4)
+
+export type Zone = 'slide' | 'stop' | 'climb';
+
+/** A stretch of wind speeds and the zone every drop size is in there ('mixed': sizes disagree). */
+export interface ZoneBand {
+  from: number;
+  to: number;
+  zone: Zone | 'mixed';
+}
+
+export interface SizeBoundaries {
+  /** Drop volume, µL. */
+  volume: number;
+  /** Wind (m/s) above which the drop no longer slides down; 0 if it is pinned at rest. */
+  stop: number;
+  /** Wind (m/s) above which it climbs; NaN if it never does below the search limit. */
+  climb: number;
+}
+
+export interface AccelerationSeries {
+  /** Wind speeds over the glass, m/s. */
+  winds: number[];
+  /** Drop volumes, µL. */
+  volumes: number[];
+  /** curves[k][i]: mean acceleration (m/s², + = up the glass) of volumes[k] at winds[i]. */
+  curves: number[][];
+  /** Simulated zone boundaries per size, by bisection on the simulation. */
+  boundaries: SizeBoundaries[];
+  /** The zones across all sizes, covering [winds[0], winds[last]]. */
+  bands: ZoneBand[];
+}
+
+/** The zone of one acceleration value: the simulation pins a stopped drop at exactly 0. */
+export function zoneOf(acceleration: number): Zone {
+  return acceleration < 0 ? 'slide' : acceleration > 0 ? 'climb' : 'stop';
+}
+
+/**
+ * Bands of wind speed where all sizes share a zone, from the simulated boundaries: below the
+ * lowest stop boundary every size slides, between the highest stop and the lowest climb boundary
+ * every size is pinned, above the highest climb boundary every size climbs; between them 'mixed'.
+ */
+export function zoneBands(boundaries: readonly SizeBoundaries[], windMin: number, windMax: number): ZoneBand[] {
+  const clamp = (x: number): number => (Number.isFinite(x) ? Math.min(windMax, Math.max(windMin, x)) : windMax);
+  const stops = boundaries.map((b) => clamp(b.stop));
+  const climbs = boundaries.map((b) => clamp(b.climb));
+  const allSlide = Math.min(...stops); // below: every size slides
+  const allStop = Math.max(...stops); // from here to anyClimb every size is pinned
+  const anyClimb = Math.min(...climbs);
+  const allClimb = Math.max(...climbs); // above: every size climbs
+  const bands: ZoneBand[] = [];
+  const push = (from: number, to: number, zone: ZoneBand['zone']): void => {
+    if (to > from) bands.push({ from, to, zone });
+  };
+  push(windMin, allSlide, 'slide');
+  if (anyClimb > allStop) {
+    push(allSlide, allStop, 'mixed');
+    push(allStop, anyClimb, 'stop');
+    push(anyClimb, allClimb, 'mixed');
+  } else {
+    // one size climbs before another stops sliding: no wind pins them all
+    push(allSlide, allClimb, 'mixed');
+  }
+  push(allClimb, windMax, 'climb');
+  return bands;
+}
+
+/** The default wind speeds of the acceleration chart, 0–20 m/s every 0.25 m/s. */
+export const WIND_SPEEDS: readonly number[] = linspace(0, 20, 81);
+
+/** One size's curve of fig. 4 and its simulated zone boundaries (bisection up to 40 m/s). */
+export function accelerationForSize(
+  settings: ValidationSettings,
+  volume: number,
+  winds: readonly number[] = WIND_SPEEDS,
+): { curve: number[]; boundaries: SizeBoundaries } {
+  const params = simParamsFor(settings);
+  return {
+    curve: accelerationCurve(params, microliters(volume), winds),
+    boundaries: { volume, ...zoneBoundaries(params, microliters(volume), 40) },
+  };
+}
+
+/** Assembles the chart's series from per-size results (in the order of `volumes`). */
+export function assembleAcceleration(
+  winds: readonly number[],
+  results: readonly { curve: number[]; boundaries: SizeBoundaries }[],
+): AccelerationSeries {
+  const boundaries = results.map((r) => r.boundaries);
+  return {
+    winds: [...winds],
+    volumes: boundaries.map((b) => b.volume),
+    curves: results.map((r) => r.curve),
+    boundaries,
+    bands: zoneBands(boundaries, winds[0], winds[winds.length - 1]),
+  };
+}
+
+/** The acceleration curves of fig. 4 and their zones, for the settings' glass and boundary layer. */
+export function accelerationSeries(
+  settings: ValidationSettings,
+  volumes: readonly number[] = DROP_VOLUMES_UL,
+  winds: readonly number[] = WIND_SPEEDS,
+): AccelerationSeries {
+  return assembleAcceleration(winds, volumes.map((v) => accelerationForSize(settings, v, winds)));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Chart 2: critical sliding angle vs drop volume
+
+export interface CriticalAngleCurve {
+  preset: GlassPresetName;
+  label: string;
+  /** Hemisphere model (paper §3.1), degrees; 90 where the drop sticks even on vertical glass. */
+  hemisphere: number[];
+  /** Spherical cap at the static angle (θ_a + θ_r)/2, degrees. */
+  cap: number[];
+}
+
+export interface CriticalAngleSeries {
+  /** Drop volumes, µL (log spaced). */
+  volumes: number[];
+  curves: CriticalAngleCurve[];
+}
+
+const capScratch: CapGeometry = { contactRadius: 0, footprintRadius: 0, height: 0, frontalArea: 0 };
+
+/**
+ * Critical sliding angle (rad) of a spherical-cap drop, the way the simulation's 'cap' shape
+ * models it: sin α = k γ 2R_c (cos θ_r − cos θ_a) / (ρ_w V g), with the contact radius R_c of a cap
+ * of volume V at the static angle (θ_a + θ_r)/2. Angles in radians, volume in m³.
+ */
+export function capCriticalAngle(volume: number, advancing: number, receding: number, k: number, g: number): number {
+  const shape = capGeometry(volume, 0.5 * (advancing + receding), capScratch);
+  const retention = k * SURFACE_TENSION * 2 * shape.contactRadius * (Math.cos(receding) - Math.cos(advancing));
+  const s = retention / (WATER_DENSITY * volume * g);
+  return s >= 1 ? Math.PI / 2 : Math.asin(Math.max(s, 0));
+}
+
+/** Critical sliding angle vs volume (1–100 µL by default) for every glass preset, both shapes. */
+export function criticalAngleSeries(
+  volumes: readonly number[] = logspace(1, 100, 61),
+  k: number = PARAM_SPECS.retentionCoefficient.default,
+): CriticalAngleSeries {
+  const curves = (Object.keys(GLASS_PRESETS) as GlassPresetName[]).map((preset) => {
+    const { label, advancingAngle, recedingAngle } = GLASS_PRESETS[preset];
+    const ta = advancingAngle * DEG;
+    const tr = recedingAngle * DEG;
+    return {
+      preset,
+      label,
+      hemisphere: volumes.map((v) => criticalAngle(microliters(v), ta, tr, k, GRAVITY) / DEG),
+      cap: volumes.map((v) => capCriticalAngle(microliters(v), ta, tr, k, GRAVITY) / DEG),
+    };
+  });
+  return { volumes: [...volumes], curves };
+}
+
+// ---------------------------------------------------------------------------------------------
+// Chart 3: raindrop sizes against Marshall–Palmer
+
+/** ln Γ(x) (Lanczos, g = 7), x > 0. */
+function logGamma(x: number): number {
+  const c = [
+    0.99999999999980993, 676.5203681218851, -1259.1392167224028, 771.32342877765313, -176.61502916214059,
+    12.507343278686905, -0.13857109526572012, 9.9843695780195716e-6, 1.5056327351493116e-7,
+  ];
+  if (x < 0.5) return Math.log(Math.PI / Math.sin(Math.PI * x)) - logGamma(1 - x);
+  x -= 1;
+  let a = c[0];
+  const t = x + 7.5;
+  for (let i = 1; i < 9; i++) a += c[i] / (x + i);
+  return 0.5 * Math.log(2 * Math.PI) + (x + 0.5) * Math.log(t) - t + Math.log(a);
+}
+
+/** Regularized upper incomplete gamma Q(a, x) (series below a + 1, continued fraction above). */
+function gammaQ(a: number, x: number): number {
+  if (!(x > 0)) return 1;
+  const lnPre = -x + a * Math.log(x) - logGamma(a);
+  if (x < a + 1) {
+    let term = 1 / a;
+    let sum = term;
+    for (let n = 1; n < 500 && Math.abs(term) > Math.abs(sum) * 1e-15; n++) {
+      term *= x / (a + n);
+      sum += term;
+    }
+    return Math.max(0, 1 - sum * Math.exp(lnPre));
+  }
+  // Lentz's continued fraction
+  const tiny = 1e-300;
+  let b = x + 1 - a;
+  let c = 1 / tiny;
+  let d = 1 / b;
+  let h = d;
+  for (let i = 1; i < 500; i++) {
+    const an = -i * (i - a);
+    b += 2;
+    d = an * d + b;
+    if (Math.abs(d) < tiny) d = tiny;
+    c = b + an / c;
+    if (Math.abs(c) < tiny) c = tiny;
+    d = 1 / d;
+    const delta = d * c;
+    h *= delta;
+    if (Math.abs(delta - 1) < 1e-15) break;
+  }
+  return Math.exp(lnPre) * h;
+}
+
+/** P(χ²_dof > x): the p-value of a χ² statistic. */
+export function chiSquarePValue(x: number, dof: number): number {
+  return gammaQ(dof / 2, x / 2);
+}
+
+/** The χ² value exceeded with probability p (e.g. 0.001) at `dof` degrees of freedom. */
+export function chiSquareCritical(p: number, dof: number): number {
+  let lo = 0;
+  let hi = dof + 10 * Math.sqrt(2 * dof) + 50;
+  for (let k = 0; k < 200; k++) {
+    const mid = 0.5 * (lo + hi);
+    if (chiSquarePValue(mid, dof) > p) lo = mid;
+    else hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+export interface ChiSquareResult {
+  /** Pearson χ² = Σ (O − E)² / E over the bins kept. */
+  chi2: number;
+  /** Bins kept − 1 (the sparse tail is merged until each expected count is ≥ 5). */
+  dof: number;
+  /** χ² critical value at p = 0.001. */
+  critical: number;
+  /** P(χ² ≥ observed) under the analytic distribution. */
+  pValue: number;
+}
+
+/** Pearson χ² of counts against expected counts, merging sparse tail bins (expected < 5). */
+export function chiSquareTest(observed: readonly number[], expected: readonly number[]): ChiSquareResult {
+  const o = [...observed];
+  const e = [...expected];
+  while (e.length > 2 && e[e.length - 1] < 5) {
+    e[e.length - 2] += e.pop()!;
+    o[o.length - 2] += o.pop()!;
+  }
+  let chi2 = 0;
+  for (let i = 0; i < e.length; i++) chi2 += (o[i] - e[i]) ** 2 / e[i];
+  const dof = e.length - 1;
+  return { chi2, dof, critical: chiSquareCritical(0.001, dof), pValue: chiSquarePValue(chi2, dof) };
+}
+
+export interface SizeHistogram {
+  /** Bin edges, mm (bins + 1). */
+  edges: number[];
+  /** Counts per bin. */
+  counts: number[];
+  /** Probability density per bin, mm⁻¹: counts / (samples · width); Σ density · width = 1. */
+  density: number[];
+  /** Expected counts per bin under the analytic distribution. */
+  expected: number[];
+  /** The analytic probability density (mm⁻¹) as a function of D (mm). */
+  pdf: (diameter: number) => number;
+  samples: number;
+  test: ChiSquareResult;
+}
+
+export interface HistogramOptions {
+  samples?: number;
+  bins?: number;
+  seed?: number;
+  /** Smallest and largest diameter, mm (the simulation's defaults). */
+  dMin?: number;
+  dMax?: number;
+}
+
+function binnedHistogram(
+  draw: () => number,
+  pdf: (d: number) => number,
+  binProbability: (a: number, b: number) => number,
+  samples: number,
+  bins: number,
+  dMin: number,
+  dMax: number,
+): SizeHistogram {
+  const width = (dMax - dMin) / bins;
+  const edges = linspace(dMin, dMax, bins + 1);
+  const counts = new Array<number>(bins).fill(0);
+  for (let k = 0; k < samples; k++) {
+    const d = draw();
+    if (!(d >= dMin && d <= dMax)) continue;
+    counts[Math.min(bins - 1, Math.floor((d - dMin) / width))]++;
+  }
+  const expected = counts.map((_, b) => samples * binProbability(edges[b], edges[b + 1]));
+  return {
+    edges,
+    counts,
+    density: counts.map((c) => c / (samples * width)),
+    expected,
+    pdf,
+    samples,
+    test: chiSquareTest(counts, expected),
+  };
+}
+
+/**
+ * Raindrop diameters in the air: `samples` inverse-CDF draws of the truncated Marshall–Palmer
+ * distribution N(D) ∝ e^(−ΛD) on [Dmin, Dmax], binned, against its analytic density.
+ */
+export function airSizeHistogram(rainRate: number, options: HistogramOptions = {}): SizeHistogram {
+  const { samples = 50_000, bins = 40, seed = 1, dMin = PARAM_SPECS.dropDiameterMin.default, dMax = PARAM_SPECS.dropDiameterMax.default } = options;
+  const lambda = mpLambda(rainRate);
+  const rng = new Random(seed);
+  const eMin = Math.exp(-lambda * dMin);
+  const total = eMin - Math.exp(-lambda * dMax);
+  return binnedHistogram(
+    () => mpInverseCdf(rng.nextOpen(), lambda, dMin, dMax),
+    (d) => (d < dMin || d > dMax ? 0 : (lambda * Math.exp(-lambda * d)) / total),
+    (a, b) => (Math.exp(-lambda * a) - Math.exp(-lambda * b)) / total,
+    samples,
+    bins,
+    dMin,
+    dMax,
+  );
+}
+
+/**
+ * Diameters of the drops that hit the glass of a car at `carSpeed` (km/h) tilted by `tilt`
+ * (degrees): the simulation's sampler (MP draw accepted with v_n(D)/v_n(Dmax)), against the
+ * analytic density N(D) v_n(D) / ∫ N v_n dD.
+ */
+export function impactSizeHistogram(rainRate: number, carSpeed: number, tilt: number = WINDSHIELD_TILT, options: HistogramOptions = {}): SizeHistogram {
+  const { samples = 50_000, bins = 40, seed = 2, dMin = PARAM_SPECS.dropDiameterMin.default, dMax = PARAM_SPECS.dropDiameterMax.default } = options;
+  const lambda = mpLambda(rainRate);
+  const u = kmh(carSpeed);
+  const alpha = tilt * DEG;
+  const rng = new Random(seed);
+  const total = impactIntegral(rainRate, u, alpha, dMin, dMax, undefined, 2000);
+  return binnedHistogram(
+    () => sampleImpactDiameter(rng, lambda, dMin, dMax, u, alpha),
+    // N(D) v_n(D) over its integral (both in m⁻² s⁻¹ mm⁻¹ / m⁻² s⁻¹)
+    (d) => (d < dMin || d > dMax ? 0 : (mpDensity(d, rainRate) * normalClosingSpeed(d, u, alpha)) / total),
+    (a, b) => impactIntegral(rainRate, u, alpha, a, b, undefined, 40) / total,
+    samples,
+    bins,
+    dMin,
+    dMax,
+  );
+}
+
+/**
+ * The x grid and step values that draw histograms and their analytic curves on one shared x axis
+ * (uPlot's aligned data): every bin edge plus `finePoints` points, the histograms as the density
+ * of the bin starting at each x (draw with a stepped 'after' path), the curves evaluated at x.
+ */
+export interface HistogramPlotData {
+  x: number[];
+  /** Per histogram: bin density at x (null where the bin is empty, for log axes). */
+  steps: (number | null)[][];
+  /** Per histogram: its analytic density at x. */
+  curves: number[][];
+}
+
+export function histogramPlotData(histograms: readonly SizeHistogram[], finePoints = 200): HistogramPlotData {
+  const { edges } = histograms[0];
+  const dMin = edges[0];
+  const dMax = edges[edges.length - 1];
+  const xs = [...edges, ...linspace(dMin, dMax, finePoints)].sort((a, b) => a - b);
+  const x: number[] = [];
+  for (const v of xs) if (x.length === 0 || v - x[x.length - 1] > 1e-9 * (dMax - dMin)) x.push(v);
+  const width = (dMax - dMin) / (edges.length - 1);
+  const steps = histograms.map((h) =>
+    x.map((v) => {
+      const b = Math.min(h.density.length - 1, Math.floor((v - dMin) / width + 1e-9));
+      const density = h.density[b];
+      return density > 0 ? density : null;
+    }),
+  );
+  const curves = histograms.map((h) => x.map((v) => h.pdf(v)));
+  return { x, steps, curves };
+}

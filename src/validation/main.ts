@@ -1,0 +1,589 @@
+/**
+ * The validation page: runs the headless simulation in the browser and plots it against the paper
+ * and its experiment with uPlot. All text goes in through textContent; the series come from
+ * ./data (pure, tested in Node).
+ */
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+import './validation.css';
+import { CAPILLARY_LENGTH, GLASS_PRESETS, hemisphereVolume, toMicroliters, type GlassPresetName } from '../sim';
+import {
+  accelerationForSize,
+  airSizeHistogram,
+  assembleAcceleration,
+  criticalAngleSeries,
+  DEFAULT_SETTINGS,
+  DROP_VOLUMES_UL,
+  EXPERIMENT_BOUNDARIES,
+  histogramPlotData,
+  impactSizeHistogram,
+  WIND_SPEEDS,
+  WINDSHIELD_TILT,
+  type AccelerationSeries,
+  type SizeBoundaries,
+  type SizeHistogram,
+  type ValidationSettings,
+  type ZoneBand,
+} from './data';
+
+export interface ValidationPage {
+  /** Resolves when every chart shows data for the current settings. */
+  readonly ready: Promise<void>;
+  readonly charts: { acceleration: uPlot; criticalAngle: uPlot; sizes: uPlot };
+  readonly settings: Readonly<ValidationSettings>;
+  /** Changes settings and recomputes the charts they affect; resolves when they are drawn. */
+  update(changes: Partial<ValidationSettings>): Promise<void>;
+  /** Removes the page from its container and stops observing its size. */
+  destroy(): void;
+}
+
+// Palette of the dark theme (also in validation.css).
+const TEXT = '#c9d1d9';
+const MUTED = '#8b949e';
+const GRID = 'rgba(240, 246, 252, 0.08)';
+const SIZE_COLORS = ['#ffd166', '#f4a259', '#ef6f6c', '#c77dff'];
+const GLASS_COLORS: Record<GlassPresetName, string> = {
+  untreated: '#8ecae6',
+  silicone: '#90be6d',
+  fas: '#f9c74f',
+  ods: '#f8961e',
+  superhydrophobic: '#f94f6d',
+};
+const ZONE_FILL: Record<ZoneBand['zone'], string> = {
+  slide: 'rgba(56, 139, 253, 0.16)',
+  stop: 'rgba(139, 148, 158, 0.16)',
+  climb: 'rgba(63, 185, 80, 0.16)',
+  mixed: 'rgba(139, 148, 158, 0.06)',
+};
+const ZONE_LABEL: Record<ZoneBand['zone'], string> = { slide: 'slide ↓', stop: 'stop', climb: 'climb ↑', mixed: '' };
+const ZONE_TEXT: Record<ZoneBand['zone'], string> = { slide: '#79c0ff', stop: '#b1bac4', climb: '#7ee787', mixed: '' };
+const HIST_COLORS = { air: '#58a6ff', impact: '#ffa657' };
+const FONT = '12px system-ui, -apple-system, "Segoe UI", sans-serif';
+const LABEL_FONT = '600 12px system-ui, -apple-system, "Segoe UI", sans-serif';
+
+/** A DOM element with a class and children; strings become text nodes (never HTML). */
+function el<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  className = '',
+  ...children: (Node | string)[]
+): HTMLElementTagNameMap[K] {
+  const node = document.createElement(tag);
+  if (className) node.className = className;
+  for (const child of children) node.append(typeof child === 'string' ? document.createTextNode(child) : child);
+  return node;
+}
+const code = (text: string): HTMLElement => el('code', '', text);
+
+function axis(label: string, extra: uPlot.Axis = {}): uPlot.Axis {
+  return {
+    label,
+    stroke: TEXT,
+    font: FONT,
+    labelFont: LABEL_FONT,
+    grid: { stroke: GRID, width: 1 },
+    ticks: { stroke: GRID, width: 1 },
+    ...extra,
+  };
+}
+
+const fmt = (x: number, digits = 1): string => (Number.isFinite(x) ? x.toFixed(digits) : '—');
+const dpr = (): number => (typeof devicePixelRatio === 'number' && devicePixelRatio > 0 ? devicePixelRatio : 1);
+
+/** Draws a vertical line across the plot at x (data units), in canvas pixels. */
+function verticalLine(u: uPlot, x: number, color: string, dash: number[], width = 1.5): number {
+  const { ctx, bbox } = u;
+  const px = Math.round(u.valToPos(x, 'x', true)) + 0.5;
+  if (px < bbox.left || px > bbox.left + bbox.width) return px;
+  ctx.save();
+  ctx.strokeStyle = color;
+  ctx.lineWidth = width * dpr();
+  ctx.setLineDash(dash.map((d) => d * dpr()));
+  ctx.beginPath();
+  ctx.moveTo(px, bbox.top);
+  ctx.lineTo(px, bbox.top + bbox.height);
+  ctx.stroke();
+  ctx.restore();
+  return px;
+}
+
+function canvasText(u: uPlot, text: string, x: number, y: number, color: string, align: CanvasTextAlign = 'center', font = LABEL_FONT): void {
+  const { ctx } = u;
+  ctx.save();
+  ctx.font = font.replace(/(\d+)px/, (_, n: string) => `${Number(n) * dpr()}px`);
+  ctx.fillStyle = color;
+  ctx.textAlign = align;
+  ctx.textBaseline = 'top';
+  ctx.fillText(text, x, y);
+  ctx.restore();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Chart 1: acceleration vs wind speed
+
+function accelerationData(series: AccelerationSeries | null): uPlot.AlignedData {
+  if (!series) return [[...WIND_SPEEDS], ...DROP_VOLUMES_UL.map(() => WIND_SPEEDS.map(() => null))];
+  return [series.winds, ...series.curves.map((c) => c.map((a) => (Number.isFinite(a) ? a : null)))];
+}
+
+function createAccelerationChart(target: HTMLElement, width: number, current: () => AccelerationSeries | null): uPlot {
+  const zonesPlugin: uPlot.Plugin = {
+    hooks: {
+      // zone shading under the grid and the curves
+      drawClear: (u) => {
+        const s = current();
+        if (!s) return;
+        const { ctx, bbox } = u;
+        for (const band of s.bands) {
+          const x0 = u.valToPos(band.from, 'x', true);
+          const x1 = u.valToPos(band.to, 'x', true);
+          ctx.fillStyle = ZONE_FILL[band.zone];
+          ctx.fillRect(x0, bbox.top, x1 - x0, bbox.height);
+          const label = ZONE_LABEL[band.zone];
+          if (label && x1 - x0 > 40 * dpr()) canvasText(u, label, 0.5 * (x0 + x1), bbox.top + 6 * dpr(), ZONE_TEXT[band.zone]);
+        }
+      },
+      // the experiment's boundaries, the zero line and each size's simulated boundaries on it
+      draw: (u) => {
+        const s = current();
+        const { ctx, bbox } = u;
+        const y0 = Math.round(u.valToPos(0, 'y', true)) + 0.5;
+        ctx.save();
+        ctx.strokeStyle = 'rgba(240, 246, 252, 0.35)';
+        ctx.lineWidth = dpr();
+        ctx.beginPath();
+        ctx.moveTo(bbox.left, y0);
+        ctx.lineTo(bbox.left + bbox.width, y0);
+        ctx.stroke();
+        ctx.restore();
+        for (const [key, wind] of Object.entries(EXPERIMENT_BOUNDARIES)) {
+          const px = verticalLine(u, wind, 'rgba(240, 246, 252, 0.75)', [6, 5]);
+          canvasText(u, `experiment ${key} ${wind} m/s`, px + 4 * dpr(), bbox.top + bbox.height - 18 * dpr(), 'rgba(240, 246, 252, 0.75)', 'left', FONT);
+        }
+        if (!s) return;
+        s.boundaries.forEach((b, k) => {
+          for (const w of [b.stop, b.climb]) {
+            if (!(w > 0) || !u.series[k + 1].show) continue;
+            const px = u.valToPos(w, 'x', true);
+            if (px > bbox.left + bbox.width) continue;
+            ctx.save();
+            ctx.fillStyle = SIZE_COLORS[k % SIZE_COLORS.length];
+            ctx.strokeStyle = '#0d1117';
+            ctx.lineWidth = 1.5 * dpr();
+            ctx.beginPath();
+            ctx.arc(px, y0, 4.5 * dpr(), 0, 2 * Math.PI);
+            ctx.fill();
+            ctx.stroke();
+            ctx.restore();
+          }
+        });
+      },
+    },
+  };
+  const opts: uPlot.Options = {
+    width,
+    height: 380,
+    plugins: [zonesPlugin],
+    scales: { x: { time: false, range: [0, 20] } },
+    axes: [axis('wind speed over the glass V (m/s)'), axis('drop acceleration (m/s², + = up the glass)', { size: 60 })],
+    series: [
+      { label: 'V (m/s)', value: (_u, v) => (v == null ? '—' : v.toFixed(2)) },
+      ...DROP_VOLUMES_UL.map((v, k) => ({
+        label: `${v} µL`,
+        stroke: SIZE_COLORS[k % SIZE_COLORS.length],
+        width: 2,
+        points: { show: false },
+        value: (_u: uPlot, a: number | null) => (a == null ? '—' : `${a.toFixed(2)} m/s²`),
+      })),
+    ],
+    legend: { live: true },
+    cursor: { drag: { x: false, y: false } },
+  };
+  return new uPlot(opts, accelerationData(current()), target);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Chart 2: critical sliding angle vs volume
+
+const CRITICAL = criticalAngleSeries();
+/** Volume of a hemisphere whose radius is the capillary length (≈ 43 µL): beyond it gravity flattens drops. */
+const CAPILLARY_VOLUME_UL = toMicroliters(hemisphereVolume(CAPILLARY_LENGTH));
+
+function createCriticalAngleChart(target: HTMLElement, width: number): uPlot {
+  const refPlugin: uPlot.Plugin = {
+    hooks: {
+      draw: (u) => {
+        const { ctx, bbox } = u;
+        const y = Math.round(u.valToPos(WINDSHIELD_TILT, 'y', true)) + 0.5;
+        ctx.save();
+        ctx.strokeStyle = 'rgba(240, 246, 252, 0.7)';
+        ctx.lineWidth = 1.5 * dpr();
+        ctx.setLineDash([6 * dpr(), 5 * dpr()]);
+        ctx.beginPath();
+        ctx.moveTo(bbox.left, y);
+        ctx.lineTo(bbox.left + bbox.width, y);
+        ctx.stroke();
+        ctx.restore();
+        canvasText(u, `windshield tilt ${WINDSHIELD_TILT}°: drops above a curve's volume slide`, bbox.left + bbox.width - 8 * dpr(), y - 18 * dpr(), 'rgba(240, 246, 252, 0.8)', 'right', FONT);
+        const px = verticalLine(u, CAPILLARY_VOLUME_UL, 'rgba(240, 246, 252, 0.35)', [2, 4]);
+        canvasText(u, `R = capillary length (${CAPILLARY_VOLUME_UL.toFixed(0)} µL)`, px - 6 * dpr(), bbox.top + 6 * dpr(), MUTED, 'right', FONT);
+      },
+    },
+  };
+  const series: uPlot.Series[] = [{ label: 'V (µL)', value: (_u, v) => (v == null ? '—' : v.toPrecision(3)) }];
+  for (const c of CRITICAL.curves) {
+    const color = GLASS_COLORS[c.preset];
+    const value = (_u: uPlot, a: number | null): string => (a == null ? '—' : `${a.toFixed(1)}°`);
+    series.push({ label: `${c.label} — hemisphere`, stroke: color, width: 2, points: { show: false }, value });
+    series.push({ label: `${c.label} — cap`, stroke: color, width: 1.5, dash: [5, 4], points: { show: false }, value });
+  }
+  const data: uPlot.AlignedData = [CRITICAL.volumes, ...CRITICAL.curves.flatMap((c) => [c.hemisphere, c.cap])];
+  return new uPlot(
+    {
+      width,
+      height: 380,
+      plugins: [refPlugin],
+      scales: { x: { time: false, distr: 3 }, y: { range: [0, 92] } },
+      axes: [
+        axis('drop volume V (µL, log)'),
+        axis('critical sliding angle α_c (°)', { size: 60, values: (_u, ticks) => ticks.map((t) => `${t}°`) }),
+      ],
+      series,
+      legend: { live: true },
+      cursor: { drag: { x: false, y: false } },
+    },
+    data,
+    target,
+  );
+}
+
+// ---------------------------------------------------------------------------------------------
+// Chart 3: raindrop sizes
+
+function sizesData(air: SizeHistogram, impact: SizeHistogram): uPlot.AlignedData {
+  const p = histogramPlotData([air, impact]);
+  return [p.x, p.steps[0], p.curves[0], p.steps[1], p.curves[1]];
+}
+
+function createSizesChart(target: HTMLElement, width: number, data: uPlot.AlignedData): uPlot {
+  const stepped = uPlot.paths.stepped!({ align: 1, ascDesc: true });
+  const density = (_u: uPlot, v: number | null): string => (v == null ? '—' : `${v.toPrecision(3)} /mm`);
+  return new uPlot(
+    {
+      width,
+      height: 380,
+      scales: { x: { time: false, range: [0, 6.2] }, y: { distr: 3 } },
+      axes: [
+        axis('raindrop diameter D (mm)'),
+        axis('probability density (1/mm, log)', { size: 64, values: (_u, ticks) => ticks.map((t) => (t >= 0.01 ? String(t) : t.toExponential(0))) }),
+      ],
+      series: [
+        { label: 'D (mm)', value: (_u, v) => (v == null ? '—' : v.toFixed(2)) },
+        { label: 'sampled sizes in the air', stroke: HIST_COLORS.air, fill: 'rgba(88, 166, 255, 0.18)', width: 1, paths: stepped, points: { show: false }, value: density },
+        { label: 'Marshall–Palmer N(D) (normalised)', stroke: '#e6edf3', width: 2, points: { show: false }, value: density },
+        { label: 'sampled impacts on the glass', stroke: HIST_COLORS.impact, fill: 'rgba(255, 166, 87, 0.14)', width: 1, paths: stepped, points: { show: false }, value: density },
+        { label: 'N(D)·v_n(D) (normalised)', stroke: '#ffd8a8', width: 2, dash: [6, 4], points: { show: false }, value: density },
+      ],
+      legend: { live: true },
+      cursor: { drag: { x: false, y: false } },
+    },
+    data,
+    target,
+  );
+}
+
+// ---------------------------------------------------------------------------------------------
+// The page
+
+interface RangeControl {
+  input: HTMLInputElement;
+  output: HTMLOutputElement;
+  row: HTMLElement;
+}
+
+function rangeControl(label: string, min: number, max: number, step: number, value: number, unit: string, digits: number): RangeControl {
+  const input = el('input');
+  input.type = 'range';
+  input.min = String(min);
+  input.max = String(max);
+  input.step = String(step);
+  input.value = String(value);
+  const output = el('output');
+  const show = (): void => {
+    output.textContent = `${Number(input.value).toFixed(digits)}${unit ? ` ${unit}` : ''}`;
+  };
+  show();
+  input.addEventListener('input', show);
+  const row = el('label', 'control', el('span', 'control-name', label), input, output);
+  return { input, output, row };
+}
+
+function section(title: string, ...body: (Node | string)[]): { root: HTMLElement; chart: HTMLElement; notes: HTMLElement } {
+  const chart = el('div', 'chart');
+  const notes = el('div', 'notes');
+  const root = el('section', 'card', el('h2', '', title), ...body, chart, notes);
+  return { root, chart, notes };
+}
+
+function boundaryTable(boundaries: readonly SizeBoundaries[]): HTMLElement {
+  const head = el('tr', '', el('th', '', 'drop'), el('th', '', 'stops sliding at'), el('th', '', 'starts climbing at'));
+  const rows = boundaries.map((b, k) => {
+    const swatch = el('span', 'swatch');
+    swatch.style.background = SIZE_COLORS[k % SIZE_COLORS.length];
+    const stop = b.stop === 0 ? 'pinned at rest' : `${fmt(b.stop, 2)} m/s`;
+    const climb = Number.isFinite(b.climb) ? `${fmt(b.climb, 2)} m/s` : 'above 40 m/s';
+    return el('tr', '', el('td', '', swatch, `${b.volume} µL`), el('td', '', stop), el('td', '', climb));
+  });
+  const experiment = el(
+    'tr',
+    'experiment',
+    el('td', '', 'experiment (ODS)'),
+    el('td', '', `≈ ${EXPERIMENT_BOUNDARIES.stop} m/s`),
+    el('td', '', `≈ ${EXPERIMENT_BOUNDARIES.climb} m/s`),
+  );
+  return el('table', 'boundaries', el('thead', '', head), el('tbody', '', ...rows, experiment));
+}
+
+function chiSquareLine(name: string, h: SizeHistogram, color: string): HTMLElement {
+  const t = h.test;
+  const pass = t.chi2 < t.critical;
+  const swatch = el('span', 'swatch');
+  swatch.style.background = color;
+  return el(
+    'p',
+    'stat',
+    swatch,
+    `${name}: χ² = ${t.chi2.toFixed(1)} with ${t.dof} degrees of freedom (critical value at p = 0.001: ${t.critical.toFixed(1)}; p = ${t.pValue.toFixed(3)}) — `,
+    el('strong', pass ? 'pass' : 'fail', pass ? 'consistent with the analytic law' : 'rejected'),
+  );
+}
+
+/** Builds the validation page inside `container` and computes every chart. */
+export function mountValidationPage(container: HTMLElement, initial: Partial<ValidationSettings> = {}): ValidationPage {
+  const settings: ValidationSettings = { ...DEFAULT_SETTINGS, ...initial };
+  const page = el('div', 'validation-page');
+
+  // header
+  const back = el('a', 'back', '← back to the demo');
+  back.href = 'index.html';
+  page.append(
+    el(
+      'header',
+      '',
+      el('h1', '', 'Validation: the simulation against the paper and its experiment'),
+      el(
+        'p',
+        'lede',
+        'Every curve below is computed in your browser by the same headless simulation that drives the windshield (src/sim), after Nakata, Kakimoto & Nishita, “Real-Time Animation of Droplets on a Hydrophobic Windshield”. ',
+        back,
+      ),
+    ),
+  );
+
+  // controls
+  const glassSelect = el('select');
+  for (const [name, preset] of Object.entries(GLASS_PRESETS)) {
+    const option = el('option', '', `${preset.label} (θa ${preset.advancingAngle}°, θr ${preset.recedingAngle}°)`);
+    option.value = name;
+    glassSelect.append(option);
+  }
+  glassSelect.value = settings.glass;
+  const delta = rangeControl('boundary layer δ', 0.5, 10, 0.1, settings.boundaryLayerHeight, 'mm', 1);
+  const exponent = rangeControl('profile exponent n', 0.05, 1, 0.01, settings.boundaryLayerExponent, '', 2);
+  const rain = rangeControl('rain rate', 1, 100, 1, settings.rainRate, 'mm/h', 0);
+  const speed = rangeControl('car speed', 0, 200, 5, settings.carSpeed, 'km/h', 0);
+  const status = el('span', 'status');
+  status.setAttribute('role', 'status');
+  const controls = el(
+    'div',
+    'controls',
+    el('fieldset', '', el('legend', '', 'fig. 4 — drop on glass in wind'), el('label', 'control', el('span', 'control-name', 'glass'), glassSelect), delta.row, exponent.row),
+    el('fieldset', '', el('legend', '', 'rain'), rain.row, speed.row, status),
+  );
+  page.append(controls);
+
+  // chart 1
+  const accel = section(
+    '1 · Drop acceleration vs wind speed (paper fig. 4)',
+    el(
+      'p',
+      '',
+      'A drop released at rest on flat glass tilted 45° with the air flowing up the glass; each point is its mean acceleration over the first 0.05 s, measured by the simulation. Gravity ',
+      code('m g sin α'),
+      ' pulls it down, the drag ',
+      code('D = ½ ρa C_D(Re) S V′²'),
+      ' with ',
+      code('V′ = V (y/δ)ⁿ'),
+      ' (y = drop height R) pushes it up, and the hysteresis force ',
+      code('F_ret = k γ 2R (cos θr − cos θa)'),
+      ' pins it (a = 0) while the net drive is below it.',
+    ),
+    el(
+      'p',
+      'legend-note',
+      'Shading: wind speeds where every size slides (blue), stays put (grey) or climbs (green) in the simulation; faint where the sizes disagree. Dots on the zero line: each size’s simulated boundaries (zoneBoundaries, bisection). Dashed: the experiment, Hashimoto et al. 2008 fig. 3 on an ODS monolayer — slide below ≈ 7 m/s, stop ≈ 7–11 m/s, climb above ≈ 11 m/s.',
+    ),
+  );
+  page.append(accel.root);
+
+  // chart 2
+  const crit = section(
+    '2 · Critical sliding angle vs drop volume',
+    el(
+      'p',
+      '',
+      'With no wind, a drop at rest slides once gravity along the glass beats the retention force: ',
+      code('sin α_c = k γ 2R (cos θr − cos θa) / (ρw V g)'),
+      '. Solid: the paper’s hemisphere, ',
+      code('V = ⅔ π R³'),
+      ', so ',
+      code('sin α_c ∝ V^(−2/3)'),
+      ' and the glass enters only through ',
+      code('cos θr − cos θa'),
+      '. Dashed: a spherical cap at the static angle (θa + θr)/2 (the simulation’s “cap” shape), whose wider contact line holds drops on hydrophilic glass much longer.',
+    ),
+  );
+  page.append(crit.root);
+
+  // chart 3
+  const sizes = section(
+    '3 · Raindrop sizes against Marshall–Palmer',
+    el(
+      'p',
+      '',
+      'In the air, ',
+      code('N(D) = N0 e^(−ΛD)'),
+      ' with ',
+      code('Λ = 4.1 R^(−0.21) mm⁻¹'),
+      ', sampled on [0.1, 6] mm by the inverse CDF ',
+      code('D = −ln(e^(−ΛDmin) − u (e^(−ΛDmin) − e^(−ΛDmax))) / Λ'),
+      '. The drops that hit the glass are distributed as ',
+      code('N(D) v_n(D)'),
+      ', ',
+      code('v_n = U sin α + v_t(D) cos α'),
+      ' (Gunn–Kinzer v_t), sampled by accepting an MP draw with probability ',
+      code('v_n(D)/v_n(Dmax)'),
+      ': at speed, large drops are over-represented. 50 000 samples each, 40 bins; Pearson χ² with the sparse tail merged until every expected count is ≥ 5.',
+    ),
+  );
+  page.append(sizes.root);
+  container.append(page);
+
+  // charts
+  const widthOf = (node: HTMLElement): number => Math.max(320, Math.floor(node.clientWidth || container.clientWidth || 800));
+  let accelSeries: AccelerationSeries | null = null;
+  const accelChart = createAccelerationChart(accel.chart, widthOf(accel.chart), () => accelSeries);
+  const critChart = createCriticalAngleChart(crit.chart, widthOf(crit.chart));
+  const computeSizes = (): { air: SizeHistogram; impact: SizeHistogram } => ({
+    air: airSizeHistogram(settings.rainRate),
+    impact: impactSizeHistogram(settings.rainRate, settings.carSpeed),
+  });
+  let hist = computeSizes();
+  const sizesChart = createSizesChart(sizes.chart, widthOf(sizes.chart), sizesData(hist.air, hist.impact));
+  const showSizeStats = (): void => {
+    sizes.notes.replaceChildren(
+      chiSquareLine(`sizes in the air (${settings.rainRate} mm/h)`, hist.air, HIST_COLORS.air),
+      chiSquareLine(`impacts at ${settings.carSpeed} km/h`, hist.impact, HIST_COLORS.impact),
+    );
+  };
+  showSizeStats();
+  crit.notes.replaceChildren(
+    el(
+      'p',
+      'stat',
+      `At 45°, the hemisphere model sheds drops above: ${CRITICAL.curves
+        .map((c) => {
+          const i = c.hemisphere.findIndex((a) => a < WINDSHIELD_TILT);
+          return `${c.label} ${i < 0 ? '> 100' : CRITICAL.volumes[i].toPrecision(2)} µL`;
+        })
+        .join(' · ')}.`,
+    ),
+  );
+
+  // acceleration: one size per macrotask so the page stays responsive; a newer request wins
+  let generation = 0;
+  const computeAcceleration = async (): Promise<void> => {
+    const mine = ++generation;
+    const snapshot = { ...settings };
+    status.textContent = 'simulating…';
+    accel.root.classList.add('busy');
+    const results: ReturnType<typeof accelerationForSize>[] = [];
+    for (const volume of DROP_VOLUMES_UL) {
+      await new Promise((resolve) => setTimeout(resolve, 0));
+      if (mine !== generation) return;
+      results.push(accelerationForSize(snapshot, volume));
+    }
+    accelSeries = assembleAcceleration(WIND_SPEEDS, results);
+    accelChart.setData(accelerationData(accelSeries));
+    accel.notes.replaceChildren(boundaryTable(accelSeries.boundaries));
+    accel.root.classList.remove('busy');
+    status.textContent = '';
+  };
+
+  let pending: Promise<void> = computeAcceleration();
+  const ready = pending;
+
+  const update = (changes: Partial<ValidationSettings>): Promise<void> => {
+    const before = { ...settings };
+    Object.assign(settings, changes);
+    const tasks: Promise<void>[] = [];
+    if (settings.rainRate !== before.rainRate || settings.carSpeed !== before.carSpeed) {
+      hist = computeSizes();
+      sizesChart.setData(sizesData(hist.air, hist.impact));
+      showSizeStats();
+    }
+    if (
+      settings.glass !== before.glass ||
+      settings.boundaryLayerHeight !== before.boundaryLayerHeight ||
+      settings.boundaryLayerExponent !== before.boundaryLayerExponent
+    ) {
+      pending = computeAcceleration();
+      tasks.push(pending);
+    }
+    return Promise.all(tasks).then(() => undefined);
+  };
+
+  // controls → settings, debounced while a slider is dragged
+  let timer: ReturnType<typeof setTimeout> | undefined;
+  const schedule = (changes: () => Partial<ValidationSettings>): void => {
+    clearTimeout(timer);
+    timer = setTimeout(() => void update(changes()), 120);
+  };
+  glassSelect.addEventListener('change', () => void update({ glass: glassSelect.value as GlassPresetName }));
+  delta.input.addEventListener('input', () => schedule(() => ({ boundaryLayerHeight: Number(delta.input.value) })));
+  exponent.input.addEventListener('input', () => schedule(() => ({ boundaryLayerExponent: Number(exponent.input.value) })));
+  rain.input.addEventListener('input', () => schedule(() => ({ rainRate: Number(rain.input.value) })));
+  speed.input.addEventListener('input', () => schedule(() => ({ carSpeed: Number(speed.input.value) })));
+
+  // charts follow their card's width
+  const charts: [uPlot, HTMLElement][] = [
+    [accelChart, accel.chart],
+    [critChart, crit.chart],
+    [sizesChart, sizes.chart],
+  ];
+  const observer = typeof ResizeObserver === 'function'
+    ? new ResizeObserver(() => {
+        for (const [chart, node] of charts) {
+          const width = widthOf(node);
+          if (Math.abs(width - chart.width) > 1) chart.setSize({ width, height: chart.height });
+        }
+      })
+    : null;
+  for (const [, node] of charts) observer?.observe(node);
+
+  return {
+    ready,
+    charts: { acceleration: accelChart, criticalAngle: critChart, sizes: sizesChart },
+    settings,
+    update,
+    destroy: () => {
+      generation++;
+      clearTimeout(timer);
+      observer?.disconnect();
+      for (const [chart] of charts) chart.destroy();
+      page.remove();
+    },
+  };
+}
+
+const root = typeof document !== 'undefined' ? document.getElementById('validation-root') : null;
+if (root) mountValidationPage(root);
