@@ -49,6 +49,14 @@ const GLASS_COLORS: Record<GlassPresetName, string> = {
   ods: '#f8961e',
   superhydrophobic: '#f94f6d',
 };
+/** Short names for legends (GLASS_PRESETS' labels are long). */
+const GLASS_SHORT: Record<GlassPresetName, string> = {
+  untreated: 'untreated glass',
+  silicone: 'silicone',
+  fas: 'FAS',
+  ods: 'ODS (experiment)',
+  superhydrophobic: 'superhydrophobic',
+};
 const ZONE_FILL: Record<ZoneBand['zone'], string> = {
   slide: 'rgba(56, 139, 253, 0.16)',
   stop: 'rgba(139, 148, 158, 0.16)',
@@ -125,7 +133,28 @@ function accelerationData(series: AccelerationSeries | null): uPlot.AlignedData 
   return [series.winds, ...series.curves.map((c) => c.map((a) => (Number.isFinite(a) ? a : null)))];
 }
 
+/** Thin diagonal lines: the wind speeds where the sizes are in different zones. */
+function hatchPattern(ctx: CanvasRenderingContext2D): CanvasPattern | string {
+  const size = Math.round(8 * dpr());
+  const tile = document.createElement('canvas');
+  tile.width = tile.height = size;
+  const t = tile.getContext('2d');
+  if (!t) return ZONE_FILL.mixed;
+  t.strokeStyle = 'rgba(139, 148, 158, 0.22)';
+  t.lineWidth = dpr();
+  t.beginPath();
+  t.moveTo(0, size);
+  t.lineTo(size, 0);
+  t.moveTo(-size / 2, size / 2);
+  t.lineTo(size / 2, -size / 2);
+  t.moveTo(size / 2, size * 1.5);
+  t.lineTo(size * 1.5, size / 2);
+  t.stroke();
+  return ctx.createPattern(tile, 'repeat') ?? ZONE_FILL.mixed;
+}
+
 function createAccelerationChart(target: HTMLElement, width: number, current: () => AccelerationSeries | null): uPlot {
+  let hatch: CanvasPattern | string | undefined;
   const zonesPlugin: uPlot.Plugin = {
     hooks: {
       // zone shading under the grid and the curves
@@ -136,7 +165,7 @@ function createAccelerationChart(target: HTMLElement, width: number, current: ()
         for (const band of s.bands) {
           const x0 = u.valToPos(band.from, 'x', true);
           const x1 = u.valToPos(band.to, 'x', true);
-          ctx.fillStyle = ZONE_FILL[band.zone];
+          ctx.fillStyle = band.zone === 'mixed' ? (hatch ??= hatchPattern(ctx)) : ZONE_FILL[band.zone];
           ctx.fillRect(x0, bbox.top, x1 - x0, bbox.height);
           const label = ZONE_LABEL[band.zone];
           if (label && x1 - x0 > 40 * dpr()) canvasText(u, label, 0.5 * (x0 + x1), bbox.top + 6 * dpr(), ZONE_TEXT[band.zone]);
@@ -230,13 +259,15 @@ function createCriticalAngleChart(target: HTMLElement, width: number): uPlot {
     },
   };
   const series: uPlot.Series[] = [{ label: 'V (µL)', value: (_u, v) => (v == null ? '—' : v.toPrecision(3)) }];
+  const value = (_u: uPlot, a: number | null): string => (a == null ? '—' : `${a.toFixed(1)}°`);
+  // hemispheres first, then caps: the legend reads as two rows
   for (const c of CRITICAL.curves) {
-    const color = GLASS_COLORS[c.preset];
-    const value = (_u: uPlot, a: number | null): string => (a == null ? '—' : `${a.toFixed(1)}°`);
-    series.push({ label: `${c.label} — hemisphere`, stroke: color, width: 2, points: { show: false }, value });
-    series.push({ label: `${c.label} — cap`, stroke: color, width: 1.5, dash: [5, 4], points: { show: false }, value });
+    series.push({ label: `${GLASS_SHORT[c.preset]} — hemisphere`, stroke: GLASS_COLORS[c.preset], width: 2, points: { show: false }, value });
   }
-  const data: uPlot.AlignedData = [CRITICAL.volumes, ...CRITICAL.curves.flatMap((c) => [c.hemisphere, c.cap])];
+  for (const c of CRITICAL.curves) {
+    series.push({ label: `${GLASS_SHORT[c.preset]} — cap`, stroke: GLASS_COLORS[c.preset], width: 1.5, dash: [5, 4], points: { show: false }, value });
+  }
+  const data: uPlot.AlignedData = [CRITICAL.volumes, ...CRITICAL.curves.map((c) => c.hemisphere), ...CRITICAL.curves.map((c) => c.cap)];
   return new uPlot(
     {
       width,
@@ -244,8 +275,8 @@ function createCriticalAngleChart(target: HTMLElement, width: number): uPlot {
       plugins: [refPlugin],
       scales: { x: { time: false, distr: 3 }, y: { range: [0, 92] } },
       axes: [
-        axis('drop volume V (µL, log)'),
-        axis('critical sliding angle α_c (°)', { size: 60, values: (_u, ticks) => ticks.map((t) => `${t}°`) }),
+        axis('drop volume V (µL, log)', { splits: () => [1, 2, 5, 10, 20, 50, 100], filter: (_u, splits) => splits, values: (_u, ticks) => ticks.map((t) => (t == null ? '' : String(t))) }),
+        axis('critical sliding angle α_c (°)', { size: 60, values: (_u, ticks) => ticks.map((t) => (t == null ? '' : `${t}°`)) }),
       ],
       series,
       legend: { live: true },
@@ -258,6 +289,13 @@ function createCriticalAngleChart(target: HTMLElement, width: number): uPlot {
 
 // ---------------------------------------------------------------------------------------------
 // Chart 3: raindrop sizes
+
+/** Powers of ten within [min, max]: one grid line per decade on a log axis. */
+function decades(min: number, max: number): number[] {
+  const out: number[] = [];
+  for (let e = Math.ceil(Math.log10(min) - 1e-9); e <= Math.floor(Math.log10(max) + 1e-9); e++) out.push(10 ** e);
+  return out;
+}
 
 function sizesData(air: SizeHistogram, impact: SizeHistogram): uPlot.AlignedData {
   const p = histogramPlotData([air, impact]);
@@ -274,14 +312,14 @@ function createSizesChart(target: HTMLElement, width: number, data: uPlot.Aligne
       scales: { x: { time: false, range: [0, 6.2] }, y: { distr: 3 } },
       axes: [
         axis('raindrop diameter D (mm)'),
-        axis('probability density (1/mm, log)', { size: 64, values: (_u, ticks) => ticks.map((t) => (t >= 0.01 ? String(t) : t.toExponential(0))) }),
+        axis('probability density (1/mm, log)', { size: 64, splits: (_u, _i, min, max) => decades(min, max), values: (_u, ticks) => ticks.map((t) => (t == null ? '' : t >= 0.01 ? String(t) : t.toExponential(0))) }),
       ],
       series: [
         { label: 'D (mm)', value: (_u, v) => (v == null ? '—' : v.toFixed(2)) },
-        { label: 'sampled sizes in the air', stroke: HIST_COLORS.air, fill: 'rgba(88, 166, 255, 0.18)', width: 1, paths: stepped, points: { show: false }, value: density },
-        { label: 'Marshall–Palmer N(D) (normalised)', stroke: '#e6edf3', width: 2, points: { show: false }, value: density },
-        { label: 'sampled impacts on the glass', stroke: HIST_COLORS.impact, fill: 'rgba(255, 166, 87, 0.14)', width: 1, paths: stepped, points: { show: false }, value: density },
-        { label: 'N(D)·v_n(D) (normalised)', stroke: '#ffd8a8', width: 2, dash: [6, 4], points: { show: false }, value: density },
+        { label: 'sampled sizes in the air', stroke: HIST_COLORS.air, fill: 'rgba(88, 166, 255, 0.22)', width: 1.5, paths: stepped, points: { show: false }, value: density },
+        { label: 'Marshall–Palmer N(D)', stroke: '#e6edf3', width: 2, points: { show: false }, value: density },
+        { label: 'sampled impacts on the glass', stroke: HIST_COLORS.impact, width: 1.5, paths: stepped, points: { show: false }, value: density },
+        { label: 'N(D)·v_n(D)', stroke: '#ffd8a8', width: 2, dash: [7, 5], points: { show: false }, value: density },
       ],
       legend: { live: true },
       cursor: { drag: { x: false, y: false } },
@@ -298,6 +336,8 @@ interface RangeControl {
   input: HTMLInputElement;
   output: HTMLOutputElement;
   row: HTMLElement;
+  /** Moves the slider to a value set in code. */
+  set(value: number): void;
 }
 
 function rangeControl(label: string, min: number, max: number, step: number, value: number, unit: string, digits: number): RangeControl {
@@ -314,14 +354,26 @@ function rangeControl(label: string, min: number, max: number, step: number, val
   show();
   input.addEventListener('input', show);
   const row = el('label', 'control', el('span', 'control-name', label), input, output);
-  return { input, output, row };
+  const set = (v: number): void => {
+    input.value = String(v);
+    show();
+  };
+  return { input, output, row, set };
 }
 
-function section(title: string, ...body: (Node | string)[]): { root: HTMLElement; chart: HTMLElement; notes: HTMLElement } {
+/** A chart card: title, explanation and controls, then the figure (chart, caption, results). */
+function section(
+  title: string,
+  body: (Node | string)[],
+  caption?: string,
+): { root: HTMLElement; figure: HTMLElement; chart: HTMLElement; notes: HTMLElement } {
   const chart = el('div', 'chart');
   const notes = el('div', 'notes');
-  const root = el('section', 'card', el('h2', '', title), ...body, chart, notes);
-  return { root, chart, notes };
+  const figure = el('figure', '', chart);
+  if (caption) figure.append(el('figcaption', '', caption));
+  figure.append(notes);
+  const root = el('section', 'card', el('h2', '', title), ...body, figure);
+  return { root, figure, chart, notes };
 }
 
 function boundaryTable(boundaries: readonly SizeBoundaries[]): HTMLElement {
@@ -352,7 +404,7 @@ function chiSquareLine(name: string, h: SizeHistogram, color: string): HTMLEleme
     'p',
     'stat',
     swatch,
-    `${name}: χ² = ${t.chi2.toFixed(1)} with ${t.dof} degrees of freedom (critical value at p = 0.001: ${t.critical.toFixed(1)}; p = ${t.pValue.toFixed(3)}) — `,
+    `${name}: χ² = ${t.chi2.toFixed(1)}, ${t.dof} degrees of freedom, critical value ${t.critical.toFixed(1)} at p = 0.001; p = ${t.pValue.toFixed(2)} — `,
     el('strong', pass ? 'pass' : 'fail', pass ? 'consistent with the analytic law' : 'rejected'),
   );
 }
@@ -379,32 +431,35 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
     ),
   );
 
-  // controls
+  // controls, each in the card of the chart it changes
   const glassSelect = el('select');
   for (const [name, preset] of Object.entries(GLASS_PRESETS)) {
-    const option = el('option', '', `${preset.label} (θa ${preset.advancingAngle}°, θr ${preset.recedingAngle}°)`);
+    const option = el('option', '', `${preset.label} · ${preset.advancingAngle}°/${preset.recedingAngle}°`);
     option.value = name;
     glassSelect.append(option);
   }
   glassSelect.value = settings.glass;
+  glassSelect.title = 'advancing / receding contact angle θa/θr';
   const delta = rangeControl('boundary layer δ', 0.5, 10, 0.1, settings.boundaryLayerHeight, 'mm', 1);
   const exponent = rangeControl('profile exponent n', 0.05, 1, 0.01, settings.boundaryLayerExponent, '', 2);
   const rain = rangeControl('rain rate', 1, 100, 1, settings.rainRate, 'mm/h', 0);
   const speed = rangeControl('car speed', 0, 200, 5, settings.carSpeed, 'km/h', 0);
   const status = el('span', 'status');
   status.setAttribute('role', 'status');
-  const controls = el(
-    'div',
-    'controls',
-    el('fieldset', '', el('legend', '', 'fig. 4 — drop on glass in wind'), el('label', 'control', el('span', 'control-name', 'glass'), glassSelect), delta.row, exponent.row),
-    el('fieldset', '', el('legend', '', 'rain'), rain.row, speed.row, status),
-  );
-  page.append(controls);
+  const accelControls = el('div', 'controls', el('label', 'control', el('span', 'control-name', 'glass θa/θr'), glassSelect), delta.row, exponent.row, status);
+  const rainControls = el('div', 'controls', rain.row, speed.row);
+  const syncControls = (): void => {
+    glassSelect.value = settings.glass;
+    delta.set(settings.boundaryLayerHeight);
+    exponent.set(settings.boundaryLayerExponent);
+    rain.set(settings.rainRate);
+    speed.set(settings.carSpeed);
+  };
 
   // chart 1
   const accel = section(
     '1 · Drop acceleration vs wind speed (paper fig. 4)',
-    el(
+    [el(
       'p',
       '',
       'A drop released at rest on flat glass tilted 45° with the air flowing up the glass; each point is its mean acceleration over the first 0.05 s, measured by the simulation. Gravity ',
@@ -417,18 +472,15 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
       code('F_ret = k γ 2R (cos θr − cos θa)'),
       ' pins it (a = 0) while the net drive is below it.',
     ),
-    el(
-      'p',
-      'legend-note',
-      'Shading: wind speeds where every size slides (blue), stays put (grey) or climbs (green) in the simulation; faint where the sizes disagree. Dots on the zero line: each size’s simulated boundaries (zoneBoundaries, bisection). Dashed: the experiment, Hashimoto et al. 2008 fig. 3 on an ODS monolayer — slide below ≈ 7 m/s, stop ≈ 7–11 m/s, climb above ≈ 11 m/s.',
-    ),
+    accelControls],
+    'Shading: wind speeds where every size slides (blue), stays put (grey) or climbs (green) in the simulation; hatched where the sizes disagree. Dots on the zero line: each size’s simulated boundaries (zoneBoundaries, bisection). Dashed: the experiment, Hashimoto et al. 2008 fig. 3 on an ODS monolayer — slide below ≈ 7 m/s, stop ≈ 7–11 m/s, climb above ≈ 11 m/s.',
   );
   page.append(accel.root);
 
   // chart 2
   const crit = section(
     '2 · Critical sliding angle vs drop volume',
-    el(
+    [el(
       'p',
       '',
       'With no wind, a drop at rest slides once gravity along the glass beats the retention force: ',
@@ -440,14 +492,15 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
       ' and the glass enters only through ',
       code('cos θr − cos θa'),
       '. Dashed: a spherical cap at the static angle (θa + θr)/2 (the simulation’s “cap” shape), whose wider contact line holds drops on hydrophilic glass much longer.',
-    ),
+    )],
+    'Dashed horizontal: the paper’s 45° windshield — a drop larger than where a curve crosses it slides off with no wind. Dotted vertical: the hemisphere whose radius is the capillary length; beyond it gravity flattens real drops and both shapes are approximations.',
   );
   page.append(crit.root);
 
   // chart 3
   const sizes = section(
     '3 · Raindrop sizes against Marshall–Palmer',
-    el(
+    [el(
       'p',
       '',
       'In the air, ',
@@ -462,8 +515,9 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
       code('v_n = U sin α + v_t(D) cos α'),
       ' (Gunn–Kinzer v_t), sampled by accepting an MP draw with probability ',
       code('v_n(D)/v_n(Dmax)'),
-      ': at speed, large drops are over-represented. 50 000 samples each, 40 bins; Pearson χ² with the sparse tail merged until every expected count is ≥ 5.',
+      '. Parked, large (fast-falling) drops are over-represented; at speed U sin α dominates v_n and the impacts follow N(D) closely. 50 000 samples each, 40 bins; Pearson χ² with the sparse tail merged until every expected count is ≥ 5.',
     ),
+    rainControls],
   );
   page.append(sizes.root);
   container.append(page);
@@ -493,7 +547,7 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
       `At 45°, the hemisphere model sheds drops above: ${CRITICAL.curves
         .map((c) => {
           const i = c.hemisphere.findIndex((a) => a < WINDSHIELD_TILT);
-          return `${c.label} ${i < 0 ? '> 100' : CRITICAL.volumes[i].toPrecision(2)} µL`;
+          return `${GLASS_SHORT[c.preset]} ${i < 0 ? '> 100' : CRITICAL.volumes[i].toPrecision(2)} µL`;
         })
         .join(' · ')}.`,
     ),
@@ -525,6 +579,7 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
   const update = (changes: Partial<ValidationSettings>): Promise<void> => {
     const before = { ...settings };
     Object.assign(settings, changes);
+    syncControls();
     const tasks: Promise<void>[] = [];
     if (settings.rainRate !== before.rainRate || settings.carSpeed !== before.carSpeed) {
       hist = computeSizes();
