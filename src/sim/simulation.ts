@@ -107,7 +107,7 @@ export class Simulation {
   maxRadius = 0;
 
   private readonly current: SimParams;
-  private readonly rng: Random;
+  private readonly rng!: Random;
   private readonly grid: DropGrid;
   private readonly dragTable = new DragTable();
   private readonly dead: Uint8Array;
@@ -137,11 +137,7 @@ export class Simulation {
     this.grid = new DropGrid(capacity);
     this.dead = new Uint8Array(capacity);
     this.current = defaultParams();
-    // Apply the caller's values one by one so a bad one is reported and the default kept.
-    for (const name of Object.keys(params)) {
-      const r = this.trySet(this.current, name, (params as Record<string, unknown>)[name]);
-      if (!r.ok) this.warn(`${r.message}; keeping ${JSON.stringify(this.current[name as ParamName])}`);
-    }
+    this.applyBatch(params);
     this.rng = new Random(this.current.seed);
     this.derive();
     this.wiper.reset();
@@ -170,10 +166,45 @@ export class Simulation {
     return r;
   }
 
-  /** Sets several parameters; each is validated on its own, and the results are returned by name. */
+  /**
+   * Sets several parameters at once. Each value is checked on its own, then the cross rules
+   * (θ_r ≤ θ_a, Dmin < Dmax, curvature) on the whole result, so `{ advancingAngle: 40,
+   * recedingAngle: 8 }` works in any key order. If the cross rules fail, none of the batch is
+   * applied. Results by name.
+   */
   setParams(values: Partial<SimParams> | Record<string, unknown>): Record<string, SetResult> {
+    const out = this.applyBatch(values);
+    return out;
+  }
+
+  private applyBatch(values: Partial<SimParams> | Record<string, unknown>): Record<string, SetResult> {
     const out: Record<string, SetResult> = {};
-    for (const name of Object.keys(values)) out[name] = this.set(name, (values as Record<string, unknown>)[name]);
+    const candidate = { ...this.current } as unknown as Record<string, unknown>;
+    const accepted: string[] = [];
+    for (const name of Object.keys(values)) {
+      const value = (values as Record<string, unknown>)[name];
+      const r = validateParam(name, value);
+      out[name] = r;
+      if (!r.ok) {
+        this.warn(`${r.message}; keeping ${JSON.stringify(candidate[name])}`);
+        continue;
+      }
+      candidate[name] = value;
+      accepted.push(name);
+    }
+    if (accepted.length === 0) return out;
+    const cross = validateParams(candidate as unknown as SimParams);
+    if (!cross.ok) {
+      this.warn(`${cross.message}; keeping ${accepted.map((n) => `${n} = ${JSON.stringify((this.current as unknown as Record<string, unknown>)[n])}`).join(', ')}`);
+      for (const name of accepted) out[name] = cross;
+      return out;
+    }
+    const reseed = accepted.includes('seed') && candidate.seed !== this.current.seed;
+    Object.assign(this.current, candidate);
+    if (this.rng) {
+      if (reseed) this.rng.reseed(this.current.seed);
+      this.derive();
+    }
     return out;
   }
 

@@ -132,6 +132,26 @@ describe('robustness', () => {
     expect(sim.pool.count).toBe(2);
   });
 
+  it('cross rules are checked on the whole batch, so the key order does not matter', () => {
+    const warnings: string[] = [];
+    const onWarning = (m: string) => warnings.push(m);
+    const a = createSimulation({ advancingAngle: 40, recedingAngle: 8 }, { onWarning });
+    expect([a.params.advancingAngle, a.params.recedingAngle]).toEqual([40, 8]);
+    const b = createSimulation({ recedingAngle: 148, advancingAngle: 155 }, { onWarning });
+    expect([b.params.advancingAngle, b.params.recedingAngle]).toEqual([155, 148]);
+    expect(warnings).toHaveLength(0);
+    const r = b.setParams({ advancingAngle: 30, recedingAngle: 12 });
+    expect(r.advancingAngle.ok && r.recedingAngle.ok).toBe(true);
+    expect([b.params.advancingAngle, b.params.recedingAngle]).toEqual([30, 12]);
+    // a batch that breaks a cross rule is rejected whole, with one message
+    const bad = b.setParams({ advancingAngle: 50, recedingAngle: 70, rainRate: 5 });
+    expect(bad.advancingAngle.ok).toBe(false);
+    expect(bad.rainRate.ok).toBe(false);
+    expect([b.params.advancingAngle, b.params.recedingAngle, b.params.rainRate]).toEqual([30, 12, 0]);
+    expect(warnings).toHaveLength(1);
+    expect(warnings[0]).toMatch(/recedingAngle \(70°\) must not exceed advancingAngle \(50°\)/);
+  });
+
   it('invalid constructor parameters fall back to their defaults with a warning', () => {
     const warnings: string[] = [];
     const sim = createSimulation({ rainRate: -5, tilt: 30 } as Partial<SimParams>, { onWarning: (m) => warnings.push(m) });
