@@ -1,8 +1,8 @@
 /**
  * Simulation benchmark: `npm run bench:sim`. For 1k, 10k and 100k active drops with merging and
  * wind on, prints one JSON line per case: drops on the glass, how many of them moved, wall ms per
- * step (median of many steps), ns per drop, and bytes allocated per step (heap growth over a long
- * run of steps after a forced GC).
+ * step (median of many steps), ns per drop, and bytes allocated per step (median and minimum of
+ * five runs of heap growth after a forced GC).
  */
 import { createSimulation, type Simulation } from '../../src/sim';
 
@@ -56,12 +56,17 @@ function bench(target: number, scenario: 'typical' | 'allMoving'): void {
     drops += sim.pool.count;
     for (let i = 0; i < sim.pool.count; i++) moving += sim.pool.pinned[i] === 0 ? 1 : 0;
   }
-  // allocation: many steps with nothing else running
-  const allocSteps = typical ? (target >= 100_000 ? 300 : 3000) : 30;
-  gc?.();
-  const heap0 = process.memoryUsage().heapUsed;
-  for (let k = 0; k < allocSteps; k++) sim.step();
-  const heap1 = process.memoryUsage().heapUsed;
+  // allocation: heap growth over runs of steps after a forced GC; the median of 5 runs (a run
+  // that happens to include optimising-compiler work or a deoptimisation shows up as an outlier)
+  const allocSteps = typical ? (target >= 100_000 ? 100 : 1000) : 10;
+  const perStep: number[] = [];
+  for (let rep = 0; rep < 5; rep++) {
+    gc?.();
+    const heap0 = process.memoryUsage().heapUsed;
+    for (let k = 0; k < allocSteps; k++) sim.step();
+    perStep.push((process.memoryUsage().heapUsed - heap0) / allocSteps);
+  }
+  perStep.sort((a, b) => a - b);
   const sorted = Array.from(times).sort((a, b) => a - b);
   const median = sorted[Math.floor(samples / 2)];
   const meanDrops = drops / samples;
@@ -73,7 +78,8 @@ function bench(target: number, scenario: 'typical' | 'allMoving'): void {
       msPerStep: +median.toFixed(3),
       p90msPerStep: +sorted[Math.floor(samples * 0.9)].toFixed(3),
       nsPerDrop: +((median * 1e6) / meanDrops).toFixed(1),
-      bytesPerStep: +Math.max(0, (heap1 - heap0) / allocSteps).toFixed(1),
+      bytesPerStep: +Math.max(0, perStep[2]).toFixed(1),
+      bytesPerStepMin: +Math.max(0, perStep[0]).toFixed(1),
       mergesPerStep: +(sim.budget.mergedCount / (sim.steps)).toFixed(2),
     }),
   );
