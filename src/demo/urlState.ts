@@ -1,0 +1,95 @@
+/**
+ * The scene in the query string: only what differs from the base scene, so a link is short and
+ * reopens the scene as it was. Keys are the parameter names of PARAM_SPECS, the look settings,
+ * `split`, `bg` (road, webcam, or a video/picture URL) and, on input only, `preset`.
+ */
+import { PARAM_NAMES, PARAM_SPECS, type ParamName, type SimParams } from '../sim';
+import { defaultWindshieldSettings, type WindshieldSettings } from '../render';
+import { LOOK_SETTINGS, type LookSetting } from '../widget/player';
+import { SCENE_PRESETS, baseSceneParams, type ScenePresetName } from '../widget/presets';
+import type { BackgroundSpec } from '../background';
+
+export interface SceneState {
+  params: Partial<SimParams>;
+  look: Partial<WindshieldSettings>;
+  split?: boolean;
+  /** A background URL ('webcam' for the camera); absent for the road. */
+  background?: string;
+  preset?: ScenePresetName;
+}
+
+const BOOLEAN_LOOK = new Set<string>(['mist', 'specular']);
+
+/** Reads the query string; every value that cannot be read is reported through `warn` and left out. */
+export function readSceneState(search: string, warn: (message: string) => void): SceneState {
+  const query = new URLSearchParams(search);
+  const state: SceneState = { params: {}, look: {} };
+  const params = state.params as Record<string, unknown>;
+  const look = state.look as Record<string, unknown>;
+  for (const [key, raw] of query) {
+    const value = raw.trim();
+    if ((PARAM_NAMES as string[]).includes(key)) {
+      const spec = PARAM_SPECS[key as ParamName];
+      if (spec.kind === 'number') {
+        const number = value === '' ? NaN : Number(value);
+        if (!Number.isFinite(number)) warn(`Link: ${key}=${JSON.stringify(raw)} is not a number; ignored.`);
+        else params[key] = number;
+      } else params[key] = value; // checked by the simulation
+    } else if ((LOOK_SETTINGS as readonly string[]).includes(key)) {
+      if (BOOLEAN_LOOK.has(key)) {
+        const flag = readFlag(value);
+        if (flag === null) warn(`Link: ${key}=${JSON.stringify(raw)} is not true or false; ignored.`);
+        else look[key] = flag;
+      } else if (key === 'debugView') look[key] = value;
+      else {
+        const number = value === '' ? NaN : Number(value);
+        if (!Number.isFinite(number)) warn(`Link: ${key}=${JSON.stringify(raw)} is not a number; ignored.`);
+        else look[key] = number;
+      }
+    } else if (key === 'split') {
+      const flag = readFlag(value);
+      if (flag === null) warn(`Link: split=${JSON.stringify(raw)} is not true or false; ignored.`);
+      else state.split = flag;
+    } else if (key === 'bg') {
+      state.background = value;
+    } else if (key === 'preset') {
+      if (Object.prototype.hasOwnProperty.call(SCENE_PRESETS, value)) state.preset = value as ScenePresetName;
+      else warn(`Link: preset=${JSON.stringify(raw)} is not one of ${Object.keys(SCENE_PRESETS).join(', ')}; ignored.`);
+    } else {
+      warn(`Link: unknown setting "${key}"; ignored.`);
+    }
+  }
+  return state;
+}
+
+function readFlag(value: string): boolean | null {
+  if (value === '1' || value === 'true' || value === '') return true;
+  if (value === '0' || value === 'false') return false;
+  return null;
+}
+
+/** The query string (with its '?', or '' for the base scene) of the scene in force. */
+export function writeSceneState(
+  params: Readonly<SimParams>,
+  look: Readonly<WindshieldSettings>,
+  split: boolean,
+  background: BackgroundSpec,
+): string {
+  const base = baseSceneParams();
+  const baseLook = defaultWindshieldSettings();
+  const query = new URLSearchParams();
+  for (const name of PARAM_NAMES) {
+    if (params[name] !== base[name]) query.set(name, String(params[name]));
+  }
+  for (const name of LOOK_SETTINGS as readonly LookSetting[]) {
+    if (look[name] !== baseLook[name]) query.set(name, String(look[name]));
+  }
+  if (split) query.set('split', '1');
+  // files cannot travel in a link; addresses and the camera can
+  if (background.kind === 'webcam') query.set('bg', 'webcam');
+  else if ((background.kind === 'video' || background.kind === 'image') && background.url !== undefined && background.file === undefined) {
+    query.set('bg', background.url);
+  }
+  const text = query.toString();
+  return text === '' ? '' : `?${text}`;
+}

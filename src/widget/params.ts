@@ -1,0 +1,77 @@
+/**
+ * Parameter helpers shared by the demo and the widget: the glass presets as parameter sets, and a
+ * way to apply several values at once whatever order the cross rules (θ_r ≤ θ_a, D_min < D_max)
+ * would demand one at a time.
+ */
+import { GLASS_PRESETS, type GlassPresetName, type SetResult, type SimParams, type Simulation } from '../sim';
+
+/** The glass parameters a preset sets. Hydrophilic (untreated) glass needs the spherical-cap shape. */
+export function glassParams(name: GlassPresetName): Pick<SimParams, 'advancingAngle' | 'recedingAngle' | 'dropShape'> {
+  const preset = GLASS_PRESETS[name];
+  return {
+    advancingAngle: preset.advancingAngle,
+    recedingAngle: preset.recedingAngle,
+    // drops spread flat and wide on hydrophilic glass; the paper's hemisphere is for repellent coatings
+    dropShape: preset.advancingAngle < 90 ? 'cap' : 'hemisphere',
+  };
+}
+
+/** The preset whose angles the parameters hold, or null for custom angles. */
+export function glassPresetOf(params: Readonly<SimParams>): GlassPresetName | null {
+  for (const name of Object.keys(GLASS_PRESETS) as GlassPresetName[]) {
+    const preset = GLASS_PRESETS[name];
+    if (preset.advancingAngle === params.advancingAngle && preset.recedingAngle === params.recedingAngle) return name;
+  }
+  return null;
+}
+
+/** A short label of a glass: the preset's name and its angles, e.g. "FAS coating · θa 115° / θr 95°". */
+export function glassLabel(params: Readonly<SimParams>): string {
+  const preset = glassPresetOf(params);
+  const angles = `θa ${params.advancingAngle}° / θr ${params.recedingAngle}°`;
+  return preset === null ? `custom glass · ${angles}` : `${GLASS_LABELS[preset]} · ${angles}`;
+}
+
+/** Short user-facing names of the presets (GUI option labels). */
+export const GLASS_LABELS: Readonly<Record<GlassPresetName, string>> = {
+  untreated: 'untreated glass',
+  silicone: 'silicone repellent',
+  fas: 'FAS coating',
+  ods: 'ODS monolayer',
+  superhydrophobic: 'superhydrophobic',
+};
+
+/**
+ * Sets several parameters on `sim`. A value a cross rule rejects only because of the order (e.g.
+ * lowering θ_a below the old θ_r before θ_r) is retried after the others; only the values still
+ * rejected at the end are reported, through `sim`'s onWarning as usual. While retrying, `quiet` is
+ * called with true so the owner of onWarning can hold intermediate warnings back.
+ */
+export function applyParams(
+  sim: Simulation,
+  values: Partial<SimParams> | Record<string, unknown>,
+  quiet: (on: boolean) => void = () => {},
+): Record<string, SetResult> {
+  const results: Record<string, SetResult> = {};
+  let pending = Object.keys(values);
+  quiet(true);
+  try {
+    for (let pass = 0; pass < 3 && pending.length > 0; pass++) {
+      const rejected: string[] = [];
+      for (const name of pending) {
+        const r = sim.set(name, (values as Record<string, unknown>)[name]);
+        results[name] = r;
+        if (!r.ok) rejected.push(name);
+      }
+      if (rejected.length === pending.length) break; // no progress
+      pending = rejected;
+    }
+  } finally {
+    quiet(false);
+  }
+  // report what is still rejected, once each
+  for (const name of Object.keys(results)) {
+    if (!results[name].ok) results[name] = sim.set(name, (values as Record<string, unknown>)[name]);
+  }
+  return results;
+}

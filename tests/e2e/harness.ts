@@ -1,0 +1,49 @@
+// End-to-end harness: builds the site once, serves it with `vite preview` and opens headless
+// Chromium (Debian's, SwiftShader WebGL2) through playwright-core. Never downloads a browser.
+import { resolve } from 'node:path';
+import { build, preview, type PreviewServer } from 'vite';
+import { chromium, type Browser, type ConsoleMessage, type Page } from 'playwright-core';
+
+const root = resolve(import.meta.dirname, '../..');
+
+export interface Site {
+  browser: Browser;
+  base: string;
+  close(): Promise<void>;
+}
+
+/** Builds dist/ (unless `skipBuild`), starts the preview server and the browser. */
+export async function openSite(options: { skipBuild?: boolean } = {}): Promise<Site> {
+  if (!options.skipBuild) await build({ root, configFile: resolve(root, 'vite.config.ts'), logLevel: 'warn' });
+  const server: PreviewServer = await preview({
+    root,
+    configFile: resolve(root, 'vite.config.ts'),
+    preview: { port: 4180, strictPort: false, host: '127.0.0.1' },
+    logLevel: 'warn',
+  });
+  const base = server.resolvedUrls?.local[0] ?? 'http://127.0.0.1:4180/';
+  const browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
+    args: ['--no-sandbox', '--disable-background-networking', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--autoplay-policy=no-user-gesture-required'],
+  });
+  return {
+    browser,
+    base,
+    async close() {
+      await browser.close();
+      await new Promise<void>((done) => server.httpServer.close(() => done()));
+    },
+  };
+}
+
+/** A page that records console errors, page errors and CSP violations. */
+export async function openPage(site: Site, path: string, viewport = { width: 480, height: 270 }): Promise<{ page: Page; errors: string[] }> {
+  const page = await site.browser.newPage({ viewport, deviceScaleFactor: 1 });
+  const errors: string[] = [];
+  page.on('console', (message: ConsoleMessage) => {
+    if (message.type() === 'error') errors.push(`${message.text()} @ ${message.location().url}`);
+  });
+  page.on('pageerror', (error) => errors.push(`pageerror: ${error.message}`));
+  await page.goto(site.base + path);
+  return { page, errors };
+}
