@@ -439,7 +439,8 @@ export class WindshieldPlayer {
   /** Stops the observers and the loop (the GPU resources stay until release()). */
   disconnect(): void {
     this.block('disconnected');
-    this.stopResize?.();
+    if (this.stopResize === null) return;
+    this.stopResize();
     this.stopResize = null;
     this.intersection?.disconnect();
     this.intersection = null;
