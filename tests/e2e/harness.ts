@@ -5,6 +5,8 @@ import { build, preview, type PreviewServer } from 'vite';
 import { chromium, type Browser, type ConsoleMessage, type Page } from 'playwright-core';
 
 const root = resolve(import.meta.dirname, '../..');
+/** Where the end-to-end build goes: not dist/, so a test run leaves `npm run build`'s output alone. */
+export const e2eOutDir = resolve(root, 'node_modules/.cache/e2e-dist');
 
 export interface Site {
   browser: Browser;
@@ -14,10 +16,12 @@ export interface Site {
 
 /** Builds dist/ (unless `skipBuild`), starts the preview server and the browser. */
 export async function openSite(options: { skipBuild?: boolean } = {}): Promise<Site> {
-  if (!options.skipBuild) await build({ root, configFile: resolve(root, 'vite.config.ts'), logLevel: 'warn' });
+  const configFile = resolve(root, 'vite.config.ts');
+  if (!options.skipBuild) await build({ root, configFile, logLevel: 'warn', build: { outDir: e2eOutDir, emptyOutDir: true } });
   const server: PreviewServer = await preview({
     root,
-    configFile: resolve(root, 'vite.config.ts'),
+    configFile,
+    build: { outDir: e2eOutDir },
     preview: { port: 4180, strictPort: false, host: '127.0.0.1' },
     logLevel: 'warn',
   });
@@ -44,6 +48,7 @@ export async function openPage(site: Site, path: string, viewport = { width: 480
     if (message.type() === 'error') errors.push(`${message.text()} @ ${message.location().url}`);
   });
   page.on('pageerror', (error) => errors.push(`pageerror: ${error.message}`));
-  await page.goto(site.base + path);
+  // not 'load': software WebGL can hold the page's main thread long enough to delay it
+  await page.goto(site.base + path, { waitUntil: 'domcontentloaded' });
   return { page, errors };
 }

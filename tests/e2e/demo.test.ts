@@ -1,0 +1,246 @@
+// End to end: the built site (vite build + vite preview) in headless Chromium through
+// playwright-core. The demo loads cleanly and animates, the panel drives the simulation, a link
+// restores a scene, the split view sheds more on the coated half, a video file shows through the
+// glass, a broken video falls back to the road, and the embed page runs under its CSP.
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { e2eOutDir, openPage, openSite, type Site } from './harness';
+
+const root = resolve(import.meta.dirname, '../..');
+let site: Site;
+
+beforeAll(async () => {
+  site = await openSite();
+}, 180_000);
+
+afterAll(async () => {
+  await site?.close();
+});
+
+/** Waits until the demo has drawn more than `frames` frames. */
+async function framesAbove(page: Page, frames: number): Promise<void> {
+  await page.waitForFunction((n) => (window.windshield?.stats().frames ?? 0) > n, frames, { timeout: 90_000, polling: 100 });
+}
+
+/** Draws a frame now and returns the canvas as a coarse grid of RGB sums (same task: the buffer is intact). */
+async function sampleCanvas(page: Page): Promise<number[]> {
+  return page.evaluate(() => {
+    const w = window.windshield;
+    w.player.renderNow(0);
+    const gl = w.renderer!.getContext();
+    const width = gl.drawingBufferWidth;
+    const height = gl.drawingBufferHeight;
+    const pixels = new Uint8Array(width * height * 4);
+    gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+    const cells: number[] = [];
+    const nx = 16;
+    const ny = 9;
+    for (let cy = 0; cy < ny; cy++) {
+      for (let cx = 0; cx < nx; cx++) {
+        let sum = 0;
+        for (let y = Math.floor((cy * height) / ny); y < Math.floor(((cy + 1) * height) / ny); y += 2) {
+          for (let x = Math.floor((cx * width) / nx); x < Math.floor(((cx + 1) * width) / nx); x += 2) {
+            const i = (y * width + x) * 4;
+            sum += pixels[i] + pixels[i + 1] + pixels[i + 2];
+          }
+        }
+        cells.push(sum);
+      }
+    }
+    return cells;
+  });
+}
+
+const difference = (a: number[], b: number[]): number => a.reduce((total, value, i) => total + Math.abs(value - b[i]), 0) / a.reduce((t, v) => t + v, 1);
+
+describe('the demo', () => {
+  it('loads without console errors and animates', async () => {
+    const { page, errors } = await openPage(site, 'index.html');
+    try {
+      await framesAbove(page, 2);
+      const first = await page.evaluate(() => window.windshield.stats());
+      await page.waitForFunction((n) => window.windshield.stats().frames > n + 2, first.frames, { timeout: 60_000 });
+      const later = await page.evaluate(() => window.windshield.stats());
+      expect(later.time).toBeGreaterThan(first.time);
+      expect(later.budget.rainedCount).toBeGreaterThan(first.budget.rainedCount);
+      expect(later.drops).toBeGreaterThan(0);
+      // the default scene
+      const params = await page.evaluate(() => window.windshield.params);
+      expect([params.rainRate, params.carSpeed, params.advancingAngle, params.recedingAngle, params.wiperMode]).toEqual([8, 60, 115, 95, 'off']);
+      expect(await page.locator('#stats').textContent()).toMatch(/fps · \d+ drops · sim [\d.]+ ms · render [\d.]+ ms/);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('drives the simulation from the panel, reverts a rejected value, and restores a shared link', async () => {
+    const { page, errors } = await openPage(site, 'index.html');
+    try {
+      await framesAbove(page, 0);
+      const field = (label: string) => page.getByRole('textbox', { name: label, exact: true });
+      await field('rain rate (mm/h)').fill('25');
+      await field('rain rate (mm/h)').press('Enter');
+      expect(await page.evaluate(() => window.windshield.params.rainRate)).toBe(25);
+      await field('car speed (km/h)').fill('110');
+      await field('car speed (km/h)').press('Enter');
+      await page.getByRole('combobox', { name: 'coating', exact: true }).selectOption({ label: 'untreated glass (40°/8°)' });
+      const params = await page.evaluate(() => window.windshield.params);
+      expect([params.carSpeed, params.advancingAngle, params.recedingAngle, params.dropShape]).toEqual([110, 40, 8, 'cap']);
+
+      // receding above advancing: rejected with a message, the control shows the value in force
+      await field('receding θr (°)').fill('60');
+      await field('receding θr (°)').press('Enter');
+      expect(await page.evaluate(() => window.windshield.params.recedingAngle)).toBe(8);
+      await expect.poll(() => field('receding θr (°)').inputValue()).toBe('8');
+      await expect.poll(() => page.locator('.toast').allTextContents()).toEqual(expect.arrayContaining([expect.stringContaining('must not exceed')]));
+
+      // the link (written after a short pause) holds only what differs from the base scene
+      await page.waitForFunction(() => location.search.includes('rainRate=25'), undefined, { timeout: 10_000 });
+      const link = await page.evaluate(() => window.windshield.shareUrl());
+      expect(link).toContain('carSpeed=110');
+      expect(link).not.toContain('tilt=');
+      await page.evaluate(() => window.windshield.pause()); // leave the software GPU to the new page
+      const reopened = await site.browser.newPage({ viewport: { width: 320, height: 180 } });
+      try {
+        await reopened.goto(link, { waitUntil: 'domcontentloaded' });
+        await reopened.waitForFunction(() => window.windshield !== undefined);
+        const restored = await reopened.evaluate(() => window.windshield.params);
+        expect(restored).toEqual(params);
+      } finally {
+        await reopened.close();
+      }
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('warns about bad link values and keeps the defaults', async () => {
+    const page = await site.browser.newPage({ viewport: { width: 320, height: 180 } });
+    const warnings: string[] = [];
+    page.on('console', (m) => {
+      if (m.type() === 'warning') warnings.push(m.text());
+    });
+    try {
+      await page.goto(`${site.base}index.html?rainRate=lots&carSpeed=9999&bogus=1&wiperMode=turbo&crosswind=12`, { waitUntil: 'domcontentloaded' });
+      await page.waitForFunction(() => window.windshield !== undefined);
+      const params = await page.evaluate(() => window.windshield.params);
+      expect([params.rainRate, params.carSpeed, params.wiperMode, params.crosswind]).toEqual([8, 60, 'off', 12]);
+      expect(warnings.some((w) => w.includes('rainRate'))).toBe(true);
+      expect(warnings.some((w) => w.includes('carSpeed'))).toBe(true);
+      expect(warnings.some((w) => w.includes('bogus'))).toBe(true);
+      expect(warnings.some((w) => w.includes('wiperMode'))).toBe(true);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('sheds more drops on the coated half of the split view at 110 km/h', async () => {
+    const { page, errors } = await openPage(site, 'index.html?split=1&carSpeed=110&rainRate=12');
+    try {
+      await framesAbove(page, 0);
+      await expect.poll(() => page.locator('#labels').isVisible()).toBe(true);
+      expect(await page.locator('#label-left').textContent()).toContain('untreated');
+      expect(await page.locator('#label-right').textContent()).toContain('FAS');
+      // deterministic: both glasses restarted and stepped the same 4 s, whatever the frame rate
+      const result = await page.evaluate(() => {
+        const w = window.windshield;
+        w.pause();
+        w.reset();
+        w.step(Math.round(4 / w.params.timeStep));
+        const s = w.stats();
+        return { coated: s.budget, untreated: s.twinBudget, drops: s.drops, twinDrops: s.twinDrops };
+      });
+      expect(result.coated.rainedCount).toBe(result.untreated.rainedCount); // same rain on both
+      expect(result.coated.removedCount).toBeGreaterThan(3 * result.untreated.removedCount);
+      expect(result.twinDrops).toBeGreaterThan(result.drops);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it('shows a video file through the glass, and falls back to the road from a broken one', async () => {
+    const { page, errors } = await openPage(site, 'index.html?rainRate=30&carSpeed=0');
+    try {
+      await framesAbove(page, 0);
+      // freeze the glass and the road: only the video can change the picture
+      await page.evaluate(() => {
+        window.windshield.step(240);
+        window.windshield.set('timeScale', 0);
+      });
+      const stillA = await sampleCanvas(page);
+      await page.waitForTimeout(400);
+      const stillB = await sampleCanvas(page);
+      expect(difference(stillA, stillB)).toBeLessThan(1e-3);
+
+      await page.locator('#file').setInputFiles(resolve(root, 'tests/fixtures/road.webm'));
+      await page.waitForFunction(() => window.windshield.player.backgroundSource?.ready === true && window.windshield.player.backgroundRequest.kind === 'video', undefined, { timeout: 30_000 });
+      const videoA = await sampleCanvas(page);
+      await page.waitForTimeout(700);
+      const videoB = await sampleCanvas(page);
+      expect(difference(videoA, stillB)).toBeGreaterThan(0.01); // not the road any more
+      expect(difference(videoA, videoB)).toBeGreaterThan(1e-3); // and it plays
+      expect(await page.evaluate(() => window.windshield.player.backgroundSource?.fellBack)).toBe(false);
+
+      // a broken address: a short message (as text) and the road scene again, still animating
+      await page.evaluate(() => window.windshield.setBackground('/missing/<b id="injected">clip</b>.mp4'));
+      await expect.poll(() => page.locator('.toast').allTextContents(), { timeout: 30_000 }).toEqual(
+        expect.arrayContaining([expect.stringMatching(/road scene/i)]),
+      );
+      expect(await page.locator('#injected').count()).toBe(0);
+      expect(await page.evaluate(() => window.windshield.player.backgroundSource?.fellBack)).toBe(true);
+      await page.evaluate(() => window.windshield.set('timeScale', 1));
+      const frames = await page.evaluate(() => window.windshield.stats().frames);
+      await framesAbove(page, frames + 1);
+      // the only errors: the browser's own line for the missing file
+      expect(errors.filter((e) => !/404|Failed to load resource/.test(e))).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
+
+describe('the embed page', () => {
+  it('has no inline script in any built page', () => {
+    for (const page of ['index.html', 'embed.html', 'validation.html']) {
+      const html = readFileSync(resolve(e2eOutDir, page), 'utf8');
+      const scripts = html.match(/<script\b[^>]*>/g) ?? [];
+      for (const tag of scripts) expect(tag, `${page}: ${tag}`).toMatch(/\bsrc=/);
+      expect(html, page).not.toMatch(/\son[a-z]+\s*=/i);
+    }
+    expect(readFileSync(resolve(e2eOutDir, 'embed.html'), 'utf8')).toContain('Content-Security-Policy');
+  });
+
+  it('runs two widgets under its CSP without violations', async () => {
+    const page = await site.browser.newPage({ viewport: { width: 640, height: 900 } });
+    const errors: string[] = [];
+    page.on('console', (m) => {
+      if (m.type() === 'error') errors.push(m.text());
+    });
+    page.on('pageerror', (e) => errors.push(e.message));
+    try {
+      await page.addInitScript(() => {
+        (window as unknown as { violations: string[] }).violations = [];
+        document.addEventListener('securitypolicyviolation', (e) => (window as unknown as { violations: string[] }).violations.push(`${e.violatedDirective} ${e.blockedURI}`));
+      });
+      await page.goto(`${site.base}embed.html`, { waitUntil: 'domcontentloaded' });
+      await page.waitForFunction(() => document.querySelectorAll('windshield-rain').length === 2);
+      await page.waitForFunction(() => document.querySelector('windshield-rain')!.stats().frames > 0, undefined, { timeout: 90_000 });
+      const state = await page.evaluate(() =>
+        [...document.querySelectorAll('windshield-rain')].map((e) => ({ rain: e.rain, speed: e.speed, split: e.split, gui: e.shadowRoot!.querySelector('.lil-gui') !== null })),
+      );
+      expect(state).toEqual([
+        { rain: 6, speed: 50, split: false, gui: false },
+        { rain: 14, speed: 110, split: true, gui: true },
+      ]);
+      expect(await page.evaluate(() => (window as unknown as { violations: string[] }).violations)).toEqual([]);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
