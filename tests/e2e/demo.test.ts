@@ -243,4 +243,19 @@ describe('the embed page', () => {
       await page.close();
     }
   });
+
+  it('starts paused with a play button for visitors who prefer reduced motion', async () => {
+    const page = await site.browser.newPage({ viewport: { width: 640, height: 900 }, reducedMotion: 'reduce' });
+    try {
+      await page.goto(`${site.base}embed.html`, { waitUntil: 'domcontentloaded' });
+      await page.waitForFunction(() => document.querySelectorAll('windshield-rain').length === 2);
+      expect(await page.evaluate(() => [...document.querySelectorAll('windshield-rain')].map((e) => e.paused))).toEqual([true, true]);
+      const play = page.locator('#town').getByRole('button', { name: 'Play the rain animation' });
+      await play.click();
+      expect(await page.evaluate(() => document.querySelector<HTMLElementTagNameMap['windshield-rain']>('#town')!.paused)).toBe(false);
+      await expect.poll(() => play.isVisible()).toBe(false);
+    } finally {
+      await page.close();
+    }
+  });
 });
