@@ -379,7 +379,7 @@ export class WindshieldRainElement extends ElementBase {
     if (on && this.panel === null) {
       this.panel = bindGui(this.player, {
         full: false,
-        gui: { container: this.guiBox, injectStyles: false, title: 'rain', width: 230 },
+        gui: { container: this.guiBox, injectStyles: false, title: 'controls', width: 230 },
       });
       this.panel.gui.close();
     } else if (!on && this.panel !== null) {

@@ -71,7 +71,8 @@ export function bindGui(player: WindshieldPlayer, options: GuiOptions): GuiBindi
   const model: Record<string, unknown> = {};
   const bound: Array<{ name: string; controller: Controller; read: () => unknown }> = [];
   const folders: Record<string, GUI> = {};
-  const folder = (name: string): GUI => (folders[name] ??= gui.addFolder(name));
+  // the compact panel is one flat list: a widget's box has little height to spare
+  const folder = (name: string): GUI => (folders[name] ??= full ? gui.addFolder(name) : gui);
   // lil-gui picks a controller by the current value's type: seed the non-parameter entries first
   model.glass = glassPresetOf(player.params) ?? 'custom';
   model.split = player.split;
@@ -204,7 +205,6 @@ export function bindGui(player: WindshieldPlayer, options: GuiOptions): GuiBindi
     param('simulation', 'seed');
     param('simulation', 'timeScale');
   }
-  if (!full) for (const name of Object.keys(folders)) if (name !== 'simulation') folders[name].open();
 
   const binding: GuiBinding = {
     gui,
