@@ -70,6 +70,18 @@ describe('the demo', () => {
       const params = await page.evaluate(() => window.windshield.params);
       expect([params.rainRate, params.carSpeed, params.advancingAngle, params.recedingAngle, params.wiperMode]).toEqual([8, 60, 115, 95, 'off']);
       expect(await page.locator('#stats').textContent()).toMatch(/fps · \d+ drops · sim [\d.]+ ms · render [\d.]+ ms/);
+
+      // keyboard: space pauses, w cycles the wiper, g hides the panel
+      await page.keyboard.press(' ');
+      expect(await page.evaluate(() => window.windshield.paused)).toBe(true);
+      await page.keyboard.press(' ');
+      expect(await page.evaluate(() => window.windshield.paused)).toBe(false);
+      await page.keyboard.press('w');
+      expect(await page.evaluate(() => window.windshield.params.wiperMode)).toBe('intermittent');
+      await page.keyboard.press('g');
+      expect(await page.locator('.lil-gui.lil-root').isVisible()).toBe(false);
+      await page.keyboard.press('g');
+      expect(await page.locator('.lil-gui.lil-root').isVisible()).toBe(true);
       expect(errors).toEqual([]);
     } finally {
       await page.close();
