@@ -246,6 +246,33 @@ describe('<windshield-rain> lifecycle', () => {
     expect(error).not.toHaveBeenCalled();
   });
 
+  it('does not render off-screen or while the tab is hidden', async () => {
+    const element = mount({ rain: '10' });
+    await framesAbove(element, 1);
+    const settle = () => new Promise((done) => setTimeout(done, 400));
+
+    // scrolled far out of view
+    element.style.position = 'absolute';
+    element.style.top = '20000px';
+    await settle();
+    const offscreen = element.stats().frames;
+    await settle();
+    expect(element.stats().frames).toBe(offscreen);
+    element.style.position = '';
+    element.style.top = '';
+    await framesAbove(element, offscreen);
+
+    // the tab hidden
+    Object.defineProperty(document, 'visibilityState', { configurable: true, get: () => 'hidden' });
+    document.dispatchEvent(new Event('visibilitychange'));
+    const hidden = element.stats().frames;
+    await settle();
+    expect(element.stats().frames).toBe(hidden);
+    delete (document as unknown as Record<string, unknown>).visibilityState;
+    document.dispatchEvent(new Event('visibilitychange'));
+    await framesAbove(element, hidden);
+  });
+
   it('runs several on one page', async () => {
     const elements = [mount({ rain: '5' }), mount({ rain: '15', glass: 'untreated' }), mount({ rain: '25', split: '' })];
     for (const element of elements) await framesAbove(element, 1);
