@@ -2,6 +2,10 @@ import {
   GLSL3,
   HalfFloatType,
   LinearFilter,
+  LinearMipmapLinearFilter,
+  LinearMipmapNearestFilter,
+  NearestMipmapLinearFilter,
+  NearestMipmapNearestFilter,
   NoBlending,
   RGBAFormat,
   ShaderMaterial,
@@ -13,21 +17,32 @@ import {
 import type { FullScreenTriangle } from './fullScreenTriangle';
 import fullscreenVert from './fullscreen.vert?raw';
 import downsampleFrag from './downsample.frag?raw';
+import hazeFrag from './haze.frag?raw';
+
+const MIPMAP_FILTERS: ReadonlySet<number> = new Set([LinearMipmapLinearFilter, LinearMipmapNearestFilter, NearestMipmapLinearFilter, NearestMipmapNearestFilter]);
 
 /**
  * A heavily blurred copy of the background, what a pixel of unresolved micro-droplets sees: each
  * of the many tiny lenses under it refracts a different direction (up to ~25°), so together they
- * average the scene around the view direction. Two box-filtered reductions, 128 and 32 texels wide.
+ * average the scene around the view direction. Two box-filtered reductions, 128 and 32 texels wide,
+ * mixed and graded into `haze`, the one texture the composite reads. The first reduction reads a
+ * mip level of the picture with 2×2 taps when it has mipmaps, the full picture with 4×4 otherwise.
  */
 export class BackgroundBlur {
   /** HalfFloat RGBA in background UV: RGB = background (linear) averaged over ~1/128 of its width, A = 1. */
   readonly fine: WebGLRenderTarget;
   /** HalfFloat RGBA in background UV: RGB = background averaged over ~1/32 of its width, A = 1. */
   readonly coarse: WebGLRenderTarget;
+  /** HalfFloat RGBA in background UV, as `fine`: RGB = 0.45 fine + 0.55 coarse, desaturated, × brightness × 0.92 (linear), A = 1. */
+  readonly haze: WebGLRenderTarget;
   private readonly quad: FullScreenTriangle;
-  private readonly material: ShaderMaterial;
+  private readonly boxMaterial: ShaderMaterial;
+  private readonly mipMaterial: ShaderMaterial;
+  private readonly hazeMaterial: ShaderMaterial;
   private readonly uSource = { value: null as Texture | null };
   private readonly uTargetTexel = { value: new Vector2() };
+  private readonly uSourceLod = { value: 0 };
+  private readonly uBrightness = { value: 1 };
   private aspect = 0;
 
   constructor(quad: FullScreenTriangle) {
@@ -35,42 +50,80 @@ export class BackgroundBlur {
     const options = { type: HalfFloatType, format: RGBAFormat, minFilter: LinearFilter, magFilter: LinearFilter, depthBuffer: false, generateMipmaps: false };
     this.fine = new WebGLRenderTarget(128, 72, options);
     this.coarse = new WebGLRenderTarget(32, 18, options);
+    this.haze = new WebGLRenderTarget(128, 72, options);
     this.fine.texture.name = 'backgroundBlurFine';
     this.coarse.texture.name = 'backgroundBlurCoarse';
-    this.material = new ShaderMaterial({
-      name: 'BackgroundDownsample',
+    this.haze.texture.name = 'backgroundHaze';
+    const downsample = (taps: number): ShaderMaterial =>
+      new ShaderMaterial({
+        name: `BackgroundDownsample${taps}`,
+        glslVersion: GLSL3,
+        defines: { TAPS: taps },
+        vertexShader: fullscreenVert,
+        fragmentShader: downsampleFrag,
+        uniforms: { uSource: this.uSource, uTargetTexel: this.uTargetTexel, uSourceLod: this.uSourceLod },
+        blending: NoBlending,
+        depthTest: false,
+        depthWrite: false,
+      });
+    this.boxMaterial = downsample(4);
+    this.mipMaterial = downsample(2);
+    this.hazeMaterial = new ShaderMaterial({
+      name: 'BackgroundHaze',
       glslVersion: GLSL3,
       vertexShader: fullscreenVert,
-      fragmentShader: downsampleFrag,
-      uniforms: { uSource: this.uSource, uTargetTexel: this.uTargetTexel },
+      fragmentShader: hazeFrag,
+      uniforms: { uFine: { value: this.fine.texture }, uCoarse: { value: this.coarse.texture }, uBrightness: this.uBrightness },
       blending: NoBlending,
       depthTest: false,
       depthWrite: false,
     });
   }
 
-  /** Reduces `source` (picture aspect `aspect`). Changes the render target: the caller saves state. */
-  update(renderer: WebGLRenderer, source: Texture, aspect: number): void {
+  /**
+   * Reduces `source` (picture aspect `aspect`; `brightness` of the image seen through water).
+   * Changes the render target: the caller saves state.
+   */
+  update(renderer: WebGLRenderer, source: Texture, aspect: number, brightness = 1): void {
     if (Math.abs(aspect - this.aspect) > 1e-3) {
       // keep the texels square in the picture
       this.aspect = aspect;
-      this.fine.setSize(128, Math.max(2, Math.round(128 / Math.max(aspect, 0.05))));
-      this.coarse.setSize(32, Math.max(2, Math.round(32 / Math.max(aspect, 0.05))));
+      const height = (width: number): number => Math.max(2, Math.round(width / Math.max(aspect, 0.05)));
+      this.fine.setSize(128, height(128));
+      this.coarse.setSize(32, height(32));
+      this.haze.setSize(128, height(128));
     }
-    this.pass(renderer, source, this.fine);
-    this.pass(renderer, this.fine.texture, this.coarse);
+    const image = source.image as { width?: number; videoWidth?: number } | null;
+    const sourceWidth = image?.videoWidth || image?.width || 0;
+    const mipmapped = source.generateMipmaps && MIPMAP_FILTERS.has(source.minFilter) && sourceWidth > 0;
+    if (mipmapped) {
+      // a level whose texels are half the target texel's footprint (2 taps across it)
+      this.uSourceLod.value = Math.max(0, Math.floor(Math.log2(sourceWidth / this.fine.width / 2)));
+      this.pass(renderer, this.mipMaterial, source, this.fine);
+    } else {
+      this.uSourceLod.value = 0;
+      this.pass(renderer, this.boxMaterial, source, this.fine);
+    }
+    this.uSourceLod.value = 0;
+    this.pass(renderer, this.boxMaterial, this.fine.texture, this.coarse);
+    this.uBrightness.value = brightness;
+    renderer.setRenderTarget(this.haze);
+    this.quad.render(renderer, this.hazeMaterial);
   }
 
-  private pass(renderer: WebGLRenderer, source: Texture, target: WebGLRenderTarget): void {
+  private pass(renderer: WebGLRenderer, material: ShaderMaterial, source: Texture, target: WebGLRenderTarget): void {
     this.uSource.value = source;
     this.uTargetTexel.value.set(1 / target.width, 1 / target.height);
     renderer.setRenderTarget(target);
-    this.quad.render(renderer, this.material);
+    this.quad.render(renderer, material);
   }
 
   dispose(): void {
     this.fine.dispose();
     this.coarse.dispose();
-    this.material.dispose();
+    this.haze.dispose();
+    this.boxMaterial.dispose();
+    this.mipMaterial.dispose();
+    this.hazeMaterial.dispose();
   }
 }

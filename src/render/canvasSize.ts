@@ -11,7 +11,9 @@ export interface CanvasSizeOptions {
 /**
  * Keeps a canvas's drawing buffer the size of its element: a ResizeObserver on the canvas sets the
  * renderer's pixel ratio (devicePixelRatio capped at maxPixelRatio) and resizes `target` in CSS
- * pixels. Returns a function that stops observing.
+ * pixels, and a `(resolution: Ndppx)` media query notices devicePixelRatio changes that leave the
+ * CSS size alone (browser zoom, a window moved to another monitor). Returns a function that stops
+ * observing.
  */
 export function followCanvasSize(
   canvas: HTMLCanvasElement,
@@ -23,7 +25,11 @@ export function followCanvasSize(
   let width = 0;
   let height = 0;
   let ratio = 0;
+  let cssWidth = 0;
+  let cssHeight = 0;
   const apply = (w: number, h: number): void => {
+    cssWidth = w;
+    cssHeight = h;
     const r = Math.min(globalThis.devicePixelRatio || 1, maxPixelRatio);
     w = Math.max(1, Math.round(w));
     h = Math.max(1, Math.round(h));
@@ -40,5 +46,23 @@ export function followCanvasSize(
   });
   observer.observe(canvas);
   apply(canvas.clientWidth || canvas.width, canvas.clientHeight || canvas.height);
-  return () => observer.disconnect();
+
+  // matches until devicePixelRatio leaves its current value; then re-arm at the new one
+  let query: MediaQueryList | null = null;
+  const onResolution = (): void => {
+    watchResolution();
+    apply(cssWidth, cssHeight);
+  };
+  const watchResolution = (): void => {
+    query?.removeEventListener('change', onResolution);
+    query = typeof matchMedia === 'function' ? matchMedia(`(resolution: ${globalThis.devicePixelRatio || 1}dppx)`) : null;
+    query?.addEventListener('change', onResolution);
+  };
+  watchResolution();
+
+  return () => {
+    observer.disconnect();
+    query?.removeEventListener('change', onResolution);
+    query = null;
+  };
 }

@@ -9,12 +9,17 @@ import {
   ShaderMaterial,
   Vector2,
   Vector3,
+  type Vector4,
   type PerspectiveCamera,
   type Texture,
 } from 'three';
 import { GLASS_GLSL, type GlassUniforms } from './glassUniforms';
+import lensChunk from './lens.glsl?raw';
 import vertexShader from './composite.vert?raw';
 import fragmentShader from './composite.frag?raw';
+
+/** GLSL of the water lens, frit and sRGB encode (lens.glsl); after GLASS_GLSL, in fragment shaders. */
+export const LENS_GLSL = lensChunk;
 
 /** What the debug view shows instead of the final image. */
 export type DebugView = 'none' | 'drops' | 'trail' | 'mist';
@@ -22,133 +27,192 @@ const DEBUG_VIEW_CODES: Record<DebugView, number> = { none: 0, drops: 1, trail: 
 
 const ACROSS_SEGMENTS = 96; // the glass bends only across; up the slope it is straight
 const UP_SEGMENTS = 2;
+/** Frit band the border strips cover beyond the frit itself, in pixels at the glass centre (its antialiasing, and oblique edges). */
+const FRIT_MARGIN_PIXELS = 6;
+
+/** The uniforms of lens.glsl (and glass.glsl), shared with the drops drawn over the glass. */
+export interface LensUniforms {
+  uBackground: { value: Texture | null };
+  uViewProjection: { value: Matrix4 };
+  uBackgroundScale: { value: Vector2 };
+  uRefraction: { value: Vector2 };
+  uSpecular: { value: number };
+  uSunDirection: { value: Vector3 };
+  uFrit: { value: Vector2 };
+  uGlassShape: { value: Vector4 };
+  uGlassSize: { value: Vector2 };
+}
+
+/** Grid coordinate → glass UV in composite.vert: < 0 the edge, 0…1 the inside (inset by the frit band), > 1 the far edge. */
+function gridAxis(segments: number): number[] {
+  const values = [-1];
+  for (let i = 0; i <= segments; i++) values.push(i / segments);
+  values.push(2);
+  return values;
+}
 
 /**
  * The glass itself: a grid over glass UV that the vertex shader bends onto the windshield, with the
- * composite material that refracts the background through the drop normal map and the
- * micro-droplet layer. Draws into whatever target is current, with the view camera.
+ * composite material that shows the background through dry glass and the micro-droplet layer (the
+ * drops go over it, DropLenses). Draws into whatever target is current, with the view camera.
+ * The grid is an inside rectangle and a ring of border strips as wide as the frit band, two
+ * geometry groups with their own material: only the strips shade the frit (a software renderer
+ * would run its code on every pixel of the glass otherwise).
  */
 export class GlassComposite {
   readonly mesh: Mesh;
+  /** Uniforms the drop lenses share (background, refraction, frit, glass shape). */
+  readonly lensUniforms: LensUniforms;
   private readonly geometry = new BufferGeometry();
-  private readonly material: ShaderMaterial;
+  private readonly materials: [inside: ShaderMaterial, border: ShaderMaterial];
   private readonly uniforms: {
     uDropMap: { value: Texture | null };
     uTrailMap: { value: Texture | null };
     uMistMap: { value: Texture | null };
-    uBackground: { value: Texture | null };
-    uBlurFine: { value: Texture | null };
-    uBlurCoarse: { value: Texture | null };
-    uViewProjection: { value: Matrix4 };
-    uBackgroundScale: { value: Vector2 };
-    uRefraction: { value: Vector2 };
+    uHaze: { value: Texture | null };
+    uDryBackground: { value: Texture | null };
+    uMistLod: { value: number };
     uMist: { value: Vector3 };
-    uSpecular: { value: number };
-    uSunDirection: { value: Vector3 };
-    uDebugView: { value: number };
-    uFrit: { value: Vector2 };
+    uFritBand: { value: number };
   };
+  private dryBackground: Texture | null = null;
+  private debugView = 0;
+  private mistResolved = 0;
   /** Width of the solid black frit band, m (shared with the wiper, which hides behind it). */
   readonly fritSolid = { value: 0.012 };
+  /** Width of the dotted fade of the frit inside the solid band, m. */
+  private readonly fritFade = 0.02;
 
   constructor(glass: GlassUniforms) {
+    const across = gridAxis(ACROSS_SEGMENTS);
+    const up = gridAxis(UP_SEGMENTS);
     const positions: number[] = [];
-    const uvs: number[] = [];
-    const index: number[] = [];
-    for (let j = 0; j <= UP_SEGMENTS; j++) {
-      for (let i = 0; i <= ACROSS_SEGMENTS; i++) {
-        const s = i / ACROSS_SEGMENTS;
-        const t = j / UP_SEGMENTS;
-        positions.push(s, t, 0);
-        uvs.push(s, t);
-      }
-    }
-    const row = ACROSS_SEGMENTS + 1;
-    for (let j = 0; j < UP_SEGMENTS; j++) {
-      for (let i = 0; i < ACROSS_SEGMENTS; i++) {
+    for (const t of up) for (const s of across) positions.push(s, t, 0);
+    const inside: number[] = [];
+    const border: number[] = [];
+    const row = across.length;
+    for (let j = 0; j + 1 < up.length; j++) {
+      for (let i = 0; i + 1 < row; i++) {
         const a = j * row + i;
-        index.push(a, a + 1, a + row, a + 1, a + row + 1, a + row);
+        const quad = [a, a + 1, a + row, a + 1, a + row + 1, a + row];
+        const isInside = across[i] >= 0 && across[i + 1] <= 1 && up[j] >= 0 && up[j + 1] <= 1;
+        (isInside ? inside : border).push(...quad);
       }
     }
     this.geometry.setAttribute('position', new Float32BufferAttribute(positions, 3));
-    this.geometry.setAttribute('uv', new Float32BufferAttribute(uvs, 2));
-    this.geometry.setIndex(index);
+    this.geometry.setIndex([...inside, ...border]);
+    this.geometry.addGroup(0, inside.length, 0);
+    this.geometry.addGroup(inside.length, border.length, 1);
 
+    this.lensUniforms = {
+      uBackground: { value: null },
+      uViewProjection: { value: new Matrix4() },
+      uBackgroundScale: { value: new Vector2(1, 1) },
+      uRefraction: { value: new Vector2(1.25, 1.3) },
+      uSpecular: { value: 1 },
+      uSunDirection: { value: new Vector3(0, 0.94, -0.34).normalize() },
+      uFrit: { value: new Vector2(this.fritSolid.value, this.fritFade) },
+      uGlassShape: glass.uGlassShape,
+      uGlassSize: glass.uGlassSize,
+    };
     this.uniforms = {
       uDropMap: { value: null },
       uTrailMap: { value: null },
       uMistMap: { value: null },
-      uBackground: { value: null },
-      uBlurFine: { value: null },
-      uBlurCoarse: { value: null },
-      uViewProjection: { value: new Matrix4() },
-      uBackgroundScale: { value: new Vector2(1, 1) },
-      uRefraction: { value: new Vector2(1.25, 1.3) },
+      uHaze: { value: null },
+      uDryBackground: { value: null },
+      uMistLod: { value: 0 },
       uMist: { value: new Vector3(1, 0.1, 1) },
-      uSpecular: { value: 1 },
-      uSunDirection: { value: new Vector3(0, 0.94, -0.34).normalize() },
-      uDebugView: { value: 0 },
-      uFrit: { value: new Vector2(this.fritSolid.value, 0.02) },
+      uFritBand: { value: this.fritSolid.value + this.fritFade },
     };
-    this.material = new ShaderMaterial({
-      name: 'GlassComposite',
-      glslVersion: GLSL3,
-      vertexShader: GLASS_GLSL + vertexShader,
-      fragmentShader: GLASS_GLSL + fragmentShader,
-      uniforms: { ...this.uniforms, uGlassShape: glass.uGlassShape, uGlassSize: glass.uGlassSize },
-      side: DoubleSide,
-      blending: NoBlending,
-      depthTest: false,
-      depthWrite: false,
-    });
-    this.mesh = new Mesh(this.geometry, this.material);
+    const material = (frit: number): ShaderMaterial =>
+      new ShaderMaterial({
+        name: frit ? 'GlassCompositeBorder' : 'GlassComposite',
+        glslVersion: GLSL3,
+        defines: { FRIT: frit, DEBUG_VIEW: 0, MIST_RESOLVED: 0 },
+        vertexShader: GLASS_GLSL + vertexShader,
+        fragmentShader: GLASS_GLSL + LENS_GLSL + fragmentShader,
+        uniforms: { ...this.uniforms, ...this.lensUniforms },
+        side: DoubleSide,
+        blending: NoBlending,
+        depthTest: false,
+        depthWrite: false,
+      });
+    this.materials = [material(0), material(1)];
+    this.mesh = new Mesh(this.geometry, this.materials);
     this.mesh.frustumCulled = false;
     this.mesh.matrixAutoUpdate = false;
   }
 
-  setLayers(dropMap: Texture, trailMap: Texture, mistMap: Texture, blurFine: Texture, blurCoarse: Texture): void {
+  /**
+   * The layers of this frame: `haze` is BackgroundBlur.haze (what unresolved micro-droplets show),
+   * `dryBackground` LinearBackground.texture (the picture in linear half floats; default: the
+   * picture itself).
+   */
+  setLayers(dropMap: Texture, trailMap: Texture, mistMap: Texture, haze: Texture, dryBackground: Texture | null = null): void {
     const u = this.uniforms;
     u.uDropMap.value = dropMap;
     u.uTrailMap.value = trailMap;
     u.uMistMap.value = mistMap;
-    u.uBlurFine.value = blurFine;
-    u.uBlurCoarse.value = blurCoarse;
+    u.uHaze.value = haze;
+    this.dryBackground = dryBackground;
+    u.uDryBackground.value = dryBackground ?? this.lensUniforms.uBackground.value;
   }
 
   /** The background picture and its aspect; the picture covers the viewport (cropped, never stretched). */
   setBackground(texture: Texture, pictureAspect: number, viewportAspect: number): void {
-    this.uniforms.uBackground.value = texture;
+    this.lensUniforms.uBackground.value = texture;
     const ratio = viewportAspect / Math.max(pictureAspect, 1e-6);
-    this.uniforms.uBackgroundScale.value.set(Math.min(1, ratio), Math.min(1, 1 / ratio));
+    this.lensUniforms.uBackgroundScale.value.set(Math.min(1, ratio), Math.min(1, 1 / ratio));
+    this.uniforms.uDryBackground.value = this.dryBackground ?? texture;
   }
 
   /** The camera whose image the background picture is (after its matrices are up to date). */
   setBackgroundCamera(camera: PerspectiveCamera): void {
-    this.uniforms.uViewProjection.value.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
+    this.lensUniforms.uViewProjection.value.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
   }
 
   /** Contrast (1 = as is) and brightness (1 = as is) of what is seen through water. */
   setRefraction(contrast: number, brightness: number): void {
-    this.uniforms.uRefraction.value.set(contrast, brightness);
+    this.lensUniforms.uRefraction.value.set(contrast, brightness);
   }
 
-  /** Micro-droplet layer: amount 0…1 (0 = off), tile size m, texels across a tile. */
-  setMist(amount: number, tileSize: number, texelsPerTile: number): void {
+  /**
+   * Micro-droplet layer: amount 0…1 (0 = off), tile size m, texels across a tile, and the glass a
+   * pixel covers at the glass centre, m (picks the map's mip level).
+   */
+  setMist(amount: number, tileSize: number, texelsPerTile: number, metresPerPixel = 0): void {
     this.uniforms.uMist.value.set(amount, tileSize, texelsPerTile);
+    const texelsPerPixel = (metresPerPixel / Math.max(tileSize, 1e-9)) * texelsPerTile;
+    this.uniforms.uMistLod.value = texelsPerPixel > 1 ? Math.round(Math.log2(texelsPerPixel)) : 0;
+    // the centre's pixel is the glass's smallest; below 3 texels a pixel resolves micro-droplets
+    this.setDefine('mistResolved', amount > 0 && texelsPerPixel < 3 ? 1 : 0);
+    this.uniforms.uFritBand.value = this.fritSolid.value + this.fritFade + FRIT_MARGIN_PIXELS * metresPerPixel;
   }
 
   /** Strength of the sun glint (0 = off) and the direction towards the sun (world, normalised here). */
   setSpecular(strength: number, sunDirection?: Vector3): void {
-    this.uniforms.uSpecular.value = strength;
-    if (sunDirection) this.uniforms.uSunDirection.value.copy(sunDirection).normalize();
+    this.lensUniforms.uSpecular.value = strength;
+    if (sunDirection) this.lensUniforms.uSunDirection.value.copy(sunDirection).normalize();
   }
 
   setDebugView(view: DebugView): void {
-    this.uniforms.uDebugView.value = DEBUG_VIEW_CODES[view];
+    this.setDefine('debugView', DEBUG_VIEW_CODES[view]);
+  }
+
+  /** Switches a compile-time variant (three keeps each program, so switching back is free). */
+  private setDefine(name: 'debugView' | 'mistResolved', value: number): void {
+    if (this[name] === value) return;
+    this[name] = value;
+    for (const m of this.materials) {
+      m.defines.DEBUG_VIEW = this.debugView;
+      m.defines.MIST_RESOLVED = this.mistResolved;
+      m.needsUpdate = true;
+    }
   }
 
   dispose(): void {
     this.geometry.dispose();
-    this.material.dispose();
+    for (const m of this.materials) m.dispose();
   }
 }

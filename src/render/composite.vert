@@ -1,15 +1,30 @@
-// The glass mesh: a grid over glass UV, bent onto the windshield here (needs glass.glsl).
-out vec3 vWorld; // world position, m
-out vec2 vSurf;  // surface coordinates (u, v), m
+// The glass mesh: a grid over glass UV, bent onto the windshield here (needs glass.glsl). Whatever
+// is linear in the world position is computed here and interpolated (exact: each triangle is flat).
+// position.xy = grid coordinates: < 0 the near edge, 0…1 the inside of the glass (inset by the frit
+// band), > 1 the far edge; the border strips between them are the only part that shades the frit.
+uniform mat4 uViewProjection; // projection × view of the camera the picture was taken with
+uniform float uFritBand;      // width of the border strips, m
+
+float glassAxis(float grid, float inset) {
+  return grid < 0.0 ? 0.0 : grid > 1.0 ? 1.0 : mix(inset, 1.0 - inset, grid);
+}
+
+out vec3 vView;       // from the eye to the fragment, world, m (not unit)
+out vec3 vBackground; // picture camera clip (x, y, w) of the view direction: picture NDC = xy / w
+out vec2 vSurf;       // surface coordinates (u, v), m
 out vec2 vGlassUv;
-out vec3 vNormal;   // outward glass normal (the glass bends only across: exact at the vertices)
-out vec3 vTangentU; // tangent across
+out vec3 vNormal;     // outward glass normal (the glass bends only across: exact at the vertices)
+out vec3 vTangentU;   // tangent across
 
 void main() {
+  vec2 inset = min(vec2(uFritBand) / uGlassSize, vec2(0.45));
+  vec2 uv = vec2(glassAxis(position.x, inset.x), glassAxis(position.y, inset.y));
   vGlassUv = uv;
   vSurf = vec2((uv.x - 0.5) * uGlassSize.x, uv.y * uGlassSize.y);
-  vWorld = glassPoint(vSurf);
+  vec3 world = glassPoint(vSurf);
+  vView = world - cameraPosition;
+  vBackground = (uViewProjection * vec4(vView, 0.0)).xyw;
   vNormal = glassNormal(vSurf.x);
   vTangentU = glassTangentU(vSurf.x);
-  gl_Position = projectionMatrix * viewMatrix * vec4(vWorld, 1.0);
+  gl_Position = projectionMatrix * viewMatrix * vec4(world, 1.0);
 }

@@ -12,7 +12,7 @@ import {
   type Texture,
   type WebGLRenderer,
 } from 'three';
-import { DROP_DATA_GLSL, type DropBuffer } from './dropBuffer';
+import { DROP_DATA_GLSL, DROP_QUAD_GLSL, type DropBuffer } from './dropBuffer';
 import { GLASS_GLSL, type GlassUniforms } from './glassUniforms';
 import vertexShader from './dropNormal.vert?raw';
 import fragmentShader from './dropNormal.frag?raw';
@@ -27,7 +27,8 @@ export class DropNormalMap {
   readonly target: WebGLRenderTarget;
   private readonly material: ShaderMaterial;
   private readonly mesh: Mesh;
-  private readonly uPixelAngle = { value: 0.001 };
+  /** Radians per pixel at the image centre (dropQuad.glsl); shared with DropLenses. */
+  readonly uPixelAngle = { value: 0.001 };
 
   constructor(drops: DropBuffer, glass: GlassUniforms, width = 1, height = 1) {
     this.target = new WebGLRenderTarget(width, height, {
@@ -42,7 +43,7 @@ export class DropNormalMap {
     this.material = new ShaderMaterial({
       name: 'DropNormalMap',
       glslVersion: GLSL3,
-      vertexShader: GLASS_GLSL + DROP_DATA_GLSL + vertexShader,
+      vertexShader: GLASS_GLSL + DROP_DATA_GLSL + DROP_QUAD_GLSL + vertexShader,
       fragmentShader,
       uniforms: { ...drops.uniforms, uGlassShape: glass.uGlassShape, uGlassSize: glass.uGlassSize, uPixelAngle: this.uPixelAngle },
       blending: NoBlending,

@@ -4,10 +4,12 @@ export { followCanvasSize, type Resizable, type CanvasSizeOptions } from './canv
 export type { DebugView } from './composite';
 export type { WindshieldSim, WiperView, MistView } from './types';
 export { MicroDropletMap, defaultMicroDropletUrl, type MicroDropletOptions } from './microDroplets';
-export { DropBuffer, DROP_DATA_GLSL } from './dropBuffer';
+export { DropBuffer, DROP_DATA_GLSL, DROP_QUAD_GLSL } from './dropBuffer';
 export { DropNormalMap } from './dropNormalMap';
 export { TrailMap, type TrailMapOptions } from './trailMap';
-export { GlassComposite } from './composite';
+export { GlassComposite, LENS_GLSL, type LensUniforms } from './composite';
+export { DropLenses } from './dropLenses';
+export { LinearBackground } from './linearBackground';
 export { WiperMesh } from './wiperMesh';
 export { BackgroundBlur } from './backgroundBlur';
 export { FullScreenTriangle } from './fullScreenTriangle';

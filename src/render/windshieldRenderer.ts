@@ -15,9 +15,11 @@ import type { BackgroundSource } from '../background/types';
 import { BackgroundBlur } from './backgroundBlur';
 import { GlassComposite, type DebugView } from './composite';
 import { DropBuffer } from './dropBuffer';
+import { DropLenses } from './dropLenses';
 import { DropNormalMap } from './dropNormalMap';
 import { FullScreenTriangle } from './fullScreenTriangle';
 import { GlassUniforms } from './glassUniforms';
+import { LinearBackground } from './linearBackground';
 import { MicroDropletMap, type MicroDropletOptions } from './microDroplets';
 import { RendererStateGuard } from './renderState';
 import { TrailMap, type TrailMapOptions } from './trailMap';
@@ -66,7 +68,8 @@ const INTERIOR = new Color(0.012, 0.011, 0.01);
  * Draws the simulation as seen from the driver's seat: the paper's camera (75°, 50 cm from a 45°
  * windshield), the background refracted through the drops and the micro-droplet layer, the Lotus
  * trails, and the wiper. A frame is a handful of passes:
- *   background blur (2 tiny) → drop normal map (1 draw) → trail map (refill, drops, wiper)
+ *   background blur (3 tiny) → linear copy of the picture (when it changed) → drop normal map
+ *   (1 draw) → trail map (refill, drops, wiper)
  *   → composite (glass + wiper) into the current target.
  * It reads the simulation and never writes it, except `sim.wiper.consumeSweep()` once the swept
  * sector has been cleared from the trail map. No frame allocates.
@@ -86,6 +89,8 @@ export class WindshieldRenderer {
   readonly microDroplets: MicroDropletMap;
   readonly composite: GlassComposite;
   readonly wiper: WiperMesh;
+  /** The drops over the glass. */
+  readonly dropLenses: DropLenses;
   /** Sun direction for the glint, world (unit, towards the sun). */
   readonly sunDirection: Vector3;
   /** Multiplies sim.mist.coverageRate when rain refills the trail map. */
@@ -97,6 +102,7 @@ export class WindshieldRenderer {
   private readonly glass = new GlassUniforms();
   private readonly drops: DropBuffer;
   private readonly blur: BackgroundBlur;
+  private readonly dryBackground: LinearBackground;
   private readonly scene = new Scene();
   private readonly state = new RendererStateGuard();
   private readonly fallbackBackground: DataTexture;
@@ -124,11 +130,13 @@ export class WindshieldRenderer {
     this.trail = new TrailMap(this.quad, this.drops, this.glass, options.trail);
     this.microDroplets = new MicroDropletMap(options.microDroplets);
     this.blur = new BackgroundBlur(this.quad);
+    this.dryBackground = new LinearBackground(this.quad);
     this.composite = new GlassComposite(this.glass);
     this.wiper = new WiperMesh(this.glass, this.composite.fritSolid);
+    this.dropLenses = new DropLenses(this.drops, this.composite.lensUniforms, this.dropNormals.uPixelAngle);
     // up and ahead of the view direction: the drops show it near their lower edge (inverted)
     this.sunDirection = new Vector3(0, 0.94, -0.34).normalize();
-    this.scene.add(this.composite.mesh, this.wiper.mesh);
+    this.scene.add(this.composite.mesh, this.dropLenses.mesh, this.wiper.mesh);
     this.scene.matrixWorldAutoUpdate = false;
 
     // a dull overcast grey until a background is set
@@ -185,6 +193,26 @@ export class WindshieldRenderer {
     placeWindshieldCamera(this.backgroundCamera, g, this.cameraDistance);
   }
 
+  /** Glass a drawing-buffer pixel covers at the glass centre (the eye looks at it square on), m. */
+  private metresPerPixel(): number {
+    const c = this.camera;
+    return (this.cameraDistance * 2 * Math.tan((c.fov * Math.PI) / 360)) / (c.zoom * Math.max(this.drawingBuffer.y, 1));
+  }
+
+  /**
+   * Picture texels per drawing-buffer pixel where dry glass shows the picture: its cover-fitted
+   * height over the screen's, times the zoom of the view camera against the picture's camera.
+   */
+  private pictureTexelsPerPixel(picture: Texture, pictureAspect: number): number {
+    const image = picture.image as { height?: number; videoHeight?: number } | null;
+    const pictureHeight = image?.videoHeight || image?.height || 1;
+    const screenHeight = Math.max(this.drawingBuffer.y, 1);
+    const ratio = this.camera.aspect / Math.max(pictureAspect, 1e-6);
+    const coverScale = Math.min(1, 1 / ratio); // the share of the picture's height on screen
+    const zoom = Math.tan((this.camera.fov * Math.PI) / 360) / Math.tan((this.backgroundCamera.fov * Math.PI) / 360);
+    return (pictureHeight * coverScale * zoom) / screenHeight;
+  }
+
   /**
    * Draws one frame into the renderer's current target (normally the canvas) after `dt` seconds:
    * advances the background, accumulates the trail map, and composites. Renderer state (target,
@@ -203,25 +231,30 @@ export class WindshieldRenderer {
     this.drops.update(sim.pool);
     this.wiper.update(sim.wiper);
     if (s.debugView !== 'none') this.wiper.mesh.visible = false;
+    this.dropLenses.mesh.visible = s.debugView === 'none' && this.drops.count > 0;
 
     const source = this.background;
     if (source) source.update(renderer, dt, sim.params.carSpeed / 3.6);
     const ready = source !== null && source.ready;
     const picture: Texture = ready ? source.texture : this.fallbackBackground;
     const pictureAspect = ready ? source.aspect : 1;
-    if (s.mist) this.blur.update(renderer, picture, pictureAspect);
+    if (s.mist) this.blur.update(renderer, picture, pictureAspect, s.brightness);
+    const texelsPerPixel = this.pictureTexelsPerPixel(picture, pictureAspect);
+    const image = picture.image as { width?: number; height?: number; videoWidth?: number; videoHeight?: number } | null;
+    this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / texelsPerPixel);
 
     this.dropNormals.render(renderer, this.camera);
     this.trail.update(renderer, dt, sim.mist.coverageRate, this.mistRefillGain, sim.wiper, this.glass);
 
     const c = this.composite;
-    c.setLayers(this.dropNormals.texture, this.trail.texture, this.microDroplets.texture, this.blur.fine.texture, this.blur.coarse.texture);
+    c.setLayers(this.dropNormals.texture, this.trail.texture, this.microDroplets.texture, this.blur.haze.texture, this.dryBackground.texture);
     c.setBackground(picture, pictureAspect, this.camera.aspect);
     c.setBackgroundCamera(this.backgroundCamera);
     c.setRefraction(s.refractionContrast, s.brightness);
-    c.setMist(s.mist ? 1 : 0, this.microDroplets.tileSize, this.microDroplets.texelsPerTile);
+    c.setMist(s.mist ? 1 : 0, this.microDroplets.tileSize, this.microDroplets.texelsPerTile, this.metresPerPixel());
     c.setSpecular(s.specular ? 1 : 0, this.sunDirection);
     c.setDebugView(s.debugView);
+    this.dropLenses.setDropMap(this.dropNormals.texture);
 
     renderer.setRenderTarget(output);
     renderer.setClearColor(INTERIOR, 1);
@@ -230,14 +263,67 @@ export class WindshieldRenderer {
     this.state.restore(renderer);
   }
 
+  /**
+   * Benchmark diagnostic: milliseconds each pass takes to run to completion (a 1-pixel readPixels
+   * after each waits for the GPU), the fastest of `repeats` runs, then a whole frame. Slow; draws into the
+   * renderer's current target and advances the trail map by 1/60 s per repeat.
+   */
+  profile(repeats = 5): Record<string, number> {
+    const renderer = this.renderer;
+    const gl = renderer.getContext();
+    const pixel = new Uint8Array(4);
+    const output = renderer.getRenderTarget();
+    const sync = (): void => {
+      renderer.setRenderTarget(null);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    };
+    // the fastest of `repeats` runs: other processes on the machine only ever add time
+    const time = (pass: () => void): number => {
+      let best = Infinity;
+      for (let i = 0; i < repeats; i++) {
+        sync();
+        const t0 = performance.now();
+        pass();
+        sync();
+        best = Math.min(best, performance.now() - t0);
+      }
+      return +best.toFixed(2);
+    };
+    const source = this.background;
+    const picture = source?.ready ? source.texture : this.fallbackBackground;
+    const aspect = source?.ready ? source.aspect : 1;
+    for (let i = 0; i < 3; i++) this.render(1 / 60); // uploads, mipmaps and shader compiles happen here
+    this.state.save(renderer);
+    const result = {
+      sync: time(() => {}),
+      blur: time(() => this.blur.update(renderer, picture, aspect, this.settings.brightness)),
+      dryBackgroundCopy: time(() => {
+        const image = picture.image as { width?: number; height?: number; videoWidth?: number; videoHeight?: number } | null;
+        this.dryBackground.invalidate();
+        this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / this.pictureTexelsPerPixel(picture, aspect));
+      }),
+      dropMap: time(() => this.dropNormals.render(renderer, this.camera)),
+      trail: time(() => this.trail.update(renderer, 1 / 60, this.sim.mist.coverageRate, this.mistRefillGain, null, this.glass)),
+      composite: time(() => {
+        renderer.setRenderTarget(output);
+        renderer.render(this.scene, this.camera);
+      }),
+      frame: time(() => this.render(1 / 60)),
+    };
+    this.state.restore(renderer);
+    return result;
+  }
+
   /** Frees every GPU resource this renderer created (not the background source). */
   dispose(): void {
     this.dropNormals.dispose();
     this.trail.dispose();
     this.microDroplets.dispose();
     this.blur.dispose();
+    this.dryBackground.dispose();
     this.composite.dispose();
     this.wiper.dispose();
+    this.dropLenses.dispose();
     this.drops.dispose();
     this.quad.dispose();
     this.fallbackBackground.dispose();

@@ -55,7 +55,7 @@ export class WiperMesh {
     this.mesh = new Mesh(this.geometry, this.material);
     this.mesh.frustumCulled = false;
     this.mesh.matrixAutoUpdate = false;
-    this.mesh.renderOrder = 1; // after the glass
+    this.mesh.renderOrder = 2; // after the glass and the drops
   }
 
   /** Follows the blade. */

@@ -1,53 +1,115 @@
-// Renderer benchmark: builds bench/render.html, opens it in headless Chromium (SwiftShader WebGL2
-// unless CHROMIUM_ARGS says otherwise) at 1280×720 and prints one JSON line per case:
-// {drops, fps, msPerFrame, ...} for 0, 1k and 10k drops with the physics running.
-//   npm run bench:render [-- --seconds 4 --background picture|road --drops 0,1000,10000]
+// Renderer benchmark: builds tests/bench/render/ (our page and the raindrop-fx page), serves the
+// production build, opens it in headless Chromium (SwiftShader WebGL2 unless CHROMIUM_ARGS says
+// otherwise) at 1280×720 and prints one JSON line per implementation and drop count (0, 1k, 10k by
+// default, physics on, both given tests/bench/render/road.png as the background), then one line
+// per drop count with the frame-rate ratio ours / raindrop-fx.
+//   npm run bench:render [-- --seconds 4 --drops 0,1000,10000 --impl both|windshield-rain|raindrop-fx
+//                            --sizes matched|default --background image|picture|road --profile
+//                            --capture-background --screenshots DIR]
+// --profile adds per-pass timings of ours (each pass run to completion); --capture-background
+// re-renders road.png from the procedural road scene; --screenshots saves each case's last frame.
+import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { build, preview } from 'vite';
-import { chromium } from 'playwright-core';
+import { chromium, type Page } from 'playwright-core';
 
-type BenchWindow = { benchResult?: unknown; benchError?: string };
+type BenchWindow = { benchResult?: Record<string, unknown> | null; benchError?: string };
 
 const argv = process.argv.slice(2);
 const option = (name: string, fallback: string): string => {
   const i = argv.indexOf(`--${name}`);
-  return i >= 0 && argv[i + 1] ? argv[i + 1] : fallback;
+  return i >= 0 && argv[i + 1] && !argv[i + 1].startsWith('--') ? argv[i + 1] : fallback;
 };
+const flag = (name: string): boolean => argv.includes(`--${name}`);
 const seconds = Number(option('seconds', '4'));
-const background = option('background', 'picture');
+const background = option('background', 'image');
+const sizes = option('sizes', 'matched');
+const impl = option('impl', 'both');
 const cases = option('drops', '0,1000,10000').split(',').map(Number);
-const configFile = resolve(import.meta.dirname, '../bench/vite.config.ts');
+const configFile = resolve(import.meta.dirname, 'render/vite.config.ts');
+const roadPicture = resolve(import.meta.dirname, 'render/road.png');
+const screenshots = option('screenshots', '');
+const WIDTH = 1280;
+const HEIGHT = 720;
+
+// a 1×1 grey PNG, so the pages build before the first capture
+const PLACEHOLDER_PNG = Buffer.from(
+  'iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mNkaGhoAAAEAQGAk3C0KQAAAABJRU5ErkJggg==',
+  'base64',
+);
+const capture = flag('capture-background') || !existsSync(roadPicture);
+if (!existsSync(roadPicture)) writeFileSync(roadPicture, PLACEHOLDER_PNG);
 
 await build({ configFile, logLevel: 'warn' });
-const server = await preview({ configFile, preview: { port: 4179, strictPort: false }, logLevel: 'warn' });
-const base = server.resolvedUrls?.local[0] ?? 'http://localhost:4179/';
+let server = await preview({ configFile, preview: { port: 4179, strictPort: false }, logLevel: 'warn' });
+const baseOf = (s: typeof server): string => s.resolvedUrls?.local[0] ?? 'http://localhost:4179/';
 
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
   args: (process.env.CHROMIUM_ARGS ?? '--no-sandbox --disable-background-networking --use-angle=swiftshader --enable-unsafe-swiftshader').split(' '),
 });
+
+async function result(page: Page, url: string, timeoutSeconds: number): Promise<Record<string, unknown> | null> {
+  await page.goto(url, { waitUntil: 'commit' });
+  await page.waitForFunction(
+    () => (window as unknown as BenchWindow).benchResult !== undefined || (window as unknown as BenchWindow).benchError,
+    undefined,
+    { timeout: timeoutSeconds * 1000 },
+  );
+  const error = await page.evaluate(() => (window as unknown as BenchWindow).benchError);
+  if (error) throw new Error(`${url}: ${error}`);
+  return page.evaluate(() => (window as unknown as BenchWindow).benchResult ?? null);
+}
+
+async function shoot(page: Page, name: string): Promise<void> {
+  if (!screenshots) return;
+  mkdirSync(screenshots, { recursive: true });
+  await page.screenshot({ path: resolve(screenshots, `${name}.png`) });
+}
+
 try {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
+  const page = await browser.newPage({ viewport: { width: WIDTH, height: HEIGHT }, deviceScaleFactor: 1 });
   page.on('console', (message) => {
-    if (message.type() === 'error') console.error(`[page] ${message.text()}`);
+    if (message.type() === 'error' || message.type() === 'warning') console.error(`[page] ${message.text()}`);
   });
-  const renderer = await (async () => {
-    await page.goto(`${base}bench/render.html?drops=0&seconds=0.1`);
-    await page.waitForFunction(() => (window as unknown as BenchWindow).benchResult || (window as unknown as BenchWindow).benchError, undefined, { timeout: 60_000 });
-    return page.evaluate(() => {
-      const gl = document.createElement('canvas').getContext('webgl2');
-      const info = gl?.getExtension('WEBGL_debug_renderer_info');
-      return info && gl ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : 'unknown';
-    });
-  })();
+  page.on('pageerror', (error) => console.error(`[page] ${error.message}`));
+
+  if (capture) {
+    await result(page, `${baseOf(server)}tests/bench/render/render.html?capture=1`, 60);
+    writeFileSync(roadPicture, await page.locator('canvas').screenshot({ type: 'png' }));
+    console.error(`wrote ${roadPicture}`);
+    server.httpServer.close();
+    await build({ configFile, logLevel: 'warn' });
+    server = await preview({ configFile, preview: { port: 4179, strictPort: false }, logLevel: 'warn' });
+  }
+  const base = baseOf(server);
+
+  const renderer = await page.evaluate(() => {
+    const gl = document.createElement('canvas').getContext('webgl2');
+    const info = gl?.getExtension('WEBGL_debug_renderer_info');
+    return info && gl ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : 'unknown';
+  });
   console.error(`WebGL renderer: ${renderer}`);
+
+  const timeout = seconds + 90;
   for (const drops of cases) {
-    await page.goto(`${base}bench/render.html?drops=${drops}&seconds=${seconds}&background=${background}`);
-    await page.waitForFunction(() => (window as unknown as BenchWindow).benchResult || (window as unknown as BenchWindow).benchError, undefined, { timeout: (seconds + 60) * 1000 });
-    const error = await page.evaluate(() => (window as unknown as BenchWindow).benchError);
-    if (error) throw new Error(error);
-    const result = await page.evaluate(() => (window as unknown as BenchWindow).benchResult);
-    console.log(JSON.stringify(result));
+    let ours: Record<string, unknown> | null = null;
+    let theirs: Record<string, unknown> | null = null;
+    if (impl !== 'raindrop-fx') {
+      const profile = flag('profile') ? '&profile=1' : '';
+      ours = await result(page, `${base}tests/bench/render/render.html?drops=${drops}&seconds=${seconds}&background=${background}${profile}`, timeout);
+      console.log(JSON.stringify(ours));
+      await shoot(page, `windshield-rain-${drops}`);
+    }
+    if (impl !== 'windshield-rain') {
+      theirs = await result(page, `${base}tests/bench/render/raindrop-fx.html?drops=${drops}&seconds=${seconds}&sizes=${sizes}`, timeout);
+      console.log(JSON.stringify(theirs));
+      await shoot(page, `raindrop-fx-${drops}`);
+    }
+    if (ours && theirs) {
+      const ratio = Number(ours.fps) / Math.max(Number(theirs.fps), 1e-6);
+      console.log(JSON.stringify({ ratio: +ratio.toFixed(2), drops, 'windshield-rain': ours.fps, 'raindrop-fx': theirs.fps, target: 2, pass: ratio >= 2 }));
+    }
   }
 } finally {
   await browser.close();

@@ -5,10 +5,12 @@ import { Color, DataTexture, PerspectiveCamera, Scene, type WebGLRenderer } from
 import {
   BackgroundBlur,
   DropBuffer,
+  DropLenses,
   DropNormalMap,
   FullScreenTriangle,
   GlassComposite,
   GlassUniforms,
+  LinearBackground,
   MicroDropletMap,
   TrailMap,
   WindshieldRenderer,
@@ -87,12 +89,30 @@ describe('render modules: create, draw, dispose', () => {
     expect(memory(renderer)).toEqual(before);
   });
 
-  it('GlassComposite and WiperMesh', () => {
+  it('LinearBackground copies the picture once, and again when it changes', () => {
+    const before = memory(renderer);
+    const quad = new FullScreenTriangle();
+    const linear = new LinearBackground(quad);
+    const picture = createTestPicture(64, 36);
+    linear.update(renderer, picture, 64, 36, 1);
+    expect([linear.target.width, linear.target.height]).toEqual([64, 36]);
+    linear.update(renderer, picture, 64, 36, 0.5); // a texel no smaller than a pixel
+    expect([linear.target.width, linear.target.height]).toEqual([32, 18]);
+    linear.dispose();
+    picture.dispose();
+    quad.dispose();
+    expect(memory(renderer)).toEqual(before);
+  });
+
+  it('GlassComposite, DropLenses and WiperMesh', () => {
     const before = memory(renderer);
     const glass = new GlassUniforms();
     glass.update(sim.glass);
     const composite = new GlassComposite(glass);
     const wiper = new WiperMesh(glass, composite.fritSolid);
+    const drops = new DropBuffer(64);
+    drops.update(sim.pool);
+    const lenses = new DropLenses(drops, composite.lensUniforms, { value: 0.002 });
     const flat = new DataTexture(new Uint8Array([128, 128, 0, 255]), 1, 1);
     flat.needsUpdate = true;
     composite.setLayers(flat, flat, flat, flat, flat);
@@ -100,9 +120,12 @@ describe('render modules: create, draw, dispose', () => {
     composite.setBackground(flat, 1, c.aspect);
     composite.setBackgroundCamera(c);
     wiper.update(sim.wiper);
-    const scene = new Scene().add(composite.mesh, wiper.mesh);
+    lenses.setDropMap(flat);
+    const scene = new Scene().add(composite.mesh, lenses.mesh, wiper.mesh);
     renderer.render(scene, c);
     composite.dispose();
+    lenses.dispose();
+    drops.dispose();
     wiper.dispose();
     flat.dispose();
     expect(memory(renderer)).toEqual(before);

@@ -1,32 +1,33 @@
-// Benchmark page of scripts/bench-render.ts: the full frame (physics + renderer) at the canvas's
-// size, with `drops` drops kept on the glass. ?drops=N&seconds=S&background=picture|road
-import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, WebGLRenderer } from 'three';
-import type { BackgroundSource } from '../src/background/types';
-import { RoadSceneSource } from '../src/background/roadScene';
-import { WindshieldRenderer, followCanvasSize } from '../src/render';
-import { createSimulation } from '../src/sim';
+// Benchmark page of tests/bench/bench-render.ts: the full frame (physics + renderer) at the
+// canvas's size, with `drops` drops kept on the glass.
+//   ?drops=N&seconds=S&fov=fit|DEGREES&background=image|picture|road&profile=1&capture=1
+// fov=fit frames the glass as the product does (src/widget/player.ts fitFov: 10 % of the glass
+// beyond each edge of the view, so the glass fills the screen); a number sets it in degrees.
+// background: image = tests/bench/render/road.png (the picture both implementations get), picture =
+// a generated checkerboard, road = the live procedural road scene. profile=1 times each pass to
+// completion before the run; capture=1 draws the road scene alone (to write road.png).
+import {
+  DataTexture,
+  Mesh,
+  MeshBasicMaterial,
+  OrthographicCamera,
+  PlaneGeometry,
+  RGBAFormat,
+  SRGBColorSpace,
+  UnsignedByteType,
+  Vector3,
+  WebGLRenderer,
+  type PerspectiveCamera,
+} from 'three';
+import type { BackgroundSource } from '../../../src/background/types';
+import { ImageSource } from '../../../src/background/imageSource';
+import { RoadSceneSource } from '../../../src/background/roadScene';
+import { WindshieldRenderer, followCanvasSize } from '../../../src/render';
+import { createSimulation, surfacePoint, type Simulation, type Vec3 } from '../../../src/sim';
+import roadPictureUrl from './road.png?url';
+import { benchLoop, publish, type BenchResult } from './benchLoop';
 
-export interface BenchResult {
-  drops: number;
-  liveDrops: number;
-  frames: number;
-  fps: number;
-  msPerFrame: number;
-  /** CPU time of sim.update + render() per frame (the WebGL calls, not the GPU's work), ms. */
-  cpuMsPerFrame: number;
-  width: number;
-  height: number;
-  background: string;
-}
-
-declare global {
-  interface Window {
-    benchResult?: BenchResult;
-    benchError?: string;
-  }
-}
-
-function picture(): BackgroundSource {
+function checkerPicture(): BackgroundSource {
   const w = 256;
   const h = 144;
   const data = new Uint8Array(w * h * 4);
@@ -47,18 +48,72 @@ function picture(): BackgroundSource {
   return { texture, aspect: w / h, ready: true, update() {}, dispose: () => texture.dispose() };
 }
 
-async function run(): Promise<BenchResult> {
+async function whenReady(source: BackgroundSource): Promise<void> {
+  const started = performance.now();
+  while (!source.ready) {
+    if (performance.now() - started > 20_000) throw new Error('background picture did not load');
+    await new Promise((resolve) => setTimeout(resolve, 20));
+  }
+}
+
+const point: Vec3 = { x: 0, y: 0, z: 0 };
+const projected = new Vector3();
+
+/** Drops whose centre projects inside the view (the rest of the glass is off screen). */
+function visibleDrops(sim: Simulation, camera: PerspectiveCamera): number {
+  let visible = 0;
+  const { posU, posV, count } = sim.pool;
+  for (let i = 0; i < count; i++) {
+    surfacePoint(sim.glass, posU[i], posV[i], point);
+    projected.set(point.x, point.y, point.z).project(camera);
+    if (Math.abs(projected.x) <= 1 && Math.abs(projected.y) <= 1) visible++;
+  }
+  return visible;
+}
+
+/** The product's framing (src/widget/player.ts): 10 % of the glass beyond each edge of the view, eye 0.5 m from the glass. */
+function fitFov(sim: Simulation, aspect: number): number {
+  const up = (0.9 * 0.5 * sim.glass.height) / 0.5;
+  const across = (0.9 * 0.5 * sim.glass.width) / 0.5;
+  return (2 * Math.atan(Math.min(up, across / aspect)) * 180) / Math.PI;
+}
+
+/** Draws the road scene alone over the canvas, for the shared background picture. */
+async function capture(canvas: HTMLCanvasElement): Promise<void> {
+  const renderer = new WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(1);
+  renderer.setSize(canvas.clientWidth, canvas.clientHeight, false);
+  const road = new RoadSceneSource({ width: canvas.width, height: canvas.height, samples: 4 });
+  road.travel = 400; // some way down the road, with traffic ahead
+  road.update(renderer, 1 / 30, 20);
+  const plane = new Mesh(new PlaneGeometry(2, 2), new MeshBasicMaterial({ map: road.texture }));
+  renderer.setRenderTarget(null);
+  renderer.render(plane, new OrthographicCamera(-1, 1, 1, -1, -1, 1));
+}
+
+async function run(): Promise<BenchResult | null> {
   const query = new URLSearchParams(location.search);
+  const canvas = document.getElementById('view') as HTMLCanvasElement;
+  if (query.get('capture')) {
+    await capture(canvas);
+    return null;
+  }
   const target = Number(query.get('drops') ?? 0);
   const seconds = Number(query.get('seconds') ?? 4);
-  const backgroundKind = query.get('background') ?? 'picture';
-  const canvas = document.getElementById('view') as HTMLCanvasElement;
+  const backgroundKind = query.get('background') ?? 'image';
   const renderer = new WebGLRenderer({ canvas, antialias: false, powerPreference: 'high-performance' });
   const sim = createSimulation({ carSpeed: 40, rainRate: 0 }, { capacity: Math.max(1024, target * 2) });
   const view = new WindshieldRenderer(renderer, sim);
-  const background = backgroundKind === 'road' ? new RoadSceneSource() : picture();
+  const background =
+    backgroundKind === 'road' ? new RoadSceneSource() : backgroundKind === 'picture' ? checkerPicture() : new ImageSource(roadPictureUrl);
   view.setBackground(background);
   const stop = followCanvasSize(canvas, renderer, view, { maxPixelRatio: 1 });
+  const fov = query.get('fov') ?? 'fit';
+  view.fov = fov === 'fit' ? fitFov(sim, view.camera.aspect) : Number(fov);
+  await whenReady(background);
+  // the micro-droplet map is part of the look: wait for it (a 2048² PNG) like the product does
+  const mistStarted = performance.now();
+  while (view.microDroplets.texelsPerTile <= 1 && performance.now() - mistStarted < 20_000) await new Promise((r) => setTimeout(r, 20));
 
   let seed = 12345;
   const random = (): number => ((seed = (seed * 16807) % 2147483647) / 2147483647);
@@ -70,99 +125,67 @@ async function run(): Promise<BenchResult> {
     }
   };
 
-  if (query.get('profile')) {
-    // time each stage to completion (a 1-pixel readPixels waits for the GPU)
-    const gl = renderer.getContext();
-    const pixel = new Uint8Array(4);
-    const sync = (): void => {
-      renderer.setRenderTarget(null);
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-    };
+  let profile: Record<string, number> | undefined;
+  if (query.get('variants')) {
+    // experiment: composite cost per shader variant (EXP define), interleaved, fastest of 4 rounds
     topUp();
-    view.render(1 / 60);
-    const time = (f: () => void): number => {
-      sync();
-      const t0 = performance.now();
-      for (let i = 0; i < 5; i++) {
-        f();
+    sim.update(1 / 60);
+    for (let i = 0; i < 3; i++) view.render(1 / 60);
+    const material = (view.composite.mesh.material as unknown as { defines: Record<string, number>; needsUpdate: boolean });
+    const gl = renderer.getContext();
+    const px = new Uint8Array(4);
+    const sync = (): void => { renderer.setRenderTarget(null); gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px); };
+    const list = query.get('variants')!.split(',').map(Number);
+    const best: Record<string, number> = {};
+    const scene = (view as unknown as { scene: never }).scene;
+    for (let round = 0; round < 4; round++) {
+      for (const v of list) {
+        material.defines = { EXP: v };
+        material.needsUpdate = true;
+        renderer.render(scene, view.camera);
         sync();
-      }
-      return +((performance.now() - t0) / 5).toFixed(2);
-    };
-    const profile = {
-      clearOnly: time(() => {
-        renderer.setRenderTarget(null);
-        renderer.clear();
-      }),
-      dropMap: time(() => view.dropNormals.render(renderer, view.camera)),
-      trail: time(() => view.trail.update(renderer, 1 / 60, 0.1, 1, sim.wiper, (view as unknown as { glass: never }).glass)),
-      composite: time(() => {
-        renderer.setRenderTarget(null);
-        renderer.render((view as unknown as { scene: never }).scene, view.camera);
-      }),
-      compositeDebugTrail: time(() => {
-        view.settings.debugView = 'trail';
-        view.render(0);
-        view.settings.debugView = 'none';
-      }),
-      blur: time(() => (view as unknown as { blur: { update(r: unknown, t: unknown, a: number): void } }).blur.update(renderer, background.texture, background.aspect)),
-      frame: time(() => view.render(1 / 60)),
-    };
-    renderer.setRenderTarget(null);
-    console.log(JSON.stringify(profile));
-    (window as unknown as { benchProfile: unknown }).benchProfile = profile;
-  }
-
-  let frames = 0;
-  let cpu = 0;
-  let live = 0;
-  let last = performance.now();
-  let startedAt = 0;
-  const warmup = 1000;
-  const begin = last;
-  return new Promise((resolve) => {
-    const frame = (now: number): void => {
-      const dt = Math.min(Math.max(now - last, 0) / 1000, 0.1);
-      last = now;
-      const t0 = performance.now();
-      topUp();
-      sim.update(dt);
-      view.render(dt);
-      const t1 = performance.now();
-      if (now - begin > warmup) {
-        if (startedAt === 0) startedAt = now;
-        else {
-          frames++;
-          cpu += t1 - t0;
-          live += sim.pool.count;
+        for (let k = 0; k < 2; k++) {
+          const t0 = performance.now();
+          renderer.render(scene, view.camera);
+          sync();
+          best[v] = Math.min(best[v] ?? Infinity, +(performance.now() - t0).toFixed(1));
         }
       }
-      if (startedAt > 0 && now - startedAt >= seconds * 1000) {
-        const elapsed = now - startedAt;
-        stop();
-        const size = { width: renderer.domElement.width, height: renderer.domElement.height };
-        view.dispose();
-        background.dispose();
-        renderer.dispose();
-        resolve({
-          drops: target,
-          liveDrops: Math.round(live / Math.max(frames, 1)),
-          frames,
-          fps: +(frames / (elapsed / 1000)).toFixed(2),
-          msPerFrame: +(elapsed / Math.max(frames, 1)).toFixed(2),
-          cpuMsPerFrame: +(cpu / Math.max(frames, 1)).toFixed(2),
-          ...size,
-          background: backgroundKind,
-        });
-        return;
-      }
-      requestAnimationFrame(frame);
-    };
-    requestAnimationFrame(frame);
+    }
+    material.defines = {};
+    material.needsUpdate = true;
+    console.log(JSON.stringify(best));
+    profile = best;
+  }
+  if (query.get('profile')) {
+    topUp();
+    sim.update(1 / 60);
+    view.render(1 / 60);
+    profile = view.profile(Number(query.get('repeats') ?? 8));
+  }
+
+  const result = await benchLoop(seconds, (dt) => {
+    topUp();
+    sim.update(dt);
+    view.render(dt);
+    return sim.pool.count;
   });
+  const visible = visibleDrops(sim, view.camera);
+  const mist = view.microDroplets.texelsPerTile > 1;
+  stop();
+  // nothing is disposed: the last frame stays on screen for a screenshot; leaving the page frees it
+  const size = { width: renderer.domElement.width, height: renderer.domElement.height };
+  return {
+    impl: 'windshield-rain',
+    drops: target,
+    dropsVisible: visible,
+    ...result,
+    ...size,
+    background: backgroundKind,
+    fov: +view.fov.toFixed(1),
+    mistMap: mist,
+    ...(profile ? { profile } : {}),
+  };
 }
 
-run().then(
-  (result) => (window.benchResult = result),
-  (error: unknown) => (window.benchError = String(error)),
-);
+publish(run());

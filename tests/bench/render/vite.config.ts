@@ -1,13 +1,24 @@
+import { tmpdir } from 'node:os';
 import { resolve } from 'node:path';
 import { defineConfig } from 'vite';
 
-// Builds the renderer benchmark page (bench/render.html) into dist/bench; scripts/bench-render.ts.
+// Builds the renderer benchmark pages (ours: render.html, the competitor: raindrop-fx.html) into a
+// temporary folder (not dist/, which the product build empties); run by tests/bench/bench-render.ts. Base '/' so the renderer finds
+// public/textures/microdroplets.png at /textures/ as the product does.
+const here = import.meta.dirname;
+
 export default defineConfig({
-  root: resolve(import.meta.dirname, '..'),
-  base: './',
+  root: resolve(here, '../../..'),
+  base: '/',
+  publicDir: resolve(here, '../../../public'),
   build: {
-    outDir: 'dist/bench',
+    outDir: resolve(tmpdir(), 'windshield-rain-bench-render'),
     emptyOutDir: true,
-    rollupOptions: { input: resolve(import.meta.dirname, 'render.html') },
+    rollupOptions: {
+      input: {
+        render: resolve(here, 'render.html'),
+        raindropFx: resolve(here, 'raindrop-fx.html'),
+      },
+    },
   },
 });

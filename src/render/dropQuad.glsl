@@ -1,0 +1,42 @@
+// Where a drop's quad goes (needs glass.glsl and dropData.glsl; call fetchDrop() first), shared by
+// the drop normal map (dropNormal.vert) and the lenses drawn over the glass (dropLens.vert), so
+// both cover exactly the same pixels. Drop shape: a hemisphere of radius R (paper §3.1) stretched
+// along its motion into a teardrop of the same volume: semi-axes R·(1 + 0.4(s−1)) ahead and
+// R·(1 + 1.6(s−1)) behind (total length 2Rs), half-width R/√s and apex height R/√s.
+
+uniform float uPixelAngle; // radians per pixel at the image centre (2 tan(fov/2) / height)
+
+struct DropQuad {
+  vec2 surf;          // this corner on the glass, surface coordinates, m
+  vec2 local;         // this corner in the drop frame, m: x along the motion, y across
+  vec3 axes;          // (front semi-axis, rear semi-axis, half-width), m
+  float height;       // apex height, m
+  vec2 axis;          // unit motion direction in (u, v)
+  float coverageScale; // < 1 for sub-pixel drops drawn a pixel wide
+};
+
+DropQuad dropQuad() {
+  DropQuad q;
+  float radius = aDrop.z;
+  float s = max(aDrop.w, 1.0);
+  vec2 e = aMotion.z > 1e-4 ? aMotion.xy / aMotion.z : vec2(0.0, 1.0);
+  vec2 p = vec2(-e.y, e.x);
+  vec3 axes = radius * vec3(1.0 + 0.4 * (s - 1.0), 1.0 + 1.6 * (s - 1.0), inversesqrt(s));
+  float height = radius * inversesqrt(s);
+
+  vec3 centre = glassPoint(aDrop.xy);
+  float pixel = distance(centre, cameraPosition) * uPixelAngle; // metres per pixel at the drop
+  // A drop narrower than a pixel is drawn a pixel wide, its coverage scaled down by the area ratio,
+  // so small drops fade instead of flickering.
+  float grow = max(1.0, 0.6 * pixel / axes.z);
+  q.axes = axes * grow;
+  q.height = height * grow;
+  q.coverageScale = 1.0 / (grow * grow);
+
+  // the antialiased fringe reaches half a pixel past the contact line
+  float margin = 0.75 * pixel;
+  q.local = vec2(corner.x > 0.0 ? q.axes.x + margin : -(q.axes.y + margin), corner.y * (q.axes.z + margin));
+  q.surf = aDrop.xy + q.local.x * e + q.local.y * p;
+  q.axis = e;
+  return q;
+}

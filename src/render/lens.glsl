@@ -1,0 +1,89 @@
+// Shared by the glass (composite.frag) and the drops over it (dropLens.frag): the background seen
+// through water, the frit and the sRGB encode. Needs glass.glsl. All colour is linear until the
+// final encode.
+uniform sampler2D uBackground;  // background picture, RGB colour (decoded to linear by the sampler), mipmapped
+uniform mat4 uViewProjection;   // projection × view of the camera the picture was taken with: direction → picture
+uniform vec2 uBackgroundScale;  // cover fit of the picture to the viewport, ≤ 1 per axis
+uniform vec2 uRefraction;       // (contrast, brightness) of the refracted image (paper §4.3)
+uniform float uSpecular;        // strength of the sun glint focused by the drops (0 = off)
+uniform vec3 uSunDirection;     // unit, towards the sun, world
+uniform vec2 uFrit;             // black ceramic border: (solid width, dotted fade width), m
+
+const float WATER_IOR = 1.333;
+const float F0_WATER = 0.0204; // ((1.333 − 1) / (1.333 + 1))²
+const vec3 INTERIOR = vec3(0.012, 0.011, 0.010); // the dark car interior a rim reflects
+const vec3 SUN = vec3(9.0, 8.4, 7.4);
+
+// Picture UV of a world direction: the background is the environment at infinity, laid out as
+// the default view camera sees it, so dry glass shows the picture exactly as it is.
+vec2 backgroundUv(vec3 direction) {
+  vec4 clip = uViewProjection * vec4(direction, 0.0);
+  vec2 ndc = clip.xy / max(clip.w, 1e-3);
+  return clamp(0.5 * ndc * uBackgroundScale + 0.5, 0.0, 1.0);
+}
+
+vec3 background(vec3 direction) {
+  return texture(uBackground, backgroundUv(direction)).rgb;
+}
+
+// Brightness and contrast of the image seen through water: a lens gathers light from a wider cone
+// and looks brighter than its surroundings; contrast pivots about mid-grey.
+vec3 graded(vec3 c) {
+  const vec3 mid = vec3(0.214); // linear value of sRGB 0.5
+  return uRefraction.y * max(mid + (c - mid) * uRefraction.x, 0.0);
+}
+
+// What the eye sees along V through a water surface with outward normal n on glass with outward
+// normal N. The glass slab has parallel faces, so air → glass → water is one Snell step at the
+// flat interface; then water → air leaves through the curved surface. Near the rim the ray meets
+// that surface at grazing incidence: Fresnel reflection rises to total internal reflection, which
+// sends the ray back into the car, so the rim shows the dark interior.
+vec3 throughWater(vec3 V, vec3 N, vec3 n, out float transmittance) {
+  vec3 inWater = refract(V, -N, 1.0 / WATER_IOR);
+  vec3 outside = refract(inWater, -n, WATER_IOR);
+  vec3 reflected = INTERIOR + 0.06 * background(reflect(reflect(inWater, n), N));
+  if (dot(outside, outside) < 1e-6) {
+    transmittance = 0.0;
+    return reflected;
+  }
+  float c = 1.0 - clamp(dot(outside, n), 0.0, 1.0);
+  float fresnel = F0_WATER + (1.0 - F0_WATER) * c * c * c * c * c;
+  transmittance = 1.0 - fresnel;
+  vec3 color = transmittance * graded(background(outside)) + fresnel * reflected;
+  // The sun focused through the lens: a small bright glint where the drop looks straight at it.
+  float glint = pow(max(dot(outside, uSunDirection), 0.0), 900.0);
+  return color + uSpecular * transmittance * glint * SUN;
+}
+
+// sRGB encoding with three square roots instead of pow() (Ian Taylor's fit of 1.055 c^(1/2.4) −
+// 0.055; within 0.4/255 of the exact curve everywhere): pow is exp2(log2), dear in software.
+vec3 linearToSrgb(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  vec3 s1 = sqrt(c);
+  vec3 s2 = sqrt(s1);
+  vec3 s3 = sqrt(s2);
+  return mix(c * 12.92, 0.585122381 * s1 + 0.783140355 * s2 - 0.368262736 * s3, step(0.0031308, c));
+}
+
+// Halftone frit: a solid black band along the edges that breaks into shrinking dots (4 mm pitch);
+// where a dot cell is only a few pixels wide the dots give way to their average cover.
+// pixel = the pixel's footprint on the glass, m (taken outside any branch).
+float frit(vec2 s, float pixel) {
+  float edge = min(min(0.5 * uGlassSize.x - abs(s.x), s.y), uGlassSize.y - s.y);
+  if (edge > uFrit.x + uFrit.y + pixel) return 0.0;
+  float solid = 1.0 - smoothstep(uFrit.x - pixel, uFrit.x + pixel, edge);
+  float fade = clamp(1.0 - (edge - uFrit.x) / max(uFrit.y, 1e-4), 0.0, 1.0);
+  const float PITCH = 0.004;
+  float r = length(fract(s / PITCH) - 0.5);
+  float dotRadius = 0.5 * fade * fade;
+  float aa = pixel / PITCH;
+  float dots = 1.0 - smoothstep(dotRadius - aa, dotRadius + aa, r);
+  dots = mix(dots, 3.14159 * dotRadius * dotRadius, smoothstep(0.12, 0.3, aa));
+  return max(solid, dots);
+}
+
+// Picture UV of the view ray from its picture-camera clip coordinates (interpolated per vertex).
+vec2 pictureUv(vec3 clip) {
+  return clamp(0.5 * clip.xy / max(clip.z, 1e-3) * uBackgroundScale + 0.5, 0.0, 1.0);
+}
+
