@@ -3,14 +3,15 @@ import { resolve } from 'node:path';
 import { defineConfig } from 'vite';
 
 // Two builds:
-//   vite build            → dist/      the demo site: index.html, embed.html, validation.html
+//   vite build            → dist/      the demo site: index.html, src/pages/embed.html,
+//                                      src/pages/validation.html
 //   vite build --mode lib → dist/lib/  the ES module library (src/lib.ts); three and lil-gui stay
 //                                      imports, so the host application's copies are used.
 const root = import.meta.dirname;
 const pages: Record<string, string> = {};
-for (const page of ['index', 'embed', 'validation']) {
-  const file = resolve(root, `${page}.html`);
-  if (existsSync(file)) pages[page] = file;
+for (const [name, path] of [['index', 'index.html'], ['embed', 'src/pages/embed.html'], ['validation', 'src/pages/validation.html']]) {
+  const file = resolve(root, path);
+  if (existsSync(file)) pages[name] = file;
 }
 
 export default defineConfig(({ mode }) =>

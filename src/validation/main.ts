@@ -416,7 +416,7 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
 
   // header
   const back = el('a', 'back', '← back to the demo');
-  back.href = 'index.html';
+  back.href = '../../index.html';
   page.append(
     el(
       'header',

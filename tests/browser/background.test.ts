@@ -292,7 +292,11 @@ describe('VideoSource', () => {
     expect(performance.now() - started).toBeLessThan(5000);
     expect(onError).toHaveBeenCalledTimes(1);
     const message = onError.mock.calls[0][0] as string;
-    expect(message).toBe('Video "does-not-exist.webm" was not found (HTTP 404).');
+    // a plain server answers 404; a dev server with an index.html answers that page instead
+    expect([
+      'Video "does-not-exist.webm" was not found (HTTP 404).',
+      'Video "does-not-exist.webm" could not be loaded: the address returned a web page, not a video (wrong path?).',
+    ]).toContain(message);
     expect(video.error).toBe(message);
     expect(video.ready).toBe(false);
     expect(() => video.update(renderer, 1 / 60, 0)).not.toThrow();

@@ -65,7 +65,7 @@ describe('the validation page', () => {
     const stats = [...container.querySelectorAll('.stat')].map((p) => p.textContent ?? '');
     expect(stats.filter((s) => s.includes('χ² =') && s.includes('consistent with the analytic law'))).toHaveLength(2);
     const back = container.querySelector<HTMLAnchorElement>('a.back');
-    expect(back?.getAttribute('href')).toBe('index.html');
+    expect(back?.getAttribute('href')).toBe('../../index.html');
   });
 
   it('the controls recompute the charts', async () => {

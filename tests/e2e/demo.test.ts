@@ -218,13 +218,13 @@ describe('the demo', () => {
 
 describe('the embed page', () => {
   it('has no inline script in any built page', () => {
-    for (const page of ['index.html', 'embed.html', 'validation.html']) {
+    for (const page of ['index.html', 'src/pages/embed.html', 'src/pages/validation.html']) {
       const html = readFileSync(resolve(e2eOutDir, page), 'utf8');
       const scripts = html.match(/<script\b[^>]*>/g) ?? [];
       for (const tag of scripts) expect(tag, `${page}: ${tag}`).toMatch(/\bsrc=/);
       expect(html, page).not.toMatch(/\son[a-z]+\s*=/i);
     }
-    expect(readFileSync(resolve(e2eOutDir, 'embed.html'), 'utf8')).toContain('Content-Security-Policy');
+    expect(readFileSync(resolve(e2eOutDir, 'src/pages/embed.html'), 'utf8')).toContain('Content-Security-Policy');
   });
 
   it('runs two widgets under its CSP without violations', async () => {
@@ -239,7 +239,7 @@ describe('the embed page', () => {
         (window as unknown as { violations: string[] }).violations = [];
         document.addEventListener('securitypolicyviolation', (e) => (window as unknown as { violations: string[] }).violations.push(`${e.violatedDirective} ${e.blockedURI}`));
       });
-      await page.goto(`${site.base}embed.html`, { waitUntil: 'domcontentloaded' });
+      await page.goto(`${site.base}src/pages/embed.html`, { waitUntil: 'domcontentloaded' });
       await page.waitForFunction(() => document.querySelectorAll('windshield-rain').length === 2);
       await page.waitForFunction(() => document.querySelector('windshield-rain')!.stats().frames > 0, undefined, { timeout: 90_000 });
       const state = await page.evaluate(() =>
@@ -259,7 +259,7 @@ describe('the embed page', () => {
   it('starts paused with a play button for visitors who prefer reduced motion', async () => {
     const page = await site.browser.newPage({ viewport: { width: 640, height: 900 }, reducedMotion: 'reduce' });
     try {
-      await page.goto(`${site.base}embed.html`, { waitUntil: 'domcontentloaded' });
+      await page.goto(`${site.base}src/pages/embed.html`, { waitUntil: 'domcontentloaded' });
       await page.waitForFunction(() => document.querySelectorAll('windshield-rain').length === 2);
       expect(await page.evaluate(() => [...document.querySelectorAll('windshield-rain')].map((e) => e.paused))).toEqual([true, true]);
       const play = page.locator('#town').getByRole('button', { name: 'Play the rain animation' });

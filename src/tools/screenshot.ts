@@ -1,9 +1,9 @@
-// Saves docs/screenshot.png (1280×720): builds the site, serves it with `vite preview`, opens the
+// Saves public/screenshot.png (1280×720): builds the site, serves it with `vite preview`, opens the
 // demo in headless Chromium, lets the rain build up and takes the picture without the panel.
 //   npm run screenshot [-- --seconds 12 --query "rainRate=12&carSpeed=90"]
 import { mkdirSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { openSite } from '../tests/e2e/harness';
+import { openSite } from '../../tests/e2e/harness';
 
 const argv = process.argv.slice(2);
 const option = (name: string, fallback: string): string => {
@@ -12,7 +12,7 @@ const option = (name: string, fallback: string): string => {
 };
 const seconds = Number(option('seconds', '14'));
 const query = option('query', '');
-const out = resolve(import.meta.dirname, '../docs/screenshot.png');
+const out = resolve(import.meta.dirname, '../../public/screenshot.png');
 
 const site = await openSite();
 try {
