@@ -11,32 +11,34 @@ uniform sampler2D uDropMap;     // screen space: RG = drop normal along the tang
 uniform sampler2D uTrailMap;    // glass UV: R = micro-droplet density (1 covered, 0 cleared)
 uniform sampler2D uMistMap;     // tiled: RG = mean micro-droplet normal xy × ½ + ½ (premultiplied by A), B = thickness 0…1, A = coverage
 uniform sampler2D uDryBackground; // background UV: RGB = the picture, linear, ≤ 1 texel per screen pixel
-uniform sampler2D uHaze;        // background UV: RGB = what unresolved micro-droplets show (blurred, graded), linear
 uniform float uMistLod;         // mip level of the micro-droplet map where a texel ≈ a pixel (at the glass centre)
 uniform vec3 uMist;             // (amount 0…1, m per tile, texels per tile)
 
-in vec3 vView;
 in vec3 vBackground;
 in vec2 vSurf;
-in vec2 vGlassUv;
+#if MIST_RESOLVED
+in vec3 vView;
 in vec3 vNormal;
 in vec3 vTangentU;
+#endif
 out vec4 fragColor;
 
 // The micro-droplet normal under this pixel (unit, world). The map stores the mean normal over a
 // texel, dry parts counting as 0 (premultiplied by coverage, which survives mipmapping), so divide by
 // the coverage to get the water's own slope.
+#if MIST_RESOLVED
 vec3 mistNormal(vec4 mist, vec3 Tu, vec3 Tv, vec3 N) {
   vec2 mn = (mist.rg * 2.0 - 1.0) / max(mist.a, 0.02);
   float len2 = dot(mn, mn);
   if (len2 > 1.0) mn *= inversesqrt(len2);
   return normalize(mn.x * Tu + mn.y * Tv + sqrt(max(1.0 - dot(mn, mn), 0.0)) * N);
 }
+#endif
 
 void main() {
   float pixel = length(fwidth(vSurf)); // footprint of this pixel on the glass, m
   vec2 bgUv = pictureUv(vBackground);
-  float density = texture(uTrailMap, vGlassUv).r;
+  float density = texture(uTrailMap, glassUv(vSurf)).r;
   // The micro-droplet map at one mip level for the whole glass, the level of the glass centre's
   // pixel footprint: one bilinear fetch instead of a trilinear anisotropic one (the levels share
   // their mean coverage, so a level a bit off shows a finer or coarser grain, never a seam).

@@ -33,6 +33,7 @@ const FRIT_MARGIN_PIXELS = 6;
 /** The uniforms of lens.glsl (and glass.glsl), shared with the drops drawn over the glass. */
 export interface LensUniforms {
   uBackground: { value: Texture | null };
+  uHaze: { value: Texture | null };
   uViewProjection: { value: Matrix4 };
   uBackgroundScale: { value: Vector2 };
   uRefraction: { value: Vector2 };
@@ -69,7 +70,6 @@ export class GlassComposite {
     uDropMap: { value: Texture | null };
     uTrailMap: { value: Texture | null };
     uMistMap: { value: Texture | null };
-    uHaze: { value: Texture | null };
     uDryBackground: { value: Texture | null };
     uMistLod: { value: number };
     uMist: { value: Vector3 };
@@ -106,6 +106,7 @@ export class GlassComposite {
 
     this.lensUniforms = {
       uBackground: { value: null },
+      uHaze: { value: null },
       uViewProjection: { value: new Matrix4() },
       uBackgroundScale: { value: new Vector2(1, 1) },
       uRefraction: { value: new Vector2(1.25, 1.3) },
@@ -119,7 +120,6 @@ export class GlassComposite {
       uDropMap: { value: null },
       uTrailMap: { value: null },
       uMistMap: { value: null },
-      uHaze: { value: null },
       uDryBackground: { value: null },
       uMistLod: { value: 0 },
       uMist: { value: new Vector3(1, 0.1, 1) },
@@ -154,7 +154,7 @@ export class GlassComposite {
     u.uDropMap.value = dropMap;
     u.uTrailMap.value = trailMap;
     u.uMistMap.value = mistMap;
-    u.uHaze.value = haze;
+    this.lensUniforms.uHaze.value = haze;
     this.dryBackground = dryBackground;
     u.uDryBackground.value = dryBackground ?? this.lensUniforms.uBackground.value;
   }

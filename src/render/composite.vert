@@ -9,22 +9,25 @@ float glassAxis(float grid, float inset) {
   return grid < 0.0 ? 0.0 : grid > 1.0 ? 1.0 : mix(inset, 1.0 - inset, grid);
 }
 
-out vec3 vView;       // from the eye to the fragment, world, m (not unit)
 out vec3 vBackground; // picture camera clip (x, y, w) of the view direction: picture NDC = xy / w
 out vec2 vSurf;       // surface coordinates (u, v), m
-out vec2 vGlassUv;
+// only what the variant reads is interpolated (a software renderer interpolates every varying)
+#if MIST_RESOLVED
+out vec3 vView;       // from the eye to the fragment, world, m (not unit)
 out vec3 vNormal;     // outward glass normal (the glass bends only across: exact at the vertices)
 out vec3 vTangentU;   // tangent across
+#endif
 
 void main() {
   vec2 inset = min(vec2(uFritBand) / uGlassSize, vec2(0.45));
   vec2 uv = vec2(glassAxis(position.x, inset.x), glassAxis(position.y, inset.y));
-  vGlassUv = uv;
   vSurf = vec2((uv.x - 0.5) * uGlassSize.x, uv.y * uGlassSize.y);
   vec3 world = glassPoint(vSurf);
+  vBackground = (uViewProjection * vec4(world - cameraPosition, 0.0)).xyw;
+#if MIST_RESOLVED
   vView = world - cameraPosition;
-  vBackground = (uViewProjection * vec4(vView, 0.0)).xyw;
   vNormal = glassNormal(vSurf.x);
   vTangentU = glassTangentU(vSurf.x);
+#endif
   gl_Position = projectionMatrix * viewMatrix * vec4(world, 1.0);
 }

@@ -2,6 +2,7 @@
 // through water, the frit and the sRGB encode. Needs glass.glsl. All colour is linear until the
 // final encode.
 uniform sampler2D uBackground;  // background picture, RGB colour (decoded to linear by the sampler), mipmapped
+uniform sampler2D uHaze;        // background UV: RGB = the background blurred and graded (BackgroundBlur.haze), linear
 uniform mat4 uViewProjection;   // projection × view of the camera the picture was taken with: direction → picture
 uniform vec2 uBackgroundScale;  // cover fit of the picture to the viewport, ≤ 1 per axis
 uniform vec2 uRefraction;       // (contrast, brightness) of the refracted image (paper §4.3)
@@ -33,6 +34,19 @@ vec3 graded(vec3 c) {
   return uRefraction.y * max(mid + (c - mid) * uRefraction.x, 0.0);
 }
 
+// x^896 (512 + 256 + 128) by squaring: a narrow glint lobe without pow()'s exp2(log2()).
+float pow896(float x) {
+  float x2 = x * x;
+  float x4 = x2 * x2;
+  float x8 = x4 * x4;
+  float x16 = x8 * x8;
+  float x32 = x16 * x16;
+  float x64 = x32 * x32;
+  float x128 = x64 * x64;
+  float x256 = x128 * x128;
+  return x128 * x256 * (x256 * x256);
+}
+
 // What the eye sees along V through a water surface with outward normal n on glass with outward
 // normal N. The glass slab has parallel faces, so air → glass → water is one Snell step at the
 // flat interface; then water → air leaves through the curved surface. Near the rim the ray meets
@@ -41,7 +55,9 @@ vec3 graded(vec3 c) {
 vec3 throughWater(vec3 V, vec3 N, vec3 n, out float transmittance) {
   vec3 inWater = refract(V, -N, 1.0 / WATER_IOR);
   vec3 outside = refract(inWater, -n, WATER_IOR);
-  vec3 reflected = INTERIOR + 0.06 * background(reflect(reflect(inWater, n), N));
+  // the faint reflection of the scene off the inside of the curved surface: blurred anyway, so the
+  // haze (linear half floats) stands in for a second mipmapped sRGB fetch
+  vec3 reflected = INTERIOR + 0.06 * texture(uHaze, backgroundUv(reflect(reflect(inWater, n), N))).rgb;
   if (dot(outside, outside) < 1e-6) {
     transmittance = 0.0;
     return reflected;
@@ -51,7 +67,7 @@ vec3 throughWater(vec3 V, vec3 N, vec3 n, out float transmittance) {
   transmittance = 1.0 - fresnel;
   vec3 color = transmittance * graded(background(outside)) + fresnel * reflected;
   // The sun focused through the lens: a small bright glint where the drop looks straight at it.
-  float glint = pow(max(dot(outside, uSunDirection), 0.0), 900.0);
+  float glint = pow896(max(dot(outside, uSunDirection), 0.0));
   return color + uSpecular * transmittance * glint * SUN;
 }
 

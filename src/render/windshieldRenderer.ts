@@ -238,7 +238,8 @@ export class WindshieldRenderer {
     const ready = source !== null && source.ready;
     const picture: Texture = ready ? source.texture : this.fallbackBackground;
     const pictureAspect = ready ? source.aspect : 1;
-    if (s.mist) this.blur.update(renderer, picture, pictureAspect, s.brightness);
+    // the haze also stands in for what the drops reflect, so it is kept up with the mist off too
+    this.blur.update(renderer, picture, pictureAspect, s.brightness);
     const texelsPerPixel = this.pictureTexelsPerPixel(picture, pictureAspect);
     const image = picture.image as { width?: number; height?: number; videoWidth?: number; videoHeight?: number } | null;
     this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / texelsPerPixel);

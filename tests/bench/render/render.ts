@@ -126,37 +126,6 @@ async function run(): Promise<BenchResult | null> {
   };
 
   let profile: Record<string, number> | undefined;
-  if (query.get('variants')) {
-    // experiment: composite cost per shader variant (EXP define), interleaved, fastest of 4 rounds
-    topUp();
-    sim.update(1 / 60);
-    for (let i = 0; i < 3; i++) view.render(1 / 60);
-    const material = (view.composite.mesh.material as unknown as { defines: Record<string, number>; needsUpdate: boolean });
-    const gl = renderer.getContext();
-    const px = new Uint8Array(4);
-    const sync = (): void => { renderer.setRenderTarget(null); gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px); };
-    const list = query.get('variants')!.split(',').map(Number);
-    const best: Record<string, number> = {};
-    const scene = (view as unknown as { scene: never }).scene;
-    for (let round = 0; round < 4; round++) {
-      for (const v of list) {
-        material.defines = { EXP: v };
-        material.needsUpdate = true;
-        renderer.render(scene, view.camera);
-        sync();
-        for (let k = 0; k < 2; k++) {
-          const t0 = performance.now();
-          renderer.render(scene, view.camera);
-          sync();
-          best[v] = Math.min(best[v] ?? Infinity, +(performance.now() - t0).toFixed(1));
-        }
-      }
-    }
-    material.defines = {};
-    material.needsUpdate = true;
-    console.log(JSON.stringify(best));
-    profile = best;
-  }
   if (query.get('profile')) {
     topUp();
     sim.update(1 / 60);
