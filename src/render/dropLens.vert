@@ -1,20 +1,29 @@
-// The drops over the glass: the same quads as the drop normal map (dropQuad.glsl), with what the
-// lens shading needs of the glass under them. Needs glass.glsl, dropData.glsl and dropQuad.glsl.
+// The drops over the glass: each drop's quad (dropQuad.glsl), with its shape for dropShape.glsl
+// and what the lens shading needs of the glass under it. Needs glass.glsl, dropData.glsl and
+// dropQuad.glsl.
 
-out vec3 vView;     // from the eye to the fragment, world, m (not unit)
-out vec2 vSurf;     // surface coordinates, m
-out vec3 vNormal;   // outward glass normal
-out vec3 vTangentU; // tangent across
+out vec2 vLocal;          // fragment in the drop frame, m: x along the motion, y across
+out vec3 vAxes;           // (front semi-axis, rear semi-axis, half-width), m
+out float vHeight;        // apex height, m
+out vec2 vAxis;           // unit motion direction in (u, v)
+out float vCoverageScale; // < 1 for sub-pixel drops drawn a pixel wide
+out vec3 vView;           // from the eye to the fragment, world, m (not unit)
+out vec2 vSurf;           // surface coordinates, m
+out vec3 vNormal;         // outward glass normal
+out vec3 vTangentU;       // tangent across
 
 void main() {
   fetchDrop();
   DropQuad q = dropQuad();
   vec3 world = glassPoint(q.surf);
+  vLocal = q.local;
+  vAxes = q.axes;
+  vHeight = q.height;
+  vAxis = q.axis;
+  vCoverageScale = q.coverageScale;
   vView = world - cameraPosition;
   vSurf = q.surf;
   vNormal = glassNormal(q.surf.x);
   vTangentU = glassTangentU(q.surf.x);
   gl_Position = projectionMatrix * viewMatrix * vec4(world, 1.0);
-  // one depth for every lens: with the depth test, a pixel two quads overlap is blended once
-  gl_Position.z = 0.0;
 }

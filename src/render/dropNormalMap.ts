@@ -12,13 +12,14 @@ import {
   type Texture,
   type WebGLRenderer,
 } from 'three';
-import { DROP_DATA_GLSL, DROP_QUAD_GLSL, type DropBuffer } from './dropBuffer';
+import { DROP_DATA_GLSL, DROP_QUAD_GLSL, DROP_SHAPE_GLSL, type DropBuffer } from './dropBuffer';
 import { GLASS_GLSL, type GlassUniforms } from './glassUniforms';
 import vertexShader from './dropNormal.vert?raw';
 import fragmentShader from './dropNormal.frag?raw';
 
 /**
- * The drop normal map, in screen space (one texel per drawing-buffer pixel, so the composite reads
+ * The drop normal map, in screen space (drawn for the 'drops' debug view; the frame itself shades
+ * each drop in place, DropLenses) (one texel per drawing-buffer pixel, so the composite reads
  * it with texelFetch at gl_FragCoord and drops are resolved exactly at the screen's resolution).
  * All drops go in one draw call (see DropBuffer); each is a hemisphere stretched along its velocity.
  */
@@ -44,7 +45,7 @@ export class DropNormalMap {
       name: 'DropNormalMap',
       glslVersion: GLSL3,
       vertexShader: GLASS_GLSL + DROP_DATA_GLSL + DROP_QUAD_GLSL + vertexShader,
-      fragmentShader,
+      fragmentShader: DROP_SHAPE_GLSL + fragmentShader,
       uniforms: { ...drops.uniforms, uGlassShape: glass.uGlassShape, uGlassSize: glass.uGlassSize, uPixelAngle: this.uPixelAngle },
       blending: NoBlending,
       depthTest: true,
@@ -65,9 +66,14 @@ export class DropNormalMap {
     this.target.setSize(Math.max(1, width), Math.max(1, height));
   }
 
+  /** Sets uPixelAngle for `camera` at this map's (the drawing buffer's) height. */
+  updatePixelAngle(camera: PerspectiveCamera): void {
+    this.uPixelAngle.value = (2 * Math.tan((camera.fov * Math.PI) / 360)) / (this.target.height * camera.zoom);
+  }
+
   /** Draws every drop with `camera`. Changes the render target, clear colour and autoClear: the caller saves state. */
   render(renderer: WebGLRenderer, camera: PerspectiveCamera): void {
-    this.uPixelAngle.value = (2 * Math.tan((camera.fov * Math.PI) / 360)) / (this.target.height * camera.zoom);
+    this.updatePixelAngle(camera);
     renderer.autoClear = false;
     renderer.setRenderTarget(this.target);
     renderer.setClearColor(0x000000, 0);

@@ -68,9 +68,9 @@ const INTERIOR = new Color(0.012, 0.011, 0.01);
  * Draws the simulation as seen from the driver's seat: the paper's camera (75°, 50 cm from a 45°
  * windshield), the background refracted through the drops and the micro-droplet layer, the Lotus
  * trails, and the wiper. A frame is a handful of passes:
- *   background blur (3 tiny) → linear copy of the picture (when it changed) → drop normal map
- *   (1 draw) → trail map (refill, drops, wiper)
- *   → composite (glass + wiper) into the current target.
+ *   background blur (3 tiny) → linear copy of the picture (when it changed) → trail map (refill,
+ *   drops, wiper) → into the current target: the glass, the drops (1 draw, each shading its own
+ *   water surface), the wiper.
  * It reads the simulation and never writes it, except `sim.wiper.consumeSweep()` once the swept
  * sector has been cleared from the trail map. No frame allocates.
  */
@@ -244,7 +244,9 @@ export class WindshieldRenderer {
     const image = picture.image as { width?: number; height?: number; videoWidth?: number; videoHeight?: number } | null;
     this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / texelsPerPixel);
 
-    this.dropNormals.render(renderer, this.camera);
+    // the normal map only feeds the 'drops' debug view: the lenses work out their surface in place
+    this.dropNormals.updatePixelAngle(this.camera);
+    if (s.debugView === 'drops') this.dropNormals.render(renderer, this.camera);
     this.trail.update(renderer, dt, sim.mist.coverageRate, this.mistRefillGain, sim.wiper, this.glass);
 
     const c = this.composite;
@@ -255,7 +257,6 @@ export class WindshieldRenderer {
     c.setMist(s.mist ? 1 : 0, this.microDroplets.tileSize, this.microDroplets.texelsPerTile, this.metresPerPixel());
     c.setSpecular(s.specular ? 1 : 0, this.sunDirection);
     c.setDebugView(s.debugView);
-    this.dropLenses.setDropMap(this.dropNormals.texture);
 
     renderer.setRenderTarget(output);
     renderer.setClearColor(INTERIOR, 1);
@@ -303,11 +304,16 @@ export class WindshieldRenderer {
         this.dryBackground.invalidate();
         this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / this.pictureTexelsPerPixel(picture, aspect));
       }),
-      dropMap: time(() => this.dropNormals.render(renderer, this.camera)),
+      dropMapDebugOnly: time(() => this.dropNormals.render(renderer, this.camera)),
       trail: time(() => this.trail.update(renderer, 1 / 60, this.sim.mist.coverageRate, this.mistRefillGain, null, this.glass)),
       composite: time(() => {
         renderer.setRenderTarget(output);
         renderer.render(this.scene, this.camera);
+      }),
+      dropLenses: time(() => {
+        renderer.setRenderTarget(output);
+        renderer.clear(false, true, false);
+        renderer.render(this.dropLenses.mesh, this.camera);
       }),
       frame: time(() => this.render(1 / 60)),
     };

@@ -120,7 +120,6 @@ describe('render modules: create, draw, dispose', () => {
     composite.setBackground(flat, 1, c.aspect);
     composite.setBackgroundCamera(c);
     wiper.update(sim.wiper);
-    lenses.setDropMap(flat);
     const scene = new Scene().add(composite.mesh, lenses.mesh, wiper.mesh);
     renderer.render(scene, c);
     composite.dispose();
