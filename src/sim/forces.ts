@@ -136,10 +136,11 @@ export function criticalAngle(volume: number, advancing: number, receding: numbe
  * (relative error < 0.1 % against Morrison). The hot loop uses it instead of three pow() calls.
  */
 export class DragTable {
-  private static readonly MIN_LOG = -1;
-  private static readonly PER_DECADE = 128;
-  private static readonly SIZE = 7 * 128 + 2;
-  private readonly values = new Float64Array(DragTable.SIZE);
+  static readonly MIN_LOG = -1;
+  static readonly PER_DECADE = 128;
+  static readonly SIZE = 7 * 128 + 2;
+  /** C_D at log10(Re) = MIN_LOG + i / PER_DECADE (the hot loop reads it directly). */
+  readonly values = new Float64Array(DragTable.SIZE);
 
   constructor() {
     for (let i = 0; i < DragTable.SIZE; i++) {

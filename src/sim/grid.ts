@@ -23,6 +23,13 @@ export class DropGrid {
     this.cellStart = new Int32Array(maxCells + 1);
     this.sorted = new Int32Array(capacity);
     this.cellOf = new Int32Array(capacity);
+    // Run every loop once on two points, so the optimising compiler has type feedback for all of
+    // them: a simulation that starts empty would otherwise get code that deoptimises (and runs
+    // boxed, allocating) the first time drops appear.
+    if (capacity >= 2) {
+      const u = new Float64Array([0.1, 0.9]);
+      this.build(u, u, 2, 0, 0, 1, 1, 0.5);
+    }
   }
 
   /** Cell index of a point, clamped to the grid. */
@@ -41,20 +48,47 @@ export class DropGrid {
    * [u0, u0 + width] × [v0, v0 + height].
    */
   build(posU: Float64Array, posV: Float64Array, count: number, u0: number, v0: number, width: number, height: number, minCellSize: number): void {
-    let size = Math.max(minCellSize, 1e-4);
+    this.width = width;
+    this.height = height;
+    this.minCellSize = minCellSize;
+    this.originU = u0;
+    this.originV = v0;
+    this.rebuild(posU, posV, count);
+  }
+
+  /** Extent of the gridded rectangle and the smallest cell, m (set before rebuild()). */
+  width = 1;
+  height = 1;
+  minCellSize = 1e-3;
+
+  /**
+   * build() with the rectangle and cell size already in the fields: the per-step path, which
+   * passes no float arguments (they would be boxed on every call).
+   */
+  rebuild(posU: Float64Array, posV: Float64Array, count: number): void {
+    const width = this.width;
+    const height = this.height;
+    let size = this.minCellSize > 1e-4 ? this.minCellSize : 1e-4;
     while (Math.ceil(width / size) * Math.ceil(height / size) > this.maxCells) size *= 1.25;
     this.cellSize = size;
     this.cols = Math.max(1, Math.ceil(width / size));
     this.rows = Math.max(1, Math.ceil(height / size));
-    this.originU = u0;
-    this.originV = v0;
+    const cells = this.cols * this.rows;
+    this.cellStart.fill(0, 0, cells + 1);
+    this.countCells(posU, posV, count);
+    this.prefixSums(cells);
+    this.scatter(count);
+  }
+
+  /** Pass 1: the cell of every drop and the number of drops in every cell. */
+  private countCells(posU: Float64Array, posV: Float64Array, count: number): void {
+    const u0 = this.originU;
+    const v0 = this.originV;
+    const inv = 1 / this.cellSize;
     const cols = this.cols;
     const rows = this.rows;
-    const cells = cols * rows;
     const start = this.cellStart;
     const cellOf = this.cellOf;
-    const inv = 1 / size;
-    start.fill(0, 0, cells + 1);
     for (let i = 0; i < count; i++) {
       // inlined cellIndex(): truncation is floor for the non-negative offsets, clamped below
       let cx = ((posU[i] - u0) * inv) | 0;
@@ -65,16 +99,31 @@ export class DropGrid {
       else if (cy >= rows) cy = rows - 1;
       const c = cy * cols + cx;
       cellOf[i] = c;
-      start[c]++;
+      start[c] = start[c] + 1;
     }
-    // Exclusive prefix sums shifted by one: after the fill loop start[c] is the first slot of c.
+  }
+
+  /** Pass 2: inclusive prefix sums, so that after pass 3 cellStart[c] is the first slot of c. */
+  private prefixSums(cells: number): void {
+    const start = this.cellStart;
     let sum = 0;
     for (let c = 0; c < cells; c++) {
       sum += start[c];
       start[c] = sum;
     }
     start[cells] = sum;
+  }
+
+  /** Pass 3: drop indices into their cells' slots, filling each cell from its end. */
+  private scatter(count: number): void {
+    const start = this.cellStart;
+    const cellOf = this.cellOf;
     const sorted = this.sorted;
-    for (let i = count - 1; i >= 0; i--) sorted[--start[cellOf[i]]] = i;
+    for (let i = count - 1; i >= 0; i--) {
+      const c = cellOf[i];
+      const slot = start[c] - 1;
+      start[c] = slot;
+      sorted[slot] = i;
+    }
   }
 }

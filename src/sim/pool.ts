@@ -80,21 +80,39 @@ export class DropPool {
 
   /** Appends a drop and returns its index, or −1 when the pool is full. Caller fills derived fields. */
   push(u: number, v: number, velU: number, velV: number, volume: number): number {
-    if (this.count >= this.capacity) return -1;
-    const i = this.count++;
+    const i = this.claim();
+    if (i < 0) return -1;
     this.posU[i] = u;
     this.posV[i] = v;
     this.velU[i] = velU;
     this.velV[i] = velV;
     this.volume[i] = volume;
     this.pinned[i] = velU === 0 && velV === 0 ? 1 : 0;
-    this.speed[i] = Math.hypot(velU, velV);
+    this.speed[i] = Math.sqrt(velU * velU + velV * velV);
+    return i;
+  }
+
+  /**
+   * Appends a drop at rest at the origin with a fresh id and returns its index (−1 when full); the
+   * caller writes its position and volume into the arrays. Takes no floating-point arguments, so
+   * the hot rain loop calls it without boxing numbers.
+   */
+  claim(): number {
+    if (this.count >= this.capacity) return -1;
+    const i = this.count++;
+    this.posU[i] = 0;
+    this.posV[i] = 0;
+    this.velU[i] = 0;
+    this.velV[i] = 0;
+    this.volume[i] = 0;
+    this.pinned[i] = 1;
+    this.speed[i] = 0;
     this.stretch[i] = 1;
     this.age[i] = 0;
     this.wiped[i] = 0;
     this.settled[i] = 0;
     this.id[i] = this.nextId++;
-    if (this.nextId > 0xffffffff) this.nextId = 1;
+    if (this.nextId > 0x7fffffff) this.nextId = 1; // stays a small integer
     return i;
   }
 

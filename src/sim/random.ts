@@ -25,27 +25,32 @@ export class Random {
     this.b = next();
     this.c = next();
     this.d = next();
-    for (let i = 0; i < 12; i++) this.nextUint32();
+    for (let i = 0; i < 12; i++) this.nextInt32();
   }
 
   nextUint32(): number {
+    return this.nextInt32() >>> 0;
+  }
+
+  /** The next 32 random bits as a signed integer (a small integer: returned without boxing). */
+  nextInt32(): number {
     const t = (((this.a + this.b) | 0) + this.d) | 0;
     this.d = (this.d + 1) | 0;
     this.a = this.b ^ (this.b >>> 9);
     this.b = (this.c + (this.c << 3)) | 0;
     this.c = (this.c << 21) | (this.c >>> 11);
     this.c = (this.c + t) | 0;
-    return t >>> 0;
+    return t;
   }
 
   /** Uniform in [0, 1). */
   next(): number {
-    return this.nextUint32() / 4294967296;
+    return (this.nextInt32() >>> 0) * 2.3283064365386963e-10;
   }
 
   /** Uniform in (0, 1): safe for logarithms. */
   nextOpen(): number {
-    return (this.nextUint32() + 0.5) / 4294967296;
+    return ((this.nextInt32() >>> 0) + 0.5) * 2.3283064365386963e-10;
   }
 
   /** Poisson-distributed count with mean λ (Knuth below 30, rounded normal approximation above). */

@@ -13,7 +13,7 @@ import type { GlassShape } from './glass';
 import { DropGrid } from './grid';
 import { defaultParams, PARAM_NAMES, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
 import { DropPool } from './pool';
-import { impactIntegral, mpLambda, sampleImpactDiameter } from './rain';
+import { impactIntegral, mpLambda, normalClosingSpeed } from './rain';
 import { Random } from './random';
 import { DEG, kmh } from './units';
 import { Wiper } from './wiper';
@@ -239,11 +239,16 @@ export class Simulation {
     const u = kmh(p.carSpeed);
     this.lambda = mpLambda(Math.max(p.rainRate, 1e-9));
     this.impactRatePerArea = impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, p.dropDiameterMax);
+    const vn = this.closingSpeeds;
+    for (let k = 0; k < vn.length; k++) {
+      vn[k] = normalClosingSpeed(p.dropDiameterMin + ((p.dropDiameterMax - p.dropDiameterMin) * k) / (vn.length - 1), u, g.tilt);
+    }
     const mistTop = Math.min(p.mistDiameter, p.dropDiameterMax);
     const r3 = Math.cbrt(4); // raindrop of diameter D → hemisphere radius D / ∛4
     this.mist.impactRate = impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop);
     this.mist.volumeRate = impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop, (d) => (Math.PI / 6) * (d * 1e-3) ** 3);
     this.mist.coverageRate = impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop, (d) => Math.PI * ((d * 1e-3) / r3) ** 2);
+    this.wiper.stepSeconds = p.timeStep;
     this.wiper.configure(p.wiperMode, p.wiperPivotU, p.wiperPivotV, p.wiperInnerRadius, p.wiperLength, p.wiperParkAngle * DEG, p.wiperSweep * DEG, p.wiperInterval);
     for (let i = 0; i < this.pool.count; i++) this.refreshDrop(i);
   }
@@ -257,7 +262,7 @@ export class Simulation {
     if (p.dropShape === 'cap') {
       capGeometry(vol, 0.5 * (p.advancingAngle + p.recedingAngle) * DEG, shape);
     } else {
-      const r = hemisphereRadius(vol);
+      const r = Math.cbrt((1.5 * vol) / Math.PI); // hemisphereRadius(), inlined
       shape.contactRadius = shape.footprintRadius = shape.height = r;
       shape.frontalArea = 0.5 * Math.PI * r * r;
     }
@@ -372,13 +377,14 @@ export class Simulation {
   step(): void {
     try {
       const dt = this.dt;
-      this.wiper.advance(dt); // wiper kinematics
-      this.integrate(dt); // forces → semi-implicit integration on the surface
-      this.wipe(dt); // the blade pushes the drops it meets
+      // (the stages read the step from this.dt: a float argument would be boxed on every call)
+      this.wiper.step(); // wiper kinematics
+      this.integrate(); // forces → semi-implicit integration on the surface
+      this.wipe(); // the blade pushes the drops it meets
       this.hash(); // counting-sort grid of drop centres
-      this.merge(dt); // coalescence of touching drops
-      this.spawn(dt); // rain impacts
-      this.cull(dt); // remove dead and departed drops, update render fields and the budget
+      this.merge(); // coalescence of touching drops
+      this.spawn(); // rain impacts
+      this.cull(); // remove dead and departed drops, update render fields and the budget
       this.time += dt;
       this.steps++;
     } catch (error) {
@@ -392,7 +398,8 @@ export class Simulation {
    * otherwise (kinetic friction). Drag and rolling resistance are integrated implicitly (linear
    * in the velocity over a step), so tiny drops are stable at any step.
    */
-  private integrate(dt: number): void {
+  private integrate(): void {
+    const dt = this.dt;
     const pool = this.pool;
     const n = pool.count;
     const { posU, posV, velU, velV, mass, retention, dragFactor, windFactor, rolling, radius, height, pinned, wiped, settled } = pool;
@@ -402,7 +409,8 @@ export class Simulation {
     const airU = this.airU;
     const airV = this.airV;
     const reScale = (2 * AIR_DENSITY) / AIR_VISCOSITY;
-    const table = this.dragTable;
+    const cdTable = this.dragTable.values;
+    const cdLast = DragTable.SIZE - 2;
     let maxR = 0;
     let sumR = 0;
     let maxSweep2 = 0;
@@ -420,7 +428,17 @@ export class Simulation {
       const relV = airV - vv;
       const rel = Math.sqrt(relU * relU + relV * relV);
       const re = reScale * rel * windFactor[i] * height[i]; // Re = ρ_a V' 2h / μ_a
-      const kDrag = rel > 0 ? dragFactor[i] * table.lookup(re) * rel : 0; // kg/s: D = kDrag (V_air − v)
+      // C_D(Re) from the table, inlined (a call returning a double would allocate a heap number)
+      let cd: number;
+      if (re < 0.1) {
+        cd = re > 1e-12 ? 24 / re + 0.52 * re : 2.4e13; // Stokes regime of Morrison's curve
+      } else {
+        let x = (Math.log10(re) + 1) * 128; // (log10 Re − MIN_LOG) × PER_DECADE
+        if (x >= cdLast) x = cdLast;
+        const k = x | 0;
+        cd = cdTable[k] + (x - k) * (cdTable[k + 1] - cdTable[k]);
+      }
+      const kDrag = rel > 0 ? dragFactor[i] * cd * rel : 0; // kg/s: D = kDrag (V_air − v)
       // driving force on the drop as it moves now, N
       const fu = m * gu + kDrag * relU;
       const fv = m * gv + kDrag * relV;
@@ -473,7 +491,8 @@ export class Simulation {
   }
 
   /** Drops the moving blade meets are carried just ahead of it at its speed; at a reversal or stop they are left behind (shed). */
-  private wipe(dt: number): void {
+  private wipe(): void {
+    const dt = this.dt;
     const w = this.wiper;
     const pool = this.pool;
     const n = pool.count;
@@ -542,7 +561,13 @@ export class Simulation {
   private hash(): void {
     const g = this.glass;
     const pool = this.pool;
-    this.grid.build(pool.posU, pool.posV, pool.count, -0.5 * g.width, 0, g.width, g.height, 4 * this.smallRadius);
+    const grid = this.grid;
+    grid.originU = -0.5 * g.width;
+    grid.originV = 0;
+    grid.width = g.width;
+    grid.height = g.height;
+    grid.minCellSize = 4 * this.smallRadius;
+    grid.rebuild(pool.posU, pool.posV, pool.count);
   }
 
   /**
@@ -555,7 +580,8 @@ export class Simulation {
    * the segment it covered this step; a large drop, settled or not, searches for every neighbour
    * whose segment may reach it. Every touching pair is thus found in O(active · cells).
    */
-  private merge(dt: number): void {
+  private merge(): void {
+    const dt = this.dt;
     const pool = this.pool;
     const n = pool.count;
     const { velU, velV, radius, settled } = pool;
@@ -575,12 +601,21 @@ export class Simulation {
       // small neighbours are within r + small of the segment; a large drop also waits for any
       // active drop whose segment ends up to maxSweep away
       const reach = r > small ? 2 * r + sweep + maxSweep + small : r + small + sweep;
-      this.searchAround(i, reach, dt);
+      this.searchReach = reach;
+      this.searchAround(i);
     }
   }
 
-  /** Tests drop i against every drop with a centre within `reach` of its current centre (m). */
-  private searchAround(i: number, reach: number, dt: number): void {
+  /** v_n(D) at 1024 evenly spaced diameters over [Dmin, Dmax], m/s (rebuilt when parameters change). */
+  private readonly closingSpeeds = new Float64Array(1025);
+
+  /** Reach of the next searchAround(), m (a field: a float argument would be boxed per call). */
+  private searchReach = 0;
+
+  /** Tests drop i against every drop with a centre within `searchReach` of its segment (m). */
+  private searchAround(i: number): void {
+    const reach = this.searchReach;
+    const dt = this.dt;
     const { posU, posV, velU, velV } = this.pool;
     const dead = this.dead;
     const grid = this.grid;
@@ -605,7 +640,7 @@ export class Simulation {
         for (let s = cellStart[c]; s < end; s++) {
           const j = sorted[s];
           if (j === i || dead[j]) continue;
-          if (this.touching(i, j, dt)) {
+          if (this.touching(i, j)) {
             const survivor = this.coalesce(i, j);
             if (survivor !== i) return; // i emptied into j
           }
@@ -615,7 +650,8 @@ export class Simulation {
   }
 
   /** Do drops a and b touch, now or along the segment the faster of them covered this step? */
-  private touching(a: number, b: number, dt: number): boolean {
+  private touching(a: number, b: number): boolean {
+    const dt = this.dt;
     const { posU, posV, velU, velV, radius } = this.pool;
     const sa = velU[a] * velU[a] + velV[a] * velV[a];
     const sb = velU[b] * velU[b] + velV[b] * velV[b];
@@ -680,17 +716,52 @@ export class Simulation {
    * Impacts below the mist diameter feed the micro-droplet layer, larger ones become drops at
    * rest at uniformly random points.
    */
-  private spawn(dt: number): void {
+  private spawn(): void {
+    const dt = this.dt;
     const p = this.current;
     if (!(p.rainRate > 0) || !(this.impactRatePerArea > 0)) return;
     const g = this.glass;
     const rng = this.rng;
-    const count = rng.poisson(this.impactRatePerArea * g.width * g.height * dt);
-    const carSpeed = kmh(p.carSpeed);
+    // Poisson number of impacts this step (Knuth below a mean of 30, rounded normal above), inlined
+    const mean = this.impactRatePerArea * g.width * g.height * dt;
+    let count = 0;
+    if (mean < 30) {
+      const limit = Math.exp(-mean);
+      let prod = rng.nextOpen();
+      while (prod > limit) {
+        count++;
+        prod *= rng.nextOpen();
+      }
+    } else {
+      const gauss = Math.sqrt(-2 * Math.log(rng.nextOpen())) * Math.cos(2 * Math.PI * rng.next());
+      count = Math.max(0, Math.round(mean + Math.sqrt(mean) * gauss));
+    }
     const pool = this.pool;
     const b = this.budget;
+    // inverse-CDF Marshall–Palmer draws accepted with v_n(D) / v_n(Dmax), inlined (see
+    // sampleImpactDiameter in rain.ts) with v_n tabulated over [Dmin, Dmax] when parameters change
+    const lambda = this.lambda;
+    const eMin = Math.exp(-lambda * p.dropDiameterMin);
+    const eSpan = eMin - Math.exp(-lambda * p.dropDiameterMax);
+    const vn = this.closingSpeeds;
+    const vnLast = vn.length - 1;
+    const vnScale = vnLast / (p.dropDiameterMax - p.dropDiameterMin);
+    const vMax = vn[vnLast];
+    const dMin = p.dropDiameterMin;
     for (let k = 0; k < count; k++) {
-      const d = sampleImpactDiameter(rng, this.lambda, p.dropDiameterMin, p.dropDiameterMax, carSpeed, g.tilt);
+      let d = NaN;
+      for (let tries = 0; tries < 1000 && vMax > 0; tries++) {
+        const candidate = -Math.log(eMin - rng.nextOpen() * eSpan) / lambda;
+        let x = (candidate - dMin) * vnScale;
+        if (x < 0) x = 0;
+        else if (x > vnLast) x = vnLast;
+        const j = Math.min(x | 0, vnLast - 1);
+        const speed = vn[j] + (x - j) * (vn[j + 1] - vn[j]);
+        if (rng.next() * vMax < speed) {
+          d = candidate;
+          break;
+        }
+      }
       if (!(d > 0)) continue;
       const dm = d * 1e-3;
       const vol = (Math.PI / 6) * dm * dm * dm;
@@ -701,12 +772,15 @@ export class Simulation {
         b.mistVolume += vol;
         continue;
       }
-      const i = pool.push(u, v, 0, 0, vol);
+      const i = pool.claim();
       if (i < 0) {
         b.overflowCount++;
         b.overflowVolume += vol;
         continue;
       }
+      pool.posU[i] = u;
+      pool.posV[i] = v;
+      pool.volume[i] = vol;
       this.dead[i] = 0;
       this.refreshDrop(i);
       if (pool.radius[i] > this.maxRadius) this.maxRadius = pool.radius[i];
@@ -716,7 +790,8 @@ export class Simulation {
   }
 
   /** Removes merged-away and departed drops (swap with the last), updates render fields and the budget. */
-  private cull(dt: number): void {
+  private cull(): void {
+    const dt = this.dt;
     const pool = this.pool;
     const g = this.glass;
     const b = this.budget;
@@ -754,8 +829,8 @@ export class Simulation {
       if (settled[i] === 2) settled[i] = 1; // searched once while pinned: nothing new can touch it
       const s = Math.sqrt(velU[i] * velU[i] + velV[i] * velV[i]);
       speed[i] = s;
-      const st = 1 + stretchPerSpeed * s;
-      stretch[i] = st < maxStretch ? st : maxStretch;
+      // Math.min keeps this in unboxed floats (a ?: with a parameter that may be a small integer would box)
+      stretch[i] = Math.min(1 + stretchPerSpeed * s, maxStretch);
       onGlass += volume[i];
     }
     b.onGlassCount = pool.count;

@@ -78,8 +78,20 @@ export class Wiper {
     return this.parkAngle + this.sweep * 0.5 * (1 - Math.cos(2 * Math.PI * phase));
   }
 
+  /** Seconds per step(), s. */
+  stepSeconds = 1 / 240;
+
   /** Advances the blade by dt seconds. */
   advance(dt: number): void {
+    const saved = this.stepSeconds;
+    this.stepSeconds = dt;
+    this.step();
+    this.stepSeconds = saved;
+  }
+
+  /** Advances the blade by one step of `stepSeconds` (no float argument: nothing is boxed). */
+  step(): void {
+    const dt = this.stepSeconds;
     this.previousAngle = this.angle;
     if (this.phase === 0) {
       // Parked: start a cycle when the mode asks for one.

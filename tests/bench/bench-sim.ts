@@ -1,13 +1,12 @@
 /**
  * Simulation benchmark: `npm run bench:sim`. For 1k, 10k and 100k active drops with merging and
  * wind on, prints one JSON line per case: drops on the glass, how many of them moved, wall ms per
- * step (median of many steps), ns per drop, and bytes allocated per step (median and minimum of
- * five runs of heap growth after a forced GC).
+ * step (median of many steps), ns per drop, and bytes allocated per step (V8 sampling heap
+ * profiler, collected garbage included, 32-byte sampling interval).
  */
+import { Session } from 'node:inspector';
 import { createSimulation, type Simulation } from '../../src/sim';
 
-const gc = (globalThis as { gc?: () => void }).gc;
-if (!gc) console.error('run with node --expose-gc for the allocation figure');
 
 let seed = 12345;
 const rand = (): number => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296);
@@ -36,7 +35,36 @@ function fill(sim: Simulation, target: number, minRadius = 3e-4, maxRadius = 9e-
  * `allMoving` (the worst case): every drop the same size (0.8 mm) in a 110 km/h wind, all of them
  * climbing; the glass clears as they leave, so the count is a mean over the timed steps.
  */
-function bench(target: number, scenario: 'typical' | 'allMoving'): void {
+interface SamplingNode {
+  callFrame: { url: string };
+  selfSize: number;
+  children: SamplingNode[];
+}
+
+/** Bytes sampled under the simulation's frames (src/sim), not the benchmark's own. */
+function sampledBytes(node: SamplingNode, inSim: boolean): number {
+  const here = inSim || node.callFrame.url.includes('/src/sim/');
+  let total = here ? node.selfSize : 0;
+  for (const child of node.children) total += sampledBytes(child, here);
+  return total;
+}
+
+/** With BENCH_ALLOC_SITES=1: where the simulation allocated (innermost three frames). */
+function printSites(node: SamplingNode & { callFrame: { functionName: string; lineNumber: number } }, stack: string[]): void {
+  const name = `${node.callFrame.functionName}@${node.callFrame.url.split('/').pop()}`;
+  const here = [...stack, name];
+  if (node.selfSize > 0 && here.some((f) => f.includes('simulation.ts'))) console.error(node.selfSize, here.slice(-3).join(' < '));
+  for (const child of node.children) printSites(child as never, here);
+}
+
+const session = new Session();
+session.connect();
+function post(method: string, params: object = {}): Promise<any> {
+  return new Promise((resolve, reject) => session.post(method, params, (error, result) => (error ? reject(error) : resolve(result))));
+}
+await post('HeapProfiler.enable');
+
+async function bench(target: number, scenario: 'typical' | 'allMoving'): Promise<void> {
   const typical = scenario === 'typical';
   const sim = createSimulation(
     { carSpeed: typical ? 50 : 110, crosswind: typical ? 10 : 0, rainRate: typical ? 10 : 0, seed: 1, glassHeight: typical ? 0.5 : 2, glassWidth: typical ? 1 : 0.25 },
@@ -56,17 +84,14 @@ function bench(target: number, scenario: 'typical' | 'allMoving'): void {
     drops += sim.pool.count;
     for (let i = 0; i < sim.pool.count; i++) moving += sim.pool.pinned[i] === 0 ? 1 : 0;
   }
-  // allocation: heap growth over runs of steps after a forced GC; the median of 5 runs (a run
-  // that happens to include optimising-compiler work or a deoptimisation shows up as an outlier)
+  // allocation: V8's sampling heap profiler over a run of steps, counting objects the GC has
+  // already collected too (short-lived garbage is what a heap-size delta misses)
   const allocSteps = typical ? (target >= 100_000 ? 100 : 1000) : 10;
-  const perStep: number[] = [];
-  for (let rep = 0; rep < 5; rep++) {
-    gc?.();
-    const heap0 = process.memoryUsage().heapUsed;
-    for (let k = 0; k < allocSteps; k++) sim.step();
-    perStep.push((process.memoryUsage().heapUsed - heap0) / allocSteps);
-  }
-  perStep.sort((a, b) => a - b);
+  await post('HeapProfiler.startSampling', { samplingInterval: 32, includeObjectsCollectedByMajorGC: true, includeObjectsCollectedByMinorGC: true });
+  for (let k = 0; k < allocSteps; k++) sim.step();
+  const { profile } = await post('HeapProfiler.stopSampling');
+  const bytes = sampledBytes(profile.head, false);
+  if (process.env.BENCH_ALLOC_SITES) printSites(profile.head, []);
   const sorted = Array.from(times).sort((a, b) => a - b);
   const median = sorted[Math.floor(samples / 2)];
   const meanDrops = drops / samples;
@@ -78,12 +103,12 @@ function bench(target: number, scenario: 'typical' | 'allMoving'): void {
       msPerStep: +median.toFixed(3),
       p90msPerStep: +sorted[Math.floor(samples * 0.9)].toFixed(3),
       nsPerDrop: +((median * 1e6) / meanDrops).toFixed(1),
-      bytesPerStep: +Math.max(0, perStep[2]).toFixed(1),
-      bytesPerStepMin: +Math.max(0, perStep[0]).toFixed(1),
+      bytesPerStep: +(bytes / allocSteps).toFixed(1),
       mergesPerStep: +(sim.budget.mergedCount / (sim.steps)).toFixed(2),
     }),
   );
 }
 
-for (const n of [1_000, 10_000, 100_000]) bench(n, 'typical');
-for (const n of [1_000, 10_000, 100_000]) bench(n, 'allMoving');
+for (const n of [1_000, 10_000, 100_000]) await bench(n, 'typical');
+if (!process.env.BENCH_TYPICAL_ONLY) for (const n of [1_000, 10_000, 100_000]) await bench(n, 'allMoving');
+session.disconnect();
