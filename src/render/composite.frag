@@ -4,11 +4,13 @@
 // Software renderers (SwiftShader) run every branch of a shader for every pixel, so what only some
 // pixels need is compiled in or out instead: DEBUG_VIEW (0 final image, 1 drop normal map, 2 trail
 // map, 3 micro-droplet layer), MIST_RESOLVED (1 when some pixel is small enough to resolve single
-// micro-droplets) and FRIT (1 on the border strips of the glass mesh, 0 inside).
+// micro-droplets), MIST_FROM_TRAIL (1 when a trail texel is at most two pixels wide, so the trail
+// map's per-texel coverage can stand in for the micro-droplet map) and FRIT (1 on the border strips
+// of the glass mesh, 0 inside).
 precision highp float;
 
 uniform sampler2D uDropMap;     // screen space: RG = drop normal along the tangents (u, v), B = thickness mm, A = coverage
-uniform sampler2D uTrailMap;    // glass UV: R = micro-droplet density (1 covered, 0 cleared)
+uniform sampler2D uTrailMap;    // glass UV: R = micro-droplet density (1 covered, 0 cleared), G = R × micro-droplet coverage
 uniform sampler2D uMistMap;     // tiled: RG = mean micro-droplet normal xy × ½ + ½ (premultiplied by A), B = thickness 0…1, A = coverage
 uniform sampler2D uDryBackground; // background UV: RGB = the picture, linear, ≤ 1 texel per screen pixel
 uniform float uMistLod;         // mip level of the micro-droplet map where a texel ≈ a pixel (at the glass centre)
@@ -38,12 +40,19 @@ vec3 mistNormal(vec4 mist, vec3 Tu, vec3 Tv, vec3 N) {
 void main() {
   float pixel = length(fwidth(vSurf)); // footprint of this pixel on the glass, m
   vec2 bgUv = pictureUv(vBackground);
-  float density = texture(uTrailMap, glassUv(vSurf)).r;
+  vec2 trail = texture(uTrailMap, glassUv(vSurf)).rg;
+  float density = trail.r;
+#if !MIST_FROM_TRAIL || MIST_RESOLVED || DEBUG_VIEW == 3
   // The micro-droplet map at one mip level for the whole glass, the level of the glass centre's
   // pixel footprint: one bilinear fetch instead of a trilinear anisotropic one (the levels share
   // their mean coverage, so a level a bit off shows a finer or coarser grain, never a seam).
   vec4 mist = textureLod(uMistMap, vSurf / uMist.y, uMistLod);
   float mistCover = mist.a * density * uMist.x;
+#else
+  // a trail texel no wider than two pixels: the trail map's density × coverage per texel shows
+  // the same grain, without a fetch of the map
+  float mistCover = trail.g * uMist.x;
+#endif
 
 #if DEBUG_VIEW == 1
   vec4 drop = texelFetch(uDropMap, ivec2(gl_FragCoord.xy), 0);

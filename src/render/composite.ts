@@ -78,6 +78,7 @@ export class GlassComposite {
   private dryBackground: Texture | null = null;
   private debugView = 0;
   private mistResolved = 0;
+  private mistFromTrail = 0;
   /** Width of the solid black frit band, m (shared with the wiper, which hides behind it). */
   readonly fritSolid = { value: 0.012 };
   /** Width of the dotted fade of the frit inside the solid band, m. */
@@ -129,7 +130,7 @@ export class GlassComposite {
       new ShaderMaterial({
         name: frit ? 'GlassCompositeBorder' : 'GlassComposite',
         glslVersion: GLSL3,
-        defines: { FRIT: frit, DEBUG_VIEW: 0, MIST_RESOLVED: 0 },
+        defines: { FRIT: frit, DEBUG_VIEW: 0, MIST_RESOLVED: 0, MIST_FROM_TRAIL: 0 },
         vertexShader: GLASS_GLSL + vertexShader,
         fragmentShader: GLASS_GLSL + LENS_GLSL + fragmentShader,
         uniforms: { ...this.uniforms, ...this.lensUniforms },
@@ -178,15 +179,18 @@ export class GlassComposite {
   }
 
   /**
-   * Micro-droplet layer: amount 0…1 (0 = off), tile size m, texels across a tile, and the glass a
-   * pixel covers at the glass centre, m (picks the map's mip level).
+   * Micro-droplet layer: amount 0…1 (0 = off), tile size m, texels across a tile, the glass a
+   * pixel covers at the glass centre, m (picks the map's mip level), and the trail map's texel, m
+   * (at most two pixels wide, its per-texel coverage stands in for the map; 0: never).
    */
-  setMist(amount: number, tileSize: number, texelsPerTile: number, metresPerPixel = 0): void {
+  setMist(amount: number, tileSize: number, texelsPerTile: number, metresPerPixel = 0, trailTexel = 0): void {
     this.uniforms.uMist.value.set(amount, tileSize, texelsPerTile);
     const texelsPerPixel = (metresPerPixel / Math.max(tileSize, 1e-9)) * texelsPerTile;
     this.uniforms.uMistLod.value = texelsPerPixel > 1 ? Math.round(Math.log2(texelsPerPixel)) : 0;
     // the centre's pixel is the glass's smallest; below 3 texels a pixel resolves micro-droplets
-    this.setDefine('mistResolved', amount > 0 && texelsPerPixel < 3 ? 1 : 0);
+    const resolved = amount > 0 && texelsPerPixel < 3 ? 1 : 0;
+    this.setDefine('mistResolved', resolved);
+    this.setDefine('mistFromTrail', !resolved && trailTexel > 0 && trailTexel <= 2 * metresPerPixel ? 1 : 0);
     this.uniforms.uFritBand.value = this.fritSolid.value + this.fritFade + FRIT_MARGIN_PIXELS * metresPerPixel;
   }
 
@@ -201,12 +205,13 @@ export class GlassComposite {
   }
 
   /** Switches a compile-time variant (three keeps each program, so switching back is free). */
-  private setDefine(name: 'debugView' | 'mistResolved', value: number): void {
+  private setDefine(name: 'debugView' | 'mistResolved' | 'mistFromTrail', value: number): void {
     if (this[name] === value) return;
     this[name] = value;
     for (const m of this.materials) {
       m.defines.DEBUG_VIEW = this.debugView;
       m.defines.MIST_RESOLVED = this.mistResolved;
+      m.defines.MIST_FROM_TRAIL = this.mistFromTrail;
       m.needsUpdate = true;
     }
   }

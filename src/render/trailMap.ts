@@ -1,5 +1,6 @@
 import {
   CustomBlending,
+  DataTexture,
   GLSL3,
   HalfFloatType,
   LinearFilter,
@@ -25,6 +26,14 @@ import dropVert from './trailDrop.vert?raw';
 import dropFrag from './trailDrop.frag?raw';
 import wiperFrag from './trailWiper.frag?raw';
 
+/** The micro-droplet map as the trail map reads it (MicroDropletMap satisfies it). */
+export interface TrailMistSource {
+  /** RGBA, tiled over the glass: A = coverage (mipmapped). */
+  readonly texture: Texture;
+  /** Glass covered by one tile, m. */
+  readonly tileSize: number;
+}
+
 export interface TrailMapOptions {
   /** Texels across the glass width (the height follows the glass aspect). Default 1024. */
   resolution?: number;
@@ -45,7 +54,13 @@ export interface TrailMapOptions {
  * Its resolution is fixed (it holds state), independent of the canvas size.
  */
 export class TrailMap {
-  /** HalfFloat RGBA over glass UV ((u/W)+½, v/H): R = micro-droplet density (1 covered, 0 cleared); G = B = R, A = 1. */
+  /**
+   * HalfFloat RGBA over glass UV ((u/W)+½, v/H): R = micro-droplet density (1 covered, 0 cleared);
+   * G = R × the micro-droplet map's coverage averaged over the texel (what the glass shows when
+   * the droplets are too small to resolve, so the composite needs no fetch of the map); B = R, A = 1.
+   * Clearing writes (d, d, d, 1) with MIN, so G = min(R·coverage, d): exact where cleared (d = 0)
+   * or untouched (d = 1), a little less clear on a streak's one-texel antialiased fringe.
+   */
   private read: WebGLRenderTarget;
   private write: WebGLRenderTarget;
   private readonly quad: FullScreenTriangle;
@@ -55,6 +70,12 @@ export class TrailMap {
   private readonly dropMesh: Mesh;
   private readonly uPrevious = { value: null as Texture | null };
   private readonly uRefill = { value: 0 };
+  private readonly uMistMap = { value: null as Texture | null };
+  private readonly uMistTile = { value: 0.1 };
+  private readonly dryMist: DataTexture;
+  private mistTexture: Texture | null = null;
+  private mistVersion = -1;
+  private mistTile = NaN;
   private readonly uDt = { value: 0 };
   private readonly uTexel = { value: new Vector2() };
   private readonly uWiper = { value: new Vector4() };
@@ -72,12 +93,16 @@ export class TrailMap {
     this.read = this.createTarget(width, height);
     this.write = this.createTarget(width, height);
 
+    // no micro-droplet map: coverage 0
+    this.dryMist = new DataTexture(new Uint8Array([128, 128, 0, 0]), 1, 1);
+    this.dryMist.needsUpdate = true;
+    this.uMistMap.value = this.dryMist;
     this.restoreMaterial = new ShaderMaterial({
       name: 'TrailRestore',
       glslVersion: GLSL3,
       vertexShader: fullscreenVert,
       fragmentShader: restoreFrag,
-      uniforms: { uPrevious: this.uPrevious, uRefill: this.uRefill },
+      uniforms: { uPrevious: this.uPrevious, uRefill: this.uRefill, uMistMap: this.uMistMap, uMistTile: this.uMistTile, uGlassSize: glass.uGlassSize },
       blending: NoBlending,
       depthTest: false,
       depthWrite: false,
@@ -165,28 +190,40 @@ export class TrailMap {
    * the drops that moved in the last `dt` seconds and under the wiper's swept sector. Changes the render target
    * clear colour and autoClear: the caller saves state.
    */
-  update(renderer: WebGLRenderer, dt: number, coverageRate: number, gain: number, wiper: WiperView | null, glass: GlassUniforms): void {
+  update(renderer: WebGLRenderer, dt: number, coverageRate: number, gain: number, wiper: WiperView | null, glass: GlassUniforms, mist: TrailMistSource | null = null): void {
     renderer.autoClear = false;
+    // G holds the map's coverage: redo it when the map, its contents or its tiling change
+    const mistTexture = mist?.texture ?? this.dryMist;
+    const mistTile = mist?.tileSize ?? 0.1;
+    let coverageChanged = mistTexture !== this.mistTexture || mistTexture.version !== this.mistVersion || mistTile !== this.mistTile;
     if (this.needsReset) {
       renderer.setClearColor(0xffffff, 1);
       renderer.setRenderTarget(this.read);
       renderer.clear(true, false, false);
       this.needsReset = false;
+      coverageChanged = true;
     }
+    this.mistTexture = mistTexture;
+    this.mistVersion = mistTexture.version;
+    this.mistTile = mistTile;
+    this.uMistMap.value = mistTexture;
+    this.uMistTile.value = mistTile;
     const size = glass.uGlassSize.value;
     this.uTexel.value.set(size.x / this.read.width, size.y / this.read.height);
     const step = Math.max(0, dt);
     this.refillTime += step;
-    if (this.refillTime >= this.refillInterval && coverageRate > 0) {
+    const refillDue = this.refillTime >= this.refillInterval && coverageRate > 0;
+    if (refillDue || coverageChanged) {
       this.uPrevious.value = this.read.texture;
-      this.uRefill.value = 1 - Math.exp(-coverageRate * this.refillTime * gain);
+      this.uRefill.value = refillDue ? 1 - Math.exp(-coverageRate * this.refillTime * gain) : 0;
       renderer.setRenderTarget(this.write);
       this.quad.render(renderer, this.restoreMaterial);
       const swap = this.read;
       this.read = this.write;
       this.write = swap;
-      this.refillTime = 0;
-    } else if (coverageRate <= 0) {
+      if (refillDue) this.refillTime = 0;
+    }
+    if (coverageRate <= 0) {
       this.refillTime = 0;
     }
 
@@ -206,6 +243,7 @@ export class TrailMap {
     this.read.dispose();
     this.write.dispose();
     this.restoreMaterial.dispose();
+    this.dryMist.dispose();
     this.dropMaterial.dispose();
     this.wiperMaterial.dispose();
   }

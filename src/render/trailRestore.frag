@@ -1,8 +1,13 @@
 // Rain refills the micro-droplet layer: density relaxes toward 1 by the fraction uRefill this frame.
+// G = density × the micro-droplet map's coverage over this texel (the map's mip level of the texel's
+// footprint, from the implicit derivatives of this full-screen pass).
 precision highp float;
 
 uniform sampler2D uPrevious; // trail map of the last frame: R = micro-droplet density
 uniform float uRefill;       // 1 − exp(−coverageRate · dt · gain)
+uniform sampler2D uMistMap;  // tiled micro-droplet map: A = coverage
+uniform float uMistTile;     // m per tile
+uniform vec2 uGlassSize;     // (W, H), m
 
 in vec2 vUv;
 out vec4 fragColor;
@@ -10,5 +15,7 @@ out vec4 fragColor;
 void main() {
   float density = texture(uPrevious, vUv).r;
   density += (1.0 - density) * uRefill;
-  fragColor = vec4(density, density, density, 1.0);
+  vec2 surf = vec2((vUv.x - 0.5) * uGlassSize.x, vUv.y * uGlassSize.y);
+  float coverage = texture(uMistMap, surf / uMistTile).a;
+  fragColor = vec4(density, density * coverage, density, 1.0);
 }

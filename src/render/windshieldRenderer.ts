@@ -247,14 +247,15 @@ export class WindshieldRenderer {
     // the normal map only feeds the 'drops' debug view: the lenses work out their surface in place
     this.dropNormals.updatePixelAngle(this.camera);
     if (s.debugView === 'drops') this.dropNormals.render(renderer, this.camera);
-    this.trail.update(renderer, dt, sim.mist.coverageRate, this.mistRefillGain, sim.wiper, this.glass);
+    this.trail.update(renderer, dt, sim.mist.coverageRate, this.mistRefillGain, sim.wiper, this.glass, this.microDroplets);
 
     const c = this.composite;
     c.setLayers(this.dropNormals.texture, this.trail.texture, this.microDroplets.texture, this.blur.haze.texture, this.dryBackground.texture);
     c.setBackground(picture, pictureAspect, this.camera.aspect);
     c.setBackgroundCamera(this.backgroundCamera);
     c.setRefraction(s.refractionContrast, s.brightness);
-    c.setMist(s.mist ? 1 : 0, this.microDroplets.tileSize, this.microDroplets.texelsPerTile, this.metresPerPixel());
+    const trailTexel = Math.max(sim.glass.width / this.trail.width, sim.glass.height / this.trail.height);
+    c.setMist(s.mist ? 1 : 0, this.microDroplets.tileSize, this.microDroplets.texelsPerTile, this.metresPerPixel(), trailTexel);
     c.setSpecular(s.specular ? 1 : 0, this.sunDirection);
     c.setDebugView(s.debugView);
 
@@ -305,7 +306,7 @@ export class WindshieldRenderer {
         this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / this.pictureTexelsPerPixel(picture, aspect));
       }),
       dropMapDebugOnly: time(() => this.dropNormals.render(renderer, this.camera)),
-      trail: time(() => this.trail.update(renderer, 1 / 60, this.sim.mist.coverageRate, this.mistRefillGain, null, this.glass)),
+      trail: time(() => this.trail.update(renderer, 1 / 60, this.sim.mist.coverageRate, this.mistRefillGain, null, this.glass, this.microDroplets)),
       composite: time(() => {
         renderer.setRenderTarget(output);
         renderer.render(this.scene, this.camera);
