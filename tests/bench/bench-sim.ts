@@ -87,6 +87,9 @@ async function bench(target: number, scenario: 'typical' | 'allMoving'): Promise
   // allocation: V8's sampling heap profiler over a run of steps, counting objects the GC has
   // already collected too (short-lived garbage is what a heap-size delta misses)
   const allocSteps = typical ? (target >= 100_000 ? 100 : 1000) : 10;
+  // steady state: first let the optimising compiler settle (its deoptimise/re-optimise rounds run
+  // loops in the interpreter, which boxes every number)
+  if (typical) for (let k = 0; k < 1500; k++) sim.step();
   await post('HeapProfiler.startSampling', { samplingInterval: 32, includeObjectsCollectedByMajorGC: true, includeObjectsCollectedByMinorGC: true });
   for (let k = 0; k < allocSteps; k++) sim.step();
   const { profile } = await post('HeapProfiler.stopSampling');
