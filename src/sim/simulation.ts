@@ -18,7 +18,10 @@ import { Random } from './random';
 import { DEG, kmh } from './units';
 import { Wiper } from './wiper';
 
-/** Water bookkeeping, volumes in m³. added + rained = onGlass + removed, always. */
+/** 2^−32: uniform floats from random 32-bit integers, drawn in the caller (a call returning a float would box it). */
+const INV_2_32 = 2.3283064365386963e-10;
+
+/** Water bookkeeping, volumes in m³. added + rained = on glass + removed, always. */
 export interface WaterBudget {
   /** Drops placed through addDrop(). */
   addedCount: number;
@@ -727,13 +730,13 @@ export class Simulation {
     let count = 0;
     if (mean < 30) {
       const limit = Math.exp(-mean);
-      let prod = rng.nextOpen();
+      let prod = ((rng.nextInt32() >>> 0) + 0.5) * INV_2_32;
       while (prod > limit) {
         count++;
-        prod *= rng.nextOpen();
+        prod *= ((rng.nextInt32() >>> 0) + 0.5) * INV_2_32;
       }
     } else {
-      const gauss = Math.sqrt(-2 * Math.log(rng.nextOpen())) * Math.cos(2 * Math.PI * rng.next());
+      const gauss = Math.sqrt(-2 * Math.log(((rng.nextInt32() >>> 0) + 0.5) * INV_2_32)) * Math.cos(2 * Math.PI * (rng.nextInt32() >>> 0) * INV_2_32);
       count = Math.max(0, Math.round(mean + Math.sqrt(mean) * gauss));
     }
     const pool = this.pool;
@@ -751,13 +754,13 @@ export class Simulation {
     for (let k = 0; k < count; k++) {
       let d = NaN;
       for (let tries = 0; tries < 1000 && vMax > 0; tries++) {
-        const candidate = -Math.log(eMin - rng.nextOpen() * eSpan) / lambda;
+        const candidate = -Math.log(eMin - ((rng.nextInt32() >>> 0) + 0.5) * INV_2_32 * eSpan) / lambda;
         let x = (candidate - dMin) * vnScale;
         if (x < 0) x = 0;
         else if (x > vnLast) x = vnLast;
         const j = Math.min(x | 0, vnLast - 1);
         const speed = vn[j] + (x - j) * (vn[j + 1] - vn[j]);
-        if (rng.next() * vMax < speed) {
+        if ((rng.nextInt32() >>> 0) * INV_2_32 * vMax < speed) {
           d = candidate;
           break;
         }
@@ -765,8 +768,8 @@ export class Simulation {
       if (!(d > 0)) continue;
       const dm = d * 1e-3;
       const vol = (Math.PI / 6) * dm * dm * dm;
-      const u = (rng.next() - 0.5) * g.width;
-      const v = rng.next() * g.height;
+      const u = ((rng.nextInt32() >>> 0) * INV_2_32 - 0.5) * g.width;
+      const v = (rng.nextInt32() >>> 0) * INV_2_32 * g.height;
       if (d < p.mistDiameter) {
         b.mistCount++;
         b.mistVolume += vol;

@@ -89,7 +89,7 @@ async function bench(target: number, scenario: 'typical' | 'allMoving'): Promise
   const allocSteps = typical ? (target >= 100_000 ? 100 : 1000) : 10;
   // steady state: first let the optimising compiler settle (its deoptimise/re-optimise rounds run
   // loops in the interpreter, which boxes every number)
-  if (typical) for (let k = 0; k < 1500; k++) sim.step();
+  if (typical) for (let k = 0, n = target >= 100_000 ? 1500 : 6000; k < n; k++) sim.step();
   await post('HeapProfiler.startSampling', { samplingInterval: 32, includeObjectsCollectedByMajorGC: true, includeObjectsCollectedByMinorGC: true });
   for (let k = 0; k < allocSteps; k++) sim.step();
   const { profile } = await post('HeapProfiler.stopSampling');
