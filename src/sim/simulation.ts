@@ -122,6 +122,8 @@ export class Simulation {
   private maxSweep = 0;
   /** Radius below which a drop counts as small for the neighbour search (set each step), m. */
   private smallRadius = 1e-3;
+  /** [cos θ_r − cos θ_a], refreshed by derive(). */
+  private readonly hysteresis = new Float64Array(1);
   private readonly shape: CapGeometry = { contactRadius: 0, footprintRadius: 0, height: 0, frontalArea: 0 };
 
   // SI constants derived from the parameters when they change.
@@ -242,6 +244,7 @@ export class Simulation {
     const u = kmh(p.carSpeed);
     this.lambda = mpLambda(Math.max(p.rainRate, 1e-9));
     this.impactRatePerArea = impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, p.dropDiameterMax);
+    this.hysteresis[0] = Math.cos(p.recedingAngle * DEG) - Math.cos(p.advancingAngle * DEG);
     const vn = this.closingSpeeds;
     for (let k = 0; k < vn.length; k++) {
       vn[k] = normalClosingSpeed(p.dropDiameterMin + ((p.dropDiameterMax - p.dropDiameterMin) * k) / (vn.length - 1), u, g.tilt);
@@ -261,25 +264,28 @@ export class Simulation {
     const p = this.current;
     const pool = this.pool;
     const vol = pool.volume[i];
-    const shape = this.shape;
+    // hemisphere (the merge path: locals only, a float stored into an object field can allocate)
+    let footprint = Math.cbrt((1.5 * vol) / Math.PI); // hemisphereRadius(), inlined
+    let contact = footprint;
+    let h = footprint;
+    let frontal = 0.5 * Math.PI * footprint * footprint;
     if (p.dropShape === 'cap') {
-      capGeometry(vol, 0.5 * (p.advancingAngle + p.recedingAngle) * DEG, shape);
-    } else {
-      const r = Math.cbrt((1.5 * vol) / Math.PI); // hemisphereRadius(), inlined
-      shape.contactRadius = shape.footprintRadius = shape.height = r;
-      shape.frontalArea = 0.5 * Math.PI * r * r;
+      const shape = capGeometry(vol, 0.5 * (p.advancingAngle + p.recedingAngle) * DEG, this.shape);
+      footprint = shape.footprintRadius;
+      contact = shape.contactRadius;
+      h = shape.height;
+      frontal = shape.frontalArea;
     }
-    const h = shape.height;
-    pool.radius[i] = shape.footprintRadius;
+    pool.radius[i] = footprint;
     pool.height[i] = h;
     pool.mass[i] = WATER_DENSITY * vol;
-    // retention k γ 2R_c (cos θ_r − cos θ_a), N
-    pool.retention[i] = p.retentionCoefficient * SURFACE_TENSION * 2 * shape.contactRadius * (Math.cos(p.recedingAngle * DEG) - Math.cos(p.advancingAngle * DEG));
+    // retention k γ 2R_c (cos θ_r − cos θ_a), N; Δcos is cached when the parameters change
+    pool.retention[i] = p.retentionCoefficient * SURFACE_TENSION * 2 * contact * this.hysteresis[0];
     const delta = p.boundaryLayerHeight * 1e-3;
     const s = h < delta ? Math.pow(h / delta, p.boundaryLayerExponent) : 1;
     pool.windFactor[i] = s;
     // D = ½ ρ_a C_D S s² |V| V with S the frontal area (π R²/2 for the hemisphere)
-    pool.dragFactor[i] = 0.5 * AIR_DENSITY * shape.frontalArea * s * s;
+    pool.dragFactor[i] = 0.5 * AIR_DENSITY * frontal * s * s;
     pool.rolling[i] = p.rollingCoefficient * WATER_VISCOSITY * h;
     pool.settled[i] = 0;
   }
