@@ -3,14 +3,36 @@
  * sort into preallocated Int32Arrays (count → prefix sum → fill), after Ten Minute Physics
  * "11-hashing". cellStart has one guard entry past the last cell.
  */
+/** Slots of DropGrid.scalars. */
+export const GRID_CELL = 0;
+export const GRID_U0 = 1;
+export const GRID_V0 = 2;
+export const GRID_WIDTH = 3;
+export const GRID_HEIGHT = 4;
+export const GRID_MIN_CELL = 5;
+
 export class DropGrid {
   /** Upper bound on the number of cells; the cell size grows to stay under it. */
   readonly maxCells: number;
-  cellSize = 1;
   cols = 1;
   rows = 1;
-  originU = 0;
-  originV = 0;
+  /**
+   * The grid's floats: [cellSize, originU, originV, width, height, minCellSize] (m). A Float64Array
+   * because V8 can box (allocate) a float stored into an object field, never one stored here; the
+   * simulation reads and writes the slots (GRID_*) directly on its per-step path.
+   */
+  readonly scalars = new Float64Array([1, 0, 0, 1, 1, 1e-3]);
+  /** Cell edge, m. */
+  get cellSize(): number {
+    return this.scalars[GRID_CELL];
+  }
+  /** Lower-left corner of the gridded rectangle, m. */
+  get originU(): number {
+    return this.scalars[GRID_U0];
+  }
+  get originV(): number {
+    return this.scalars[GRID_V0];
+  }
   /** cellStart[c] … cellStart[c+1]−1 index into `sorted` for cell c. */
   readonly cellStart: Int32Array;
   /** Drop indices sorted by cell. */
@@ -48,29 +70,26 @@ export class DropGrid {
    * [u0, u0 + width] × [v0, v0 + height].
    */
   build(posU: Float64Array, posV: Float64Array, count: number, u0: number, v0: number, width: number, height: number, minCellSize: number): void {
-    this.width = width;
-    this.height = height;
-    this.minCellSize = minCellSize;
-    this.originU = u0;
-    this.originV = v0;
+    const f = this.scalars;
+    f[GRID_WIDTH] = width;
+    f[GRID_HEIGHT] = height;
+    f[GRID_MIN_CELL] = minCellSize;
+    f[GRID_U0] = u0;
+    f[GRID_V0] = v0;
     this.rebuild(posU, posV, count);
   }
-
-  /** Extent of the gridded rectangle and the smallest cell, m (set before rebuild()). */
-  width = 1;
-  height = 1;
-  minCellSize = 1e-3;
 
   /**
    * build() with the rectangle and cell size already in the fields: the per-step path, which
    * passes no float arguments (they would be boxed on every call).
    */
   rebuild(posU: Float64Array, posV: Float64Array, count: number): void {
-    const width = this.width;
-    const height = this.height;
-    let size = this.minCellSize > 1e-4 ? this.minCellSize : 1e-4;
+    const f = this.scalars;
+    const width = f[GRID_WIDTH];
+    const height = f[GRID_HEIGHT];
+    let size = f[GRID_MIN_CELL] > 1e-4 ? f[GRID_MIN_CELL] : 1e-4;
     while (Math.ceil(width / size) * Math.ceil(height / size) > this.maxCells) size *= 1.25;
-    this.cellSize = size;
+    f[GRID_CELL] = size;
     this.cols = Math.max(1, Math.ceil(width / size));
     this.rows = Math.max(1, Math.ceil(height / size));
     const cells = this.cols * this.rows;
@@ -82,9 +101,10 @@ export class DropGrid {
 
   /** Pass 1: the cell of every drop and the number of drops in every cell. */
   private countCells(posU: Float64Array, posV: Float64Array, count: number): void {
-    const u0 = this.originU;
-    const v0 = this.originV;
-    const inv = 1 / this.cellSize;
+    const f = this.scalars;
+    const u0 = f[GRID_U0];
+    const v0 = f[GRID_V0];
+    const inv = 1 / f[GRID_CELL];
     const cols = this.cols;
     const rows = this.rows;
     const start = this.cellStart;

@@ -10,13 +10,23 @@
 import { AIR_DENSITY, AIR_VISCOSITY, GRAVITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
 import { capGeometry, DragTable, hemisphereRadius, type CapGeometry } from './forces';
 import type { GlassShape } from './glass';
-import { DropGrid } from './grid';
+import { DropGrid, GRID_CELL, GRID_HEIGHT, GRID_MIN_CELL, GRID_U0, GRID_V0, GRID_WIDTH } from './grid';
 import { defaultParams, PARAM_NAMES, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
 import { DropPool } from './pool';
 import { impactIntegral, mpLambda, normalClosingSpeed } from './rain';
 import { Random } from './random';
 import { DEG, kmh } from './units';
 import { Wiper } from './wiper';
+
+// Slots of Simulation.scalars
+const TIME = 0; // simulated time, s
+const MAX_RADIUS = 1; // largest drop radius, m
+const ACCUMULATOR = 2; // frame time not yet stepped, s
+const MAX_SWEEP = 3; // longest distance an active drop covered in the last integration, m
+const SMALL_RADIUS = 4; // below it a drop counts as small for the neighbour search, m
+const SEARCH_REACH = 5; // reach of the next searchAround(), m
+const CONTACT_U = 6; // where touching() found the moving drop when it met the other, m
+const CONTACT_V = 7;
 
 /** 2^−32: uniform floats from random 32-bit integers, drawn in the caller (a call returning a float would box it). */
 const INV_2_32 = 2.3283064365386963e-10;
@@ -102,12 +112,22 @@ export class Simulation {
     mergedCount: 0, mergedVolume: 0, onGlassCount: 0, onGlassVolume: 0,
   };
   readonly mist: MistRate = { coverageRate: 0, volumeRate: 0, impactRate: 0 };
-  /** Simulated time, s. */
-  time = 0;
   /** Fixed steps taken. */
   steps = 0;
+  /**
+   * The per-step floats, in the slots named at the top of this file. A Float64Array because V8
+   * can box (allocate) a float stored into an object field, never one stored into a typed array.
+   */
+  private readonly scalars = new Float64Array(8);
+
+  /** Simulated time, s. */
+  get time(): number {
+    return this.scalars[TIME];
+  }
   /** Largest drop radius after the last step, m. */
-  maxRadius = 0;
+  get maxRadius(): number {
+    return this.scalars[MAX_RADIUS];
+  }
 
   private readonly current: SimParams;
   private readonly rng!: Random;
@@ -115,13 +135,8 @@ export class Simulation {
   private readonly dragTable = new DragTable();
   private readonly dead: Uint8Array;
   private readonly warn: (message: string) => void;
-  private accumulator = 0;
   /** Drops the wiper carried in the last step (a merge may have absorbed some). */
   private carried = 0;
-  /** Longest distance an active drop covered in the last integration, m. */
-  private maxSweep = 0;
-  /** Radius below which a drop counts as small for the neighbour search (set each step), m. */
-  private smallRadius = 1e-3;
   /** [cos θ_r − cos θ_a], refreshed by derive(). */
   private readonly hysteresis = new Float64Array(1);
   private readonly shape: CapGeometry = { contactRadius: 0, footprintRadius: 0, height: 0, frontalArea: 0 };
@@ -317,7 +332,7 @@ export class Simulation {
     this.budget.addedVolume += volume;
     this.budget.onGlassCount = this.pool.count;
     this.budget.onGlassVolume += volume;
-    this.maxRadius = Math.max(this.maxRadius, this.pool.radius[i]);
+    this.scalars[MAX_RADIUS] = Math.max(this.scalars[MAX_RADIUS], this.pool.radius[i]);
     return this.pool.id[i];
   }
 
@@ -346,11 +361,11 @@ export class Simulation {
   reset(): void {
     this.pool.clear();
     for (const k of Object.keys(this.budget) as (keyof WaterBudget)[]) this.budget[k] = 0;
-    this.time = 0;
+    this.scalars[TIME] = 0;
     this.steps = 0;
-    this.accumulator = 0;
-    this.maxRadius = 0;
-    this.maxSweep = 0;
+    this.scalars[ACCUMULATOR] = 0;
+    this.scalars[MAX_RADIUS] = 0;
+    this.scalars[MAX_SWEEP] = 0;
     this.carried = 0;
     this.rng.reseed(this.current.seed);
     this.wiper.reset();
@@ -369,16 +384,16 @@ export class Simulation {
       delta = 0;
     }
     if (delta > p.maxFrameDelta) delta = p.maxFrameDelta;
-    this.accumulator += delta * p.timeScale;
+    this.scalars[ACCUMULATOR] += delta * p.timeScale;
     const threshold = this.dt * (1 - 1e-9); // absorbs round-off so equal totals give equal steps
     let n = 0;
-    while (this.accumulator >= threshold && n < p.maxSubsteps) {
+    while (this.scalars[ACCUMULATOR] >= threshold && n < p.maxSubsteps) {
       this.step();
-      this.accumulator -= this.dt;
+      this.scalars[ACCUMULATOR] -= this.dt;
       n++;
     }
-    if (this.accumulator >= threshold) this.accumulator = 0; // over the substep cap: drop the rest
-    if (this.accumulator < 0) this.accumulator = 0;
+    if (this.scalars[ACCUMULATOR] >= threshold) this.scalars[ACCUMULATOR] = 0; // over the substep cap: drop the rest
+    if (this.scalars[ACCUMULATOR] < 0) this.scalars[ACCUMULATOR] = 0;
     return n;
   }
 
@@ -394,7 +409,7 @@ export class Simulation {
       this.merge(); // coalescence of touching drops
       this.spawn(); // rain impacts
       this.cull(); // remove dead and departed drops, update render fields and the budget
-      this.time += dt;
+      this.scalars[TIME] += dt;
       this.steps++;
     } catch (error) {
       this.warn(`step failed and was skipped: ${(error as Error)?.message ?? String(error)}`);
@@ -493,10 +508,10 @@ export class Simulation {
       const sweep2 = nu * nu + nv * nv;
       if (sweep2 > maxSweep2) maxSweep2 = sweep2;
     }
-    this.maxRadius = maxR;
-    this.maxSweep = Math.sqrt(maxSweep2) * dt;
+    this.scalars[MAX_RADIUS] = maxR;
+    this.scalars[MAX_SWEEP] = Math.sqrt(maxSweep2) * dt;
     // drops up to twice the mean radius are "small": the grid cells fit two of them
-    this.smallRadius = Math.max(n > 0 ? (2 * sumR) / n : 0, 2e-4);
+    this.scalars[SMALL_RADIUS] = Math.max(n > 0 ? (2 * sumR) / n : 0, 2e-4);
   }
 
   /** Drops the moving blade meets are carried just ahead of it at its speed; at a reversal or stop they are left behind (shed). */
@@ -570,13 +585,13 @@ export class Simulation {
   private hash(): void {
     const g = this.glass;
     const pool = this.pool;
-    const grid = this.grid;
-    grid.originU = -0.5 * g.width;
-    grid.originV = 0;
-    grid.width = g.width;
-    grid.height = g.height;
-    grid.minCellSize = 4 * this.smallRadius;
-    grid.rebuild(pool.posU, pool.posV, pool.count);
+    const f = this.grid.scalars;
+    f[GRID_U0] = -0.5 * g.width;
+    f[GRID_V0] = 0;
+    f[GRID_WIDTH] = g.width;
+    f[GRID_HEIGHT] = g.height;
+    f[GRID_MIN_CELL] = 4 * this.scalars[SMALL_RADIUS];
+    this.grid.rebuild(pool.posU, pool.posV, pool.count);
   }
 
   /**
@@ -596,11 +611,11 @@ export class Simulation {
     const { velU, velV, radius, settled } = pool;
     const dead = this.dead;
     dead.fill(0, 0, n);
-    const small = this.smallRadius;
+    const small = this.scalars[SMALL_RADIUS];
     // the longest distance a drop covered this step: integrated ones, and those the blade carried
     const w = this.wiper;
     const bladeSweep = this.carried > 0 ? Math.abs(w.angle - w.previousAngle) * w.outerRadius : 0;
-    const maxSweep = Math.max(this.maxSweep, bladeSweep);
+    const maxSweep = Math.max(this.scalars[MAX_SWEEP], bladeSweep);
     for (let i = 0; i < n; i++) {
       if (dead[i]) continue;
       const r = radius[i];
@@ -610,7 +625,7 @@ export class Simulation {
       // small neighbours are within r + small of the segment; a large drop also waits for any
       // active drop whose segment ends up to maxSweep away
       const reach = r > small ? 2 * r + sweep + maxSweep + small : r + small + sweep;
-      this.searchReach = reach;
+      this.scalars[SEARCH_REACH] = reach;
       this.searchAround(i);
     }
   }
@@ -618,17 +633,17 @@ export class Simulation {
   /** v_n(D) at 1024 evenly spaced diameters over [Dmin, Dmax], m/s (rebuilt when parameters change). */
   private readonly closingSpeeds = new Float64Array(1025);
 
-  /** Reach of the next searchAround(), m (a field: a float argument would be boxed per call). */
-  private searchReach = 0;
-
   /** Tests drop i against every drop with a centre within `searchReach` of its segment (m). */
   private searchAround(i: number): void {
-    const reach = this.searchReach;
+    const reach = this.scalars[SEARCH_REACH];
     const dt = this.dt;
     const { posU, posV, velU, velV } = this.pool;
     const dead = this.dead;
     const grid = this.grid;
-    const { cellStart, sorted, cols, rows, cellSize, originU, originV } = grid;
+    const { cellStart, sorted, cols, rows } = grid;
+    const cellSize = grid.scalars[GRID_CELL];
+    const originU = grid.scalars[GRID_U0];
+    const originV = grid.scalars[GRID_V0];
     // the bounding box of i's own segment, grown by the reach
     const u1 = posU[i];
     const v1 = posV[i];
@@ -679,14 +694,12 @@ export class Simulation {
     const touch = radius[a] + radius[b];
     if (du * du + dv * dv >= touch * touch) return false;
     // the moving drop met the other at t along its path: merge there
-    this.contactU = u0 + t * su;
-    this.contactV = v0 + t * sv;
+    this.scalars[CONTACT_U] = u0 + t * su;
+    this.scalars[CONTACT_V] = v0 + t * sv;
     this.contactOf = m;
     return true;
   }
 
-  private contactU = 0;
-  private contactV = 0;
   private contactOf = -1;
 
   /** Merges a and b (touching() found them) into the larger; returns the survivor's index. */
@@ -699,10 +712,10 @@ export class Simulation {
     const mb = mass[big];
     const ms = mass[small];
     const mt = mb + ms;
-    const uBig = big === this.contactOf ? this.contactU : posU[big];
-    const vBig = big === this.contactOf ? this.contactV : posV[big];
-    const uSmall = small === this.contactOf ? this.contactU : posU[small];
-    const vSmall = small === this.contactOf ? this.contactV : posV[small];
+    const uBig = big === this.contactOf ? this.scalars[CONTACT_U] : posU[big];
+    const vBig = big === this.contactOf ? this.scalars[CONTACT_V] : posV[big];
+    const uSmall = small === this.contactOf ? this.scalars[CONTACT_U] : posU[small];
+    const vSmall = small === this.contactOf ? this.scalars[CONTACT_V] : posV[small];
     posU[big] = (mb * uBig + ms * uSmall) / mt;
     posV[big] = (mb * vBig + ms * vSmall) / mt;
     velU[big] = (mb * velU[big] + ms * velU[small]) / mt;
@@ -716,7 +729,7 @@ export class Simulation {
     volume[small] = 0;
     this.dead[small] = 1;
     this.refreshDrop(big);
-    if (pool.radius[big] > this.maxRadius) this.maxRadius = pool.radius[big];
+    if (pool.radius[big] > this.scalars[MAX_RADIUS]) this.scalars[MAX_RADIUS] = pool.radius[big];
     return big;
   }
 
@@ -792,7 +805,7 @@ export class Simulation {
       pool.volume[i] = vol;
       this.dead[i] = 0;
       this.refreshDrop(i);
-      if (pool.radius[i] > this.maxRadius) this.maxRadius = pool.radius[i];
+      if (pool.radius[i] > this.scalars[MAX_RADIUS]) this.scalars[MAX_RADIUS] = pool.radius[i];
       b.rainedCount++;
       b.rainedVolume += vol;
     }

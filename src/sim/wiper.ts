@@ -15,6 +15,17 @@ export const WIPER_CYCLE_SECONDS: Readonly<Record<Exclude<WiperMode, 'off'>, num
   high: 60 / 65,
 };
 
+// Slots of Wiper.state: the per-step floats live in a Float64Array because V8 can box (allocate)
+// a float stored into an object field, never one stored into a typed array.
+const ANGLE = 0;
+const PREVIOUS = 1;
+const VELOCITY = 2;
+const SWEPT_FROM = 3;
+const SWEPT_TO = 4;
+const PHASE = 5;
+const PAUSE = 6;
+const STEP = 7;
+
 export class Wiper {
   mode: WiperMode = 'off';
   pivotU = 0;
@@ -24,26 +35,42 @@ export class Wiper {
   parkAngle = 0;
   sweep = 0;
   interval = 0;
-
-  /** Current blade angle, rad. */
-  angle = 0;
-  /** Blade angle before the last step, rad. */
-  previousAngle = 0;
-  /** Angular velocity over the last step, rad/s (sign = direction). */
-  angularVelocity = 0;
-  /** Smallest and largest angle swept since the last consumeSweep() (NaN when none). */
-  sweptFrom = NaN;
-  sweptTo = NaN;
   /** Strokes completed (a cycle is two). */
   strokes = 0;
 
-  /** Phase within the cycle in [0, 1): [0, ½) out, [½, 1) back; 0 = parked. */
-  private phase = 0;
-  private pauseLeft = 0;
+  /** [angle, previousAngle, angularVelocity, sweptFrom, sweptTo, phase, pauseLeft, stepSeconds] */
+  private readonly state = new Float64Array([0, 0, 0, NaN, NaN, 0, 0, 1 / 240]);
+
+  /** Current blade angle, rad. */
+  get angle(): number {
+    return this.state[ANGLE];
+  }
+  /** Blade angle before the last step, rad. */
+  get previousAngle(): number {
+    return this.state[PREVIOUS];
+  }
+  /** Angular velocity over the last step, rad/s (sign = direction). */
+  get angularVelocity(): number {
+    return this.state[VELOCITY];
+  }
+  /** Smallest and largest angle swept since the last consumeSweep() (NaN when none). */
+  get sweptFrom(): number {
+    return this.state[SWEPT_FROM];
+  }
+  get sweptTo(): number {
+    return this.state[SWEPT_TO];
+  }
+  /** Seconds per step(), s. */
+  get stepSeconds(): number {
+    return this.state[STEP];
+  }
+  set stepSeconds(seconds: number) {
+    this.state[STEP] = seconds;
+  }
 
   /** True while the blade moves. */
   get active(): boolean {
-    return this.angularVelocity !== 0;
+    return this.state[VELOCITY] !== 0;
   }
 
   configure(mode: WiperMode, pivotU: number, pivotV: number, inner: number, length: number, park: number, sweep: number, interval: number): void {
@@ -55,22 +82,23 @@ export class Wiper {
     this.parkAngle = park;
     this.sweep = sweep;
     this.interval = interval;
-    if (this.phase === 0) this.angle = this.previousAngle = park;
+    if (this.state[PHASE] === 0) this.state[ANGLE] = this.state[PREVIOUS] = park;
   }
 
   reset(): void {
-    this.phase = 0;
-    this.pauseLeft = 0;
-    this.angle = this.previousAngle = this.parkAngle;
-    this.angularVelocity = 0;
+    const st = this.state;
+    st[PHASE] = 0;
+    st[PAUSE] = 0;
+    st[ANGLE] = st[PREVIOUS] = this.parkAngle;
+    st[VELOCITY] = 0;
     this.strokes = 0;
     this.consumeSweep();
   }
 
   /** Forgets the swept interval (the renderer calls this after clearing the mist under it). */
   consumeSweep(): void {
-    this.sweptFrom = NaN;
-    this.sweptTo = NaN;
+    this.state[SWEPT_FROM] = NaN;
+    this.state[SWEPT_TO] = NaN;
   }
 
   /** Blade angle at a cycle phase: park + sweep (1 − cos 2πφ)/2, stopping smoothly at both ends. */
@@ -78,49 +106,51 @@ export class Wiper {
     return this.parkAngle + this.sweep * 0.5 * (1 - Math.cos(2 * Math.PI * phase));
   }
 
-  /** Seconds per step(), s. */
-  stepSeconds = 1 / 240;
-
   /** Advances the blade by dt seconds. */
   advance(dt: number): void {
-    const saved = this.stepSeconds;
-    this.stepSeconds = dt;
+    const saved = this.state[STEP];
+    this.state[STEP] = dt;
     this.step();
-    this.stepSeconds = saved;
+    this.state[STEP] = saved;
   }
 
-  /** Advances the blade by one step of `stepSeconds` (no float argument: nothing is boxed). */
+  /** Advances the blade by one step of `stepSeconds` (no float argument or field: nothing is boxed). */
   step(): void {
-    const dt = this.stepSeconds;
-    this.previousAngle = this.angle;
-    if (this.phase === 0) {
+    const st = this.state;
+    const dt = st[STEP];
+    const previous = st[ANGLE];
+    st[PREVIOUS] = previous;
+    if (st[PHASE] === 0) {
       // Parked: start a cycle when the mode asks for one.
       if (this.mode === 'off') {
-        this.angularVelocity = 0;
-        this.angle = this.parkAngle;
+        st[VELOCITY] = 0;
+        st[ANGLE] = this.parkAngle;
         return;
       }
-      if (this.mode === 'intermittent' && this.pauseLeft > 0) {
-        this.pauseLeft -= dt;
-        this.angularVelocity = 0;
+      if (this.mode === 'intermittent' && st[PAUSE] > 0) {
+        st[PAUSE] -= dt;
+        st[VELOCITY] = 0;
         return;
       }
     }
     const period = this.mode === 'off' ? WIPER_CYCLE_SECONDS.low : WIPER_CYCLE_SECONDS[this.mode];
-    const before = this.phase;
+    const before = st[PHASE];
     let next = before + dt / period;
     if (before < 0.5 && next >= 0.5) this.strokes++;
     if (next >= 1) {
       this.strokes++;
       next = 0; // park at the end of the cycle; a running mode starts the next one next step
-      if (this.mode === 'intermittent') this.pauseLeft = this.interval;
+      if (this.mode === 'intermittent') st[PAUSE] = this.interval;
     }
-    this.phase = next;
-    this.angle = this.angleAt(next);
-    this.angularVelocity = (this.angle - this.previousAngle) / dt;
-    const lo = Math.min(this.angle, this.previousAngle);
-    const hi = Math.max(this.angle, this.previousAngle);
-    this.sweptFrom = Number.isNaN(this.sweptFrom) ? lo : Math.min(this.sweptFrom, lo);
-    this.sweptTo = Number.isNaN(this.sweptTo) ? hi : Math.max(this.sweptTo, hi);
+    st[PHASE] = next;
+    const angle = this.parkAngle + this.sweep * 0.5 * (1 - Math.cos(2 * Math.PI * next)); // angleAt(next)
+    st[ANGLE] = angle;
+    st[VELOCITY] = (angle - previous) / dt;
+    const lo = angle < previous ? angle : previous;
+    const hi = angle < previous ? previous : angle;
+    const from = st[SWEPT_FROM];
+    const to = st[SWEPT_TO];
+    st[SWEPT_FROM] = from === from && from < lo ? from : lo; // from === from: not NaN
+    st[SWEPT_TO] = to === to && to > hi ? to : hi;
   }
 }

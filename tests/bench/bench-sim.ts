@@ -90,11 +90,17 @@ async function bench(target: number, scenario: 'typical' | 'allMoving'): Promise
   // steady state: first let the optimising compiler settle (its deoptimise/re-optimise rounds run
   // loops in the interpreter, which boxes every number)
   if (typical) for (let k = 0, n = target >= 100_000 ? 1500 : 6000; k < n; k++) sim.step();
-  await post('HeapProfiler.startSampling', { samplingInterval: 32, includeObjectsCollectedByMajorGC: true, includeObjectsCollectedByMinorGC: true });
-  for (let k = 0; k < allocSteps; k++) sim.step();
-  const { profile } = await post('HeapProfiler.stopSampling');
-  const bytes = sampledBytes(profile.head, false);
-  if (process.env.BENCH_ALLOC_SITES) printSites(profile.head, []);
+  // Starting the profiler makes V8 throw away optimised code, and the interpreter boxes every
+  // number until the code is optimised again: profile a first run of steps and discard it, then
+  // measure a second one.
+  let profile: SamplingNode = { callFrame: { url: '' }, selfSize: 0, children: [] };
+  for (let round = 0; round < 3; round++) {
+    await post('HeapProfiler.startSampling', { samplingInterval: 32, includeObjectsCollectedByMajorGC: true, includeObjectsCollectedByMinorGC: true });
+    for (let k = 0; k < allocSteps; k++) sim.step();
+    profile = (await post('HeapProfiler.stopSampling')).profile.head;
+  }
+  const bytes = sampledBytes(profile, false);
+  if (process.env.BENCH_ALLOC_SITES) printSites(profile as never, []);
   const sorted = Array.from(times).sort((a, b) => a - b);
   const median = sorted[Math.floor(samples / 2)];
   const meanDrops = drops / samples;
