@@ -8,10 +8,10 @@
  * merge → spawn rain → cull. Pure TypeScript: no DOM, no three.js, no allocation per step.
  */
 import { AIR_DENSITY, AIR_VISCOSITY, GRAVITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
-import { capGeometry, DragTable, hemisphereRadius, type CapGeometry } from './forces';
+import { capGeometry, DragTable, type CapGeometry } from './forces';
 import type { GlassShape } from './glass';
 import { DropGrid, GRID_CELL, GRID_HEIGHT, GRID_MIN_CELL, GRID_U0, GRID_V0, GRID_WIDTH } from './grid';
-import { defaultParams, PARAM_NAMES, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
+import { defaultParams, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
 import { DropPool } from './pool';
 import { impactIntegral, mpLambda, normalClosingSpeed } from './rain';
 import { Random } from './random';
@@ -193,8 +193,7 @@ export class Simulation {
    * applied. Results by name.
    */
   setParams(values: Partial<SimParams> | Record<string, unknown>): Record<string, SetResult> {
-    const out = this.applyBatch(values);
-    return out;
+    return this.applyBatch(values);
   }
 
   private applyBatch(values: Partial<SimParams> | Record<string, unknown>): Record<string, SetResult> {
@@ -865,4 +864,3 @@ export function createSimulation(params: Partial<SimParams> = {}, options: Simul
   return new Simulation(params, options);
 }
 
-export { PARAM_NAMES };
