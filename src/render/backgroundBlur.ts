@@ -9,6 +9,7 @@ import {
   NoBlending,
   RGBAFormat,
   ShaderMaterial,
+  UnsignedByteType,
   Vector2,
   WebGLRenderTarget,
   type Texture,
@@ -33,7 +34,11 @@ export class BackgroundBlur {
   readonly fine: WebGLRenderTarget;
   /** HalfFloat RGBA in background UV: RGB = background averaged over ~1/32 of its width, A = 1. */
   readonly coarse: WebGLRenderTarget;
-  /** HalfFloat RGBA in background UV, as `fine`: RGB = 0.45 fine + 0.55 coarse, desaturated, × brightness × 0.92 (linear), A = 1. */
+  /**
+   * RGBA8 in background UV, as `fine`: RGB = √(0.45 fine + 0.55 coarse, desaturated, × 0.92) (the
+   * linear colour's square root, without the brightness: lens.glsl hazeColor squares it and applies
+   * the brightness), A = 1.
+   */
   readonly haze: WebGLRenderTarget;
   private readonly quad: FullScreenTriangle;
   private readonly boxMaterial: ShaderMaterial;
@@ -42,7 +47,6 @@ export class BackgroundBlur {
   private readonly uSource = { value: null as Texture | null };
   private readonly uTargetTexel = { value: new Vector2() };
   private readonly uSourceLod = { value: 0 };
-  private readonly uBrightness = { value: 1 };
   private aspect = 0;
 
   constructor(quad: FullScreenTriangle) {
@@ -50,7 +54,7 @@ export class BackgroundBlur {
     const options = { type: HalfFloatType, format: RGBAFormat, minFilter: LinearFilter, magFilter: LinearFilter, depthBuffer: false, generateMipmaps: false };
     this.fine = new WebGLRenderTarget(128, 72, options);
     this.coarse = new WebGLRenderTarget(32, 18, options);
-    this.haze = new WebGLRenderTarget(128, 72, options);
+    this.haze = new WebGLRenderTarget(128, 72, { ...options, type: UnsignedByteType });
     this.fine.texture.name = 'backgroundBlurFine';
     this.coarse.texture.name = 'backgroundBlurCoarse';
     this.haze.texture.name = 'backgroundHaze';
@@ -73,18 +77,15 @@ export class BackgroundBlur {
       glslVersion: GLSL3,
       vertexShader: fullscreenVert,
       fragmentShader: hazeFrag,
-      uniforms: { uFine: { value: this.fine.texture }, uCoarse: { value: this.coarse.texture }, uBrightness: this.uBrightness },
+      uniforms: { uFine: { value: this.fine.texture }, uCoarse: { value: this.coarse.texture } },
       blending: NoBlending,
       depthTest: false,
       depthWrite: false,
     });
   }
 
-  /**
-   * Reduces `source` (picture aspect `aspect`; `brightness` of the image seen through water).
-   * Changes the render target: the caller saves state.
-   */
-  update(renderer: WebGLRenderer, source: Texture, aspect: number, brightness = 1): void {
+  /** Reduces `source` (picture aspect `aspect`). Changes the render target: the caller saves state. */
+  update(renderer: WebGLRenderer, source: Texture, aspect: number): void {
     if (Math.abs(aspect - this.aspect) > 1e-3) {
       // keep the texels square in the picture
       this.aspect = aspect;
@@ -106,7 +107,6 @@ export class BackgroundBlur {
     }
     this.uSourceLod.value = 0;
     this.pass(renderer, this.boxMaterial, this.fine.texture, this.coarse);
-    this.uBrightness.value = brightness;
     renderer.setRenderTarget(this.haze);
     this.quad.render(renderer, this.hazeMaterial);
   }

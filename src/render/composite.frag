@@ -67,7 +67,7 @@ void main() {
 
   // micro-droplets: unresolved ones (many per pixel) average the scene around the view direction
   // into a haze; zoomed in, resolved ones refract like the drops
-  vec3 mistColor = texture(uHaze, bgUv).rgb;
+  vec3 mistColor = hazeColor(bgUv);
 #if MIST_RESOLVED
   float texelsPerPixel = pixel / uMist.y * uMist.z;
   float unresolved = smoothstep(0.5, 3.0, texelsPerPixel);

@@ -147,7 +147,7 @@ export class GlassComposite {
 
   /**
    * The layers of this frame: `haze` is BackgroundBlur.haze (what unresolved micro-droplets show),
-   * `dryBackground` LinearBackground.texture (the picture in linear half floats; default: the
+   * `dryBackground` LinearBackground.texture (the picture, linear, 8 bits; default: the
    * picture itself).
    */
   setLayers(dropMap: Texture, trailMap: Texture, mistMap: Texture, haze: Texture, dryBackground: Texture | null = null): void {

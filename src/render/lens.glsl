@@ -2,7 +2,7 @@
 // through water, the frit and the sRGB encode. Needs glass.glsl. All colour is linear until the
 // final encode.
 uniform sampler2D uBackground;  // background picture, RGB colour (decoded to linear by the sampler), mipmapped
-uniform sampler2D uHaze;        // background UV: RGB = the background blurred and graded (BackgroundBlur.haze), linear
+uniform sampler2D uHaze;        // background UV: RGB = √(the background blurred, linear) (BackgroundBlur.haze): read with hazeColor()
 uniform mat4 uViewProjection;   // projection × view of the camera the picture was taken with: direction → picture
 uniform vec2 uBackgroundScale;  // cover fit of the picture to the viewport, ≤ 1 per axis
 uniform vec2 uRefraction;       // (contrast, brightness) of the refracted image (paper §4.3)
@@ -21,6 +21,13 @@ vec2 backgroundUv(vec3 direction) {
   vec4 clip = uViewProjection * vec4(direction, 0.0);
   vec2 ndc = clip.xy / max(clip.w, 1e-3);
   return clamp(0.5 * ndc * uBackgroundScale + 0.5, 0.0, 1.0);
+}
+
+// The haze at picture UV uv, linear: stored as its square root in 8 bits (a cheaper fetch for a
+// software renderer than half floats) and without the brightness of the image seen through water.
+vec3 hazeColor(vec2 uv) {
+  vec3 h = texture(uHaze, uv).rgb;
+  return uRefraction.y * (h * h);
 }
 
 vec3 background(vec3 direction) {
@@ -56,8 +63,8 @@ vec3 throughWater(vec3 V, vec3 N, vec3 n, out float transmittance) {
   vec3 inWater = refract(V, -N, 1.0 / WATER_IOR);
   vec3 outside = refract(inWater, -n, WATER_IOR);
   // the faint reflection of the scene off the inside of the curved surface: blurred anyway, so the
-  // haze (linear half floats) stands in for a second mipmapped sRGB fetch
-  vec3 reflected = INTERIOR + 0.06 * texture(uHaze, backgroundUv(reflect(reflect(inWater, n), N))).rgb;
+  // haze (8 bits) stands in for a second mipmapped sRGB fetch
+  vec3 reflected = INTERIOR + 0.06 * hazeColor(backgroundUv(reflect(reflect(inWater, n), N)));
   if (dot(outside, outside) < 1e-6) {
     transmittance = 0.0;
     return reflected;

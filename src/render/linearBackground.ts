@@ -1,4 +1,4 @@
-import { GLSL3, HalfFloatType, LinearFilter, NoBlending, RGBAFormat, ShaderMaterial, WebGLRenderTarget, type Texture, type WebGLRenderer } from 'three';
+import { GLSL3, LinearFilter, NoBlending, RGBAFormat, ShaderMaterial, UnsignedByteType, WebGLRenderTarget, type Texture, type WebGLRenderer } from 'three';
 import type { FullScreenTriangle } from './fullScreenTriangle';
 import fullscreenVert from './fullscreen.vert?raw';
 
@@ -12,14 +12,18 @@ void main() {
 }`;
 
 /**
- * The background picture as dry glass reads it: decoded to linear once per picture update, into a
- * half-float copy of at most one texel per screen pixel. A filtered fetch of an sRGB texture
+ * The background picture as dry glass reads it: decoded to linear once per picture update, into an
+ * 8-bit UNORM copy of at most one texel per screen pixel. A filtered fetch of an sRGB texture
  * decodes all four texels it blends on every pixel, which software renderers (SwiftShader) pay
  * for dearly; the copy is decoded once per texel, and only when the picture changes (a still
- * image: once; a video: per video frame; a rendered scene: every frame).
+ * image: once; a video: per video frame; a rendered scene: every frame). 8 bits rather than half
+ * floats: SwiftShader filters 8-bit UNORM texels in fixed point, about half the cost of a
+ * half-float fetch (of the 1280×720 glass pass, ~5 ms); linear 8 bits lose a little precision in
+ * the darkest tones (≤ 3/255 after the sRGB encode, ~0.2/255 on average) but filter exactly,
+ * unlike a square-root encoding, which darkens hard edges.
  */
 export class LinearBackground {
-  /** HalfFloat RGBA in picture UV: RGB = the picture, linear, A = 1. */
+  /** RGBA8 (UNORM) in picture UV: RGB = the picture, linear, A = 1. */
   readonly target: WebGLRenderTarget;
   private readonly quad: FullScreenTriangle;
   private readonly material: ShaderMaterial;
@@ -30,7 +34,7 @@ export class LinearBackground {
   constructor(quad: FullScreenTriangle) {
     this.quad = quad;
     this.target = new WebGLRenderTarget(1, 1, {
-      type: HalfFloatType,
+      type: UnsignedByteType,
       format: RGBAFormat,
       minFilter: LinearFilter,
       magFilter: LinearFilter,

@@ -239,7 +239,7 @@ export class WindshieldRenderer {
     const picture: Texture = ready ? source.texture : this.fallbackBackground;
     const pictureAspect = ready ? source.aspect : 1;
     // the haze also stands in for what the drops reflect, so it is kept up with the mist off too
-    this.blur.update(renderer, picture, pictureAspect, s.brightness);
+    this.blur.update(renderer, picture, pictureAspect);
     const texelsPerPixel = this.pictureTexelsPerPixel(picture, pictureAspect);
     const image = picture.image as { width?: number; height?: number; videoWidth?: number; videoHeight?: number } | null;
     this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / texelsPerPixel);
@@ -299,7 +299,7 @@ export class WindshieldRenderer {
     this.state.save(renderer);
     const result = {
       sync: time(() => {}),
-      blur: time(() => this.blur.update(renderer, picture, aspect, this.settings.brightness)),
+      blur: time(() => this.blur.update(renderer, picture, aspect)),
       dryBackgroundCopy: time(() => {
         const image = picture.image as { width?: number; height?: number; videoWidth?: number; videoHeight?: number } | null;
         this.dryBackground.invalidate();

@@ -101,7 +101,8 @@ async function run(): Promise<BenchResult | null> {
   const target = Number(query.get('drops') ?? 0);
   const seconds = Number(query.get('seconds') ?? 4);
   const backgroundKind = query.get('background') ?? 'image';
-  const renderer = new WebGLRenderer({ canvas, antialias: false, powerPreference: 'high-performance' });
+  // created as the product creates it (src/widget/player.ts)
+  const renderer = new WebGLRenderer({ canvas, antialias: false, alpha: false, powerPreference: 'high-performance' });
   const sim = createSimulation({ carSpeed: 40, rainRate: 0 }, { capacity: Math.max(1024, target * 2) });
   const view = new WindshieldRenderer(renderer, sim);
   const background =
