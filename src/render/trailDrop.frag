@@ -8,7 +8,9 @@ in vec2 vStart;
 in vec2 vEnd;
 in float vHalfWidth;
 
-out vec4 fragColor;
+// both attachments of the trail map (TrailMap): the half-float state and its 8-bit copy for display
+layout(location = 0) out vec4 fragColor;
+layout(location = 1) out vec4 fragDisplay;
 
 void main() {
   vec2 axis = vEnd - vStart;
@@ -18,4 +20,5 @@ void main() {
   float footprint = 1.0 - smoothstep(vHalfWidth - 0.5 * texel, vHalfWidth + 0.5 * texel, d);
   float density = 1.0 - footprint;
   fragColor = vec4(density, density, density, 1.0);
+  fragDisplay = fragColor;
 }

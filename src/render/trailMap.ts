@@ -15,6 +15,7 @@ import {
   WebGLRenderTarget,
   type Texture,
   type WebGLRenderer,
+  UnsignedByteType,
 } from 'three';
 import { DROP_DATA_GLSL, type DropBuffer } from './dropBuffer';
 import type { FullScreenTriangle } from './fullScreenTriangle';
@@ -55,7 +56,8 @@ export interface TrailMapOptions {
  */
 export class TrailMap {
   /**
-   * HalfFloat RGBA over glass UV ((u/W)+½, v/H): R = micro-droplet density (1 covered, 0 cleared);
+   * Two attachments over glass UV ((u/W)+½, v/H), every pass writing both: HalfFloat RGBA (the
+   * state) and its RGBA8 copy (what the glass reads). R = micro-droplet density (1 covered, 0 cleared);
    * G = R × the micro-droplet map's coverage averaged over the texel (what the glass shows when
    * the droplets are too small to resolve, so the composite needs no fetch of the map); B = R, A = 1.
    * Clearing writes (d, d, d, 1) with MIN, so G = min(R·coverage, d): exact where cleared (d = 0)
@@ -157,17 +159,28 @@ export class TrailMap {
       magFilter: LinearFilter,
       depthBuffer: false,
       generateMipmaps: false,
+      count: 2,
     });
-    target.texture.name = 'trailMap';
+    target.textures[0].name = 'trailMap';
+    // what the glass reads: the same channels in 8-bit UNORM, which a software renderer filters in
+    // fixed point at about half the cost of half floats (the state itself needs half floats: a
+    // slow refill adds less than 1/255 a pass)
+    target.textures[1].type = UnsignedByteType;
+    target.textures[1].name = 'trailMapDisplay';
     return target;
   }
 
-  /** The density after the last update (sample with glass UV). */
+  /** The density after the last update (sample with glass UV): the half-float state. */
   get texture(): Texture {
-    return this.read.texture;
+    return this.read.textures[0];
   }
 
-  /** The target holding the current density (for readRenderTargetPixels). */
+  /** The same channels as `texture`, in 8-bit UNORM: what the glass shows (a cheaper fetch). */
+  get displayTexture(): Texture {
+    return this.read.textures[1];
+  }
+
+  /** The target holding the current density (for readRenderTargetPixels: attachment 0, the state; 1, the display copy). */
   get target(): WebGLRenderTarget {
     return this.read;
   }

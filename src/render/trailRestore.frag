@@ -10,7 +10,9 @@ uniform float uMistTile;     // m per tile
 uniform vec2 uGlassSize;     // (W, H), m
 
 in vec2 vUv;
-out vec4 fragColor;
+// both attachments of the trail map (TrailMap): the half-float state and its 8-bit copy for display
+layout(location = 0) out vec4 fragColor;
+layout(location = 1) out vec4 fragDisplay;
 
 void main() {
   float density = texture(uPrevious, vUv).r;
@@ -18,4 +20,5 @@ void main() {
   vec2 surf = vec2((vUv.x - 0.5) * uGlassSize.x, vUv.y * uGlassSize.y);
   float coverage = texture(uMistMap, surf / uMistTile).a;
   fragColor = vec4(density, density * coverage, density, 1.0);
+  fragDisplay = fragColor;
 }

@@ -7,7 +7,9 @@ uniform vec2 uSweep;         // swept angles (from, to), rad from +u towards +v,
 uniform float uBladeHalfWidth; // m: the blade's own width widens the sector
 
 in vec2 vUv;
-out vec4 fragColor;
+// both attachments of the trail map (TrailMap): the half-float state and its 8-bit copy for display
+layout(location = 0) out vec4 fragColor;
+layout(location = 1) out vec4 fragDisplay;
 
 const float PI = 3.14159265358979;
 
@@ -22,4 +24,5 @@ void main() {
   float inside = step(abs(rel), halfSweep) * step(uWiper.z, r) * step(r, uWiper.w);
   float density = 1.0 - inside;
   fragColor = vec4(density, density, density, 1.0);
+  fragDisplay = fragColor;
 }

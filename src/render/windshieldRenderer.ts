@@ -250,7 +250,7 @@ export class WindshieldRenderer {
     this.trail.update(renderer, dt, sim.mist.coverageRate, this.mistRefillGain, sim.wiper, this.glass, this.microDroplets);
 
     const c = this.composite;
-    c.setLayers(this.dropNormals.texture, this.trail.texture, this.microDroplets.texture, this.blur.haze.texture, this.dryBackground.texture);
+    c.setLayers(this.dropNormals.texture, this.trail.displayTexture, this.microDroplets.texture, this.blur.haze.texture, this.dryBackground.texture);
     c.setBackground(picture, pictureAspect, this.camera.aspect);
     c.setBackgroundCamera(this.backgroundCamera);
     c.setRefraction(s.refractionContrast, s.brightness);
