@@ -88,7 +88,9 @@ export class DropGrid {
     const width = f[GRID_WIDTH];
     const height = f[GRID_HEIGHT];
     let size = f[GRID_MIN_CELL] > 1e-4 ? f[GRID_MIN_CELL] : 1e-4;
-    while (Math.ceil(width / size) * Math.ceil(height / size) > this.maxCells) size *= 1.25;
+    // no more cells than about two per drop: clearing and prefix-summing empty cells is wasted work
+    const cap = Math.min(this.maxCells, Math.max(256, 2 * count));
+    while (Math.ceil(width / size) * Math.ceil(height / size) > cap) size *= 1.25;
     f[GRID_CELL] = size;
     this.cols = Math.max(1, Math.ceil(width / size));
     this.rows = Math.max(1, Math.ceil(height / size));

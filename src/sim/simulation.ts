@@ -404,8 +404,11 @@ export class Simulation {
       this.wiper.step(); // wiper kinematics
       this.integrate(); // forces → semi-implicit integration on the surface
       this.wipe(); // the blade pushes the drops it meets
-      this.hash(); // counting-sort grid of drop centres
-      this.merge(); // coalescence of touching drops
+      this.dead.fill(0, 0, this.pool.count); // nothing has merged away yet this step
+      if (this.pool.count > 1) {
+        this.hash(); // counting-sort grid of drop centres
+        this.merge(); // coalescence of touching drops
+      }
       this.spawn(); // rain impacts
       this.cull(); // remove dead and departed drops, update render fields and the budget
       this.scalars[TIME] += dt;
@@ -609,7 +612,6 @@ export class Simulation {
     const n = pool.count;
     const { velU, velV, radius, settled } = pool;
     const dead = this.dead;
-    dead.fill(0, 0, n);
     const small = this.scalars[SMALL_RADIUS];
     // the longest distance a drop covered this step: integrated ones, and those the blade carried
     const w = this.wiper;
