@@ -41,6 +41,8 @@ try {
   const frames = await page.evaluate(() => window.windshield.stats().frames);
   await page.waitForFunction((n) => window.windshield.stats().frames > n + 2, frames, { timeout: 120_000 });
   mkdirSync(resolve(out, '..'), { recursive: true });
+  // the stats readout shows software WebGL's frame rate, which says nothing about the picture
+  await page.evaluate(() => document.getElementById('stats')?.style.setProperty('visibility', 'hidden'));
   await page.screenshot({ path: out });
   const stats = await page.evaluate(() => window.windshield.stats());
   console.log(`saved ${out}: ${stats.drops} drops, ${stats.fps.toFixed(1)} fps`);
