@@ -190,14 +190,26 @@ describe('refraction samples the video', () => {
     view.setBackground(source);
     const frameAt = async (t: number): Promise<Uint8Array> => {
       const seeked = once(video, 'seeked');
+      // 'seeked' can fire before the new frame is ready to upload: wait for it to be presented
+      // (requestVideoFrameCallback), with a short fallback, then a frame of the page
+      const presented = new Promise<void>((resolve) => {
+        const timer = setTimeout(resolve, 500);
+        video.requestVideoFrameCallback?.(() => {
+          clearTimeout(timer);
+          resolve();
+        });
+      });
       video.currentTime = t;
       await seeked;
+      await presented;
+      await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
       source.texture.needsUpdate = true;
       view.render(1 / 30);
       return readCanvas(renderer);
     };
-    const a = await frameAt(0.5);
-    const b = await frameAt(2.5);
+    // the fixture is 2 s long: two frames well inside it
+    const a = await frameAt(0.4);
+    const b = await frameAt(1.6);
     const d = dropOnScreen(view, sim, 0);
     let refractedChange = 0;
     let insideDrop = 0;
