@@ -5,7 +5,7 @@
 // per drop count with the frame-rate ratio ours / raindrop-fx.
 //   npm run bench:render [-- --seconds 4 --drops 0,1000,10000 --impl both|windshield-rain|raindrop-fx
 //                            --sizes matched|default --background image|picture|road --profile
-//                            --capture-background --screenshots DIR]
+//                            --capture-background --screenshots DIR --size 1280x720]
 // --profile adds per-pass timings of ours (each pass run to completion); --capture-background
 // re-renders road.png from the procedural road scene; --screenshots saves each case's last frame.
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
@@ -29,8 +29,8 @@ const cases = option('drops', '0,1000,10000').split(',').map(Number);
 const configFile = resolve(import.meta.dirname, 'render/vite.config.ts');
 const roadPicture = resolve(import.meta.dirname, 'render/road.png');
 const screenshots = option('screenshots', '');
-const WIDTH = 1280;
-const HEIGHT = 720;
+// --size WxH, e.g. 3840x2160 for the 4K check on a real GPU
+const [WIDTH, HEIGHT] = option('size', '1280x720').split('x').map(Number);
 
 // a 1×1 grey PNG, so the pages build before the first capture
 const PLACEHOLDER_PNG = Buffer.from(
