@@ -54,17 +54,6 @@ export class DropGrid {
     }
   }
 
-  /** Cell index of a point, clamped to the grid. */
-  cellIndex(u: number, v: number): number {
-    let cx = Math.floor((u - this.originU) / this.cellSize);
-    let cy = Math.floor((v - this.originV) / this.cellSize);
-    if (cx < 0) cx = 0;
-    else if (cx >= this.cols) cx = this.cols - 1;
-    if (cy < 0) cy = 0;
-    else if (cy >= this.rows) cy = this.rows - 1;
-    return cy * this.cols + cx;
-  }
-
   /**
    * Sorts the first `count` points into cells of at least `minCellSize` over the rectangle
    * [u0, u0 + width] × [v0, v0 + height].
@@ -112,7 +101,7 @@ export class DropGrid {
     const start = this.cellStart;
     const cellOf = this.cellOf;
     for (let i = 0; i < count; i++) {
-      // inlined cellIndex(): truncation is floor for the non-negative offsets, clamped below
+      // the drop's cell: truncation is floor for the non-negative offsets, clamped below
       let cx = ((posU[i] - u0) * inv) | 0;
       let cy = ((posV[i] - v0) * inv) | 0;
       if (cx < 0) cx = 0;

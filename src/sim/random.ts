@@ -52,22 +52,4 @@ export class Random {
   nextOpen(): number {
     return ((this.nextInt32() >>> 0) + 0.5) * 2.3283064365386963e-10;
   }
-
-  /** Poisson-distributed count with mean λ (Knuth below 30, rounded normal approximation above). */
-  poisson(lambda: number): number {
-    if (!(lambda > 0)) return 0;
-    if (lambda < 30) {
-      const limit = Math.exp(-lambda);
-      let k = 0;
-      let p = this.nextOpen();
-      while (p > limit) {
-        k++;
-        p *= this.nextOpen();
-      }
-      return k;
-    }
-    // Box–Muller; one value per call keeps the stream simple and deterministic.
-    const g = Math.sqrt(-2 * Math.log(this.nextOpen())) * Math.cos(2 * Math.PI * this.next());
-    return Math.max(0, Math.round(lambda + Math.sqrt(lambda) * g));
-  }
 }

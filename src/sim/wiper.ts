@@ -143,7 +143,7 @@ export class Wiper {
       if (this.mode === 'intermittent') st[PAUSE] = this.interval;
     }
     st[PHASE] = next;
-    const angle = this.parkAngle + this.sweep * 0.5 * (1 - Math.cos(2 * Math.PI * next)); // angleAt(next)
+    const angle = this.angleAt(next);
     st[ANGLE] = angle;
     st[VELOCITY] = (angle - previous) / dt;
     const lo = angle < previous ? angle : previous;
