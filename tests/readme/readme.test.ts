@@ -33,6 +33,13 @@ describe('README tells the truth', () => {
     }
   });
 
+  it('prints the own-scene example exactly as src/examples/ownScene.ts (which a browser test runs)', () => {
+    const block = /<!-- own-scene:start -->\s*```ts\n([\s\S]*?)```\s*<!-- own-scene:end -->/.exec(readme);
+    expect(block).not.toBeNull();
+    const source = readFileSync(resolve(root, 'src/examples/ownScene.ts'), 'utf8');
+    expect(block![1]).toBe(source.replace("from '../lib'", "from 'windshield-rain'"));
+  });
+
   it('quotes the quick-start commands', () => {
     expect(readme).toContain('npm install && npm start');
     expect(readme).toContain('npm test');
