@@ -5,7 +5,7 @@
 // per drop count with the frame-rate ratio ours / raindrop-fx.
 //   npm run bench:render [-- --seconds 4 --drops 0,1000,10000 --impl both|windshield-rain|raindrop-fx
 //                            --sizes matched|default --background image|picture|road --profile
-//                            --capture-background --screenshots DIR --size 1280x720]
+//                            --capture-background --screenshots DIR --size 1280x720 --query 'k=v&…']
 // --profile adds per-pass timings of ours (each pass run to completion); --capture-background
 // re-renders road.png from the procedural road scene; --screenshots saves each case's last frame.
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
@@ -29,6 +29,8 @@ const cases = option('drops', '0,1000,10000').split(',').map(Number);
 const configFile = resolve(import.meta.dirname, 'render/vite.config.ts');
 const roadPicture = resolve(import.meta.dirname, 'render/road.png');
 const screenshots = option('screenshots', '');
+// --query 'a=1&b=2': extra query parameters for our page (e.g. roadSamples=0, see render/render.ts)
+const extraQuery = option('query', '') ? `&${option('query', '')}` : '';
 // --size WxH, e.g. 3840x2160 for the 4K check on a real GPU
 const [WIDTH, HEIGHT] = option('size', '1280x720').split('x').map(Number);
 
@@ -97,7 +99,7 @@ try {
     let theirs: Record<string, unknown> | null = null;
     if (impl !== 'raindrop-fx') {
       const profile = flag('profile') ? '&profile=1' : '';
-      ours = await result(page, `${base}tests/bench/render/render.html?drops=${drops}&seconds=${seconds}&background=${background}${profile}`, timeout);
+      ours = await result(page, `${base}tests/bench/render/render.html?drops=${drops}&seconds=${seconds}&background=${background}${profile}${extraQuery}`, timeout);
       console.log(JSON.stringify(ours));
       await shoot(page, `windshield-rain-${drops}`);
     }

@@ -21,7 +21,7 @@ import {
 } from 'three';
 import type { BackgroundSource } from '../../../src/background/types';
 import { ImageSource } from '../../../src/background/imageSource';
-import { RoadSceneSource } from '../../../src/background/roadScene';
+import { RoadSceneSource, type RoadSceneOptions } from '../../../src/background/roadScene';
 import { WindshieldRenderer, followCanvasSize } from '../../../src/render';
 import { createSimulation, surfacePoint, type Simulation, type Vec3 } from '../../../src/sim';
 import roadPictureUrl from './road.png?url';
@@ -91,6 +91,15 @@ async function capture(canvas: HTMLCanvasElement): Promise<void> {
   renderer.render(plane, new OrthographicCamera(-1, 1, 1, -1, -1, 1));
 }
 
+/** ?roadSamples=N&roadMipmaps=0|1&roadSize=WxH: the road scene's render target (defaults: the product's). */
+function roadOptions(query: URLSearchParams): RoadSceneOptions {
+  const options: RoadSceneOptions = {};
+  if (query.has('roadSamples')) options.samples = Number(query.get('roadSamples'));
+  if (query.has('roadMipmaps')) options.mipmaps = query.get('roadMipmaps') === '1';
+  if (query.has('roadSize')) [options.width, options.height] = query.get('roadSize')!.split('x').map(Number);
+  return options;
+}
+
 async function run(): Promise<BenchResult | null> {
   const query = new URLSearchParams(location.search);
   const canvas = document.getElementById('view') as HTMLCanvasElement;
@@ -106,12 +115,12 @@ async function run(): Promise<BenchResult | null> {
   const sim = createSimulation({ carSpeed: 40, rainRate: 0 }, { capacity: Math.max(1024, target * 2) });
   const view = new WindshieldRenderer(renderer, sim);
   const background =
-    backgroundKind === 'road' ? new RoadSceneSource() : backgroundKind === 'picture' ? checkerPicture() : new ImageSource(roadPictureUrl);
+    backgroundKind === 'road' ? new RoadSceneSource(roadOptions(query)) : backgroundKind === 'picture' ? checkerPicture() : new ImageSource(roadPictureUrl);
   view.setBackground(background);
   const stop = followCanvasSize(canvas, renderer, view, { maxPixelRatio: 1 });
   const fov = query.get('fov') ?? 'fit';
   view.fov = fov === 'fit' ? fitFov(sim, view.camera.aspect) : Number(fov);
-  await whenReady(background);
+  if (backgroundKind !== 'road') await whenReady(background); // the road is ready once drawn, in the first frame
   // the micro-droplet map is part of the look: wait for it (a 2048² PNG) like the product does
   const mistStarted = performance.now();
   while (view.microDroplets.texelsPerTile <= 1 && performance.now() - mistStarted < 20_000) await new Promise((r) => setTimeout(r, 20));
