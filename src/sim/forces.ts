@@ -32,15 +32,20 @@ export interface CapGeometry {
   frontalArea: number;
 }
 export function capGeometry(volume: number, contactAngle: number, out: CapGeometry): CapGeometry {
-  const c = Math.cos(contactAngle);
-  const s = Math.sin(contactAngle);
+  // θ → 0 is a film of unbounded radius (ρ = ∞, contact radius ∞ · 0 = NaN): the cap stops at 1°
+  const theta = contactAngle > CAP_MIN_ANGLE ? contactAngle : CAP_MIN_ANGLE;
+  const c = Math.cos(theta);
+  const s = Math.sin(theta);
   const rho = Math.cbrt((3 * volume) / (Math.PI * (2 + c) * (1 - c) * (1 - c)));
   out.contactRadius = rho * s;
-  out.footprintRadius = contactAngle >= Math.PI / 2 ? rho : rho * s;
+  out.footprintRadius = theta >= Math.PI / 2 ? rho : rho * s;
   out.height = rho * (1 - c);
-  out.frontalArea = rho * rho * (contactAngle - s * c);
+  out.frontalArea = rho * rho * (theta - s * c);
   return out;
 }
+
+/** Smallest static angle capGeometry() models, rad (1°): a 3 µL drop is then 12 mm wide and 0.05 mm high. */
+export const CAP_MIN_ANGLE = Math.PI / 180;
 
 /** Mass of a drop of volume V (m³ → kg). */
 export function dropMass(volume: number): number {
@@ -58,11 +63,12 @@ export function reynolds(speed: number, radius: number): number {
 }
 
 /**
- * Drag coefficient of a smooth sphere, Morrison (2013), valid for Re 0.1 … 1e6. Below Re = 1e-6 the
- * Stokes term alone is used (the other terms are negligible and the power terms would overflow).
+ * Drag coefficient of a smooth sphere, Morrison (2013), valid for Re 0.1 … 1e6. At and below
+ * Re = 1e-6 the Stokes term 24/Re alone is used (the other terms are negligible and the power
+ * terms would overflow); Re ≤ 0 gives +∞ (no flow: dragForce() returns 0 for it).
  */
 export function dragCoefficient(re: number): number {
-  if (!(re > 1e-6)) return 24 / 1e-6;
+  if (!(re > 1e-6)) return re > 0 ? 24 / re : Infinity;
   const a = re / 5;
   const b = re / 2.63e5;
   const c = re / 1e6;
@@ -88,6 +94,7 @@ export function boundaryLayerFactor(height: number, delta: number, exponent: num
  */
 export function dragForce(relativeSpeed: number, radius: number, delta: number, exponent: number): number {
   const vEff = relativeSpeed * boundaryLayerFactor(radius, delta, exponent);
+  if (!(vEff > 0)) return 0;
   const cd = dragCoefficient(reynolds(vEff, radius));
   return 0.5 * AIR_DENSITY * cd * frontalArea(radius) * vEff * vEff;
 }

@@ -108,3 +108,26 @@ export function normalForce(shape: GlassShape, g: number, mass: number, u: numbe
 export function onGlass(shape: GlassShape, u: number, v: number): boolean {
   return u >= -0.5 * shape.width && u <= 0.5 * shape.width && v >= 0 && v <= shape.height;
 }
+
+/**
+ * Mean of cos φ over the glass: (2R_c/W) sin(W/2R_c), 1 on flat glass. The normal at u leans
+ * sideways by φ = u/R_c, n = (sin φ, cos φ cos α, −cos φ sin α), so the rain's normal closing speed
+ * there is cos φ · (U sin α + v_t cos α): the bent glass catches this fraction of the rain the
+ * centreline's flux predicts (0.998 at the paper's 1 m and 5 m, 2/π at the tightest bend W/π).
+ */
+export function meanBendCosine(shape: GlassShape): number {
+  const rc = shape.curvatureRadius;
+  if (!(rc > 0)) return 1;
+  const half = (0.5 * shape.width) / rc;
+  return Math.sin(half) / half;
+}
+
+/**
+ * Where across the glass a rain impact lands, from x uniform in [0, 1]: the impact density is
+ * ∝ cos(u/R_c) (see meanBendCosine), so u = R_c asin((2x − 1) sin(W/2R_c)); uniform on flat glass.
+ */
+export function impactAcross(shape: GlassShape, x: number): number {
+  const rc = shape.curvatureRadius;
+  if (!(rc > 0)) return (x - 0.5) * shape.width;
+  return rc * Math.asin((2 * x - 1) * Math.sin((0.5 * shape.width) / rc));
+}

@@ -9,7 +9,7 @@
  */
 import { AIR_DENSITY, AIR_VISCOSITY, GRAVITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
 import { capGeometry, DragTable, type CapGeometry } from './forces';
-import type { GlassShape } from './glass';
+import { meanBendCosine, type GlassShape } from './glass';
 import { DropGrid, GRID_CELL, GRID_HEIGHT, GRID_MIN_CELL, GRID_U0, GRID_V0, GRID_WIDTH } from './grid';
 import { defaultParams, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
 import { DropPool } from './pool';
@@ -58,7 +58,10 @@ export interface WaterBudget {
   onGlassVolume: number;
 }
 
-/** What the renderer needs to restore the micro-droplet layer under the current rain. */
+/**
+ * What the renderer needs to restore the micro-droplet layer under the current rain. Rates per unit
+ * glass area, averaged over the glass (a bent glass catches cos φ of the centreline's flux at u).
+ */
 export interface MistRate {
   /** Fraction of glass area newly covered by micro-droplets per second, 1/s. */
   coverageRate: number;
@@ -147,8 +150,11 @@ export class Simulation {
   private cosTilt = 1;
   private airU = 0;
   private airV = 0;
+  /** Impacts per unit glass area and time, averaged over the bent glass, m⁻² s⁻¹. */
   private impactRatePerArea = 0;
   private lambda = 1;
+  /** sin(W / 2R_c) of the bent glass (0 when flat): rain lands across it with density ∝ cos(u/R_c). */
+  private impactSinHalf = 0;
 
   constructor(params: Partial<SimParams> = {}, options: SimulationOptions = {}) {
     this.warn = options.onWarning ?? ((m) => console.warn(`[windshield sim] ${m}`));
@@ -257,7 +263,11 @@ export class Simulation {
     this.airV = kmh(p.carSpeed) * p.airflowFactor;
     const u = kmh(p.carSpeed);
     this.lambda = mpLambda(Math.max(p.rainRate, 1e-9));
-    this.impactRatePerArea = impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, p.dropDiameterMax);
+    // the flux of PHYSICS.md is that through the centreline's normal; across the bend the normal
+    // leans sideways by φ = u/R_c and the closing speed falls as cos φ (glass.ts meanBendCosine)
+    const bend = meanBendCosine(g);
+    this.impactSinHalf = g.curvatureRadius > 0 ? Math.sin((0.5 * g.width) / g.curvatureRadius) : 0;
+    this.impactRatePerArea = bend * impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, p.dropDiameterMax);
     this.hysteresis[0] = Math.cos(p.recedingAngle * DEG) - Math.cos(p.advancingAngle * DEG);
     const vn = this.closingSpeeds;
     for (let k = 0; k < vn.length; k++) {
@@ -265,9 +275,9 @@ export class Simulation {
     }
     const mistTop = Math.min(p.mistDiameter, p.dropDiameterMax);
     const r3 = Math.cbrt(4); // raindrop of diameter D → hemisphere radius D / ∛4
-    this.mist.impactRate = impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop);
-    this.mist.volumeRate = impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop, (d) => (Math.PI / 6) * (d * 1e-3) ** 3);
-    this.mist.coverageRate = impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop, (d) => Math.PI * ((d * 1e-3) / r3) ** 2);
+    this.mist.impactRate = bend * impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop);
+    this.mist.volumeRate = bend * impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop, (d) => (Math.PI / 6) * (d * 1e-3) ** 3);
+    this.mist.coverageRate = bend * impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop, (d) => Math.PI * ((d * 1e-3) / r3) ** 2);
     this.wiper.stepSeconds = p.timeStep;
     this.wiper.configure(p.wiperMode, p.wiperPivotU, p.wiperPivotV, p.wiperInnerRadius, p.wiperLength, p.wiperParkAngle * DEG, p.wiperSweep * DEG, p.wiperInterval);
     for (let i = 0; i < this.pool.count; i++) this.refreshDrop(i);
@@ -737,7 +747,7 @@ export class Simulation {
   /**
    * Rain (§3.8): a Poisson number of impacts on the glass this step; sizes follow N(D) v_n(D).
    * Impacts below the mist diameter feed the micro-droplet layer, larger ones become drops at
-   * rest at uniformly random points.
+   * rest at random points: uniform up the slope, ∝ cos(u/R_c) across a bent glass.
    */
   private spawn(): void {
     const dt = this.dt;
@@ -771,6 +781,8 @@ export class Simulation {
     const vnScale = vnLast / (p.dropDiameterMax - p.dropDiameterMin);
     const vMax = vn[vnLast];
     const dMin = p.dropDiameterMin;
+    const rc = g.curvatureRadius;
+    const sinHalf = this.impactSinHalf;
     for (let k = 0; k < count; k++) {
       let d = NaN;
       for (let tries = 0; tries < 1000 && vMax > 0; tries++) {
@@ -788,7 +800,9 @@ export class Simulation {
       if (!(d > 0)) continue;
       const dm = d * 1e-3;
       const vol = (Math.PI / 6) * dm * dm * dm;
-      const u = ((rng.nextInt32() >>> 0) * INV_2_32 - 0.5) * g.width;
+      // across the bend the impact density is ∝ cos(u/R_c) (glass.ts impactAcross, inlined)
+      const x = (rng.nextInt32() >>> 0) * INV_2_32;
+      const u = rc > 0 ? rc * Math.asin((2 * x - 1) * sinHalf) : (x - 0.5) * g.width;
       const v = (rng.nextInt32() >>> 0) * INV_2_32 * g.height;
       if (d < p.mistDiameter) {
         b.mistCount++;

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import {
-  AIR_DENSITY, AIR_VISCOSITY, DragTable, SURFACE_TENSION, WATER_VISCOSITY, boundaryLayerFactor, dragCoefficient,
+  AIR_DENSITY, AIR_VISCOSITY, DragTable, SURFACE_TENSION, boundaryLayerFactor, dragCoefficient,
   dragForce, frontalArea, hemisphereRadius, hemisphereVolume, laplacePressure, retentionForce, reynolds,
   rollingResistance, microliters, DEG, CAPILLARY_LENGTH,
 } from '../../src/sim';
@@ -25,6 +25,15 @@ describe('sphere drag coefficient (Morrison 2013)', () => {
       expect(cd).toBeLessThan(prev * 1.02); // monotone up to the small Newton-regime bump
       prev = cd;
     }
+  });
+
+  it('obeys Stokes, C_D = 24/Re, far below Re 0.1 (no plateau), and gives no drag without flow', () => {
+    expect(dragCoefficient(1e-8) / 2.4e9).toBeCloseTo(1, 9);
+    expect(dragCoefficient(1e-4) / 2.4e5).toBeCloseTo(1, 4);
+    // Stokes drag on the hemisphere: ½ ρ_a (24 μ_a / (ρ_a V 2R)) (π R²/2) V² = 3π μ_a R V
+    // R = 1 mm, V = 1e-9 m/s (δ below R: no boundary layer): 3π · 1.81e-5 · 1e-3 · 1e-9 = 1.70588e-16 N
+    expect(dragForce(1e-9, 1e-3, 1e-6, 0.5) / 1.70588e-16).toBeCloseTo(1, 5);
+    expect(dragForce(0, 1e-3, 2.5e-3, 0.5)).toBe(0);
   });
 
   it('the lookup table used in the hot loop matches the formula to 0.2 % over Re 0.01 … 1e6', () => {
@@ -60,9 +69,15 @@ describe('drop shape and forces', () => {
     const expected = 0.5 * AIR_DENSITY * dragCoefficient(re) * (Math.PI * r * r * 0.5) * vEff * vEff;
     expect(dragForce(v, r, delta, 0.5)).toBeCloseTo(expected, 15);
     expect(frontalArea(r)).toBeCloseTo(Math.PI * r * r / 2, 15);
-    // numerically: a 1.5 mm drop in a 10 m/s wind feels tens of µN
-    expect(dragForce(v, r, delta, 0.5)).toBeGreaterThan(2e-5);
-    expect(dragForce(v, r, delta, 0.5)).toBeLessThan(6e-5);
+    // by hand: V' = 10 √(1.5/3) = 7.07107 m/s; Re = 1.204 · 7.07107 · 3e-3 / 1.81e-5 = 1411.09;
+    // C_D = 24/Re 0.017008 + 2.6(Re/5)/(1+(Re/5)^1.52) 0.138145 + 0.411 term 0.30042 + 0.25 term 0.000352
+    //     = 0.45593; S = π (1.5e-3)² / 2 = 3.53429e-6 m²;
+    // D = 0.5 · 1.204 · 0.45593 · 3.53429e-6 · 7.07107² = 4.8503e-5 N
+    expect(re).toBeCloseTo(1411.09, 1);
+    expect(dragCoefficient(re)).toBeCloseTo(0.45593, 4);
+    expect(Math.abs(dragForce(v, r, delta, 0.5) / 4.8503e-5 - 1)).toBeLessThan(2e-4);
+    // outside the boundary layer (δ = 1 mm < R) V' = V: Re = 1.204 · 10 · 3e-3 / 1.81e-5 = 1995.58
+    expect(reynolds(10, r)).toBeCloseTo(1995.58, 1);
   });
 
   it('retention (corrected eq. 2) with k = π/4 equals Carré & Shanahan (π/2) R γ Δcos', () => {
@@ -75,10 +90,15 @@ describe('drop shape and forces', () => {
     // ≈ 59 µN for a 2 mm drop on ODS
     expect(retentionForce(r, ta, tr, Math.PI / 4) * 1e6).toBeCloseTo(59.2, 0);
     expect(retentionForce(r, ta, ta, Math.PI / 4)).toBe(0);
+    // Furmidge k = 1: 0.0728 · 2 · 2e-3 · (0 − cos 105° = 0.258819) = 7.5368e-5 N; ElSherbini–Jacobi
+    // k = 24/π³ = 0.774037: 5.8338e-5 N
+    expect(retentionForce(r, ta, tr, 1) * 1e6).toBeCloseTo(75.368, 2);
+    expect(retentionForce(r, ta, tr, 24 / Math.PI ** 3) * 1e6).toBeCloseTo(58.338, 2);
   });
 
   it('rolling resistance (eq. 5) = c μ_w |v| R and Laplace pressure 2γ/R', () => {
-    expect(rollingResistance(0.2, 1e-3, 100)).toBeCloseTo(100 * WATER_VISCOSITY * 0.2 * 1e-3, 15);
+    // 100 · 1.002e-3 Pa·s · 0.2 m/s · 1e-3 m = 2.004e-5 N
+    expect(rollingResistance(0.2, 1e-3, 100) / 2.004e-5).toBeCloseTo(1, 12);
     expect(laplacePressure(1e-3)).toBeCloseTo(145.6, 6);
     expect(laplacePressure(0.5e-3)).toBeGreaterThan(laplacePressure(1e-3));
   });

@@ -1,5 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { DEG, GRAVITY, surfaceFrame, surfacePoint, tangentialGravity, normalForce, type GlassShape, type Vec3 } from '../../src/sim';
+import {
+  DEG, GRAVITY, impactAcross, meanBendCosine, normalClosingSpeed, surfaceFrame, surfacePoint, tangentialGravity, normalForce,
+  type GlassShape, type Vec3,
+} from '../../src/sim';
 
 const curved: GlassShape = { tilt: 45 * DEG, width: 1, height: 0.5, curvatureRadius: 5 };
 const v3 = (): Vec3 => ({ x: 0, y: 0, z: 0 });
@@ -49,5 +52,28 @@ describe('windshield surface', () => {
       expect(normalForce(curved, GRAVITY, 1, u, 0)).toBeCloseTo(GRAVITY * n.y, 12);
     }
     expect(out.u).toBeGreaterThan(0); // right of centre, gravity pulls further right (downhill)
+  });
+
+  it('rain closes on the bent glass at cos φ of the centreline speed; the glass catches the mean of cos φ', () => {
+    // rain in the car frame (car towards −z): (0, −v_t, U); closing speed −rain · n(u)
+    const n = v3();
+    const U = 20;
+    const vt = 6.49; // 2 mm
+    for (const u of [0, 0.2, 0.5]) {
+      surfaceFrame(curved, u, v3(), v3(), n);
+      const closing = vt * n.y - U * n.z;
+      expect(closing).toBeCloseTo(Math.cos(u / 5) * normalClosingSpeed(2, U, curved.tilt), 12);
+    }
+    // (2R_c/W) sin(W/2R_c): 10 sin 0.1 = 0.998334 at 5 m; (2/π) sin(π/2) = 0.636620 at W/π; 1 flat
+    expect(meanBendCosine(curved)).toBeCloseTo(0.998334, 6);
+    expect(meanBendCosine({ ...curved, curvatureRadius: 1 / Math.PI })).toBeCloseTo(0.63662, 5);
+    expect(meanBendCosine({ ...curved, curvatureRadius: 0 })).toBe(1);
+    // impacts across: x = 0, ½, 1 map to the edges and the middle; x = ¾ to R_c asin(½ sin(W/2R_c))
+    const tight = { ...curved, curvatureRadius: 1 / Math.PI };
+    expect(impactAcross(tight, 0)).toBeCloseTo(-0.5, 12);
+    expect(impactAcross(tight, 0.5)).toBeCloseTo(0, 12);
+    expect(impactAcross(tight, 1)).toBeCloseTo(0.5, 12);
+    expect(impactAcross(tight, 0.75)).toBeCloseTo((1 / Math.PI) * (Math.PI / 6), 12); // asin ½ = π/6: u = 1/6 m
+    expect(impactAcross({ ...curved, curvatureRadius: 0 }, 0.75)).toBeCloseTo(0.25, 12);
   });
 });

@@ -49,6 +49,32 @@ describe('coalescence (§3.7)', () => {
     expect(kinetic(sim)).toBeLessThan(e0);
   });
 
+  it('two pinned drops below the critical size that merge above it start to slide (45° ODS)', () => {
+    // critical volume at 45° on ODS: 6.1064 µL (tests/sim/pinning.test.ts); 4 + 4 = 8 µL is above it.
+    // 4 µL: R = ∛(1.5 · 4e-9/π) = 1.24070 mm; centres 2 mm apart < 2R: they touch
+    const sim = createSimulation({ curvatureRadius: 0 }, { capacity: 4, ...quiet });
+    const first = sim.addDrop({ u: 0, v: 0.25, volume: microliters(4) });
+    sim.addDrop({ u: 0.002, v: 0.25, volume: microliters(4) });
+    sim.step();
+    expect(sim.pool.count).toBe(1);
+    expect(sim.pool.id[0]).toBe(first); // equal volumes: the drop that found the other survives
+    expect(sim.pool.posU[0]).toBeCloseTo(0.001, 12); // centre of mass
+    expect(sim.pool.velV[0]).toBe(0); // both were at rest
+    for (let k = 0; k < 24; k++) sim.step();
+    expect(sim.pool.pinned[0]).toBe(0);
+    expect(sim.pool.velV[0]).toBeLessThan(0);
+    // 3 + 2 = 5 µL stays below it and stays put
+    const held = createSimulation({ curvatureRadius: 0 }, { capacity: 4, ...quiet });
+    held.addDrop({ u: 0, v: 0.25, volume: microliters(3) });
+    held.addDrop({ u: 0.0018, v: 0.25, volume: microliters(2) });
+    for (let k = 0; k < 25; k++) held.step();
+    expect(held.pool.count).toBe(1);
+    expect(held.pool.velV[0]).toBe(0);
+    expect(held.pool.pinned[0]).toBe(1);
+    // the merged hemisphere's radius: ∛(1.5 · 5e-9/π) = 1.336505 mm
+    expect(held.pool.radius[0] * 1e3).toBeCloseTo(1.336505, 5);
+  });
+
   it('many random drops: no contact left after merging, volume conserved to 1e-12, capacity never exceeded', () => {
     const capacity = 3000;
     const sim = createSimulation({ tilt: 0, curvatureRadius: 0, seed: 5 }, { capacity, ...quiet });

@@ -39,12 +39,20 @@ describe('contact-angle-hysteresis pinning', () => {
   });
 
   it('the simulated critical volume matches m g sin α = k γ 2R Δcos within 2 % and falls as the tilt rises', () => {
+    // by hand, ODS (Δcos = cos 90° − cos 105° = 0.258819), k = π/4: ρ_w (2/3)π R³ g sin α = k γ 2R Δcos
+    // ⇒ R² = 3 k γ Δcos / (π ρ_w g sin α) = 3 · 0.785398 · 0.0728 · 0.258819 / (π · 998.2 · 9.81 · sin α)
+    //      = 0.0443963 / (30763.5 sin α); at 45°: 2.04094e-6 m², R = 1.42861 mm, V = (2/3)π R³ = 6.1064 µL;
+    // V ∝ (sin α)^−3/2: 20° 18.152, 30° 10.270, 60° 4.5052, 80° 3.7152, 90° 3.6309 µL
     const tilts = [20, 30, 45, 60, 80];
+    const byHand = [18.152, 10.27, 6.1064, 4.5052, 3.7152];
     const found = tilts.map((t) => simulatedCriticalVolume(t));
     tilts.forEach((t, i) => {
       const analytic = criticalVolume(t * DEG, 105 * DEG, 90 * DEG, Math.PI / 4, GRAVITY);
-      expect(Math.abs(found[i] / analytic - 1)).toBeLessThan(0.02);
+      expect(Math.abs(toMicroliters(analytic) / byHand[i] - 1)).toBeLessThan(2e-4);
+      expect(Math.abs(toMicroliters(found[i]) / byHand[i] - 1)).toBeLessThan(0.02);
     });
+    expect(Math.abs(toMicroliters(criticalVolume(90 * DEG, 105 * DEG, 90 * DEG, Math.PI / 4, GRAVITY)) / 3.6309 - 1)).toBeLessThan(2e-4);
+    expect(criticalVolume(0, 105 * DEG, 90 * DEG, Math.PI / 4, GRAVITY)).toBe(Infinity);
     for (let i = 1; i < found.length; i++) expect(found[i]).toBeLessThan(found[i - 1]);
     // on ODS at 45° the critical volume is ≈ 6 µL
     expect(toMicroliters(found[2])).toBeGreaterThan(5);
