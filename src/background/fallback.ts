@@ -84,8 +84,21 @@ export class FallbackSwitch implements BackgroundSource {
     this.source = this.build(spec);
   }
 
+  /**
+   * Advances the source shown. Should a video, image, webcam or canvas throw here, it is replaced
+   * by the road scene with one message (the road itself throwing is left to the caller).
+   */
   update(renderer: WebGLRenderer, dt: number, speed: number): void {
-    this.source.update(renderer, dt, speed);
+    const source = this.source;
+    if (source instanceof RoadSceneSource) {
+      source.update(renderer, dt, speed);
+      return;
+    }
+    try {
+      source.update(renderer, dt, speed);
+    } catch (error) {
+      this.fallBack(this.generation, `The background failed while drawing: ${errorText(error)}.`);
+    }
   }
 
   dispose(): void {
@@ -101,12 +114,17 @@ export class FallbackSwitch implements BackgroundSource {
     const onError = (message: string): void => {
       queueMicrotask(() => this.fallBack(generation, message));
     };
-    const problem = missingInput(spec);
+    const problem = backgroundSpecProblem(spec);
     if (problem !== null) {
       onError(problem);
       return new RoadSceneSource(this.options.road);
     }
-    return createSource(spec, { ...this.options, onError });
+    try {
+      return createSource(spec, { ...this.options, onError });
+    } catch (error) {
+      onError(`The background could not be created: ${errorText(error)}.`);
+      return new RoadSceneSource(this.options.road);
+    }
   }
 
   private fallBack(generation: number, message: string): void {
@@ -137,7 +155,7 @@ export function createSource(
   spec: BackgroundSpec,
   options: CreateBackgroundOptions = {},
 ): BackgroundSource | LoadableSource {
-  const problem = missingInput(spec);
+  const problem = backgroundSpecProblem(spec);
   if (problem !== null) throw new Error(problem);
   const { onError, timeout } = options;
   switch (spec.kind) {
@@ -154,19 +172,46 @@ export function createSource(
   }
 }
 
-function missingInput(spec: BackgroundSpec): string | null {
-  switch (spec.kind) {
+const KINDS: readonly string[] = ['road', 'video', 'image', 'webcam', 'canvas'];
+
+/**
+ * What is wrong with `spec` as a {@link BackgroundSpec} (not an object, an unknown kind, a video or
+ * image without a file or a non-blank address, a canvas kind without a canvas), as one sentence
+ * fit to show a user; null when it can be tried.
+ */
+export function backgroundSpecProblem(spec: unknown): string | null {
+  if (typeof spec !== 'object' || spec === null) {
+    return `${spec === null || spec === undefined ? String(spec) : `A ${typeof spec}`} is not a background (a road, video, image, webcam or canvas).`;
+  }
+  const { kind, url, file, canvas } = spec as Record<string, unknown>;
+  if (typeof kind !== 'string' || !KINDS.includes(kind)) {
+    return `Unknown background kind ${kind === undefined ? '(none given)' : JSON.stringify(kind) ?? String(kind)}: use ${KINDS.join(', ')}.`;
+  }
+  switch (kind) {
     case 'video':
     case 'image':
-      return spec.file === undefined && (spec.url === undefined || spec.url === '')
-        ? `No ${spec.kind} file or address was given.`
-        : null;
-    case 'canvas':
-      return spec.canvas === undefined ? 'No canvas was given.' : null;
-    case 'road':
-    case 'webcam':
+      if (file !== undefined) {
+        return file instanceof Blob ? null : `The ${kind} file given is not a file (Blob).`;
+      }
+      if (url === undefined || (typeof url === 'string' && url.trim() === '')) return `No ${kind} file or address was given.`;
+      if (typeof url !== 'string') return `The ${kind} address is not text (got a ${typeof url}).`;
       return null;
+    case 'canvas':
+      if (canvas === undefined) return 'No canvas was given.';
+      return isCanvas(canvas) ? null : 'The canvas given is not a canvas element or OffscreenCanvas.';
     default:
-      return `Unknown background kind "${String((spec as { kind: unknown }).kind)}".`;
+      return null;
   }
+}
+
+function isCanvas(value: unknown): boolean {
+  return (
+    (typeof HTMLCanvasElement !== 'undefined' && value instanceof HTMLCanvasElement) ||
+    (typeof OffscreenCanvas !== 'undefined' && value instanceof OffscreenCanvas)
+  );
+}
+
+function errorText(error: unknown): string {
+  const text = error instanceof Error ? error.message : String(error);
+  return text.replace(/[.\s]+$/, '') || 'unknown error';
 }

@@ -1,6 +1,7 @@
 import { CanvasTexture, SRGBColorSpace, Texture, type WebGLRenderer } from 'three';
 import { diagnoseUrl, displayName, LoadStatus, type ErrorHandler, type LoadableSource } from './loadStatus';
 import type { BackgroundSource } from './types';
+import { validTimeout } from './videoSource';
 
 /** Options of {@link ImageSource}. */
 export interface ImageSourceOptions {
@@ -31,7 +32,7 @@ export class ImageSource implements LoadableSource {
   constructor(input: string | Blob | HTMLImageElement | ImageBitmap, options: ImageSourceOptions = {}) {
     this.status = new LoadStatus(options.onError);
     this.texture.colorSpace = SRGBColorSpace;
-    const timeoutMs = options.timeout ?? 15_000;
+    const timeoutMs = validTimeout(options.timeout, 15_000);
     this.timer = setTimeout(() => {
       if (!this.status.ready) this.fail(`Image ${this.name} did not load within ${Math.round(timeoutMs / 1000)} s.`);
     }, timeoutMs);
@@ -44,6 +45,12 @@ export class ImageSource implements LoadableSource {
     if (input instanceof HTMLImageElement) {
       this.name = displayName(input.currentSrc || input.src || 'the picture');
       this.adoptElement(input, null);
+      return;
+    }
+    if (typeof input !== 'string' && !(input instanceof Blob)) {
+      // plain JavaScript can pass anything
+      this.name = 'the picture';
+      queueMicrotask(() => this.fail('The picture given is neither an address, a file, an image element nor an ImageBitmap.'));
       return;
     }
     this.name = displayName(input);

@@ -91,6 +91,11 @@ export async function diagnoseUrl(url: string, kind: string, timeoutMs = 4000): 
   if (url.startsWith('data:') || url.startsWith('blob:')) {
     return `${Kind} ${name} is not in a format this browser can decode.`;
   }
+  try {
+    new URL(url, document.baseURI);
+  } catch {
+    return `${Kind} ${name} could not be loaded: it is not a valid address.`;
+  }
   const controller = new AbortController();
   const timer = setTimeout(() => controller.abort(), timeoutMs);
   try {

@@ -54,7 +54,7 @@ abstract class VideoElementSource implements LoadableSource {
 
   protected constructor(video: HTMLVideoElement | null, options: MediaSourceOptions) {
     this.status = new LoadStatus(options.onError);
-    this.timeoutMs = options.timeout ?? 10_000;
+    this.timeoutMs = validTimeout(options.timeout, 10_000);
     this.ownsElement = video === null;
     this.video = video ?? document.createElement('video');
     if (this.ownsElement) {
@@ -236,9 +236,13 @@ export class VideoSource extends VideoElementSource {
     if (typeof input === 'string') {
       if (!input.startsWith('data:') && !input.startsWith('blob:')) video.crossOrigin = 'anonymous';
       video.src = input;
-    } else {
-      this.objectUrl = URL.createObjectURL(input as Blob);
+    } else if (input instanceof Blob) {
+      this.objectUrl = URL.createObjectURL(input);
       video.src = this.objectUrl;
+    } else {
+      // not a URL, a file or a video element (plain JavaScript can pass anything)
+      queueMicrotask(() => this.fail('The video given is neither an address, a file nor a video element.'));
+      return;
     }
     if (options.autoplay ?? true) void this.play();
   }
@@ -320,6 +324,11 @@ export class WebcamSource extends VideoElementSource {
     this.armTimeout();
     void this.play();
   }
+}
+
+/** A timeout option, ms: a positive finite number, else `fallback`. */
+export function validTimeout(value: unknown, fallback: number): number {
+  return typeof value === 'number' && Number.isFinite(value) && value > 0 ? value : fallback;
 }
 
 function cameraErrorMessage(error: unknown): string {

@@ -74,11 +74,8 @@ const player = new WindshieldPlayer({
   roadMaxWidth: 2048,
   onMessage: message,
 });
+// (the player checks every value, the look settings above included, and reports what it rejects)
 player.applyParams(state.params);
-for (const [name, value] of Object.entries(state.look)) {
-  // look values were only parsed; the player checks their ranges
-  player.set(name, value);
-}
 
 const binding = bindGui(player, { full: true });
 const gui = binding.gui;

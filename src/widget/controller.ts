@@ -6,8 +6,11 @@ import type { BackgroundSpec } from '../background';
 import type { WindshieldSettings } from '../render';
 import type { SetResult, SimParams, Simulation } from '../sim';
 import type { WebGLRenderer } from 'three';
-import { WindshieldPlayer, type PlayerOptions, type PlayerStats } from './player';
+import { show } from './describe';
+import { LOOK_SETTINGS, WindshieldPlayer, type PlayerOptions, type PlayerStats } from './player';
 import { SCENE_PRESETS, baseSceneParams, type ScenePresetName } from './presets';
+
+export { backgroundFromUrl } from './backgroundUrl';
 
 /** Options of {@link createWindshield}. */
 export interface WindshieldOptions extends PlayerOptions {
@@ -15,22 +18,16 @@ export interface WindshieldOptions extends PlayerOptions {
   preset?: ScenePresetName;
 }
 
-const IMAGE_EXTENSION = /\.(png|jpe?g|webp|gif|avif|bmp|svg)(?:[?#]|$)/i;
+const isPreset = (name: unknown): name is ScenePresetName =>
+  typeof name === 'string' && Object.prototype.hasOwnProperty.call(SCENE_PRESETS, name);
 
-/**
- * A background for a URL: `webcam` or `road` by name, a picture by its extension (png, jpg, webp,
- * gif, avif, bmp, svg), otherwise a video.
- */
-export function backgroundFromUrl(url: string): BackgroundSpec {
-  const trimmed = url.trim();
-  if (trimmed === '' || trimmed === 'road') return { kind: 'road' };
-  if (trimmed === 'webcam') return { kind: 'webcam' };
-  return { kind: IMAGE_EXTENSION.test(trimmed) ? 'image' : 'video', url: trimmed };
+function unknownPreset(name: unknown): string {
+  return `preset: ${show(name)} is not one of ${Object.keys(SCENE_PRESETS).join(', ')}`;
 }
 
-/** The parameters of a scene preset: the base scene plus the preset's changes. */
+/** The parameters of a scene preset: the base scene plus the preset's changes (the base scene for an unknown name). */
 export function presetParams(name: ScenePresetName): SimParams {
-  return { ...baseSceneParams(), ...SCENE_PRESETS[name].params } as SimParams;
+  return { ...baseSceneParams(), ...(isPreset(name) ? SCENE_PRESETS[name].params : {}) } as SimParams;
 }
 
 /** Controls one windshield. */
@@ -72,6 +69,25 @@ export class WindshieldController {
    */
   set(name: string, value: unknown): SetResult {
     return this.player.set(name, value);
+  }
+
+  /**
+   * Sets several values at once, in whatever order the cross rules (θ_r ≤ θ_a, D_min < D_max)
+   * need: simulation parameters, `glass` (applied first) and look settings. Each bad value is
+   * reported once and the value in force kept; the others apply. Returns each result by name.
+   */
+  setParams(values: Partial<SimParams> | Record<string, unknown>): Record<string, SetResult> {
+    if (typeof values !== 'object' || values === null || Array.isArray(values)) return this.player.applyParams(values);
+    const results: Record<string, SetResult> = {};
+    const simulation: Record<string, unknown> = {};
+    const record = values as Record<string, unknown>;
+    if (Object.prototype.hasOwnProperty.call(record, 'glass')) results.glass = this.player.set('glass', record.glass);
+    for (const name of Object.keys(record)) {
+      if (name === 'glass') continue;
+      if ((LOOK_SETTINGS as readonly string[]).includes(name)) results[name] = this.player.set(name, record[name]);
+      else simulation[name] = record[name];
+    }
+    return { ...results, ...this.player.applyParams(simulation) };
   }
 
   /** A parameter or look setting by name. */
@@ -116,7 +132,7 @@ export class WindshieldController {
 
   /** A video, image, webcam or canvas behind the glass (a URL string is guessed by its extension). */
   setBackground(spec: BackgroundSpec | string): void {
-    this.player.setBackground(typeof spec === 'string' ? backgroundFromUrl(spec) : spec);
+    this.player.setBackground(spec);
   }
 
   get split(): boolean {
@@ -128,14 +144,18 @@ export class WindshieldController {
     this.player.setSplit(split);
   }
 
-  /** Loads a scene preset: the base scene plus its changes (split view included); restarts the glass. */
+  /**
+   * Loads a scene preset: the base scene plus its changes (split view included); restarts the glass.
+   * An unknown name is reported and changes nothing.
+   */
   preset(name: string): SetResult {
-    if (!Object.prototype.hasOwnProperty.call(SCENE_PRESETS, name)) {
-      const message = `preset: ${JSON.stringify(name)} is not one of ${Object.keys(SCENE_PRESETS).join(', ')}`;
+    if (!isPreset(name)) {
+      const message = unknownPreset(name);
+      this.player.report(message);
       return { ok: false, message };
     }
-    const preset = SCENE_PRESETS[name as ScenePresetName];
-    this.player.applyParams(presetParams(name as ScenePresetName));
+    const preset = SCENE_PRESETS[name];
+    this.player.applyParams(presetParams(name));
     const split = 'split' in preset && preset.split === true;
     if (split !== this.player.split) this.player.setSplit(split);
     else this.player.reset();
@@ -157,6 +177,10 @@ export class WindshieldController {
  * while it is off-screen or the tab is hidden. Call dispose() when done.
  */
 export function createWindshield(target: HTMLElement, options: WindshieldOptions = {}): WindshieldController {
+  if (typeof HTMLElement === 'undefined' || !(target instanceof HTMLElement)) {
+    throw new TypeError(`createWindshield: the target must be an HTML element (a canvas, or a box to fill), not ${show(target)}`);
+  }
+  if (typeof options !== 'object' || options === null) options = {};
   let canvas: HTMLCanvasElement;
   let owned: HTMLCanvasElement | null = null;
   if (target instanceof HTMLCanvasElement) {
@@ -173,11 +197,17 @@ export function createWindshield(target: HTMLElement, options: WindshieldOptions
     target.appendChild(canvas);
     owned = canvas;
   }
+  const badPreset = options.preset !== undefined && !isPreset(options.preset);
+  const preset: ScenePresetName = isPreset(options.preset) ? options.preset : 'default';
+  const extra = options.params;
   const player = new WindshieldPlayer({
     ...options,
-    params: { ...presetParams(options.preset ?? 'default'), ...options.params },
-    split: options.split ?? ('split' in SCENE_PRESETS[options.preset ?? 'default'] ? true : false),
+    // the preset's values, then the caller's (checked, and reported, by the player)
+    params: presetParams(preset),
+    split: options.split ?? 'split' in SCENE_PRESETS[preset],
   });
+  if (badPreset) player.report(`${unknownPreset(options.preset)}; using the default scene`);
+  if (extra !== undefined) player.applyParams(extra);
   player.attach(canvas);
   player.connect();
   return new WindshieldController(player, owned);

@@ -14,6 +14,7 @@
  */
 import { PARAM_SPECS, GLASS_PRESETS, validateParam, type GlassPresetName, type ParamName, type SetResult, type WiperMode } from '../sim';
 import { WindshieldController, backgroundFromUrl } from './controller';
+import { parseDecimal } from './describe';
 import { bindGui, type GuiBinding } from './gui';
 import { glassPresetOf } from './params';
 import { WindshieldPlayer, type PlayerStats } from './player';
@@ -196,7 +197,7 @@ export class WindshieldRainElement extends ElementBase {
     return this.player.params.rainRate;
   }
   set rain(value: number) {
-    this.setAttribute('rain', String(value));
+    this.reflect('rain', value);
   }
 
   /** Car speed, km/h (attribute `speed`, 0–400). */
@@ -204,7 +205,7 @@ export class WindshieldRainElement extends ElementBase {
     return this.player.params.carSpeed;
   }
   set speed(value: number) {
-    this.setAttribute('speed', String(value));
+    this.reflect('speed', value);
   }
 
   /** Crosswind, km/h, + to the right (attribute `crosswind`, −200–200). */
@@ -212,7 +213,7 @@ export class WindshieldRainElement extends ElementBase {
     return this.player.params.crosswind;
   }
   set crosswind(value: number) {
-    this.setAttribute('crosswind', String(value));
+    this.reflect('crosswind', value);
   }
 
   /** Wiper mode: off, intermittent, low, high (attribute `wiper`). */
@@ -220,7 +221,7 @@ export class WindshieldRainElement extends ElementBase {
     return this.player.params.wiperMode;
   }
   set wiper(value: WiperMode) {
-    this.setAttribute('wiper', value);
+    this.reflect('wiper', value);
   }
 
   /** Pause between intermittent strokes, s (attribute `wiper-interval`, 0–60). */
@@ -228,7 +229,7 @@ export class WindshieldRainElement extends ElementBase {
     return this.player.params.wiperInterval;
   }
   set wiperInterval(value: number) {
-    this.setAttribute('wiper-interval', String(value));
+    this.reflect('wiper-interval', value);
   }
 
   /** Simulated seconds per real second (attribute `time-scale`, 0–10). */
@@ -236,7 +237,7 @@ export class WindshieldRainElement extends ElementBase {
     return this.player.params.timeScale;
   }
   set timeScale(value: number) {
-    this.setAttribute('time-scale', String(value));
+    this.reflect('time-scale', value);
   }
 
   /** Random seed, integer ≥ 0 (attribute `seed`). */
@@ -244,7 +245,7 @@ export class WindshieldRainElement extends ElementBase {
     return this.player.params.seed;
   }
   set seed(value: number) {
-    this.setAttribute('seed', String(value));
+    this.reflect('seed', value);
   }
 
   /** Glass preset: untreated, silicone, fas, ods, superhydrophobic; 'custom' for other angles (attribute `glass`). */
@@ -252,7 +253,7 @@ export class WindshieldRainElement extends ElementBase {
     return glassPresetOf(this.player.params) ?? 'custom';
   }
   set glass(value: GlassPresetName) {
-    this.setAttribute('glass', value);
+    this.reflect('glass', value);
   }
 
   /** Video or picture URL behind the glass; empty for the road scene (attribute `src`). */
@@ -260,7 +261,7 @@ export class WindshieldRainElement extends ElementBase {
     return this.getAttribute('src') ?? '';
   }
   set src(value: string) {
-    this.setAttribute('src', value);
+    this.reflect('src', value);
   }
 
   /** Paused (attribute `paused`). */
@@ -284,7 +285,8 @@ export class WindshieldRainElement extends ElementBase {
     return this.player.settings.mist;
   }
   set mist(value: boolean) {
-    this.setAttribute('mist', value ? 'true' : 'false');
+    if (value === null || value === undefined) this.removeAttribute('mist');
+    else this.setAttribute('mist', value ? 'true' : 'false');
   }
 
   /** The lil-gui panel (attribute `gui`). */
@@ -331,6 +333,12 @@ export class WindshieldRainElement extends ElementBase {
     return canvas;
   }
 
+  /** A property set: null or undefined removes the attribute (back to the default), anything else is its text. */
+  private reflect(name: string, value: unknown): void {
+    if (value === null || value === undefined) this.removeAttribute(name);
+    else this.setAttribute(name, String(value));
+  }
+
   private warnAttribute(name: string, value: string, problem: string, fallback: string): void {
     console.warn(`<${WINDSHIELD_TAG}> ${name}=${JSON.stringify(value)}: ${problem}; using the default ${fallback}.`);
   }
@@ -340,7 +348,8 @@ export class WindshieldRainElement extends ElementBase {
     let parsed: unknown = ELEMENT_DEFAULTS[param];
     if (value !== null) {
       const text = value.trim();
-      const candidate = spec.kind === 'number' ? (text === '' ? NaN : Number(text)) : text;
+      // numbers as HTML reads them (no hex, no Infinity); keywords in any case, as HTML's enumerated attributes
+      const candidate = spec.kind === 'number' ? parseDecimal(text) : text.toLowerCase();
       const check = validateParam(param, candidate);
       if (check.ok) parsed = candidate;
       else {
@@ -359,7 +368,7 @@ export class WindshieldRainElement extends ElementBase {
   private applyGlass(value: string | null): void {
     let preset: GlassPresetName = DEFAULT_GLASS;
     if (value !== null) {
-      const text = value.trim();
+      const text = value.trim().toLowerCase();
       if (Object.prototype.hasOwnProperty.call(GLASS_PRESETS, text)) preset = text as GlassPresetName;
       else this.warnAttribute('glass', value, `not one of ${Object.keys(GLASS_PRESETS).join(', ')}`, DEFAULT_GLASS);
     }

@@ -5,6 +5,7 @@
  */
 import GUI, { type Controller } from 'lil-gui';
 import { GLASS_PRESETS, PARAM_SPECS, WIPER_MODES, type GlassPresetName, type NumberSpec, type ParamName } from '../sim';
+import { parseDecimal, show } from './describe';
 import { GLASS_LABELS, glassPresetOf } from './params';
 import { DEBUG_VIEWS, LOOK_RANGES, type WindshieldPlayer } from './player';
 
@@ -81,8 +82,11 @@ export function bindGui(player: WindshieldPlayer, options: GuiOptions): GuiBindi
 
   const track = (name: string, controller: Controller, read: () => unknown, write: (value: unknown) => boolean): Controller => {
     model[name] = read();
+    const typing = guardTyping(name, controller, read, write);
     controller.onChange((value: unknown) => {
-      if (!write(value)) {
+      // while a number is being typed, lil-gui applies every keystroke: only the final value speaks
+      const ok = typing?.editing === true ? player.quietly(() => write(value)) : write(value);
+      if (!ok) {
         // rejected: show what is in force
         model[name] = read();
         controller.updateDisplay();
@@ -90,6 +94,53 @@ export function bindGui(player: WindshieldPlayer, options: GuiOptions): GuiBindi
     });
     bound.push({ name, controller, read });
     return controller;
+  };
+
+  /**
+   * A number field typed into. lil-gui ignores text that is not a number (silently), clamps a
+   * number to the slider (whose range may be narrower than the simulation's) and applies each
+   * keystroke. So when the edit is committed (Enter or leaving the field): text that is not a
+   * number restores the value from before the edit, with a message; a number the slider changed
+   * is given to the simulation as typed, which takes it or says why not, keeping the value from
+   * before the edit.
+   */
+  const guardTyping = (
+    name: string,
+    controller: Controller,
+    read: () => unknown,
+    write: (value: unknown) => boolean,
+  ): { editing: boolean } | null => {
+    const input = (controller as unknown as { $input?: unknown }).$input;
+    if (!(input instanceof HTMLInputElement) || typeof read() !== 'number') return null;
+    const state = { editing: false, before: 0 };
+    input.addEventListener('focus', () => {
+      state.editing = true;
+      state.before = read() as number;
+    });
+    input.addEventListener('blur', () => {
+      state.editing = false;
+    });
+    // 'change' comes before 'blur', while the field still holds what was typed
+    input.addEventListener('change', () => {
+      if (!state.editing) return;
+      state.editing = false;
+      const text = input.value.trim();
+      const typed = parseDecimal(text);
+      const restore = (): void => {
+        if (read() !== state.before) player.quietly(() => write(state.before));
+      };
+      if (Number.isNaN(typed)) {
+        restore();
+        const label = (controller as unknown as { _name?: unknown })._name;
+        player.report(`${typeof label === 'string' ? label : name}: ${show(text)} is not a number; keeping ${state.before}`);
+      } else if (typed !== read()) {
+        restore();
+        write(typed);
+      }
+      model[name] = read();
+      controller.updateDisplay();
+    });
+    return state;
   };
 
   const param = (group: string, name: ParamName, extra?: { label?: string; title?: string }): Controller => {

@@ -5,11 +5,25 @@
  * attach()/release(), observers with connect()/disconnect(), so the simulation outlives both.
  */
 import { RoadSceneSource, createBackground, type BackgroundSource, type BackgroundSpec, type FallbackSwitch } from '../background';
+import { backgroundSpecProblem } from '../background/fallback';
 import { WindshieldRenderer, defaultWindshieldSettings, followCanvasSize, type WindshieldSettings } from '../render';
 import type { DebugView } from '../render';
-import { GLASS_PRESETS, PARAM_NAMES, createSimulation, type GlassPresetName, type SetResult, type SimParams, type Simulation, type WaterBudget } from '../sim';
+import {
+  GLASS_PRESETS,
+  PARAM_NAMES,
+  PARAM_SPECS,
+  createSimulation,
+  type GlassPresetName,
+  type ParamName,
+  type SetResult,
+  type SimParams,
+  type Simulation,
+  type WaterBudget,
+} from '../sim';
 import { Vector2, WebGLRenderer, type Texture } from 'three';
-import { applyParams, glassLabel, glassParams } from './params';
+import { backgroundFromUrl } from './backgroundUrl';
+import { errorText, notANumber, show } from './describe';
+import { applyParams, glassLabel, glassParams, glassPresetOf } from './params';
 
 /** The look settings a controller accepts by name, besides the simulation parameters. */
 export const LOOK_SETTINGS = ['refractionContrast', 'brightness', 'mist', 'specular', 'debugView'] as const;
@@ -20,6 +34,15 @@ export const LOOK_RANGES = { refractionContrast: [0, 3], brightness: [0, 3] } as
 
 // Parameters that differ between the two halves of the split view; everything else is mirrored.
 const GLASS_ONLY = new Set<string>(['advancingAngle', 'recedingAngle', 'dropShape']);
+
+const DEFAULT_CAPACITY = 16384;
+/** Largest pool a player accepts (two of them: the glass and its twin). */
+const MAX_CAPACITY = 1 << 20;
+/** Most fixed steps one step() or advance() call takes (about 69 simulated minutes at 1/240 s). */
+const MAX_STEPS_PER_CALL = 1_000_000;
+
+const hasOwn = (object: object, key: string): boolean => Object.prototype.hasOwnProperty.call(object, key);
+const isLook = (name: string): name is LookSetting => (LOOK_SETTINGS as readonly string[]).includes(name);
 
 export interface PlayerOptions {
   /** Simulation parameters (anything not given keeps the simulation default). */
@@ -113,9 +136,17 @@ export class WindshieldPlayer {
   /** Called on any change of a parameter, setting, split or pause state. */
   onChange: ((name: string) => void) | null = null;
 
-  private readonly options: PlayerOptions;
   private readonly message: (text: string) => void;
   private quiet = false;
+  // the options, checked (a bad one is reported and its default used)
+  private readonly pixelRatioCap: number;
+  private readonly roadMaxWidth: number;
+  private readonly fovOption: number | 'fit';
+  private readonly microDropletUrl: string | null | undefined;
+  // the last look settings known good: a field set directly to a bad value reverts to it
+  private readonly goodSettings: WindshieldSettings;
+  private handlerFailed = false;
+  private callbackReported = false;
   private isSplit: boolean;
   private isPaused: boolean;
   private backgroundSpec: BackgroundSpec;
@@ -148,20 +179,86 @@ export class WindshieldPlayer {
   private renderMsValue = 0;
 
   constructor(options: PlayerOptions = {}) {
-    this.options = options;
-    this.message = options.onMessage ?? ((text) => console.warn(`[windshield] ${text}`));
+    if (typeof options !== 'object' || options === null) options = {};
+    const handler = options.onMessage;
+    // a handler that throws must not take set(), a fallback or the loop down with it
+    this.message = (text) => {
+      if (typeof handler !== 'function') {
+        console.warn(`[windshield] ${text}`);
+        return;
+      }
+      try {
+        handler(text);
+      } catch (error) {
+        if (!this.handlerFailed) {
+          this.handlerFailed = true;
+          console.error('[windshield] the onMessage handler threw (logged once); its message was:', text, error);
+        }
+      }
+    };
+    if (handler !== undefined && typeof handler !== 'function') this.message(`onMessage: ${show(handler)} is not a function; messages go to the console.`);
     const warn = (text: string): void => {
       if (!this.quiet) this.message(text);
     };
-    const capacity = options.capacity ?? 16384;
+
+    const capacity = this.option('capacity', options.capacity, DEFAULT_CAPACITY, (v) => Number.isInteger(v) && (v as number) >= 1 && (v as number) <= MAX_CAPACITY, `a whole number of drops in [1, ${MAX_CAPACITY}]`);
+    this.pixelRatioCap = this.option('maxPixelRatio', options.maxPixelRatio, 2, (v) => typeof v === 'number' && v > 0 && v <= 8, 'a number in (0, 8]');
+    this.roadMaxWidth = this.option('roadMaxWidth', options.roadMaxWidth, 1024, (v) => typeof v === 'number' && v >= 16 && v <= 8192, 'a width in [16, 8192] px');
+    this.fovOption = this.option<number | 'fit'>('fov', options.fov, 'fit', (v) => v === 'fit' || (typeof v === 'number' && v >= 1 && v <= 179), "'fit' or degrees in [1, 179]");
+    this.microDropletUrl = this.option<string | null | undefined>('microDropletUrl', options.microDropletUrl, undefined, (v) => v === null || typeof v === 'string', 'an address or null');
+
     this.sim = createSimulation({}, { capacity, onWarning: warn });
     this.twin = createSimulation({}, { capacity, onWarning: () => {} });
-    if (options.params) this.applyParams(options.params);
+    if (options.params !== undefined) this.applyParams(options.params);
     applyParams(this.twin, glassParams('untreated'));
-    this.settings = { ...defaultWindshieldSettings(), ...options.settings };
-    this.isSplit = options.split ?? false;
-    this.isPaused = options.paused ?? false;
-    this.backgroundSpec = options.background ?? { kind: 'road' };
+    this.settings = defaultWindshieldSettings();
+    if (options.settings !== undefined) {
+      if (typeof options.settings !== 'object' || options.settings === null) this.message(`settings: ${show(options.settings)} is not an object of look settings; using the defaults.`);
+      else {
+        for (const [name, value] of Object.entries(options.settings)) {
+          if (!isLook(name)) this.message(`settings: unknown look setting ${show(name)} (use ${LOOK_SETTINGS.join(', ')}).`);
+          else {
+            const result = this.setLook(name, value);
+            if (!result.ok) this.message(result.message);
+          }
+        }
+      }
+    }
+    this.goodSettings = { ...this.settings };
+    this.isSplit = this.option('split', options.split, false, (v) => typeof v === 'boolean', 'true or false');
+    this.isPaused = this.option('paused', options.paused, false, (v) => typeof v === 'boolean', 'true or false');
+    this.backgroundSpec = options.background === undefined ? { kind: 'road' } : this.checkBackground(options.background);
+  }
+
+  /** An option's value, or `fallback` (reported) when `valid` rejects it; undefined gives `fallback` quietly. */
+  private option<T>(name: string, value: unknown, fallback: T, valid: (value: unknown) => boolean, expected: string): T {
+    if (value === undefined) return fallback;
+    if ((typeof value !== 'number' || Number.isFinite(value)) && valid(value)) return value as T;
+    this.message(`${name}: ${show(value)} is not ${expected}; using ${show(fallback)}.`);
+    return fallback;
+  }
+
+  /** Reports `text` to the user through onMessage (or the console): what the player itself says. */
+  report(text: string): void {
+    this.message(text);
+  }
+
+  /**
+   * Runs `fn` with the rejections of set() held back (a panel's intermediate keystrokes: only the
+   * value finally entered deserves a message).
+   */
+  quietly<T>(fn: () => T): T {
+    const was = this.quiet;
+    this.quiet = true;
+    try {
+      return fn();
+    } finally {
+      this.quiet = was;
+    }
+  }
+
+  private say(text: string): void {
+    if (!this.quiet) this.message(text);
   }
 
   // --- parameters ---------------------------------------------------------------------------
@@ -178,46 +275,110 @@ export class WindshieldPlayer {
    */
   set(name: string, value: unknown): SetResult {
     let result: SetResult;
-    if (name === 'glass') {
-      result = this.setGlass(value);
-    } else if ((LOOK_SETTINGS as readonly string[]).includes(name)) {
-      result = this.setLook(name as LookSetting, value);
+    if (typeof name !== 'string') {
+      result = { ok: false, message: `set: the name must be a string, not ${show(name)}` };
+      this.say(result.message);
+      return result;
+    }
+    if (name === 'glass' || isLook(name)) {
+      result = name === 'glass' ? this.setGlass(value) : this.setLook(name, value);
+      if (!result.ok) this.say(result.message);
     } else {
+      const problem = this.paramProblem(name, value);
+      if (problem !== null) {
+        this.say(problem);
+        return { ok: false, message: problem };
+      }
       result = this.sim.set(name, value);
       if (result.ok && !GLASS_ONLY.has(name)) this.twin.set(name, value);
     }
-    if (!result.ok && (name === 'glass' || (LOOK_SETTINGS as readonly string[]).includes(name))) this.message(result.message);
     if (result.ok) {
+      if (isLook(name)) (this.goodSettings as unknown as Record<string, unknown>)[name] = value;
       this.dirty = true;
-      this.onChange?.(name);
+      this.changed(name);
     }
     return result;
   }
 
+  /**
+   * What the simulation would misreport about `value` for `name`: an unknown name (with the name
+   * meant, when only the case differs), or a value of the wrong type (the simulation prints
+   * String(value), so "12" would read as 12). Null when the simulation can judge it.
+   */
+  private paramProblem(name: string, value: unknown): string | null {
+    if (!hasOwn(PARAM_SPECS, name)) {
+      const lower = name.toLowerCase();
+      const meant = [...PARAM_NAMES, ...LOOK_SETTINGS, 'glass'].find((known) => known.toLowerCase() === lower);
+      return meant !== undefined
+        ? `${name}: unknown setting (did you mean "${meant}"?)`
+        : `${show(name)} is not a setting: use a parameter name (rainRate, carSpeed, crosswind, wiperMode, …), glass, or ${LOOK_SETTINGS.join(', ')}`;
+    }
+    const spec = PARAM_SPECS[name as ParamName];
+    const keeping = `keeping ${JSON.stringify(this.sim.params[name as ParamName])}`;
+    if (spec.kind === 'number' && typeof value !== 'number') return `${name}: ${notANumber(value)}; ${keeping}`;
+    if (spec.kind === 'choice' && typeof value !== 'string') return `${name}: ${show(value)} is not one of ${spec.options.join(', ')}; ${keeping}`;
+    return null;
+  }
+
+  /** onChange, which must not break the setter that calls it. */
+  private changed(name: string): void {
+    try {
+      this.onChange?.(name);
+    } catch (error) {
+      this.reportCallback('onChange', error);
+    }
+  }
+
+  private reportCallback(name: string, error: unknown): void {
+    if (this.callbackReported) return;
+    this.callbackReported = true;
+    console.error(`[windshield] the ${name} callback threw (logged once)`, error);
+  }
+
   /** Sets several simulation parameters whatever order the cross rules need; returns each result. */
   applyParams(values: Partial<SimParams> | Record<string, unknown>): Record<string, SetResult> {
-    const results = applyParams(this.sim, values, (on) => (this.quiet = on));
+    if (typeof values !== 'object' || values === null || Array.isArray(values)) {
+      this.message(`setParams: expected an object of parameter values such as { rainRate: 20 }, not ${show(values)}; nothing changed`);
+      return {};
+    }
+    const results: Record<string, SetResult> = {};
+    const checked: Record<string, unknown> = {};
+    for (const name of Object.keys(values)) {
+      const value = (values as Record<string, unknown>)[name];
+      const problem = this.paramProblem(name, value);
+      if (problem === null) checked[name] = value;
+      else {
+        results[name] = { ok: false, message: problem };
+        this.message(problem);
+      }
+    }
+    Object.assign(results, applyParams(this.sim, checked, (on) => (this.quiet = on)));
     const mirrored: Record<string, unknown> = {};
     for (const name of Object.keys(results)) {
       if (results[name].ok && !GLASS_ONLY.has(name)) mirrored[name] = this.sim.params[name as keyof SimParams];
     }
     applyParams(this.twin, mirrored);
     this.dirty = true;
-    this.onChange?.('params');
+    this.changed('params');
     return results;
   }
 
   /** A parameter or look setting by name (undefined for an unknown name). */
   get(name: string): unknown {
-    if ((LOOK_SETTINGS as readonly string[]).includes(name)) return this.settings[name as LookSetting];
-    return (this.sim.params as unknown as Record<string, unknown>)[name];
+    if (typeof name !== 'string') return undefined;
+    if (isLook(name)) return this.settings[name];
+    if (name === 'glass') return glassPresetOf(this.sim.params) ?? 'custom';
+    return hasOwn(PARAM_SPECS, name) ? this.sim.params[name as ParamName] : undefined;
   }
 
+  /** A glass preset by name, in any case and with spaces around it ("FAS", " ods "). */
   private setGlass(value: unknown): SetResult {
-    if (typeof value !== 'string' || !Object.prototype.hasOwnProperty.call(GLASS_PRESETS, value)) {
-      return { ok: false, message: `glass: ${JSON.stringify(value)} is not one of ${Object.keys(GLASS_PRESETS).join(', ')}` };
+    const key = typeof value === 'string' ? value.trim().toLowerCase() : '';
+    if (!hasOwn(GLASS_PRESETS, key)) {
+      const current = glassPresetOf(this.sim.params) ?? 'the custom angles';
+      return { ok: false, message: `glass: ${show(value)} is not one of ${Object.keys(GLASS_PRESETS).join(', ')}; keeping ${current}` };
     }
-    const results = applyParams(this.sim, glassParams(value as GlassPresetName), (on) => (this.quiet = on));
+    const results = applyParams(this.sim, glassParams(key as GlassPresetName), (on) => (this.quiet = on));
     const failed = Object.values(results).find((r) => !r.ok);
     return failed ?? { ok: true };
   }
@@ -227,20 +388,21 @@ export class WindshieldPlayer {
     switch (name) {
       case 'mist':
       case 'specular':
-        if (typeof value !== 'boolean') return { ok: false, message: `${name}: ${JSON.stringify(value)} is not true or false` };
+        if (typeof value !== 'boolean') return { ok: false, message: `${name}: ${show(value)} is not true or false; keeping ${s[name]}` };
         s[name] = value;
         return { ok: true };
       case 'debugView':
         if (typeof value !== 'string' || !(DEBUG_VIEWS as readonly string[]).includes(value)) {
-          return { ok: false, message: `debugView: ${JSON.stringify(value)} is not one of ${DEBUG_VIEWS.join(', ')}` };
+          return { ok: false, message: `debugView: ${show(value)} is not one of ${DEBUG_VIEWS.join(', ')}; keeping ${show(s.debugView)}` };
         }
         s.debugView = value as DebugView;
         return { ok: true };
       default: {
         const [min, max] = LOOK_RANGES[name];
-        if (typeof value !== 'number' || !Number.isFinite(value) || value < min || value > max) {
-          return { ok: false, message: `${name}: ${String(value)} is outside [${min}, ${max}]` };
-        }
+        const keeping = `keeping ${s[name]}`;
+        if (typeof value !== 'number') return { ok: false, message: `${name}: ${notANumber(value)}; ${keeping}` };
+        if (!Number.isFinite(value)) return { ok: false, message: `${name}: ${value} is not a finite number; ${keeping}` };
+        if (value < min || value > max) return { ok: false, message: `${name}: ${value} is outside [${min}, ${max}]; ${keeping}` };
         s[name] = value;
         return { ok: true };
       }
@@ -259,12 +421,16 @@ export class WindshieldPlayer {
   }
 
   set paused(paused: boolean) {
+    if (typeof paused !== 'boolean') {
+      this.message(`paused: ${show(paused)} is not true or false; keeping ${this.isPaused}`);
+      return;
+    }
     if (paused === this.isPaused) return;
     this.isPaused = paused;
     this.lastTime = -1;
     this.dirty = true;
     this.syncVideo();
-    this.onChange?.('paused');
+    this.changed('paused');
   }
 
   pause(): void {
@@ -277,7 +443,7 @@ export class WindshieldPlayer {
 
   /** Advances `count` fixed steps at once (both halves in the split view), paused or not. */
   step(count = 1): void {
-    const n = Math.max(0, Math.floor(count));
+    const n = this.stepCount('step', count);
     for (let i = 0; i < n; i++) {
       this.sim.step();
       if (this.isSplit) this.twin.step();
@@ -301,6 +467,10 @@ export class WindshieldPlayer {
    * rain and speed. Turning it on resets both glasses so the halves start alike.
    */
   setSplit(split: boolean): void {
+    if (typeof split !== 'boolean') {
+      this.message(`split: ${show(split)} is not true or false; keeping ${this.isSplit}`);
+      return;
+    }
     if (split === this.isSplit) return;
     this.isSplit = split;
     if (split) {
@@ -311,19 +481,32 @@ export class WindshieldPlayer {
     }
     if (this.renderer !== null) this.buildViews();
     this.dirty = true;
-    this.onChange?.('split');
+    this.changed('split');
   }
 
-  /** Shows a video, image, webcam or canvas behind the glass; a failure falls back to the road. */
-  setBackground(spec: BackgroundSpec): void {
-    this.backgroundSpec = spec;
+  /**
+   * Shows a video, image, webcam or canvas behind the glass (a string is read as by
+   * backgroundFromUrl); a malformed spec or a failure falls back to the road, with a message.
+   */
+  setBackground(spec: BackgroundSpec | string): void {
+    const request = this.checkBackground(spec);
+    this.backgroundSpec = request;
     if (this.background !== null) {
-      this.background.show(spec);
+      this.background.show(request);
       this.fitRoad();
       this.syncVideo();
     }
     this.dirty = true;
-    this.onChange?.('background');
+    this.changed('background');
+  }
+
+  /** `spec` if it can be tried; else the road scene, with a message. */
+  private checkBackground(spec: unknown): BackgroundSpec {
+    const request = typeof spec === 'string' ? backgroundFromUrl(spec) : spec;
+    const problem = backgroundSpecProblem(request);
+    if (problem === null) return request as BackgroundSpec;
+    this.message(`${problem} Showing the road scene instead.`);
+    return { kind: 'road' };
   }
 
   /** What was asked to be shown behind the glass (the road may stand in for it after a failure). */
@@ -373,21 +556,33 @@ export class WindshieldPlayer {
       if (this.canvas === canvas) return;
       this.release();
     }
-    this.canvas = canvas;
-    const renderer = new WebGLRenderer({ canvas, antialias: false, alpha: false, powerPreference: 'high-performance' });
-    renderer.setPixelRatio(Math.min(globalThis.devicePixelRatio || 1, this.options.maxPixelRatio ?? 2));
-    this.renderer = renderer;
-    canvas.addEventListener('webglcontextlost', this.onContextLost);
-    canvas.addEventListener('webglcontextrestored', this.onContextRestored);
-    this.background = createBackground(this.backgroundSpec, {
-      onError: (text) => {
-        this.dirty = true;
-        this.message(text);
-      },
-      road: this.roadOptions(),
-    });
-    this.shared = new SharedBackground(this.background);
-    this.buildViews();
+    if (!(canvas instanceof HTMLCanvasElement)) {
+      this.message(`attach: ${show(canvas)} is not a canvas element; nothing is drawn.`);
+      return;
+    }
+    try {
+      this.canvas = canvas;
+      const renderer = new WebGLRenderer({ canvas, antialias: false, alpha: false, powerPreference: 'high-performance' });
+      renderer.setPixelRatio(Math.min(globalThis.devicePixelRatio || 1, this.pixelRatioCap));
+      this.renderer = renderer;
+      canvas.addEventListener('webglcontextlost', this.onContextLost);
+      canvas.addEventListener('webglcontextrestored', this.onContextRestored);
+      this.background = createBackground(this.backgroundSpec, {
+        onError: (text) => {
+          this.dirty = true;
+          this.message(text);
+        },
+        road: this.roadOptions(),
+      });
+      this.shared = new SharedBackground(this.background);
+      this.buildViews();
+    } catch (error) {
+      // no WebGL2 (or a GPU that fails us): undo what was made; the simulation stays as it is
+      if (this.renderer !== null) this.release();
+      this.canvas = null;
+      this.message(`The windshield cannot be drawn here: WebGL2 is unavailable or failed (${errorText(error)}).`);
+      return;
+    }
     this.syncVideo();
     this.dirty = true;
     this.unblock('detached');
@@ -424,7 +619,7 @@ export class WindshieldPlayer {
     const canvas = this.canvas;
     const renderer = this.renderer;
     if (canvas === null || renderer === null || this.stopResize !== null) return;
-    this.stopResize = followCanvasSize(canvas, renderer, this, { maxPixelRatio: this.options.maxPixelRatio ?? 2 });
+    this.stopResize = followCanvasSize(canvas, renderer, this, { maxPixelRatio: this.pixelRatioCap });
     this.intersection = new IntersectionObserver((entries) => {
       const entry = entries[entries.length - 1];
       if (entry.isIntersecting) this.unblock('offscreen');
@@ -474,8 +669,16 @@ export class WindshieldPlayer {
    */
   advance(seconds: number, frameSeconds = 1 / 30): void {
     const dt = this.sim.params.timeStep;
+    if (typeof frameSeconds !== 'number' || !Number.isFinite(frameSeconds) || frameSeconds <= 0) {
+      this.message(`advance: the frame length ${show(frameSeconds)} is not a positive number of seconds; nothing done`);
+      return;
+    }
+    if (typeof seconds !== 'number' || !Number.isFinite(seconds) || seconds < 0) {
+      this.message(`advance: ${show(seconds)} is not a finite number of seconds ≥ 0; nothing done`);
+      return;
+    }
     const perFrame = Math.max(1, Math.round(frameSeconds / dt));
-    let remaining = Math.max(0, Math.round(seconds / dt));
+    let remaining = this.stepCount('advance', Math.round(seconds / dt));
     while (remaining > 0) {
       const n = Math.min(perFrame, remaining);
       this.step(n);
@@ -489,7 +692,25 @@ export class WindshieldPlayer {
    * loop is doing; for tests and screenshots.
    */
   renderNow(dt = 0): void {
+    if (typeof dt !== 'number' || !Number.isFinite(dt) || dt < 0) {
+      this.message(`renderNow: ${show(dt)} is not a finite number of seconds ≥ 0; drawing the same instant`);
+      dt = 0;
+    }
     this.draw(dt);
+  }
+
+  /** A count of fixed steps from a caller: a whole number, at most MAX_STEPS_PER_CALL; 0 (reported) if unusable. */
+  private stepCount(what: string, count: unknown): number {
+    if (typeof count !== 'number' || !Number.isFinite(count) || count < 0) {
+      this.message(`${what}: ${show(count)} is not a finite number of steps ≥ 0; nothing done`);
+      return 0;
+    }
+    const n = Math.floor(count);
+    if (n > MAX_STEPS_PER_CALL) {
+      this.message(`${what}: ${n} steps is more than ${MAX_STEPS_PER_CALL} at once; taking ${MAX_STEPS_PER_CALL}`);
+      return MAX_STEPS_PER_CALL;
+    }
+    return n;
   }
 
   // --- loop ---------------------------------------------------------------------------------
@@ -558,8 +779,15 @@ export class WindshieldPlayer {
     const main = this.main;
     if (renderer === null || main === null || this.blockers.has('context') || renderer.getContext().isContextLost()) return;
     const t0 = performance.now();
+    this.checkSettings();
     this.copySettings(main);
-    this.background?.update(renderer, dt, this.sim.params.carSpeed / 3.6);
+    try {
+      // a failing video or image falls back to the road inside; should the road itself fail, the
+      // glass is still drawn (over its last picture) and the error reported once
+      this.background?.update(renderer, dt, this.sim.params.carSpeed / 3.6);
+    } catch (error) {
+      this.reportError(error);
+    }
     const untreated = this.untreated;
     if (this.isSplit && untreated !== null) {
       this.copySettings(untreated);
@@ -579,6 +807,31 @@ export class WindshieldPlayer {
     this.dirty = false;
   }
 
+  /**
+   * `settings` may be changed directly (a GUI bound to it, a script): a field set to a bad value
+   * since the last frame reverts to the last good one, with one message. Compares only, no
+   * allocation, while nothing changed.
+   */
+  private checkSettings(): void {
+    const s = this.settings;
+    const good = this.goodSettings;
+    if (s.refractionContrast !== good.refractionContrast) this.checkSetting('refractionContrast');
+    if (s.brightness !== good.brightness) this.checkSetting('brightness');
+    if (s.mist !== good.mist) this.checkSetting('mist');
+    if (s.specular !== good.specular) this.checkSetting('specular');
+    if (s.debugView !== good.debugView) this.checkSetting('debugView');
+  }
+
+  private checkSetting(name: LookSetting): void {
+    const s = this.settings as unknown as Record<string, unknown>;
+    const good = this.goodSettings as unknown as Record<string, unknown>;
+    const value = s[name];
+    s[name] = good[name];
+    const result = this.setLook(name, value);
+    if (result.ok) good[name] = value;
+    else this.message(result.message);
+  }
+
   private copySettings(view: WindshieldRenderer): void {
     const from = this.settings;
     const to = view.settings;
@@ -593,7 +846,7 @@ export class WindshieldPlayer {
     if (this.errorReported) return;
     this.errorReported = true;
     console.error('[windshield] a frame failed; the loop goes on, further errors are not reported', error);
-    this.message(`Rendering failed: ${error instanceof Error ? error.message : String(error)}`);
+    this.message(`Rendering failed: ${errorText(error)}.`);
   }
 
   // --- GPU resources ------------------------------------------------------------------------
@@ -601,7 +854,7 @@ export class WindshieldPlayer {
   private buildViews(): void {
     const renderer = this.renderer!;
     this.disposeViews();
-    const url = this.options.microDropletUrl;
+    const url = this.microDropletUrl;
     const microDroplets = url === undefined ? {} : { url };
     this.main = new WindshieldRenderer(renderer, this.sim, { settings: this.settings, microDroplets });
     this.main.setBackground(this.shared);
@@ -615,7 +868,7 @@ export class WindshieldPlayer {
   }
 
   private fitFov(): void {
-    const fov = this.options.fov ?? 'fit';
+    const fov = this.fovOption;
     let degrees: number;
     if (fov === 'fit') {
       // the eye sits 0.5 m behind the glass centre (the renderer's default): leave 10 % of the
@@ -638,7 +891,7 @@ export class WindshieldPlayer {
 
   private roadOptions(): { width: number; height: number; samples: number } {
     const ratio = this.renderer?.getPixelRatio() ?? 1;
-    const max = this.options.roadMaxWidth ?? 1024;
+    const max = this.roadMaxWidth;
     // the fitted field of view magnifies the picture about 1.5×: render it that much finer
     const width = Math.min(max, Math.max(256, Math.ceil((1.5 * this.width * ratio) / 64) * 64));
     return { width, height: width / 2, samples: width > 512 ? 4 : 2 };
