@@ -1,10 +1,13 @@
 /**
  * The scene in the query string: only what differs from the base scene, so a link is short and
  * reopens the scene as it was. Keys are the parameter names of PARAM_SPECS, the look settings,
- * `split`, `bg` (road, webcam, or a video/picture URL) and, on input only, `preset`.
+ * `split`, `bg` (road, webcam, or a video/picture URL) and, on input only, `preset` and `glass`
+ * (a glass preset: its angles and drop shape; angles given in the link win).
  */
-import { PARAM_NAMES, PARAM_SPECS, type ParamName, type SimParams } from '../sim';
+import { GLASS_PRESETS, PARAM_NAMES, PARAM_SPECS, type GlassPresetName, type ParamName, type SimParams } from '../sim';
 import { defaultWindshieldSettings, type WindshieldSettings } from '../render';
+import { parseDecimal } from '../widget/describe';
+import { glassParams } from '../widget/params';
 import { LOOK_SETTINGS, type LookSetting } from '../widget/player';
 import { SCENE_PRESETS, baseSceneParams, type ScenePresetName } from '../widget/presets';
 import type { BackgroundSpec } from '../background';
@@ -20,51 +23,64 @@ export interface SceneState {
 
 const BOOLEAN_LOOK = new Set<string>(['mist', 'specular']);
 
-/** Reads the query string; every value that cannot be read is reported through `warn` and left out. */
+/**
+ * Reads the query string; every value that cannot be read is reported through `warn` and left out
+ * (values are only parsed here: the player checks their ranges and reports what it rejects).
+ * Numbers are plain decimals (no hex, no Infinity); keywords are read in any case.
+ */
 export function readSceneState(search: string, warn: (message: string) => void): SceneState {
   const query = new URLSearchParams(search);
   const state: SceneState = { params: {}, look: {} };
   const params = state.params as Record<string, unknown>;
   const look = state.look as Record<string, unknown>;
+  let glass: Partial<SimParams> | null = null;
+  const quoted = (raw: string): string => JSON.stringify(raw.length > 60 ? `${raw.slice(0, 57)}…` : raw);
   for (const [key, raw] of query) {
     const value = raw.trim();
     if ((PARAM_NAMES as string[]).includes(key)) {
       const spec = PARAM_SPECS[key as ParamName];
       if (spec.kind === 'number') {
-        const number = value === '' ? NaN : Number(value);
-        if (!Number.isFinite(number)) warn(`Link: ${key}=${JSON.stringify(raw)} is not a number; ignored.`);
+        const number = parseDecimal(value);
+        if (!Number.isFinite(number)) warn(`Link: ${key}=${quoted(raw)} is not a number; ignored.`);
         else params[key] = number;
-      } else params[key] = value; // checked by the simulation
+      } else params[key] = value.toLowerCase(); // checked by the simulation
     } else if ((LOOK_SETTINGS as readonly string[]).includes(key)) {
       if (BOOLEAN_LOOK.has(key)) {
         const flag = readFlag(value);
-        if (flag === null) warn(`Link: ${key}=${JSON.stringify(raw)} is not true or false; ignored.`);
+        if (flag === null) warn(`Link: ${key}=${quoted(raw)} is not true or false; ignored.`);
         else look[key] = flag;
-      } else if (key === 'debugView') look[key] = value;
+      } else if (key === 'debugView') look[key] = value.toLowerCase();
       else {
-        const number = value === '' ? NaN : Number(value);
-        if (!Number.isFinite(number)) warn(`Link: ${key}=${JSON.stringify(raw)} is not a number; ignored.`);
+        const number = parseDecimal(value);
+        if (!Number.isFinite(number)) warn(`Link: ${key}=${quoted(raw)} is not a number; ignored.`);
         else look[key] = number;
       }
+    } else if (key === 'glass') {
+      const name = value.toLowerCase();
+      if (Object.prototype.hasOwnProperty.call(GLASS_PRESETS, name)) glass = glassParams(name as GlassPresetName);
+      else warn(`Link: glass=${quoted(raw)} is not one of ${Object.keys(GLASS_PRESETS).join(', ')}; ignored.`);
     } else if (key === 'split') {
       const flag = readFlag(value);
-      if (flag === null) warn(`Link: split=${JSON.stringify(raw)} is not true or false; ignored.`);
+      if (flag === null) warn(`Link: split=${quoted(raw)} is not true or false; ignored.`);
       else state.split = flag;
     } else if (key === 'bg') {
       state.background = value;
     } else if (key === 'preset') {
       if (Object.prototype.hasOwnProperty.call(SCENE_PRESETS, value)) state.preset = value as ScenePresetName;
-      else warn(`Link: preset=${JSON.stringify(raw)} is not one of ${Object.keys(SCENE_PRESETS).join(', ')}; ignored.`);
+      else warn(`Link: preset=${quoted(raw)} is not one of ${Object.keys(SCENE_PRESETS).join(', ')}; ignored.`);
     } else {
-      warn(`Link: unknown setting "${key}"; ignored.`);
+      warn(`Link: unknown setting ${quoted(key)}; ignored.`);
     }
   }
+  // a glass preset fills in the angles and shape the link does not give itself
+  if (glass !== null) state.params = { ...glass, ...state.params };
   return state;
 }
 
 function readFlag(value: string): boolean | null {
-  if (value === '1' || value === 'true' || value === '') return true;
-  if (value === '0' || value === 'false') return false;
+  const text = value.toLowerCase();
+  if (text === '1' || text === 'true' || text === '') return true;
+  if (text === '0' || text === 'false') return false;
   return null;
 }
 

@@ -460,3 +460,77 @@ describe('createBackground', () => {
     background.dispose();
   });
 });
+
+describe('bad input to the sources and the switch', () => {
+  it('a source that throws in update() is replaced by the road at once, with one message', () => {
+    const onError = vi.fn();
+    const background = createBackground({ kind: 'canvas', canvas: redOverBlue() }, { onError, road: { width: 160, height: 90 } });
+    const source = background.current as CanvasSource;
+    const update = vi.spyOn(source, 'update').mockImplementation(() => {
+      throw new Error('the canvas broke');
+    });
+    expect(() => background.update(renderer, 1 / 60, 0)).not.toThrow();
+    expect(background.current).toBeInstanceOf(RoadSceneSource);
+    expect(background.fellBack).toBe(true);
+    expect(onError).toHaveBeenCalledTimes(1);
+    expect(onError.mock.calls[0][0]).toBe('The background failed while drawing: the canvas broke. Showing the road scene instead.');
+    background.update(renderer, 1 / 60, 0);
+    expect(update).toHaveBeenCalledTimes(1);
+    expect(background.ready).toBe(true);
+    background.dispose();
+  });
+
+  it('a malformed spec never throws from createBackground() or show(): a message and the road', async () => {
+    const onError = vi.fn();
+    const background = createBackground({ kind: 'road' }, { onError, road: { width: 160, height: 90 } });
+    const cases: Array<[unknown, RegExp]> = [
+      [null, /null is not a background/],
+      [42, /A number is not a background/],
+      [{}, /Unknown background kind \(none given\)/],
+      [{ kind: 'VIDEO', url: '/x.webm' }, /Unknown background kind "VIDEO"/],
+      [{ kind: 'video', url: 42 }, /The video address is not text/],
+      [{ kind: 'image', url: '  ' }, /No image file or address was given/],
+      [{ kind: 'video', file: 'clip.mp4' }, /The video file given is not a file/],
+      [{ kind: 'canvas', canvas: { width: 10, height: 10 } }, /The canvas given is not a canvas/],
+    ];
+    for (const [spec, message] of cases) {
+      onError.mockClear();
+      expect(() => background.show(spec as never)).not.toThrow();
+      await vi.waitFor(() => expect(onError).toHaveBeenCalledTimes(1));
+      expect(onError.mock.calls[0][0]).toMatch(message);
+      expect(onError.mock.calls[0][0]).toMatch(/Showing the road scene instead\.$/);
+      expect(background.current).toBeInstanceOf(RoadSceneSource);
+    }
+    background.dispose();
+    expect(() => createBackground(undefined as never, { onError }).dispose()).not.toThrow();
+  });
+
+  it('a video or image source given something that is not one rejects clearly instead of throwing', async () => {
+    const video = new VideoSource(42 as never);
+    await expect(video.loaded).rejects.toThrow('The video given is neither an address, a file nor a video element.');
+    video.dispose();
+    const image = new ImageSource({} as never);
+    await expect(image.loaded).rejects.toThrow('The picture given is neither an address, a file, an image element nor an ImageBitmap.');
+    image.dispose();
+  });
+
+  it('a non-finite timeout means the default, not an immediate failure', async () => {
+    const video = new VideoSource(document.createElement('video'), { timeout: NaN });
+    const image = new ImageSource(new Image(), { timeout: -1 });
+    await new Promise((resolve) => setTimeout(resolve, 300));
+    expect(video.error).toBeNull();
+    expect(image.error).toBeNull();
+    video.dispose();
+    image.dispose();
+  });
+
+  it('names a file that is not a video, and an address that is not valid', async () => {
+    const text = new File(['just some notes'], 'notes.txt', { type: 'text/plain' });
+    const video = new VideoSource(text);
+    await expect(video.loaded).rejects.toThrow('Video "notes.txt" is missing or in a format this browser cannot play.');
+    video.dispose();
+    const image = new ImageSource('http://[not-an-address/picture.png');
+    await expect(image.loaded).rejects.toThrow(/could not be loaded: it is not a valid address\./);
+    image.dispose();
+  });
+});
