@@ -114,6 +114,9 @@ describe('terminal speed and impact flux', () => {
     // 500 mm/h: Λ = 1.11173, ∫ N dD = 6429.72 m⁻³, ∫ N v_t dD = 21742.75 m⁻² s⁻¹;
     // at 100 km/h: 6429.72 · 19.6419 + 21742.75 · 0.707107 = 141666 m⁻² s⁻¹
     expect(Math.abs(impactIntegral(500, kmh(100), tilt, 0.1, 6) / 141666 - 1)).toBeLessThan(1e-4);
+    // 30° (sin ≠ cos, so a swapped projection shows): 2457.62 · 27.7778 · 0.5 + 4714.44 · 0.866025
+    // = 34133.6 + 4082.82 = 38216.4 m⁻² s⁻¹
+    expect(Math.abs(impactIntegral(10, kmh(100), 30 * DEG, 0.1, 6) / 38216.4 - 1)).toBeLessThan(1e-4);
     // vertical glass, parked car: rain falls past it
     expect(impactIntegral(10, 0, 90 * DEG, 0.1, 6)).toBeLessThan(1e-12);
   });
@@ -146,6 +149,50 @@ describe('terminal speed and impact flux', () => {
     const inflow = b.addedVolume + b.rainedVolume;
     expect(Math.abs(inflow - (b.onGlassVolume + b.removedVolume)) / inflow).toBeLessThan(1e-9);
     expect(sim.mist.coverageRate).toBeGreaterThan(0);
+  });
+
+  it('the simulation’s own (inlined) sampler lands sizes distributed as N(D) v_n(D) (χ², p > 0.001)', () => {
+    // parked car, 45°: v_n = v_t(D) cos α, so the acceptance by v_n(D)/v_n(Dmax) shapes the sizes strongly.
+    // Expected shares come from PHYSICS.md alone (Gunn–Kinzer table typed here, trapezoid rule).
+    const gkD = [0, 0.2, 0.5, 1.0, 1.4, 2.0, 3.0, 4.0, 5.0, 5.8];
+    const gkV = [0, 0.72, 2.06, 4.03, 5.17, 6.49, 8.06, 8.83, 9.09, 9.17];
+    const vt = (d: number): number => {
+      if (d >= 5.8) return 9.17;
+      let i = 1;
+      while (d > gkD[i]) i++;
+      return gkV[i - 1] + ((d - gkD[i - 1]) / (gkD[i] - gkD[i - 1])) * (gkV[i] - gkV[i - 1]);
+    };
+    const lambda = 4.1 * 10 ** -0.21;
+    const flux = (a: number, b: number): number => {
+      const n = 2000;
+      const h = (b - a) / n;
+      let sum = 0;
+      for (let i = 0; i <= n; i++) sum += (i === 0 || i === n ? 0.5 : 1) * Math.exp(-lambda * (a + i * h)) * vt(a + i * h);
+      return sum * h;
+    };
+    const edges = [0.1, 0.3, 0.5, 0.7, 0.9, 1.1, 1.4, 1.8, 2.4, 6];
+    const sim = createSimulation({ rainRate: 10, carSpeed: 0, seed: 12, mistDiameter: 0, curvatureRadius: 0 }, { capacity: 30_000 });
+    const observed = new Array(edges.length - 1).fill(0);
+    let lastId = 0;
+    for (let k = 0; k < 5 * 240; k++) {
+      sim.step();
+      const p = sim.pool;
+      let newest = lastId;
+      for (let i = 0; i < p.count; i++) {
+        if (p.id[i] <= lastId) continue;
+        const d = Math.cbrt((6 * p.volume[i]) / Math.PI) * 1e3; // mm
+        let bin = 0;
+        while (bin < observed.length - 1 && d >= edges[bin + 1]) bin++;
+        observed[bin]++;
+        newest = Math.max(newest, p.id[i]);
+      }
+      lastId = newest;
+    }
+    const total = observed.reduce((a, b) => a + b, 0);
+    expect(total).toBeGreaterThan(5000);
+    const all = flux(0.1, 6);
+    const expected = observed.map((_, b) => (total * flux(edges[b], edges[b + 1])) / all);
+    expect(chiSquare(observed, expected)).toBeLessThan(26.12); // 8 degrees of freedom, p = 0.001
   });
 
   it('a tightly bent glass catches 2/π of the rain, most of it in the middle (density ∝ cos(u/R_c))', () => {
