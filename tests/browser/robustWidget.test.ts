@@ -9,6 +9,8 @@ import {
   CanvasSource,
   ImageSource,
   RoadSceneSource,
+  WindshieldPlayer,
+  bindGui,
   createWindshield,
   defineWindshieldElement,
   type WindshieldController,
@@ -517,5 +519,44 @@ describe('the lil-gui panel', () => {
     expect(messages).toHaveLength(1);
     expect(messages[0]).toMatch(/rainRate: -5 mm\/h is outside \[0, 500\] mm\/h; keeping 300/);
     expect(warn).toHaveBeenCalled();
+  });
+
+  it('typed keystroke by keystroke: one message for the value entered, none for the keystrokes on the way', async () => {
+    const messages: string[] = [];
+    const player = new WindshieldPlayer({ onMessage: (m) => messages.push(m) });
+    player.set('glass', 'untreated'); // θa 40°, θr 8°
+    const box = document.createElement('div');
+    document.body.append(box);
+    const binding = bindGui(player, { full: true, gui: { container: box } });
+    cleanups.push(() => {
+      binding.destroy();
+      box.remove();
+    });
+    const row = [...box.querySelectorAll<HTMLElement>('.lil-controller')].find((r) => r.querySelector('.lil-name')?.textContent === 'receding θr (°)')!;
+    const input = row.querySelector('input')!;
+    // "6" is fine on the way, "60" breaks θr ≤ θa: only the final value is reported, against 8
+    await userEvent.clear(input);
+    await userEvent.type(input, '60');
+    await userEvent.keyboard('{Enter}');
+    expect(player.params.recedingAngle).toBe(8);
+    expect(input.value).toBe('8');
+    expect(messages).toHaveLength(1);
+    expect(messages[0]).toMatch(/recedingAngle \(60°\) must not exceed advancingAngle \(40°\); keeping 8/);
+
+    messages.length = 0;
+    await userEvent.clear(input);
+    await userEvent.type(input, '5abc');
+    await userEvent.keyboard('{Enter}');
+    expect(player.params.recedingAngle).toBe(8); // "5" was applied on the way, then undone
+    expect(messages).toEqual(['receding θr (°): "5abc" is not a number; keeping 8']);
+
+    // a value set from code while the panel shows: NaN is refused and the display keeps the value
+    messages.length = 0;
+    const controller = binding.gui.controllersRecursive().find((c) => c.property === 'rainRate')!;
+    controller.setValue(NaN);
+    expect(Number.isFinite(player.params.rainRate)).toBe(true);
+    expect(controller.getValue()).toBe(player.params.rainRate);
+    expect(messages).toHaveLength(1);
+    expect(messages[0]).toMatch(/rainRate: NaN is not a finite number/);
   });
 });

@@ -150,6 +150,75 @@ describe('the demo', () => {
     }
   });
 
+  it('a garbage link warns, falls back to the defaults, injects nothing and still animates', async () => {
+    const garbage = await site.browser.newPage({ viewport: { width: 320, height: 180 } });
+    const warnings: string[] = [];
+    const pageErrors: string[] = [];
+    garbage.on('console', (m) => {
+      if (m.type() === 'warning') warnings.push(m.text());
+      if (m.type() === 'error') pageErrors.push(m.text());
+    });
+    garbage.on('pageerror', (e) => pageErrors.push(`pageerror: ${e.message}`));
+    let dialogs = 0;
+    garbage.on('dialog', (d) => {
+      dialogs++;
+      void d.dismiss();
+    });
+    try {
+      const query = new URLSearchParams({
+        rainRate: 'abc',
+        carSpeed: '0x10',
+        glass: '<script>window.__injected = 1</script>',
+        debugView: '<img src=x id=injected onerror="window.__injected = 2">',
+        brightness: '99',
+        mist: 'maybe',
+        bg: '<b id=injectedBg>clip</b>',
+      });
+      await garbage.goto(`${site.base}index.html?${query}`, { waitUntil: 'domcontentloaded' });
+      await framesAbove(garbage, 0);
+      const state = await garbage.evaluate(() => ({ params: window.windshield.params, settings: { ...window.windshield.settings } }));
+      expect([state.params.rainRate, state.params.carSpeed, state.params.advancingAngle, state.params.recedingAngle]).toEqual([8, 60, 115, 95]);
+      expect(state.settings).toEqual({ refractionContrast: 1.25, brightness: 1.3, mist: true, specular: true, debugView: 'none' });
+      for (const key of ['rainRate', 'carSpeed', 'glass', 'debugView', 'brightness', 'mist']) {
+        expect(warnings.some((w) => w.includes(key)), key).toBe(true);
+      }
+      // the toasts say it as text
+      await expect.poll(() => garbage.locator('.toast').count()).toBeGreaterThan(0);
+      expect(await garbage.locator('#injected, #injectedBg, .toast script, .toast img').count()).toBe(0);
+      expect(await garbage.evaluate(() => (window as unknown as { __injected?: number }).__injected)).toBeUndefined();
+      expect(dialogs).toBe(0);
+      // the address that is not a video falls back to the road; the loop draws on without errors
+      await expect.poll(() => garbage.evaluate(() => window.windshield.player.backgroundSource?.fellBack), { timeout: 30_000 }).toBe(true);
+      const frames = await garbage.evaluate(() => window.windshield.stats().frames);
+      await framesAbove(garbage, frames + 2);
+      expect(pageErrors.filter((e) => !/404|Failed to load resource/.test(e))).toEqual([]);
+    } finally {
+      await garbage.close();
+    }
+  });
+
+  it('the panel answers text typed into a number field with a message, keeping the value', async () => {
+    const { page, errors } = await openPage(site, 'index.html');
+    try {
+      await framesAbove(page, 0);
+      const field = page.getByRole('textbox', { name: 'rain rate (mm/h)', exact: true });
+      await field.fill('heavy');
+      await field.press('Enter');
+      expect(await page.evaluate(() => window.windshield.params.rainRate)).toBe(8);
+      await expect.poll(() => field.inputValue()).toBe('8');
+      await expect.poll(() => page.locator('.toast').allTextContents()).toEqual(
+        expect.arrayContaining([expect.stringMatching(/rain rate \(mm\/h\): "heavy" is not a number; keeping 8/)]),
+      );
+      // beyond the slider (0–150) but within the simulation's range (0–500): taken as typed
+      await field.fill('320');
+      await field.press('Enter');
+      expect(await page.evaluate(() => window.windshield.params.rainRate)).toBe(320);
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
   it('sheds more drops on the coated half of the split view at 110 km/h', async () => {
     const { page, errors } = await openPage(site, 'index.html?split=1&carSpeed=110&rainRate=12');
     try {
