@@ -14,11 +14,13 @@ import {
   HemisphereLight,
   InstancedMesh,
   LinearFilter,
+  LinearSRGBColorSpace,
   LinearMipmapLinearFilter,
   Matrix4,
   Mesh,
   MeshBasicMaterial,
   MeshLambertMaterial,
+  OrthographicCamera,
   PerspectiveCamera,
   PlaneGeometry,
   Quaternion,
@@ -88,6 +90,7 @@ const scratchQuaternion = new Quaternion();
 const scratchClearColor = new Color();
 const scratchTint = new Color();
 const yAxis = new Vector3(0, 1, 0);
+const readbackCamera = new OrthographicCamera(-1, 1, 1, -1, -1, 1);
 
 /** A row of identical objects repeating every `period` m, scrolled by moving the whole mesh. */
 interface RepeatingRow {
@@ -311,6 +314,12 @@ export class RoadSceneSource implements BackgroundSource {
   travel = 0;
 
   private readonly target: WebGLRenderTarget;
+  /** sRGB copy of the picture for reading back (see renderTarget), made on demand. */
+  private readback: WebGLRenderTarget | null = null;
+  private readbackQuad: Mesh | null = null;
+  private readbackFrame = -1;
+  private frame = 0;
+  private lastRenderer: WebGLRenderer | null = null;
   private readonly scene = new Scene();
   private readonly camera: PerspectiveCamera;
   private readonly geometries: BufferGeometry[] = [];
@@ -334,13 +343,20 @@ export class RoadSceneSource implements BackgroundSource {
     const mipmaps = options.mipmaps ?? true;
     const random = createRandom(options.seed ?? 1);
 
+    // Linear RGBA8, not sRGB: SwiftShader (software WebGL) encodes every sample written to an
+    // SRGB8_ALPHA8 target and resolves multisampled sRGB slowly (~100 ms per frame at 1024×512,
+    // MSAA 4), and generates its mipmaps at ~6× the cost of RGBA8's; a linear target needs none of
+    // that, and its readers (the windshield's drops, its 8-bit linear dry-glass copy) sample linear
+    // colour either way. Only the darkest tones are coarser (the dry-glass copy already is).
     this.target = new WebGLRenderTarget(width, height, {
       samples: options.samples ?? 4,
       depthBuffer: true,
+      resolveDepthBuffer: false,
+      storeMultisampledDepthBuffer: false,
       generateMipmaps: mipmaps,
       minFilter: mipmaps ? LinearMipmapLinearFilter : LinearFilter,
       magFilter: LinearFilter,
-      colorSpace: SRGBColorSpace,
+      colorSpace: LinearSRGBColorSpace,
     });
 
     this.camera = new PerspectiveCamera(options.fov ?? 40, width / height, 0.1, SKY_RADIUS * 1.2);
@@ -481,7 +497,7 @@ export class RoadSceneSource implements BackgroundSource {
     }
   }
 
-  /** The render target's colour texture (sRGB). */
+  /** The render target's colour texture (linear RGB, 8 bits; mipmapped unless `mipmaps: false`). */
   get texture(): Texture {
     return this.target.texture;
   }
@@ -494,9 +510,37 @@ export class RoadSceneSource implements BackgroundSource {
     return this.rendered;
   }
 
-  /** The render target the scene is drawn into (read its pixels in tests). */
+  /**
+   * The last picture as an sRGB RGBA8 render target, to read its pixels back (tests): the scene is
+   * drawn into a linear target (`texture`); this copy is encoded from it, with the renderer of the
+   * last update(), when first asked for after each redraw. Empty before the first update().
+   */
   get renderTarget(): WebGLRenderTarget {
-    return this.target;
+    const { width, height } = this.target;
+    if (this.disposed) return this.readback ?? this.target;
+    if (this.readback === null) {
+      this.readback = new WebGLRenderTarget(width, height, { depthBuffer: false, colorSpace: SRGBColorSpace });
+      this.readbackQuad = new Mesh(this.own(new PlaneGeometry(2, 2)), this.own(new MeshBasicMaterial({ map: this.target.texture, depthTest: false, depthWrite: false, toneMapped: false })));
+      this.readbackQuad.frustumCulled = false;
+    }
+    if (this.readback.width !== width || this.readback.height !== height) {
+      this.readback.setSize(width, height);
+      this.readbackFrame = -1;
+    }
+    const renderer = this.lastRenderer;
+    if (renderer !== null && !this.disposed && this.readbackFrame !== this.frame) {
+      const previousTarget = renderer.getRenderTarget();
+      const previousFace = renderer.getActiveCubeFace();
+      const previousMipmap = renderer.getActiveMipmapLevel();
+      const previousXr = renderer.xr.enabled;
+      renderer.xr.enabled = false;
+      renderer.setRenderTarget(this.readback);
+      renderer.render(this.readbackQuad!, readbackCamera);
+      renderer.setRenderTarget(previousTarget, previousFace, previousMipmap);
+      renderer.xr.enabled = previousXr;
+      this.readbackFrame = this.frame;
+    }
+    return this.readback;
   }
 
   /** Resizes the render target (and the camera aspect). */
@@ -531,6 +575,9 @@ export class RoadSceneSource implements BackgroundSource {
     if (this.disposed) return;
     this.disposed = true;
     this.target.dispose();
+    this.readback?.dispose();
+    this.readback = null;
+    this.lastRenderer = null;
     for (const geometry of this.geometries) geometry.dispose();
     for (const material of this.materials) material.dispose();
     for (const texture of this.textures) texture.dispose();
@@ -650,6 +697,8 @@ export class RoadSceneSource implements BackgroundSource {
     renderer.setRenderTarget(this.target);
     renderer.render(this.scene, this.camera);
     this.rendered = true;
+    this.frame++;
+    this.lastRenderer = renderer;
 
     renderer.setRenderTarget(previousTarget, previousFace, previousMipmap);
     renderer.setClearColor(scratchClearColor.setRGB(previousClearR, previousClearG, previousClearB), previousAlpha);

@@ -1,0 +1,115 @@
+// Wet road, shoulders and grass, shaded procedurally. Lane paint is box-filtered with fwidth so it
+// does not shimmer in the distance; reflections are a Fresnel-weighted sky plus tail-light streaks.
+#include <common>
+#include <fog_pars_fragment>
+
+// uNoise channels (tileable, 256²): r = fine grain, g = large blotches, b = medium mottling.
+// Tiles: r 4 m, g 8 m across × 24 m along, b 6 m (uTravel wraps at a multiple of 24 and 18).
+uniform sampler2D uNoise;
+// Distance travelled along the road, m, wrapped to a multiple of every pattern period.
+uniform float uTravel;
+uniform vec3 uSkyZenith;
+uniform vec3 uSkyHorizon;
+uniform vec3 uAmbient;
+uniform vec3 uLightPositions[LIGHT_COUNT];
+uniform vec3 uLightColor;
+
+varying vec3 vWorld;
+
+// Lateral layout, m (x grows to the right; the car drives towards −z).
+const float LANE_LINE_HALF = 0.075;
+const float LEFT_EDGE_LINE = -3.6;
+const float RIGHT_EDGE_LINE = 3.6;
+const float ASPHALT_LEFT = -4.7;
+const float ASPHALT_RIGHT = 6.1;
+const float VERGE_WIDTH = 0.9;
+// Dashed lane divider: DASH m of paint every DASH_PERIOD m.
+const float DASH = 6.0;
+const float DASH_PERIOD = 18.0;
+
+// Box-filtered pulse |x| < h, for a filter width w.
+float pulse(float x, float h, float w) {
+  return (clamp(x + 0.5 * w, -h, h) - clamp(x - 0.5 * w, -h, h)) / w;
+}
+
+// Integral of the dash pattern (1 on [0, DASH) of each period) from 0 to t.
+float dashIntegral(float t) {
+  return floor(t / DASH_PERIOD) * DASH + clamp(mod(t, DASH_PERIOD), 0.0, DASH);
+}
+
+float dashes(float s, float w) {
+  return (dashIntegral(s + 0.5 * w) - dashIntegral(s - 0.5 * w)) / w;
+}
+
+vec3 skyAt(float elevation) {
+  return mix(uSkyHorizon, uSkyZenith, smoothstep(0.0, 0.7, elevation));
+}
+
+void main() {
+  float x = vWorld.x;
+  // along-road coordinate fixed to the asphalt: a mark at s stays put on the road as we drive
+  float s = uTravel - vWorld.z;
+  vec2 fw = max(fwidth(vec2(x, s)), vec2(1e-4));
+
+  float grain = texture2D(uNoise, vec2(x, s) * 0.25).r;
+  float blotch = texture2D(uNoise, vec2(x / 8.0, s / 24.0)).g;
+  float mottle = texture2D(uNoise, vec2(x * 0.9, s) / 6.0).b;
+
+  // --- surfaces -------------------------------------------------------------------------------
+  float asphaltMask = step(ASPHALT_LEFT, x) * step(x, ASPHALT_RIGHT);
+  float vergeMask = (1.0 - asphaltMask) *
+    max(step(ASPHALT_LEFT - VERGE_WIDTH, x) * step(x, ASPHALT_LEFT),
+        step(ASPHALT_RIGHT, x) * step(x, ASPHALT_RIGHT + VERGE_WIDTH));
+
+  vec3 asphalt = vec3(0.055, 0.056, 0.058) * (0.75 + 0.5 * grain) * (0.8 + 0.35 * mottle);
+  // patched / worn areas a little lighter
+  asphalt *= mix(1.0, 1.25, smoothstep(0.62, 0.7, blotch));
+  vec3 gravel = vec3(0.09, 0.085, 0.075) * (0.6 + 0.8 * grain);
+  vec3 grass = mix(vec3(0.028, 0.045, 0.02), vec3(0.06, 0.055, 0.03), mottle) * (0.7 + 0.6 * grain);
+  vec3 albedo = mix(mix(grass, gravel, vergeMask), asphalt, asphaltMask);
+
+  // --- paint: solid edge lines, dashed divider --------------------------------------------------
+  float paint = pulse(x - LEFT_EDGE_LINE, LANE_LINE_HALF, fw.x) +
+                pulse(x - RIGHT_EDGE_LINE, LANE_LINE_HALF, fw.x) +
+                pulse(x, LANE_LINE_HALF, fw.x) * dashes(s, fw.y);
+  paint *= 0.75 + 0.25 * grain; // worn
+  albedo = mix(albedo, vec3(0.7, 0.7, 0.66), clamp(paint, 0.0, 1.0));
+
+  // --- water ----------------------------------------------------------------------------------
+  // wheel ruts hold a film of water; puddles where the blotch noise is high
+  float ruts = 0.0;
+  for (int lane = 0; lane < 2; lane++) {
+    float centre = lane == 0 ? -1.8 : 1.8;
+    ruts += pulse(abs(x - centre) - 0.85, 0.25, max(fw.x, 0.3));
+  }
+  float puddles = smoothstep(0.58, 0.85, blotch);
+  float wet = asphaltMask * (0.28 + 0.1 * ruts + 0.45 * puddles) * (0.85 + 0.3 * grain);
+  wet = max(wet, 0.1);
+
+  vec3 toEye = cameraPosition - vWorld;
+  float eyeDistance = length(toEye);
+  vec3 view = toEye / eyeDistance;
+  float cosTheta = clamp(view.y, 0.0, 1.0);
+  float fresnel = 0.02 + 0.98 * pow(1.0 - cosTheta, 5.0);
+  float reflectance = clamp(fresnel * wet, 0.0, 0.7) * (1.0 - 0.7 * clamp(paint, 0.0, 1.0));
+
+  vec3 colour = albedo * uAmbient * (1.0 - reflectance) + skyAt(cosTheta) * reflectance;
+
+  // tail lights mirrored in the wet asphalt: a streak from below each lamp towards the viewer
+  vec3 streaks = vec3(0.0);
+  for (int i = 0; i < LIGHT_COUNT; i++) {
+    vec3 lamp = uLightPositions[i];
+    float dz = vWorld.z - lamp.z;                 // > 0 between the lamp and the viewer
+    float lampDistance = max(cameraPosition.z - lamp.z, 1.0);
+    float along = dz > 0.0 ? exp(-dz / (0.22 * lampDistance)) : exp(-dz * dz * 8.0);
+    float width = 0.09 + 0.006 * max(dz, 0.0);
+    float dx = vWorld.x - lamp.x;
+    streaks += along * exp(-dx * dx / (width * width));
+  }
+  colour += uLightColor * streaks * (0.25 + wet) * 0.6 * asphaltMask;
+
+  gl_FragColor = vec4(colour, 1.0);
+  #include <tonemapping_fragment>
+  #include <colorspace_fragment>
+  #include <fog_fragment>
+}

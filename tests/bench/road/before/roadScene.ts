@@ -1,0 +1,663 @@
+// The road scene as it was before the SwiftShader work (commit a4eb62f395c3b9b8af779fe65ff5772d4def99b6), for A/B timings in road.ts.
+import {
+  AdditiveBlending,
+  BackSide,
+  BoxGeometry,
+  BufferGeometry,
+  Color,
+  ConeGeometry,
+  CylinderGeometry,
+  DataTexture,
+  DirectionalLight,
+  DodecahedronGeometry,
+  FogExp2,
+  Float32BufferAttribute,
+  HemisphereLight,
+  InstancedMesh,
+  LinearFilter,
+  LinearMipmapLinearFilter,
+  Matrix4,
+  Mesh,
+  MeshBasicMaterial,
+  MeshLambertMaterial,
+  PerspectiveCamera,
+  PlaneGeometry,
+  Quaternion,
+  RepeatWrapping,
+  RGBAFormat,
+  Scene,
+  ShaderMaterial,
+  SphereGeometry,
+  SRGBColorSpace,
+  UniformsLib,
+  UniformsUtils,
+  Vector3,
+  WebGLRenderTarget,
+  type Material,
+  type Texture,
+  type WebGLRenderer,
+} from 'three';
+import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
+import type { BackgroundSource } from '../../../../src/background/types';
+import groundVertex from './ground.vert?raw';
+import groundFragment from './ground.frag?raw';
+import skyVertex from './sky.vert?raw';
+import skyFragment from './sky.frag?raw';
+
+/** Options of {@link RoadSceneSource}. */
+export interface RoadSceneOptions {
+  /** Render target width, px. Default 1024. */
+  width?: number;
+  /** Render target height, px. Default 512. */
+  height?: number;
+  /** MSAA samples of the render target (0 = none). Default 4. */
+  samples?: number;
+  /** Mipmapped target, so drops that minify the scene do not alias. Default true. */
+  mipmaps?: boolean;
+  /** Seed of the roadside layout. Default 1. */
+  seed?: number;
+  /** Exponential-squared fog density, 1/m (rain haze). Default 0.0075. */
+  fogDensity?: number;
+  /** Vertical field of view, degrees. Default 40. */
+  fov?: number;
+  /** Cars ahead with their tail lights on. Default true. */
+  traffic?: boolean;
+}
+
+// Scene layout, m. x grows to the right, the car drives towards −z, y is up; the road surface is
+// y = 0. A divided two-lane carriageway: guard rail and lamp posts on the median (left), a wide
+// shoulder, delineator posts, utility poles and woods on the right.
+const EYE_HEIGHT = 1.2;
+const EYE_X = 1.4; // driver sits left of the right lane's centre (1.8)
+const PITCH_DEGREES = -2.5;
+const VISIBLE_DISTANCE = 280; // beyond this the fog has swallowed everything
+const SKY_RADIUS = 500;
+// uTravel is wrapped to this, a multiple of every pattern period in ground.frag (18, 4, 24, 6 m)
+const TRAVEL_WRAP = 3600;
+const LIGHT_COUNT = 6;
+
+// Palette (sRGB hex, converted to linear by Color).
+const SKY_ZENITH = '#6f767f';
+const SKY_HORIZON = '#a9aeb3';
+const AMBIENT = '#8e959c';
+
+// Per-frame scratch (no allocation in update()).
+const scratchMatrix = new Matrix4();
+const scratchPosition = new Vector3();
+const scratchScale = new Vector3();
+const scratchQuaternion = new Quaternion();
+const scratchClearColor = new Color();
+const scratchTint = new Color();
+const yAxis = new Vector3(0, 1, 0);
+
+/** A row of identical objects repeating every `period` m, scrolled by moving the whole mesh. */
+interface RepeatingRow {
+  mesh: InstancedMesh;
+  period: number;
+}
+
+/** A car ahead, driving at our speed; it drifts a little in its lane as a function of distance. */
+interface Car {
+  x: number;
+  z: number;
+  phase: number;
+  scaleY: number;
+}
+
+const CARS: readonly Car[] = [
+  { x: 1.8, z: -24, phase: 0, scaleY: 1 },
+  { x: -1.7, z: -52, phase: 2.1, scaleY: 1.25 },
+  { x: -1.9, z: -118, phase: 4.3, scaleY: 1 },
+];
+const CAR_COLOURS = ['#5a5f66', '#2b3038', '#7a2a26'];
+
+/** Deterministic 32-bit PRNG (mulberry32), uniform in [0, 1). */
+function createRandom(seed: number): () => number {
+  let state = seed >>> 0;
+  return () => {
+    state = (state + 0x6d2b79f5) >>> 0;
+    let t = state;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+/**
+ * Tileable value noise, 256² RGBA8: r = fine grain (32 cells), g = large blotches (4 cells),
+ * b = medium mottling (12 cells). Each channel sums two octaves.
+ */
+function createNoiseTexture(random: () => number): DataTexture {
+  const size = 256;
+  const data = new Uint8Array(size * size * 4);
+  const lattice = new Float32Array(64 * 64);
+  const octave = (cells: number, channel: number, weight: number): void => {
+    for (let i = 0; i < cells * cells; i++) lattice[i] = random();
+    const cellSize = size / cells;
+    for (let y = 0; y < size; y++) {
+      const gy = y / cellSize;
+      const y0 = Math.floor(gy);
+      const fy = gy - y0;
+      const sy = fy * fy * (3 - 2 * fy);
+      const row0 = (y0 % cells) * cells;
+      const row1 = ((y0 + 1) % cells) * cells;
+      for (let x = 0; x < size; x++) {
+        const gx = x / cellSize;
+        const x0 = Math.floor(gx);
+        const fx = gx - x0;
+        const sx = fx * fx * (3 - 2 * fx);
+        const c0 = x0 % cells;
+        const c1 = (x0 + 1) % cells;
+        const top = lattice[row0 + c0] + (lattice[row0 + c1] - lattice[row0 + c0]) * sx;
+        const bottom = lattice[row1 + c0] + (lattice[row1 + c1] - lattice[row1 + c0]) * sx;
+        const index = (y * size + x) * 4 + channel;
+        data[index] = Math.min(255, data[index] + (top + (bottom - top) * sy) * 255 * weight);
+      }
+    }
+  };
+  octave(32, 0, 0.6);
+  octave(64, 0, 0.4);
+  octave(4, 1, 0.7);
+  octave(8, 1, 0.3);
+  octave(12, 2, 0.65);
+  octave(24, 2, 0.35);
+  for (let i = 3; i < data.length; i += 4) data[i] = 255;
+  const texture = new DataTexture(data, size, size, RGBAFormat);
+  texture.wrapS = RepeatWrapping;
+  texture.wrapT = RepeatWrapping;
+  texture.magFilter = LinearFilter;
+  texture.minFilter = LinearMipmapLinearFilter;
+  texture.generateMipmaps = true;
+  texture.anisotropy = 8;
+  texture.needsUpdate = true;
+  return texture;
+}
+
+/** Radial falloff for light halos and spray, 64² RGBA8 (white, alpha = intensity). */
+function createGlowTexture(): DataTexture {
+  const size = 64;
+  const data = new Uint8Array(size * size * 4);
+  for (let y = 0; y < size; y++) {
+    for (let x = 0; x < size; x++) {
+      const dx = (x + 0.5) / size * 2 - 1;
+      const dy = (y + 0.5) / size * 2 - 1;
+      const r2 = dx * dx + dy * dy;
+      const intensity = Math.max(0, Math.exp(-r2 * 4.5) - Math.exp(-4.5)) / (1 - Math.exp(-4.5));
+      const index = (y * size + x) * 4;
+      data[index] = data[index + 1] = data[index + 2] = 255;
+      data[index + 3] = Math.round(intensity * 255);
+    }
+  }
+  const texture = new DataTexture(data, size, size, RGBAFormat);
+  texture.magFilter = LinearFilter;
+  texture.minFilter = LinearMipmapLinearFilter;
+  texture.generateMipmaps = true;
+  texture.needsUpdate = true;
+  return texture;
+}
+
+/** Gives every vertex of `geometry` one colour (for merged, vertex-coloured low-poly models). */
+function paint(geometry: BufferGeometry, hex: string): BufferGeometry {
+  const colour = new Color(hex);
+  const count = geometry.getAttribute('position').count;
+  const colours = new Float32Array(count * 3);
+  for (let i = 0; i < count; i++) colour.toArray(colours, i * 3);
+  geometry.setAttribute('color', new Float32BufferAttribute(colours, 3));
+  return geometry;
+}
+
+/** Merges parts (each disposed) into one non-indexed geometry. */
+function merge(parts: BufferGeometry[]): BufferGeometry {
+  // polyhedra are non-indexed, boxes and cones indexed: merge them all as triangle soup
+  const soups = parts.map((part) => (part.index === null ? part : part.toNonIndexed()));
+  const merged = mergeGeometries(soups, false);
+  for (const part of new Set([...parts, ...soups])) part.dispose();
+  if (merged === null) throw new Error('roadScene: could not merge geometries');
+  return merged;
+}
+
+function box(w: number, h: number, d: number, x: number, y: number, z: number, hex: string) {
+  return paint(new BoxGeometry(w, h, d).translate(x, y, z), hex);
+}
+
+function conifer(): BufferGeometry {
+  return merge([
+    paint(new CylinderGeometry(0.12, 0.16, 1.6, 5).translate(0, 0.8, 0), '#3b3128'),
+    paint(new ConeGeometry(1.5, 3.6, 7).translate(0, 3.0, 0), '#27402c'),
+    paint(new ConeGeometry(1.1, 3.0, 7).translate(0, 4.8, 0), '#2c4630'),
+    paint(new ConeGeometry(0.7, 2.2, 7).translate(0, 6.4, 0), '#31503a'),
+  ]);
+}
+
+function broadleaf(): BufferGeometry {
+  return merge([
+    paint(new CylinderGeometry(0.14, 0.2, 2.4, 5).translate(0, 1.2, 0), '#3d342b'),
+    paint(new DodecahedronGeometry(2.0, 0).scale(1, 1.15, 1).translate(0, 3.9, 0), '#3b4f2e'),
+    paint(new DodecahedronGeometry(1.3, 0).translate(0.9, 4.9, 0.4), '#44583a'),
+  ]);
+}
+
+function lampPost(): BufferGeometry {
+  return merge([
+    paint(new CylinderGeometry(0.07, 0.11, 10, 6).translate(0, 5, 0), '#8b9096'),
+    box(3.4, 0.1, 0.1, 1.7, 9.8, 0, '#8b9096'),
+    box(0.7, 0.16, 0.3, 3.4, 9.72, 0, '#5d6268'),
+  ]);
+}
+
+function utilityPole(): BufferGeometry {
+  return merge([
+    paint(new CylinderGeometry(0.11, 0.14, 9, 6).translate(0, 4.5, 0), '#4a3d30'),
+    box(1.8, 0.1, 0.1, 0, 8.3, 0, '#4a3d30'),
+    box(0.08, 0.16, 0.08, -0.75, 8.43, 0, '#c8cbc6'),
+    box(0.08, 0.16, 0.08, 0.75, 8.43, 0, '#c8cbc6'),
+  ]);
+}
+
+function delineator(): BufferGeometry {
+  return merge([
+    box(0.12, 1.0, 0.1, 0, 0.5, 0, '#d9dbd8'),
+    box(0.125, 0.22, 0.105, 0, 0.78, 0, '#1b1b1b'),
+    box(0.06, 0.1, 0.11, 0, 0.78, 0, '#e39a2a'),
+  ]);
+}
+
+/** A generic hatchback seen from behind; the rear is at z = +2.2. */
+function carBody(): BufferGeometry {
+  return merge([
+    box(1.8, 0.75, 4.4, 0, 0.62, 0, '#ffffff'),
+    box(1.55, 0.55, 2.3, 0, 1.27, 0.35, '#ffffff'),
+    box(1.3, 0.42, 0.04, 0, 1.29, 1.51, '#101418'), // rear window
+    box(1.82, 0.18, 0.1, 0, 0.32, 2.2, '#222222'), // bumper
+    box(0.3, 0.62, 0.7, -0.78, 0.31, 1.35, '#111111'), // wheels
+    box(0.3, 0.62, 0.7, 0.78, 0.31, 1.35, '#111111'),
+    box(0.3, 0.62, 0.7, -0.78, 0.31, -1.35, '#111111'),
+    box(0.3, 0.62, 0.7, 0.78, 0.31, -1.35, '#111111'),
+  ]);
+}
+
+/** A misty hill range on the horizon: a strip between y = −2 and a noisy ridge, ±70° wide. */
+function hills(random: () => number): BufferGeometry {
+  const segments = 90;
+  const positions = new Float32Array((segments + 1) * 2 * 3);
+  const phases = [random() * 6.28, random() * 6.28, random() * 6.28];
+  const indices: number[] = [];
+  for (let i = 0; i <= segments; i++) {
+    const angle = (i / segments - 0.5) * (140 * Math.PI) / 180;
+    const radius = 190 + 25 * Math.sin(angle * 5 + phases[0]);
+    const ridge = 12 + 7 * Math.sin(angle * 3 + phases[1]) + 4 * Math.sin(angle * 11 + phases[2]) +
+      2 * Math.sin(angle * 29);
+    const x = EYE_X + Math.sin(angle) * radius;
+    const z = -Math.cos(angle) * radius;
+    positions.set([x, -2, z, x, ridge, z], i * 6);
+    if (i < segments) {
+      const a = i * 2;
+      indices.push(a, a + 2, a + 1, a + 1, a + 2, a + 3);
+    }
+  }
+  const geometry = new BufferGeometry();
+  geometry.setAttribute('position', new Float32BufferAttribute(positions, 3));
+  geometry.setIndex(indices);
+  return geometry;
+}
+
+/**
+ * The default background: a procedural rainy road seen from the driver's seat, rendered with
+ * three.js into its own render target (whose texture is the background texture). The world
+ * scrolls at the car's speed: repeated roadside objects are instanced rows shifted by the travelled
+ * distance modulo their period, and the road surface is shaded in road coordinates.
+ */
+export class RoadSceneSource implements BackgroundSource {
+  /** Distance driven, m. */
+  travel = 0;
+
+  private readonly target: WebGLRenderTarget;
+  private readonly scene = new Scene();
+  private readonly camera: PerspectiveCamera;
+  private readonly geometries: BufferGeometry[] = [];
+  private readonly materials: Material[] = [];
+  private readonly textures: Texture[] = [];
+  private readonly rows: RepeatingRow[] = [];
+  private readonly groundMaterial: ShaderMaterial;
+  private readonly lightPositions: Vector3[] = [];
+  private readonly carBodies: InstancedMesh | null = null;
+  private readonly tailLamps: InstancedMesh | null = null;
+  private readonly halos: InstancedMesh | null = null;
+  private readonly spray: InstancedMesh | null = null;
+  private readonly fogColour = new Color(SKY_HORIZON);
+  private rendered = false;
+  private renderedTravel = Number.NaN;
+  private disposed = false;
+
+  constructor(options: RoadSceneOptions = {}) {
+    const width = options.width ?? 1024;
+    const height = options.height ?? 512;
+    const mipmaps = options.mipmaps ?? true;
+    const random = createRandom(options.seed ?? 1);
+
+    this.target = new WebGLRenderTarget(width, height, {
+      samples: options.samples ?? 4,
+      depthBuffer: true,
+      generateMipmaps: mipmaps,
+      minFilter: mipmaps ? LinearMipmapLinearFilter : LinearFilter,
+      magFilter: LinearFilter,
+      colorSpace: SRGBColorSpace,
+    });
+
+    this.camera = new PerspectiveCamera(options.fov ?? 40, width / height, 0.1, SKY_RADIUS * 1.2);
+    this.camera.position.set(EYE_X, EYE_HEIGHT, 0);
+    this.camera.rotation.set((PITCH_DEGREES * Math.PI) / 180, 0, 0);
+    this.camera.updateMatrixWorld();
+
+    this.scene.fog = new FogExp2(this.fogColour.getHex(), options.fogDensity ?? 0.0075);
+    this.scene.add(new HemisphereLight('#b7bec6', '#2e3129', 2.2));
+    const daylight = new DirectionalLight('#c9ced4', 0.7);
+    daylight.position.set(-30, 60, -40);
+    this.scene.add(daylight);
+
+    const skyZenith = new Color(SKY_ZENITH);
+    const skyHorizon = new Color(SKY_HORIZON);
+
+    // sky dome
+    const skyMaterial = this.own(
+      new ShaderMaterial({
+        uniforms: { uSkyZenith: { value: skyZenith }, uSkyHorizon: { value: skyHorizon } },
+        vertexShader: skyVertex,
+        fragmentShader: skyFragment,
+        side: BackSide,
+        depthWrite: false,
+        fog: false,
+      }),
+    );
+    const sky = new Mesh(this.own(new SphereGeometry(SKY_RADIUS, 24, 12)), skyMaterial);
+    sky.position.copy(this.camera.position);
+    sky.renderOrder = -1;
+    this.scene.add(sky);
+
+    // ground: road, shoulders and grass in one procedural plane
+    for (let i = 0; i < LIGHT_COUNT; i++) this.lightPositions.push(new Vector3(0, -100, 1000));
+    const noise = this.own(createNoiseTexture(random));
+    this.groundMaterial = this.own(
+      new ShaderMaterial({
+        uniforms: UniformsUtils.merge([
+          UniformsLib.fog,
+          {
+            uTravel: { value: 0 },
+            uSkyZenith: { value: skyZenith },
+            uSkyHorizon: { value: skyHorizon },
+            uAmbient: { value: new Color(AMBIENT) },
+            uLightColor: { value: new Color(1.0, 0.05, 0.02) },
+          },
+        ]),
+        defines: { LIGHT_COUNT },
+        vertexShader: groundVertex,
+        fragmentShader: groundFragment,
+        fog: true,
+      }),
+    );
+    // UniformsUtils.merge clones values; textures and the light array are shared on purpose
+    this.groundMaterial.uniforms.uNoise = { value: noise };
+    this.groundMaterial.uniforms.uLightPositions = { value: this.lightPositions };
+    const groundGeometry = this.own(new PlaneGeometry(800, VISIBLE_DISTANCE * 2 + 20));
+    groundGeometry.rotateX(-Math.PI / 2);
+    const ground = new Mesh(groundGeometry, this.groundMaterial);
+    ground.position.set(0, 0, -VISIBLE_DISTANCE + 10);
+    this.scene.add(ground);
+
+    // distant hills, fogged almost to the sky colour
+    const hillMaterial = this.own(new MeshLambertMaterial({ color: '#2f3a30' }));
+    this.scene.add(new Mesh(this.own(hills(random)), hillMaterial));
+
+    const lambert = this.own(new MeshLambertMaterial({ vertexColors: true, flatShading: true }));
+
+    // median guard rail: a continuous beam (uniform along z, so it needs no scrolling) on posts
+    const railMaterial = this.own(new MeshLambertMaterial({ color: '#9ea3a6' }));
+    const beam = new Mesh(
+      this.own(new BoxGeometry(0.06, 0.32, VISIBLE_DISTANCE + 20)),
+      railMaterial,
+    );
+    beam.position.set(-5.25, 0.72, -VISIBLE_DISTANCE / 2 + 5);
+    this.scene.add(beam);
+    this.addRow(box(0.1, 0.75, 0.14, 0, 0.375, 0, '#7f8487'), lambert, 4, (emit) => {
+      emit(-5.35, 0, 1, 0);
+    });
+
+    this.addRow(lampPost(), lambert, 60, (emit) => emit(-5.9, 0, 1, 0));
+    this.addRow(utilityPole(), lambert, 45, (emit) => emit(13, 20, 1, 0.05));
+    this.addRow(delineator(), lambert, 25, (emit) => emit(6.9, 0, 1, 0));
+
+    // woods: a few trees near the verge, dense tree lines further out, on both sides
+    const conifers: Array<[number, number, number, number]> = [];
+    const broadleaves: Array<[number, number, number, number]> = [];
+    const woodsPeriod = 60;
+    const plant = (x: number, z: number, scale: number): void => {
+      (random() < 0.65 ? conifers : broadleaves).push([x, z, scale, random() * Math.PI * 2]);
+    };
+    for (let i = 0; i < 40; i++) plant(17 + 35 * random() ** 1.5, random() * woodsPeriod, 0.9 + 0.7 * random());
+    for (let i = 0; i < 3; i++) plant(10 + 4 * random(), random() * woodsPeriod, 0.6 + 0.3 * random());
+    for (let i = 0; i < 30; i++) plant(-18 - 35 * random() ** 1.5, random() * woodsPeriod, 0.9 + 0.7 * random());
+    for (let i = 0; i < 2; i++) plant(-12 - 3 * random(), random() * woodsPeriod, 0.6 + 0.3 * random());
+    const tint = (emit: Emit, trees: Array<[number, number, number, number]>) => {
+      for (const [x, z, scale, yaw] of trees) emit(x, z, scale, yaw, 0.75 + 0.4 * random());
+    };
+    this.addRow(conifer(), lambert, woodsPeriod, (emit) => tint(emit, conifers));
+    this.addRow(broadleaf(), lambert, woodsPeriod, (emit) => tint(emit, broadleaves));
+
+    // traffic ahead, tail lights on
+    if (options.traffic ?? true) {
+      this.carBodies = new InstancedMesh(this.own(carBody()), lambert, CARS.length);
+      CARS.forEach((_, i) => this.carBodies!.setColorAt(i, new Color(CAR_COLOURS[i % 3])));
+      const lampMaterial = this.own(new MeshBasicMaterial({ color: new Color(1, 0.04, 0.02) }));
+      this.tailLamps = new InstancedMesh(this.own(new BoxGeometry(0.34, 0.13, 0.05)), lampMaterial, LIGHT_COUNT);
+      const glow = this.own(createGlowTexture());
+      const haloMaterial = this.own(
+        new MeshBasicMaterial({
+          map: glow,
+          color: new Color(1, 0.07, 0.03),
+          transparent: true,
+          blending: AdditiveBlending,
+          depthWrite: false,
+          fog: false,
+        }),
+      );
+      this.halos = new InstancedMesh(this.own(new PlaneGeometry(1.7, 1.3)), haloMaterial, LIGHT_COUNT);
+      // road spray thrown up behind each car, lit grey by the overcast sky
+      const sprayMaterial = this.own(
+        new MeshBasicMaterial({
+          map: glow,
+          color: new Color('#9aa0a6'),
+          transparent: true,
+          opacity: 0.55,
+          depthWrite: false,
+        }),
+      );
+      this.spray = new InstancedMesh(this.own(new PlaneGeometry(3.4, 1.4)), sprayMaterial, CARS.length);
+      for (const mesh of [this.carBodies, this.tailLamps, this.halos, this.spray]) {
+        mesh.frustumCulled = false;
+        this.scene.add(mesh);
+      }
+      this.halos.renderOrder = 2;
+      this.spray.renderOrder = 1;
+      this.placeTraffic();
+    }
+  }
+
+  /** The render target's colour texture (sRGB). */
+  get texture(): Texture {
+    return this.target.texture;
+  }
+
+  get aspect(): number {
+    return this.target.width / this.target.height;
+  }
+
+  get ready(): boolean {
+    return this.rendered;
+  }
+
+  /** The render target the scene is drawn into (read its pixels in tests). */
+  get renderTarget(): WebGLRenderTarget {
+    return this.target;
+  }
+
+  /** Resizes the render target (and the camera aspect). */
+  setSize(width: number, height: number): void {
+    if (width === this.target.width && height === this.target.height) return;
+    this.target.setSize(width, height);
+    this.camera.aspect = width / height;
+    this.camera.updateProjectionMatrix();
+    this.rendered = false;
+  }
+
+  /**
+   * Drives `speed` m/s for `dt` s and renders the scene into the target. A car standing still
+   * costs nothing: the picture is only redrawn when the travelled distance changed.
+   */
+  update(renderer: WebGLRenderer, dt: number, speed: number): void {
+    if (this.disposed) return;
+    if (dt > 0 && Number.isFinite(dt) && Number.isFinite(speed)) this.travel += speed * dt;
+    if (this.rendered && this.travel === this.renderedTravel) return;
+    this.scroll();
+    this.render(renderer);
+    this.renderedTravel = this.travel;
+  }
+
+  /** Forces a redraw on the next update() (e.g. after the WebGL context was restored). */
+  invalidate(): void {
+    this.rendered = false;
+  }
+
+  /** Frees the render target and every geometry, material and texture the scene created. */
+  dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    this.target.dispose();
+    for (const geometry of this.geometries) geometry.dispose();
+    for (const material of this.materials) material.dispose();
+    for (const texture of this.textures) texture.dispose();
+    for (const row of this.rows) row.mesh.dispose();
+    this.carBodies?.dispose();
+    this.tailLamps?.dispose();
+    this.halos?.dispose();
+    this.spray?.dispose();
+    this.scene.clear();
+  }
+
+  // --- internals ----------------------------------------------------------------------------
+
+  private own<T extends BufferGeometry | Material | Texture>(resource: T): T {
+    if (resource instanceof BufferGeometry) this.geometries.push(resource);
+    else if ((resource as Material).isMaterial) this.materials.push(resource as Material);
+    else this.textures.push(resource as Texture);
+    return resource;
+  }
+
+  /**
+   * Builds an instanced row. `layout` emits one period's objects (x, z in [0, period), uniform
+   * scale, yaw, optional brightness tint); the pattern is repeated enough times that, shifted by any
+   * offset in [0, period), it covers the road from behind the camera to the fog.
+   */
+  private addRow(
+    geometry: BufferGeometry,
+    material: Material,
+    period: number,
+    layout: (emit: Emit) => void,
+  ): void {
+    this.own(geometry);
+    const pattern: Array<[number, number, number, number, number]> = [];
+    layout((x, z, scale, yaw, tintValue = 1) => pattern.push([x, z % period, scale, yaw, tintValue]));
+    const copies = Math.ceil(VISIBLE_DISTANCE / period) + 2;
+    const mesh = new InstancedMesh(geometry, material, pattern.length * copies);
+    const tinted = pattern.some((entry) => entry[4] !== 1);
+    const tintColour = new Color();
+    let index = 0;
+    for (let copy = 0; copy < copies; copy++) {
+      for (const [x, z, scale, yaw, tintValue] of pattern) {
+        // copy 0 starts one period behind the camera; z in the pattern counts away from it
+        scratchPosition.set(x, 0, period - z - copy * period);
+        scratchQuaternion.setFromAxisAngle(yAxis, yaw);
+        scratchScale.setScalar(scale);
+        mesh.setMatrixAt(index, scratchMatrix.compose(scratchPosition, scratchQuaternion, scratchScale));
+        if (tinted) mesh.setColorAt(index, tintColour.setScalar(tintValue));
+        index++;
+      }
+    }
+    mesh.frustumCulled = false;
+    this.rows.push({ mesh, period });
+    this.scene.add(mesh);
+  }
+
+  /** Moves every row and the road texture to the current travelled distance. */
+  private scroll(): void {
+    for (const row of this.rows) {
+      row.mesh.position.z = this.travel % row.period;
+    }
+    this.groundMaterial.uniforms.uTravel.value = this.travel % TRAVEL_WRAP;
+    this.placeTraffic();
+  }
+
+  /** Cars ahead keep our speed but drift slowly in their lanes (a function of distance only). */
+  private placeTraffic(): void {
+    const bodies = this.carBodies;
+    if (bodies === null || this.tailLamps === null || this.halos === null || this.spray === null) return;
+    scratchQuaternion.identity();
+    for (let i = 0; i < CARS.length; i++) {
+      const car = CARS[i];
+      const x = car.x + 0.15 * Math.sin(this.travel / 41 + car.phase);
+      const z = car.z + 2.5 * Math.sin(this.travel / 97 + car.phase * 1.7);
+      scratchScale.set(1, car.scaleY, 1);
+      bodies.setMatrixAt(i, scratchMatrix.compose(scratchPosition.set(x, 0, z), scratchQuaternion, scratchScale));
+      // spray: low and wide behind the rear wheels, thinning with distance
+      scratchScale.set(1, 1, 1);
+      this.spray.setMatrixAt(i, scratchMatrix.compose(scratchPosition.set(x, 0.55, z + 2.9), scratchQuaternion, scratchScale));
+      const haze = Math.exp(-((0.0075 * (-z)) ** 2));
+      for (let side = 0; side < 2; side++) {
+        const lamp = i * 2 + side;
+        const lampX = x + (side === 0 ? -0.66 : 0.66);
+        const lampY = 0.88 * car.scaleY;
+        const lampZ = z + 2.22;
+        this.lightPositions[lamp].set(lampX, lampY, lampZ);
+        this.tailLamps.setMatrixAt(lamp, scratchMatrix.compose(scratchPosition.set(lampX, lampY, lampZ), scratchQuaternion, scratchScale));
+        // halos face the camera (it never turns) and fade with the fog
+        scratchScale.setScalar(0.6 + 0.4 * haze);
+        this.halos.setMatrixAt(lamp, scratchMatrix.compose(scratchPosition.set(lampX, lampY, lampZ + 0.1), scratchQuaternion, scratchScale));
+        this.halos.setColorAt(lamp, scratchTint.setScalar(haze));
+        scratchScale.set(1, 1, 1);
+      }
+    }
+    bodies.instanceMatrix.needsUpdate = true;
+    this.tailLamps.instanceMatrix.needsUpdate = true;
+    this.halos.instanceMatrix.needsUpdate = true;
+    if (this.halos.instanceColor !== null) this.halos.instanceColor.needsUpdate = true;
+    this.spray.instanceMatrix.needsUpdate = true;
+  }
+
+  /** Renders into the target, saving and restoring the renderer's target and clear state. */
+  private render(renderer: WebGLRenderer): void {
+    const previousTarget = renderer.getRenderTarget();
+    const previousFace = renderer.getActiveCubeFace();
+    const previousMipmap = renderer.getActiveMipmapLevel();
+    renderer.getClearColor(scratchClearColor);
+    const previousClearR = scratchClearColor.r;
+    const previousClearG = scratchClearColor.g;
+    const previousClearB = scratchClearColor.b;
+    const previousAlpha = renderer.getClearAlpha();
+    const previousAutoClear = renderer.autoClear;
+    const previousXr = renderer.xr.enabled;
+
+    renderer.xr.enabled = false;
+    renderer.autoClear = true;
+    renderer.setClearColor(this.fogColour, 1);
+    renderer.setRenderTarget(this.target);
+    renderer.render(this.scene, this.camera);
+    this.rendered = true;
+
+    renderer.setRenderTarget(previousTarget, previousFace, previousMipmap);
+    renderer.setClearColor(scratchClearColor.setRGB(previousClearR, previousClearG, previousClearB), previousAlpha);
+    renderer.autoClear = previousAutoClear;
+    renderer.xr.enabled = previousXr;
+  }
+}
+
+/** Emits one object of a row's period: x, z within the period (m), scale, yaw (rad), tint. */
+type Emit = (x: number, z: number, scale: number, yaw: number, tint?: number) => void;

@@ -1,0 +1,36 @@
+// Overcast rain sky: a dark-grey zenith fading to a bright misty horizon (the fog colour), with
+// soft cloud mottling from value noise.
+uniform vec3 uSkyZenith;
+uniform vec3 uSkyHorizon;
+
+varying vec3 vDirection;
+
+float hash(vec3 p) {
+  p = fract(p * 0.3183099 + 0.1);
+  p *= 17.0;
+  return fract(p.x * p.y * p.z * (p.x + p.y + p.z));
+}
+
+float valueNoise(vec3 p) {
+  vec3 i = floor(p);
+  vec3 f = fract(p);
+  f = f * f * (3.0 - 2.0 * f);
+  return mix(mix(mix(hash(i), hash(i + vec3(1, 0, 0)), f.x),
+                 mix(hash(i + vec3(0, 1, 0)), hash(i + vec3(1, 1, 0)), f.x), f.y),
+             mix(mix(hash(i + vec3(0, 0, 1)), hash(i + vec3(1, 0, 1)), f.x),
+                 mix(hash(i + vec3(0, 1, 1)), hash(i + vec3(1, 1, 1)), f.x), f.y), f.z);
+}
+
+void main() {
+  vec3 direction = normalize(vDirection);
+  float elevation = max(direction.y, 0.0);
+  // clouds stretched horizontally, flattening towards the horizon
+  vec3 cloudPoint = vec3(direction.x, direction.y * 2.5, direction.z) / (elevation + 0.25) * 2.0;
+  float clouds = 0.5 * valueNoise(cloudPoint) + 0.3 * valueNoise(cloudPoint * 2.7) +
+                 0.2 * valueNoise(cloudPoint * 6.1);
+  vec3 colour = mix(uSkyHorizon, uSkyZenith, smoothstep(0.0, 0.55, elevation));
+  colour *= 1.0 + (clouds - 0.5) * 0.5 * smoothstep(0.0, 0.12, elevation);
+  gl_FragColor = vec4(colour, 1.0);
+  #include <tonemapping_fragment>
+  #include <colorspace_fragment>
+}

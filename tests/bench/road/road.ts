@@ -1,0 +1,205 @@
+// Road-scene cost breakdown (tests/bench/road/run.ts opens it): renders RoadSceneSource into its
+// target with parts of the scene hidden or replaced, each frame timed to GPU completion (a 1-pixel
+// readRenderTargetPixels after the render waits for SwiftShader to finish), variants interleaved.
+//   ?variants=full,empty,no-sky,no-ground+no-fog,...&rounds=4&frames=4&size=1024x512
+// A variant is `+`-joined edits (see EDITS) and options `samples=N`, `mipmaps=0|1`, `seed=N`, and
+// `before` (the scene as it was before the SwiftShader work, tests/bench/road/before/).
+import {
+  BackSide,
+  LinearSRGBColorSpace,
+  Mesh,
+  MeshBasicMaterial,
+  MeshLambertMaterial,
+  WebGLRenderer,
+  type WebGLRenderTarget,
+  type InstancedMesh,
+  type Material,
+  type Object3D,
+  type Scene,
+  type ShaderMaterial,
+} from 'three';
+import { RoadSceneSource, type RoadSceneOptions } from '../../../src/background/roadScene';
+import { RoadSceneSource as RoadSceneBefore } from './before/roadScene';
+import { rawCosts } from './raw';
+
+interface Internals {
+  scene: Scene;
+  rows: Array<{ mesh: InstancedMesh; period: number }>;
+  groundMaterial: ShaderMaterial;
+  carBodies: InstancedMesh | null;
+  tailLamps: InstancedMesh | null;
+  halos: InstancedMesh | null;
+  spray: InstancedMesh | null;
+}
+
+function meshes(scene: Scene): Mesh[] {
+  const list: Mesh[] = [];
+  scene.traverse((object: Object3D) => {
+    if ((object as Mesh).isMesh) list.push(object as Mesh);
+  });
+  return list;
+}
+
+function hide(objects: Array<Object3D | null | undefined>): void {
+  for (const object of objects) if (object) object.visible = false;
+}
+
+const sky = (s: Internals) => meshes(s.scene).find((m) => (m.material as Material).side === BackSide);
+const ground = (s: Internals) => meshes(s.scene).find((m) => m.material === s.groundMaterial);
+const plain = (s: Internals) => meshes(s.scene).filter((m) => !(m as InstancedMesh).isInstancedMesh && m !== sky(s) && m !== ground(s));
+
+const EDITS: Record<string, (s: Internals) => void> = {
+  empty: (s) => hide(meshes(s.scene)),
+  'aniso-1': (s) => void (s.groundMaterial.uniforms.uNoise.value.anisotropy = 1),
+  'aniso-2': (s) => void (s.groundMaterial.uniforms.uNoise.value.anisotropy = 2),
+  'aniso-4': (s) => void (s.groundMaterial.uniforms.uNoise.value.anisotropy = 4),
+  'linear-target': (s) => {
+    (s as unknown as { target: { texture: { colorSpace: string } } }).target.texture.colorSpace = LinearSRGBColorSpace;
+  },
+  'no-depth-resolve': (s) => {
+    (s as unknown as { target: { resolveDepthBuffer: boolean } }).target.resolveDepthBuffer = false;
+  },
+  'no-sky': (s) => hide([sky(s)]),
+  'no-ground': (s) => hide([ground(s)]),
+  'no-hills': (s) => hide([plain(s)[0]]),
+  'no-beam': (s) => hide([plain(s)[1]]),
+  'no-rows': (s) => hide(s.rows.map((r) => r.mesh)),
+  'no-posts': (s) => hide([s.rows[0]?.mesh]),
+  'no-lamps': (s) => hide([s.rows[1]?.mesh]),
+  'no-poles': (s) => hide([s.rows[2]?.mesh]),
+  'no-delineators': (s) => hide([s.rows[3]?.mesh]),
+  'no-conifers': (s) => hide([s.rows[4]?.mesh]),
+  'no-broadleaves': (s) => hide([s.rows[5]?.mesh]),
+  'no-traffic': (s) => hide([s.carBodies, s.tailLamps, s.halos, s.spray]),
+  'no-cars': (s) => hide([s.carBodies]),
+  'no-halos': (s) => hide([s.halos]),
+  'no-spray': (s) => hide([s.spray]),
+  'no-fog': (s) => {
+    s.scene.fog = null;
+    for (const m of meshes(s.scene)) (m.material as Material).needsUpdate = true;
+  },
+  'ground-basic': (s) => {
+    ground(s)!.material = new MeshBasicMaterial({ color: 0x333333 });
+  },
+  'ground-nostreaks': (s) => {
+    const m = s.groundMaterial;
+    m.fragmentShader = m.fragmentShader.replace(/for \(int i = 0; i < LIGHT_COUNT[\s\S]*?\n  }\n/, '');
+    m.needsUpdate = true;
+  },
+  'ground-nonoise': (s) => {
+    const m = s.groundMaterial;
+    m.fragmentShader = m.fragmentShader.replace(/texture2D\(uNoise, [^;]*\)\.(\w)/g, '0.5');
+    m.needsUpdate = true;
+  },
+  'sky-basic': (s) => {
+    sky(s)!.material = new MeshBasicMaterial({ color: 0x888888, side: BackSide, depthWrite: false, fog: false });
+  },
+  'lambert-basic': (s) => {
+    for (const m of meshes(s.scene)) {
+      const material = m.material as MeshLambertMaterial;
+      if (material.isMeshLambertMaterial) {
+        m.material = new MeshBasicMaterial({ color: material.color, vertexColors: material.vertexColors });
+      }
+    }
+  },
+};
+
+interface Variant {
+  name: string;
+  source: RoadSceneSource;
+  times: number[];
+  calls: number;
+  triangles: number;
+}
+
+const pixel = new Uint8Array(4);
+
+function frame(renderer: WebGLRenderer, variant: Variant, travel: number): number {
+  const t0 = performance.now();
+  variant.source.travel = travel;
+  variant.source.update(renderer, 0, 0);
+  // the target drawn into (renderTarget may be a read-back copy)
+  renderer.readRenderTargetPixels((variant.source as unknown as { target: WebGLRenderTarget }).target, 0, 0, 1, 1, pixel);
+  return performance.now() - t0;
+}
+
+async function run(): Promise<unknown> {
+  const query = new URLSearchParams(location.search);
+  const canvas = document.getElementById('view') as HTMLCanvasElement;
+  const renderer = new WebGLRenderer({ canvas, antialias: false, alpha: false, powerPreference: 'high-performance' });
+  renderer.info.autoReset = true;
+  const [width, height] = (query.get('size') ?? '1024x512').split('x').map(Number);
+  if (query.get('raw')) return Object.entries(rawCosts(renderer.getContext() as WebGL2RenderingContext, width, height)).map(([k, v]) => ({ raw: k, ms: v }));
+  const rounds = Number(query.get('rounds') ?? 4);
+  const frames = Number(query.get('frames') ?? 4);
+  const names = (query.get('variants') ?? 'full').split(',');
+  const variants: Variant[] = names.map((name) => {
+    const options: RoadSceneOptions = { width, height };
+    const edits: string[] = [];
+    let before = false;
+    for (const part of name.split('+')) {
+      const [key, value] = part.split('=');
+      if (key === 'samples') options.samples = Number(value);
+      else if (key === 'mipmaps') options.mipmaps = value === '1';
+      else if (key === 'seed') options.seed = Number(value);
+      else if (key === 'before') before = true;
+      else if (key !== 'full') edits.push(key);
+    }
+    const source = before ? (new RoadSceneBefore(options) as unknown as RoadSceneSource) : new RoadSceneSource(options);
+    for (const edit of edits) {
+      if (!EDITS[edit]) throw new Error(`unknown edit ${edit}`);
+      EDITS[edit](source as unknown as Internals);
+    }
+    return { name, source, times: [], calls: 0, triangles: 0 };
+  });
+  // every variant sees the same sequence of distinct distances (each frame really redraws)
+  let travel = 400;
+  for (let i = 0; i < 2; i++, travel += 0.7) {
+    for (const variant of variants) {
+      frame(renderer, variant, travel);
+      variant.calls = renderer.info.render.calls;
+      variant.triangles = renderer.info.render.triangles;
+    }
+  }
+  for (let round = 0; round < rounds; round++) {
+    for (const variant of variants) {
+      for (let i = 0; i < frames; i++) variant.times.push(frame(renderer, variant, travel + 0.7 * i));
+      await new Promise((r) => setTimeout(r, 0));
+    }
+    travel += 0.7 * frames;
+  }
+  const results = variants.map((v) => {
+    const sorted = [...v.times].sort((a, b) => a - b);
+    return {
+      variant: v.name,
+      medianMs: +sorted[Math.floor(sorted.length / 2)].toFixed(1),
+      minMs: +sorted[0].toFixed(1),
+      calls: v.calls,
+      triangles: v.triangles,
+    };
+  });
+  const full = results.find((r) => r.variant === 'full');
+  if (full) for (const r of results) Object.assign(r, { savedMs: +(full.medianMs - r.medianMs).toFixed(1) });
+  if (query.get('show')) {
+    // draw the last variant's picture on the canvas for a screenshot
+    const v = variants[variants.length - 1];
+    const { Mesh: M, PlaneGeometry, OrthographicCamera } = await import('three');
+    renderer.setSize(width, height, false);
+    const plane = new M(new PlaneGeometry(2, 2), new MeshBasicMaterial({ map: v.source.texture }));
+    renderer.setRenderTarget(null);
+    renderer.render(plane, new OrthographicCamera(-1, 1, 1, -1, -1, 1));
+  }
+  return results;
+}
+
+declare global {
+  interface Window {
+    roadResult?: unknown;
+    roadError?: string;
+  }
+}
+
+run().then(
+  (value) => (window.roadResult = value),
+  (error: unknown) => (window.roadError = error instanceof Error ? `${error.message}\n${error.stack}` : String(error)),
+);
