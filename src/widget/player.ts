@@ -38,8 +38,8 @@ const GLASS_ONLY = new Set<string>(['advancingAngle', 'recedingAngle', 'dropShap
 const DEFAULT_CAPACITY = 16384;
 /** Largest pool a player accepts (two of them: the glass and its twin). */
 const MAX_CAPACITY = 1 << 20;
-/** Most fixed steps one step() or advance() call takes (about 69 simulated minutes at 1/240 s). */
-const MAX_STEPS_PER_CALL = 1_000_000;
+/** Most fixed steps one step() or advance() call takes (10 simulated minutes at 1/240 s). */
+const MAX_STEPS_PER_CALL = 240 * 600;
 
 const hasOwn = (object: object, key: string): boolean => Object.prototype.hasOwnProperty.call(object, key);
 const isLook = (name: string): name is LookSetting => (LOOK_SETTINGS as readonly string[]).includes(name);
@@ -131,9 +131,9 @@ export class WindshieldPlayer {
   readonly twin: Simulation;
   /** The look; change fields directly, or through set(). */
   readonly settings: WindshieldSettings;
-  /** Called after each drawn frame (overlays, stats readouts). Must not throw. */
+  /** Called after each drawn frame (overlays, stats readouts). An exception it throws is logged once; the loop goes on. */
   onFrame: ((player: WindshieldPlayer) => void) | null = null;
-  /** Called on any change of a parameter, setting, split or pause state. */
+  /** Called on any change of a parameter, setting, split or pause state. An exception it throws is logged once. */
   onChange: ((name: string) => void) | null = null;
 
   private readonly message: (text: string) => void;
@@ -770,7 +770,13 @@ export class WindshieldPlayer {
     if (!this.dirty) return;
     // the renderer advances by simulated time: trails refill and the road moves at the time scale
     this.draw(simulated);
-    this.onFrame?.(this);
+    if (this.onFrame !== null) {
+      try {
+        this.onFrame(this);
+      } catch (error) {
+        this.reportCallback('onFrame', error);
+      }
+    }
   }
 
   /** Renders both halves (or the one) after `dt` simulated seconds. */

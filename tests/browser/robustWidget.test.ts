@@ -189,6 +189,14 @@ describe('controller.set() with bad values', () => {
     expect(windshield.simulation.time).toBeCloseTo(time + 0.2, 9);
     expect(Number.isFinite(road.travel)).toBe(true);
   });
+
+  it('a huge step count is capped, with one message, instead of hanging the page', () => {
+    const { windshield, messages } = open({ paused: true });
+    const step = vi.spyOn(windshield.simulation, 'step').mockImplementation(() => {});
+    windshield.step(1e12);
+    expect(step).toHaveBeenCalledTimes(240 * 600);
+    expect(messages).toEqual(['step: 1000000000000 steps is more than 144000 at once; taking 144000']);
+  });
 });
 
 describe('createWindshield() options', () => {
@@ -264,8 +272,8 @@ describe('callbacks and sources that throw', () => {
   });
 
   it('a throwing onChange or onFrame does not break set() or the loop', async () => {
-    vi.spyOn(console, 'error').mockImplementation(() => {});
-    const { windshield } = open();
+    const error = vi.spyOn(console, 'error').mockImplementation(() => {});
+    const { windshield, messages } = open();
     windshield.player.onChange = () => {
       throw new Error('onChange broke');
     };
@@ -275,6 +283,9 @@ describe('callbacks and sources that throw', () => {
     expect(windshield.set('rainRate', 30)).toEqual({ ok: true });
     expect(windshield.params.rainRate).toBe(30);
     await framesAbove(windshield, windshield.stats().frames + 2);
+    // the callbacks' own bug, logged once for the developer; not a rendering failure for the user
+    expect(error.mock.calls.filter((c) => /callback threw/.test(String(c[0])))).toHaveLength(1);
+    expect(messages).toEqual([]);
   });
 
   it('a background whose update() throws is replaced by the road, with one message', async () => {
