@@ -40,6 +40,8 @@ const DEFAULT_CAPACITY = 16384;
 const MAX_CAPACITY = 1 << 20;
 /** Most fixed steps one step() or advance() call takes (10 simulated minutes at 1/240 s). */
 const MAX_STEPS_PER_CALL = 240 * 600;
+/** A simulation warning that recurs while time runs is repeated at most this often, ms. */
+const REPEAT_MS = 10_000;
 
 const hasOwn = (object: object, key: string): boolean => Object.prototype.hasOwnProperty.call(object, key);
 const isLook = (name: string): name is LookSetting => (LOOK_SETTINGS as readonly string[]).includes(name);
@@ -147,6 +149,9 @@ export class WindshieldPlayer {
   private readonly goodSettings: WindshieldSettings;
   private handlerFailed = false;
   private callbackReported = false;
+  // > 0 while the loop, step() or advance() moves the simulation on; when each warning was said then
+  private stepping = 0;
+  private readonly repeated = new Map<string, number>();
   private isSplit: boolean;
   private isPaused: boolean;
   private backgroundSpec: BackgroundSpec;
@@ -198,7 +203,18 @@ export class WindshieldPlayer {
     };
     if (handler !== undefined && typeof handler !== 'function') this.message(`onMessage: ${show(handler)} is not a function; messages go to the console.`);
     const warn = (text: string): void => {
-      if (!this.quiet) this.message(text);
+      if (this.quiet) return;
+      if (this.stepping > 0) {
+        // while time runs, a warning that recurs every step (the same text, numbers aside) is
+        // said once per REPEAT_MS, not 24 times a frame
+        const key = text.replace(/-?\d+(?:\.\d+)?(?:e[-+]?\d+)?/gi, '#');
+        const now = performance.now();
+        const last = this.repeated.get(key);
+        if (last !== undefined && now - last < REPEAT_MS) return;
+        if (this.repeated.size >= 64) this.repeated.clear();
+        this.repeated.set(key, now);
+      }
+      this.message(text);
     };
 
     const capacity = this.option('capacity', options.capacity, DEFAULT_CAPACITY, (v) => Number.isInteger(v) && (v as number) >= 1 && (v as number) <= MAX_CAPACITY, `a whole number of drops in [1, ${MAX_CAPACITY}]`);
@@ -452,9 +468,14 @@ export class WindshieldPlayer {
   /** Advances `count` fixed steps at once (both halves in the split view), paused or not. */
   step(count = 1): void {
     const n = this.stepCount('step', count);
-    for (let i = 0; i < n; i++) {
-      this.sim.step();
-      if (this.isSplit) this.twin.step();
+    this.stepping++;
+    try {
+      for (let i = 0; i < n; i++) {
+        this.sim.step();
+        if (this.isSplit) this.twin.step();
+      }
+    } finally {
+      this.stepping--;
     }
     this.dirty = true;
   }
@@ -762,8 +783,14 @@ export class WindshieldPlayer {
     let simulated = 0;
     if (!this.isPaused) {
       const t0 = performance.now();
-      const steps = this.sim.update(dt);
-      if (this.isSplit) this.twin.update(dt);
+      let steps = 0;
+      this.stepping++;
+      try {
+        steps = this.sim.update(dt);
+        if (this.isSplit) this.twin.update(dt);
+      } finally {
+        this.stepping--;
+      }
       this.simMsValue += 0.1 * (performance.now() - t0 - this.simMsValue);
       simulated = steps * this.sim.params.timeStep;
       // the road only changes when time moves; a video, webcam or canvas may change any frame

@@ -288,6 +288,22 @@ describe('callbacks and sources that throw', () => {
     expect(messages).toEqual([]);
   });
 
+  it('a simulation that warns on every step while running says it once, not 24 times a frame', async () => {
+    const { windshield, messages } = open({ params: { rainRate: 20 } });
+    await framesAbove(windshield, 0);
+    const integrate = vi.spyOn(windshield.simulation as unknown as { integrate(): void }, 'integrate').mockImplementation(() => {
+      throw new Error('integration broke');
+    });
+    await expect.poll(() => integrate.mock.calls.length, { timeout: 30_000 }).toBeGreaterThan(48);
+    await framesAbove(windshield, windshield.stats().frames + 2);
+    expect(messages.filter((m) => m.includes('integration broke'))).toHaveLength(1);
+    // a value set by hand is still answered every time
+    integrate.mockRestore();
+    windshield.set('rainRate', NaN);
+    windshield.set('rainRate', NaN);
+    expect(messages.filter((m) => m.startsWith('rainRate: NaN'))).toHaveLength(2);
+  });
+
   it('a background whose update() throws is replaced by the road, with one message', async () => {
     const canvas = document.createElement('canvas');
     canvas.width = 16;
