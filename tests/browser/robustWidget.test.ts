@@ -73,7 +73,7 @@ function redPicture(): string {
 describe('controller.set() with bad values', () => {
   it('rejects each with one clear message, keeps the value in force and keeps it finite', async () => {
     const { windshield, messages } = open({ params: { rainRate: 12 } });
-    const bad: unknown[] = [NaN, Infinity, -Infinity, '', '  12 ', '1e3', null, undefined, {}, [], -1, 1e308, true];
+    const bad: unknown[] = [NaN, Infinity, -Infinity, '', '  12 ', '1e3', null, undefined, {}, [], -1, 1e308, true, BigInt(12), Symbol('x')];
     for (const value of bad) {
       messages.length = 0;
       const result = windshield.set('rainRate', value);
@@ -91,9 +91,10 @@ describe('controller.set() with bad values', () => {
     messages.length = 0;
     expect(windshield.set('rainrate', 5).ok).toBe(false);
     expect(windshield.set('wiperMode', 'turbo').ok).toBe(false);
+    expect(windshield.set('wiperMode', BigInt(1)).ok).toBe(false); // the simulation's own message would throw on a BigInt
     expect(windshield.set('debugView', '<b>x</b>').ok).toBe(false);
     expect(windshield.set('brightness', NaN).ok).toBe(false);
-    expect(messages).toHaveLength(4);
+    expect(messages).toHaveLength(5);
     expect(windshield.settings.brightness).toBeGreaterThan(0);
     // the loop draws on, the sim never saw a NaN
     await framesAbove(windshield, windshield.stats().frames);
