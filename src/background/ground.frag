@@ -3,6 +3,8 @@
 #include <common>
 #include <fog_pars_fragment>
 
+const float LOG2E = 1.4426950408889634;
+
 // uNoise channels (tileable, 256²): r = fine grain, g = large blotches, b = medium mottling.
 // Tiles: r 4 m, g 8 m across × 24 m along, b 6 m (uTravel wraps at a multiple of 24 and 18).
 uniform sampler2D uNoise;
@@ -11,7 +13,9 @@ uniform float uTravel;
 uniform vec3 uSkyZenith;
 uniform vec3 uSkyHorizon;
 uniform vec3 uAmbient;
-uniform vec3 uLightPositions[LIGHT_COUNT];
+// Per car ahead: x of its left and right tail lamp, z of both, and 1 / (0.22 × its distance ahead),
+// the inverse length of its lamps' streaks (precomputed: only a few cars, many pixels).
+uniform vec4 uCarLamps[CAR_COUNT];
 uniform vec3 uLightColor;
 
 varying vec3 vWorld;
@@ -95,16 +99,22 @@ void main() {
 
   vec3 colour = albedo * uAmbient * (1.0 - reflectance) + skyAt(cosTheta) * reflectance;
 
-  // tail lights mirrored in the wet asphalt: a streak from below each lamp towards the viewer
-  vec3 streaks = vec3(0.0);
-  for (int i = 0; i < LIGHT_COUNT; i++) {
-    vec3 lamp = uLightPositions[i];
-    float dz = vWorld.z - lamp.z;                 // > 0 between the lamp and the viewer
-    float lampDistance = max(cameraPosition.z - lamp.z, 1.0);
-    float along = dz > 0.0 ? exp(-dz / (0.22 * lampDistance)) : exp(-dz * dz * 8.0);
-    float width = 0.09 + 0.006 * max(dz, 0.0);
-    float dx = vWorld.x - lamp.x;
-    streaks += along * exp(-dx * dx / (width * width));
+  // tail lights mirrored in the wet asphalt: a streak from below each lamp towards the viewer,
+  // exp(-along) × exp(-(dx / width)²) evaluated as one exponential per lamp
+  float streaks = 0.0;
+  if (asphaltMask > 0.0) {
+    for (int i = 0; i < CAR_COUNT; i++) {
+      vec4 car = uCarLamps[i];
+      float dz = vWorld.z - car.z;                 // > 0 between the lamps and the viewer
+      float behind = max(dz, 0.0);
+      float along = dz > 0.0 ? dz * car.w : dz * dz * 8.0;
+      float width = 0.09 + 0.006 * behind;
+      float inverseWidth2 = 1.0 / (width * width);
+      float left = vWorld.x - car.x;
+      float right = vWorld.x - car.y;
+      streaks += exp2(-LOG2E * (along + left * left * inverseWidth2)) +
+                 exp2(-LOG2E * (along + right * right * inverseWidth2));
+    }
   }
   colour += uLightColor * streaks * (0.25 + wet) * 0.6 * asphaltMask;
 

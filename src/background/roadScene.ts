@@ -10,6 +10,7 @@ import {
   DirectionalLight,
   DodecahedronGeometry,
   FogExp2,
+  Frustum,
   Float32BufferAttribute,
   HemisphereLight,
   InstancedMesh,
@@ -28,11 +29,13 @@ import {
   RGBAFormat,
   Scene,
   ShaderMaterial,
+  Sphere,
   SphereGeometry,
   SRGBColorSpace,
   UniformsLib,
   UniformsUtils,
   Vector3,
+  Vector4,
   WebGLRenderTarget,
   type Material,
   type Texture,
@@ -76,6 +79,8 @@ const SKY_RADIUS = 500;
 // uTravel is wrapped to this, a multiple of every pattern period in ground.frag (18, 4, 24, 6 m)
 const TRAVEL_WRAP = 3600;
 const LIGHT_COUNT = 6;
+// Length of road whose repeated roadside objects are baked into one mesh, m.
+const CHUNK_LENGTH = 60;
 
 // Palette (sRGB hex, converted to linear by Color).
 const SKY_ZENITH = '#6f767f';
@@ -89,13 +94,20 @@ const scratchScale = new Vector3();
 const scratchQuaternion = new Quaternion();
 const scratchClearColor = new Color();
 const scratchTint = new Color();
+const scratchSphere = new Sphere();
 const yAxis = new Vector3(0, 1, 0);
 const readbackCamera = new OrthographicCamera(-1, 1, 1, -1, -1, 1);
 
-/** A row of identical objects repeating every `period` m, scrolled by moving the whole mesh. */
+/**
+ * A row of identical objects repeating every `period` m, baked into static chunks of whole periods
+ * (one mesh each) that scroll together by moving them.
+ */
 interface RepeatingRow {
-  mesh: InstancedMesh;
+  chunks: Mesh[];
   period: number;
+  /** Each chunk's bounding sphere in row coordinates: centre (3 floats each) and radius. */
+  centres: Float32Array;
+  radii: Float32Array;
 }
 
 /** A car ahead, driving at our speed; it drifts a little in its lane as a function of distance. */
@@ -170,7 +182,9 @@ function createNoiseTexture(random: () => number): DataTexture {
   texture.magFilter = LinearFilter;
   texture.minFilter = LinearMipmapLinearFilter;
   texture.generateMipmaps = true;
-  texture.anisotropy = 8;
+  // no anisotropic filtering: SwiftShader takes up to 8 trilinear samples per fetch at the road's
+  // grazing angles (~40 ms of ~75 for the ground at 1024×512), for a difference of 0.15/255 on
+  // average (the fog hides the far road the extra taps would sharpen)
   texture.needsUpdate = true;
   return texture;
 }
@@ -208,15 +222,119 @@ function paint(geometry: BufferGeometry, hex: string): BufferGeometry {
   return geometry;
 }
 
-/** Merges parts (each disposed) into one non-indexed geometry. */
+/**
+ * Merges parts (each disposed) into one non-indexed geometry for flat shading: zero-area triangles
+ * (a cone's tip) dropped, every vertex given its triangle's normal.
+ */
 function merge(parts: BufferGeometry[]): BufferGeometry {
   // polyhedra are non-indexed, boxes and cones indexed: merge them all as triangle soup
   const soups = parts.map((part) => (part.index === null ? part : part.toNonIndexed()));
   const merged = mergeGeometries(soups, false);
   for (const part of new Set([...parts, ...soups])) part.dispose();
   if (merged === null) throw new Error('roadScene: could not merge geometries');
-  return merged;
+  const flat = withoutDegenerateTriangles(merged);
+  flat.computeVertexNormals(); // non-indexed: the face normals
+  return flat;
 }
+
+/** A copy of non-indexed `geometry` (disposed) without its zero-area triangles. */
+function withoutDegenerateTriangles(geometry: BufferGeometry): BufferGeometry {
+  const position = geometry.getAttribute('position');
+  const keep: number[] = [];
+  const a = new Vector3();
+  const b = new Vector3();
+  const c = new Vector3();
+  for (let t = 0; t < position.count / 3; t++) {
+    a.fromBufferAttribute(position, 3 * t);
+    b.fromBufferAttribute(position, 3 * t + 1).sub(a);
+    c.fromBufferAttribute(position, 3 * t + 2).sub(a);
+    if (b.cross(c).lengthSq() > 1e-12) keep.push(t);
+  }
+  const result = new BufferGeometry();
+  for (const name of Object.keys(geometry.attributes)) {
+    const source = geometry.getAttribute(name);
+    const size = source.itemSize;
+    const array = new Float32Array(keep.length * 3 * size);
+    keep.forEach((t, i) => {
+      for (let k = 0; k < 3 * size; k++) array[i * 3 * size + k] = source.array[3 * t * size + k];
+    });
+    result.setAttribute(name, new Float32BufferAttribute(array, size));
+  }
+  geometry.dispose();
+  return result;
+}
+
+/**
+ * Copies of non-indexed `geometry` (position, normal, colour) placed by `transforms` (rotation and
+ * uniform scale), their colours times `tints`, as one static geometry.
+ */
+function bake(geometry: BufferGeometry, transforms: Matrix4[], tints: number[]): BufferGeometry {
+  const position = geometry.getAttribute('position');
+  const normal = geometry.getAttribute('normal');
+  const colour = geometry.getAttribute('color');
+  const n = position.count;
+  const positions = new Float32Array(transforms.length * n * 3);
+  const normals = new Float32Array(transforms.length * n * 3);
+  const colours = new Float32Array(transforms.length * n * 3);
+  const vertex = new Vector3();
+  transforms.forEach((matrix, copy) => {
+    for (let i = 0; i < n; i++) {
+      const k = (copy * n + i) * 3;
+      vertex.fromBufferAttribute(position, i).applyMatrix4(matrix).toArray(positions, k);
+      vertex.fromBufferAttribute(normal, i).transformDirection(matrix).toArray(normals, k);
+      for (let c = 0; c < 3; c++) colours[k + c] = colour.array[i * 3 + c] * tints[copy];
+    }
+  });
+  const baked = new BufferGeometry();
+  baked.setAttribute('position', new Float32BufferAttribute(positions, 3));
+  baked.setAttribute('normal', new Float32BufferAttribute(normals, 3));
+  baked.setAttribute('color', new Float32BufferAttribute(colours, 3));
+  return baked;
+}
+
+// Flat-shaded Lambert of the roadside objects and cars, lit per vertex: the same picture as
+// MeshLambertMaterial({ flatShading: true }) (every vertex carries its face's normal and colour, so
+// the lighting is constant over a triangle either way), without the per-pixel lighting and
+// derivative normals that SwiftShader pays for on every covered pixel. Lights as three.js sets them
+// up: hemisphere mix(ground, sky, ½ n·up + ½) and directional max(n·l, 0) × colour, × diffuse / π.
+const FLAT_VERTEX = /* glsl */ `
+#include <common>
+#include <color_pars_vertex>
+#include <fog_pars_vertex>
+uniform vec3 uHemisphereSky;
+uniform vec3 uHemisphereGround;
+uniform vec3 uSunColour;
+uniform vec3 uSunDirection; // world space, towards the light
+varying vec3 vLit;
+void main() {
+  #include <color_vertex>
+  vec3 objectNormal = normal;
+  vec4 local = vec4(position, 1.0);
+  #ifdef USE_INSTANCING
+    // the instance's rotation × scale: its inverse transpose without inverting (as three.js does)
+    mat3 m = mat3(instanceMatrix);
+    objectNormal = m * (objectNormal / vec3(dot(m[0], m[0]), dot(m[1], m[1]), dot(m[2], m[2])));
+    local = instanceMatrix * local;
+  #endif
+  vec3 n = normalize(mat3(modelMatrix) * objectNormal); // meshes are only translated
+  vec3 irradiance = mix(uHemisphereGround, uHemisphereSky, 0.5 * n.y + 0.5) +
+                    max(dot(n, uSunDirection), 0.0) * uSunColour;
+  vLit = vColor.rgb * irradiance * RECIPROCAL_PI;
+  vec4 mvPosition = modelViewMatrix * local;
+  gl_Position = projectionMatrix * mvPosition;
+  #include <fog_vertex>
+}`;
+
+const FLAT_FRAGMENT = /* glsl */ `
+#include <common>
+#include <fog_pars_fragment>
+varying vec3 vLit;
+void main() {
+  gl_FragColor = vec4(vLit, 1.0);
+  #include <tonemapping_fragment>
+  #include <colorspace_fragment>
+  #include <fog_fragment>
+}`;
 
 function box(w: number, h: number, d: number, x: number, y: number, z: number, hex: string) {
   return paint(new BoxGeometry(w, h, d).translate(x, y, z), hex);
@@ -326,8 +444,10 @@ export class RoadSceneSource implements BackgroundSource {
   private readonly materials: Material[] = [];
   private readonly textures: Texture[] = [];
   private readonly rows: RepeatingRow[] = [];
+  private readonly cullFrustum = new Frustum();
   private readonly groundMaterial: ShaderMaterial;
-  private readonly lightPositions: Vector3[] = [];
+  /** Per car: x of its left and right tail lamp, their z, 1 / streak length (ground.frag). */
+  private readonly carLamps: Vector4[] = [];
   private readonly carBodies: InstancedMesh | null = null;
   private readonly tailLamps: InstancedMesh | null = null;
   private readonly halos: InstancedMesh | null = null;
@@ -365,7 +485,9 @@ export class RoadSceneSource implements BackgroundSource {
     this.camera.updateMatrixWorld();
 
     this.scene.fog = new FogExp2(this.fogColour.getHex(), options.fogDensity ?? 0.0075);
-    this.scene.add(new HemisphereLight('#b7bec6', '#2e3129', 2.2));
+    this.updateCullFrustum();
+    const hemisphere = new HemisphereLight('#b7bec6', '#2e3129', 2.2);
+    this.scene.add(hemisphere);
     const daylight = new DirectionalLight('#c9ced4', 0.7);
     daylight.position.set(-30, 60, -40);
     this.scene.add(daylight);
@@ -386,11 +508,14 @@ export class RoadSceneSource implements BackgroundSource {
     );
     const sky = new Mesh(this.own(new SphereGeometry(SKY_RADIUS, 24, 12)), skyMaterial);
     sky.position.copy(this.camera.position);
-    sky.renderOrder = -1;
+    // drawn after everything opaque, so that only the sky left visible is shaded (SwiftShader
+    // tests depth before shading); the dome is depth-tested but writes no depth
+    sky.renderOrder = 2;
     this.scene.add(sky);
 
     // ground: road, shoulders and grass in one procedural plane
-    for (let i = 0; i < LIGHT_COUNT; i++) this.lightPositions.push(new Vector3(0, -100, 1000));
+    // lamps far behind the camera until traffic places them: no streaks
+    for (let i = 0; i < CARS.length; i++) this.carLamps.push(new Vector4(0, 0, 1000, 1));
     const noise = this.own(createNoiseTexture(random));
     this.groundMaterial = this.own(
       new ShaderMaterial({
@@ -404,7 +529,7 @@ export class RoadSceneSource implements BackgroundSource {
             uLightColor: { value: new Color(1.0, 0.05, 0.02) },
           },
         ]),
-        defines: { LIGHT_COUNT },
+        defines: { CAR_COUNT: CARS.length },
         vertexShader: groundVertex,
         fragmentShader: groundFragment,
         fog: true,
@@ -412,18 +537,35 @@ export class RoadSceneSource implements BackgroundSource {
     );
     // UniformsUtils.merge clones values; textures and the light array are shared on purpose
     this.groundMaterial.uniforms.uNoise = { value: noise };
-    this.groundMaterial.uniforms.uLightPositions = { value: this.lightPositions };
+    this.groundMaterial.uniforms.uCarLamps = { value: this.carLamps };
     const groundGeometry = this.own(new PlaneGeometry(800, VISIBLE_DISTANCE * 2 + 20));
     groundGeometry.rotateX(-Math.PI / 2);
     const ground = new Mesh(groundGeometry, this.groundMaterial);
     ground.position.set(0, 0, -VISIBLE_DISTANCE + 10);
+    ground.renderOrder = 1; // after the objects standing on it
     this.scene.add(ground);
 
     // distant hills, fogged almost to the sky colour
     const hillMaterial = this.own(new MeshLambertMaterial({ color: '#2f3a30' }));
     this.scene.add(new Mesh(this.own(hills(random)), hillMaterial));
 
-    const lambert = this.own(new MeshLambertMaterial({ vertexColors: true, flatShading: true }));
+    const lambert = this.own(
+      new ShaderMaterial({
+        uniforms: UniformsUtils.merge([
+          UniformsLib.fog,
+          {
+            uHemisphereSky: { value: hemisphere.color.clone().multiplyScalar(hemisphere.intensity) },
+            uHemisphereGround: { value: hemisphere.groundColor.clone().multiplyScalar(hemisphere.intensity) },
+            uSunColour: { value: daylight.color.clone().multiplyScalar(daylight.intensity) },
+            uSunDirection: { value: daylight.position.clone().sub(daylight.target.position).normalize() },
+          },
+        ]),
+        vertexShader: FLAT_VERTEX,
+        fragmentShader: FLAT_FRAGMENT,
+        vertexColors: true,
+        fog: true,
+      }),
+    );
 
     // median guard rail: a continuous beam (uniform along z, so it needs no scrolling) on posts
     const railMaterial = this.own(new MeshLambertMaterial({ color: '#9ea3a6' }));
@@ -433,7 +575,7 @@ export class RoadSceneSource implements BackgroundSource {
     );
     beam.position.set(-5.25, 0.72, -VISIBLE_DISTANCE / 2 + 5);
     this.scene.add(beam);
-    this.addRow(box(0.1, 0.75, 0.14, 0, 0.375, 0, '#7f8487'), lambert, 4, (emit) => {
+    this.addRow(merge([box(0.1, 0.75, 0.14, 0, 0.375, 0, '#7f8487')]), lambert, 4, (emit) => {
       emit(-5.35, 0, 1, 0);
     });
 
@@ -549,6 +691,7 @@ export class RoadSceneSource implements BackgroundSource {
     this.target.setSize(width, height);
     this.camera.aspect = width / height;
     this.camera.updateProjectionMatrix();
+    this.updateCullFrustum();
     this.rendered = false;
   }
 
@@ -581,7 +724,6 @@ export class RoadSceneSource implements BackgroundSource {
     for (const geometry of this.geometries) geometry.dispose();
     for (const material of this.materials) material.dispose();
     for (const texture of this.textures) texture.dispose();
-    for (const row of this.rows) row.mesh.dispose();
     this.carBodies?.dispose();
     this.tailLamps?.dispose();
     this.halos?.dispose();
@@ -599,9 +741,12 @@ export class RoadSceneSource implements BackgroundSource {
   }
 
   /**
-   * Builds an instanced row. `layout` emits one period's objects (x, z in [0, period), uniform
-   * scale, yaw, optional brightness tint); the pattern is repeated enough times that, shifted by any
-   * offset in [0, period), it covers the road from behind the camera to the fog.
+   * Builds a row. `layout` emits one period's objects (x, z in [0, period), uniform scale, yaw,
+   * optional brightness tint); the pattern is repeated enough times that, shifted by any offset in
+   * [0, period), it covers the road from behind the camera to the fog. The copies are baked into
+   * static meshes of about CHUNK_LENGTH m each, not drawn as instances: SwiftShader runs an
+   * instanced draw as one draw per instance, each a small batch on one thread, where one large draw
+   * is shared by all its threads (the woods alone cost ~40 ms less per frame).
    */
   private addRow(
     geometry: BufferGeometry,
@@ -609,37 +754,69 @@ export class RoadSceneSource implements BackgroundSource {
     period: number,
     layout: (emit: Emit) => void,
   ): void {
-    this.own(geometry);
     const pattern: Array<[number, number, number, number, number]> = [];
     layout((x, z, scale, yaw, tintValue = 1) => pattern.push([x, z % period, scale, yaw, tintValue]));
     const copies = Math.ceil(VISIBLE_DISTANCE / period) + 2;
-    const mesh = new InstancedMesh(geometry, material, pattern.length * copies);
-    const tinted = pattern.some((entry) => entry[4] !== 1);
-    const tintColour = new Color();
-    let index = 0;
+    const copiesPerChunk = Math.max(1, Math.round(CHUNK_LENGTH / period));
+    const chunkCount = Math.ceil(copies / copiesPerChunk);
+    const row: RepeatingRow = { chunks: [], period, centres: new Float32Array(chunkCount * 3), radii: new Float32Array(chunkCount) };
+    const transforms: Matrix4[] = [];
+    const tints: number[] = [];
     for (let copy = 0; copy < copies; copy++) {
       for (const [x, z, scale, yaw, tintValue] of pattern) {
         // copy 0 starts one period behind the camera; z in the pattern counts away from it
         scratchPosition.set(x, 0, period - z - copy * period);
         scratchQuaternion.setFromAxisAngle(yAxis, yaw);
         scratchScale.setScalar(scale);
-        mesh.setMatrixAt(index, scratchMatrix.compose(scratchPosition, scratchQuaternion, scratchScale));
-        if (tinted) mesh.setColorAt(index, tintColour.setScalar(tintValue));
-        index++;
+        transforms.push(new Matrix4().compose(scratchPosition, scratchQuaternion, scratchScale));
+        tints.push(tintValue);
+      }
+      if ((copy + 1) % copiesPerChunk === 0 || copy === copies - 1) {
+        const chunk = new Mesh(this.own(bake(geometry, transforms, tints)), material);
+        chunk.geometry.computeBoundingSphere();
+        const bound = chunk.geometry.boundingSphere!;
+        bound.center.toArray(row.centres, row.chunks.length * 3);
+        row.radii[row.chunks.length] = bound.radius;
+        chunk.frustumCulled = false; // culled in scroll(), with the fog's cut-off
+        row.chunks.push(chunk);
+        this.scene.add(chunk);
+        transforms.length = 0;
+        tints.length = 0;
       }
     }
-    mesh.frustumCulled = false;
-    this.rows.push({ mesh, period });
-    this.scene.add(mesh);
+    geometry.dispose();
+    this.rows.push(row);
   }
 
   /** Moves every row and the road texture to the current travelled distance. */
   private scroll(): void {
     for (const row of this.rows) {
-      row.mesh.position.z = this.travel % row.period;
+      const offset = this.travel % row.period;
+      for (const chunk of row.chunks) chunk.position.z = offset;
+      this.cull(row, offset);
     }
     this.groundMaterial.uniforms.uTravel.value = this.travel % TRAVEL_WRAP;
     this.placeTraffic();
+  }
+
+  /** Shows only the row's chunks that can be seen at this offset (in the view, nearer than the fog's cut-off). */
+  private cull(row: RepeatingRow, offset: number): void {
+    const { centres, radii } = row;
+    for (let i = 0; i < row.chunks.length; i++) {
+      scratchSphere.center.set(centres[i * 3], centres[i * 3 + 1], centres[i * 3 + 2] + offset);
+      scratchSphere.radius = radii[i];
+      row.chunks[i].visible = this.cullFrustum.intersectsSphere(scratchSphere);
+    }
+  }
+
+  /** The view frustum, its far plane where the fog leaves less than 0.3 % of an object's colour. */
+  private updateCullFrustum(): void {
+    const density = (this.scene.fog as FogExp2).density;
+    const cut = new PerspectiveCamera(this.camera.fov, this.camera.aspect, this.camera.near, Math.min(this.camera.far, Math.sqrt(5.8) / Math.max(density, 1e-6)));
+    cut.position.copy(this.camera.position);
+    cut.rotation.copy(this.camera.rotation);
+    cut.updateMatrixWorld();
+    this.cullFrustum.setFromProjectionMatrix(scratchMatrix.multiplyMatrices(cut.projectionMatrix, cut.matrixWorldInverse));
   }
 
   /** Cars ahead keep our speed but drift slowly in their lanes (a function of distance only). */
@@ -657,12 +834,12 @@ export class RoadSceneSource implements BackgroundSource {
       scratchScale.set(1, 1, 1);
       this.spray.setMatrixAt(i, scratchMatrix.compose(scratchPosition.set(x, 0.55, z + 2.9), scratchQuaternion, scratchScale));
       const haze = Math.exp(-((0.0075 * (-z)) ** 2));
+      const lampY = 0.88 * car.scaleY;
+      const lampZ = z + 2.22;
+      this.carLamps[i].set(x - 0.66, x + 0.66, lampZ, 1 / (0.22 * Math.max(this.camera.position.z - lampZ, 1)));
       for (let side = 0; side < 2; side++) {
         const lamp = i * 2 + side;
         const lampX = x + (side === 0 ? -0.66 : 0.66);
-        const lampY = 0.88 * car.scaleY;
-        const lampZ = z + 2.22;
-        this.lightPositions[lamp].set(lampX, lampY, lampZ);
         this.tailLamps.setMatrixAt(lamp, scratchMatrix.compose(scratchPosition.set(lampX, lampY, lampZ), scratchQuaternion, scratchScale));
         // halos face the camera (it never turns) and fade with the fog
         scratchScale.setScalar(0.6 + 0.4 * haze);

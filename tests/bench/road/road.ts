@@ -6,6 +6,9 @@
 // `before` (the scene as it was before the SwiftShader work, tests/bench/road/before/).
 import {
   BackSide,
+  DepthTexture,
+  FloatType,
+  UnsignedShortType,
   LinearSRGBColorSpace,
   Mesh,
   MeshBasicMaterial,
@@ -24,7 +27,8 @@ import { rawCosts } from './raw';
 
 interface Internals {
   scene: Scene;
-  rows: Array<{ mesh: InstancedMesh; period: number }>;
+  // instanced rows (before) or baked chunks (now)
+  rows: Array<{ mesh?: InstancedMesh; chunks?: Mesh[]; period: number }>;
   groundMaterial: ShaderMaterial;
   carBodies: InstancedMesh | null;
   tailLamps: InstancedMesh | null;
@@ -44,6 +48,8 @@ function hide(objects: Array<Object3D | null | undefined>): void {
   for (const object of objects) if (object) object.visible = false;
 }
 
+const rowMeshes = (s: Internals, i?: number): Mesh[] =>
+  s.rows.filter((_, k) => i === undefined || k === i).flatMap((r): Mesh[] => r.chunks ?? [r.mesh!]);
 const sky = (s: Internals) => meshes(s.scene).find((m) => (m.material as Material).side === BackSide);
 const ground = (s: Internals) => meshes(s.scene).find((m) => m.material === s.groundMaterial);
 const plain = (s: Internals) => meshes(s.scene).filter((m) => !(m as InstancedMesh).isInstancedMesh && m !== sky(s) && m !== ground(s));
@@ -53,23 +59,34 @@ const EDITS: Record<string, (s: Internals) => void> = {
   'aniso-1': (s) => void (s.groundMaterial.uniforms.uNoise.value.anisotropy = 1),
   'aniso-2': (s) => void (s.groundMaterial.uniforms.uNoise.value.anisotropy = 2),
   'aniso-4': (s) => void (s.groundMaterial.uniforms.uNoise.value.anisotropy = 4),
+  'depth32f': (s) => {
+    const target = (s as unknown as { target: WebGLRenderTarget }).target;
+    target.depthTexture = new DepthTexture(target.width, target.height, FloatType);
+  },
+  'depth16': (s) => {
+    const target = (s as unknown as { target: WebGLRenderTarget }).target;
+    target.depthTexture = new DepthTexture(target.width, target.height, UnsignedShortType);
+  },
   'linear-target': (s) => {
     (s as unknown as { target: { texture: { colorSpace: string } } }).target.texture.colorSpace = LinearSRGBColorSpace;
   },
   'no-depth-resolve': (s) => {
     (s as unknown as { target: { resolveDepthBuffer: boolean } }).target.resolveDepthBuffer = false;
   },
+  'only-ground': (s) => hide(meshes(s.scene).filter((m) => m !== ground(s))),
+  'only-sky': (s) => hide(meshes(s.scene).filter((m) => m !== sky(s))),
+  'only-rows': (s) => hide(meshes(s.scene).filter((m) => !rowMeshes(s).includes(m))),
   'no-sky': (s) => hide([sky(s)]),
   'no-ground': (s) => hide([ground(s)]),
   'no-hills': (s) => hide([plain(s)[0]]),
   'no-beam': (s) => hide([plain(s)[1]]),
-  'no-rows': (s) => hide(s.rows.map((r) => r.mesh)),
-  'no-posts': (s) => hide([s.rows[0]?.mesh]),
-  'no-lamps': (s) => hide([s.rows[1]?.mesh]),
-  'no-poles': (s) => hide([s.rows[2]?.mesh]),
-  'no-delineators': (s) => hide([s.rows[3]?.mesh]),
-  'no-conifers': (s) => hide([s.rows[4]?.mesh]),
-  'no-broadleaves': (s) => hide([s.rows[5]?.mesh]),
+  'no-rows': (s) => hide(rowMeshes(s)),
+  'no-posts': (s) => hide(rowMeshes(s, 0)),
+  'no-lamps': (s) => hide(rowMeshes(s, 1)),
+  'no-poles': (s) => hide(rowMeshes(s, 2)),
+  'no-delineators': (s) => hide(rowMeshes(s, 3)),
+  'no-conifers': (s) => hide(rowMeshes(s, 4)),
+  'no-broadleaves': (s) => hide(rowMeshes(s, 5)),
   'no-traffic': (s) => hide([s.carBodies, s.tailLamps, s.halos, s.spray]),
   'no-cars': (s) => hide([s.carBodies]),
   'no-halos': (s) => hide([s.halos]),
@@ -83,7 +100,9 @@ const EDITS: Record<string, (s: Internals) => void> = {
   },
   'ground-nostreaks': (s) => {
     const m = s.groundMaterial;
-    m.fragmentShader = m.fragmentShader.replace(/for \(int i = 0; i < LIGHT_COUNT[\s\S]*?\n  }\n/, '');
+    m.fragmentShader = m.fragmentShader.includes('uCarLamps')
+      ? m.fragmentShader.replace(/if \(asphaltMask > 0\.0\) \{[\s\S]*?\n  }\n/, '')
+      : m.fragmentShader.replace(/for \(int i = 0; i < LIGHT_COUNT[\s\S]*?\n  }\n/, '');
     m.needsUpdate = true;
   },
   'ground-nonoise': (s) => {
@@ -123,6 +142,13 @@ function frame(renderer: WebGLRenderer, variant: Variant, travel: number): numbe
   return performance.now() - t0;
 }
 
+/** Set up by run() in `?driven=1` mode: the runner times batches of frames by process CPU time. */
+interface Driven {
+  names: string[];
+  /** Renders `frames` redraws of variant `index`; returns the wall time, ms. */
+  batch(index: number, frames: number): number;
+}
+
 async function run(): Promise<unknown> {
   const query = new URLSearchParams(location.search);
   const canvas = document.getElementById('view') as HTMLCanvasElement;
@@ -154,6 +180,19 @@ async function run(): Promise<unknown> {
   });
   // every variant sees the same sequence of distinct distances (each frame really redraws)
   let travel = 400;
+  if (query.get('driven')) {
+    for (const variant of variants) frame(renderer, variant, travel);
+    const travels = variants.map(() => travel);
+    window.roadDriven = {
+      names,
+      batch(index, count) {
+        const t0 = performance.now();
+        for (let i = 0; i < count; i++) frame(renderer, variants[index], (travels[index] += 0.7));
+        return performance.now() - t0;
+      },
+    };
+    return variants.map((v) => ({ variant: v.name, calls: renderer.info.render.calls }));
+  }
   for (let i = 0; i < 2; i++, travel += 0.7) {
     for (const variant of variants) {
       frame(renderer, variant, travel);
@@ -196,6 +235,7 @@ declare global {
   interface Window {
     roadResult?: unknown;
     roadError?: string;
+    roadDriven?: Driven;
   }
 }
 
