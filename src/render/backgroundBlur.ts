@@ -48,6 +48,8 @@ export class BackgroundBlur {
   private readonly uTargetTexel = { value: new Vector2() };
   private readonly uSourceLod = { value: 0 };
   private aspect = 0;
+  private source: Texture | null = null;
+  private sourceVersion = -1;
 
   constructor(quad: FullScreenTriangle) {
     this.quad = quad;
@@ -84,9 +86,17 @@ export class BackgroundBlur {
     });
   }
 
-  /** Reduces `source` (picture aspect `aspect`). Changes the render target: the caller saves state. */
+  /**
+   * Reduces `source` (picture aspect `aspect`) when it changed: a new texture, a new version of it
+   * (a video frame, a redrawn canvas) or a render target's texture (redrawn without saying so). A
+   * still picture is reduced once. Changes the render target: the caller saves state.
+   */
   update(renderer: WebGLRenderer, source: Texture, aspect: number): void {
-    if (Math.abs(aspect - this.aspect) > 1e-3) {
+    const resized = Math.abs(aspect - this.aspect) > 1e-3;
+    if (!resized && source === this.source && source.version === this.sourceVersion && !source.isRenderTargetTexture) return;
+    this.source = source;
+    this.sourceVersion = source.version;
+    if (resized) {
       // keep the texels square in the picture
       this.aspect = aspect;
       const height = (width: number): number => Math.max(2, Math.round(width / Math.max(aspect, 0.05)));
@@ -118,7 +128,13 @@ export class BackgroundBlur {
     this.quad.render(renderer, material);
   }
 
+  /** Reduces the picture again on the next update() (it changed without its texture saying so). */
+  invalidate(): void {
+    this.sourceVersion = -1;
+  }
+
   dispose(): void {
+    this.source = null;
     this.fine.dispose();
     this.coarse.dispose();
     this.haze.dispose();

@@ -25,6 +25,11 @@ export const LENS_GLSL = lensChunk;
 export type DebugView = 'none' | 'drops' | 'trail' | 'mist';
 const DEBUG_VIEW_CODES: Record<DebugView, number> = { none: 0, drops: 1, trail: 2, mist: 3 };
 
+/** True for a known debug view. */
+export function isDebugView(value: unknown): value is DebugView {
+  return typeof value === 'string' && Object.prototype.hasOwnProperty.call(DEBUG_VIEW_CODES, value);
+}
+
 const ACROSS_SEGMENTS = 96; // the glass bends only across; up the slope it is straight
 const UP_SEGMENTS = 2;
 /** Frit band the border strips cover beyond the frit itself, in pixels at the glass centre (its antialiasing, and oblique edges). */
@@ -186,22 +191,26 @@ export class GlassComposite {
   setMist(amount: number, tileSize: number, texelsPerTile: number, metresPerPixel = 0, trailTexel = 0): void {
     this.uniforms.uMist.value.set(amount, tileSize, texelsPerTile);
     const texelsPerPixel = (metresPerPixel / Math.max(tileSize, 1e-9)) * texelsPerTile;
-    this.uniforms.uMistLod.value = texelsPerPixel > 1 ? Math.round(Math.log2(texelsPerPixel)) : 0;
+    // (float uniforms are set only when they change: storing a float in a uniform's `value`, a
+    // field that also holds textures and vectors, allocates a number box)
+    const lod = texelsPerPixel > 1 ? Math.round(Math.log2(texelsPerPixel)) : 0;
+    if (this.uniforms.uMistLod.value !== lod) this.uniforms.uMistLod.value = lod;
     // the centre's pixel is the glass's smallest; below 3 texels a pixel resolves micro-droplets
     const resolved = amount > 0 && texelsPerPixel < 3 ? 1 : 0;
     this.setDefine('mistResolved', resolved);
     this.setDefine('mistFromTrail', !resolved && trailTexel > 0 && trailTexel <= 2 * metresPerPixel ? 1 : 0);
-    this.uniforms.uFritBand.value = this.fritSolid.value + this.fritFade + FRIT_MARGIN_PIXELS * metresPerPixel;
+    const band = this.fritSolid.value + this.fritFade + FRIT_MARGIN_PIXELS * metresPerPixel;
+    if (this.uniforms.uFritBand.value !== band) this.uniforms.uFritBand.value = band;
   }
 
   /** Strength of the sun glint (0 = off) and the direction towards the sun (world, normalised here). */
   setSpecular(strength: number, sunDirection?: Vector3): void {
-    this.lensUniforms.uSpecular.value = strength;
+    if (this.lensUniforms.uSpecular.value !== strength) this.lensUniforms.uSpecular.value = strength;
     if (sunDirection) this.lensUniforms.uSunDirection.value.copy(sunDirection).normalize();
   }
 
   setDebugView(view: DebugView): void {
-    this.setDefine('debugView', DEBUG_VIEW_CODES[view]);
+    this.setDefine('debugView', DEBUG_VIEW_CODES[view] ?? 0); // an unknown view: the final image
   }
 
   /** Switches a compile-time variant (three keeps each program, so switching back is free). */

@@ -1,4 +1,4 @@
-import { BufferAttribute, BufferGeometry, DataTexture, FloatType, NearestFilter, RGBAFormat } from 'three';
+import { BufferAttribute, BufferGeometry, DataTexture, FloatType, NearestFilter, RGBAFormat, type WebGLRenderer } from 'three';
 import type { DropPool } from '../sim/pool';
 import dropDataChunk from './dropData.glsl?raw';
 import dropQuadChunk from './dropQuad.glsl?raw';
@@ -34,6 +34,8 @@ export class DropBuffer {
   /** Drops uploaded by the last update(). */
   count = 0;
   private readonly data: Float32Array;
+  /** [0] = the fastest drop's speed at the last update(), m/s (a typed array: no boxed float per frame). */
+  private readonly scalars = new Float64Array(1);
 
   constructor(capacity: number) {
     this.capacity = Math.max(1, capacity);
@@ -55,11 +57,22 @@ export class DropBuffer {
     this.geometry.setDrawRange(0, 0);
   }
 
-  /** Copies the live drops of `pool` (at most `capacity`) and marks the rows they fill for upload. */
-  update(pool: DropPool): void {
+  /** The fastest drop's speed at the last update(), m/s (0 with no drops). */
+  get maxSpeed(): number {
+    return this.scalars[0];
+  }
+
+  /**
+   * Copies the live drops of `pool` (at most `capacity`) and uploads the rows they fill. With the
+   * `renderer` that draws them, the rows go straight to the texture in one texSubImage2D (three's
+   * update ranges allocate a range object each and a sort comparator every frame); without it, or
+   * before the texture is on the GPU, three uploads the whole texture at its next use.
+   */
+  update(pool: DropPool, renderer?: WebGLRenderer): void {
     const n = Math.min(pool.count, this.capacity);
     const d = this.data;
     const { posU, posV, radius, stretch, velU, velV, speed, pinned } = pool;
+    let fastest = 0;
     for (let i = 0, k = 0; i < n; i++, k += 8) {
       d[k] = posU[i];
       d[k + 1] = posV[i];
@@ -69,18 +82,31 @@ export class DropBuffer {
       d[k + 5] = velV[i];
       d[k + 6] = speed[i];
       d[k + 7] = pinned[i];
+      if (speed[i] > fastest) fastest = speed[i];
     }
+    this.scalars[0] = fastest;
     this.count = n;
     this.geometry.setDrawRange(0, 6 * n);
-    if (n > 0) {
-      // texSubImage2D one row at a time (three uploads each range as a single row)
-      const texels = 2 * n;
-      this.texture.clearUpdateRanges();
-      for (let start = 0; start < texels; start += ROW_TEXELS) {
-        this.texture.addUpdateRange(start * 4, Math.min(ROW_TEXELS, texels - start) * 4);
-      }
+    if (n === 0) return;
+    const rows = Math.ceil((2 * n) / ROW_TEXELS);
+    // three's record of the texture on the GPU (a new one after a context loss): upload through
+    // three until the texture is there and no full upload is pending
+    const gpu = renderer ? (renderer.properties.get(this.texture) as { __webglTexture?: WebGLTexture; __version?: number }) : undefined;
+    const handle = gpu?.__webglTexture;
+    if (renderer === undefined || handle === undefined || gpu!.__version !== this.texture.version) {
       this.texture.needsUpdate = true;
+      return;
     }
+    const gl = renderer.getContext() as WebGL2RenderingContext;
+    const state = renderer.state;
+    state.bindTexture(gl.TEXTURE_2D, handle);
+    state.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
+    state.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+    state.pixelStorei(gl.UNPACK_ALIGNMENT, 4);
+    state.pixelStorei(gl.UNPACK_ROW_LENGTH, 0);
+    state.pixelStorei(gl.UNPACK_SKIP_PIXELS, 0);
+    state.pixelStorei(gl.UNPACK_SKIP_ROWS, 0);
+    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, ROW_TEXELS, rows, gl.RGBA, gl.FLOAT, d, 0);
   }
 
   dispose(): void {

@@ -68,7 +68,8 @@ export class DropNormalMap {
 
   /** Sets uPixelAngle for `camera` at this map's (the drawing buffer's) height. */
   updatePixelAngle(camera: PerspectiveCamera): void {
-    this.uPixelAngle.value = (2 * Math.tan((camera.fov * Math.PI) / 360)) / (this.target.height * camera.zoom);
+    const angle = (2 * Math.tan((camera.fov * Math.PI) / 360)) / (this.target.height * camera.zoom);
+    if (this.uPixelAngle.value !== angle) this.uPixelAngle.value = angle; // (a float store boxes: only on change)
   }
 
   /** Draws every drop with `camera`. Changes the render target, clear colour and autoClear: the caller saves state. */

@@ -1,26 +1,41 @@
 import { Color, type WebGLRenderTarget, type WebGLRenderer } from 'three';
 
+const scratch = new Color();
+
 /**
  * Saves and restores what offscreen passes change on the renderer: the render target, the clear
- * colour and alpha, and autoClear (three.js `GPUComputationRenderer.doRenderTarget`).
+ * colour and alpha, and the autoClear flags (three.js `GPUComputationRenderer.doRenderTarget`). The
+ * clear colour is set back only when it changed (three's setClearColor spreads its arguments, an
+ * allocation per call).
  */
 export class RendererStateGuard {
   private target: WebGLRenderTarget | null = null;
   private readonly clearColor = new Color();
-  private clearAlpha = 1;
+  /** [0] = the clear alpha (a typed array: no boxed float per frame). */
+  private readonly clearAlpha = new Float64Array(1);
   private autoClear = true;
+  private autoClearColor = true;
+  private autoClearDepth = true;
+  private autoClearStencil = true;
 
   save(renderer: WebGLRenderer): void {
     this.target = renderer.getRenderTarget();
     renderer.getClearColor(this.clearColor);
-    this.clearAlpha = renderer.getClearAlpha();
+    this.clearAlpha[0] = renderer.getClearAlpha();
     this.autoClear = renderer.autoClear;
+    this.autoClearColor = renderer.autoClearColor;
+    this.autoClearDepth = renderer.autoClearDepth;
+    this.autoClearStencil = renderer.autoClearStencil;
   }
 
   restore(renderer: WebGLRenderer): void {
     renderer.setRenderTarget(this.target);
-    renderer.setClearColor(this.clearColor, this.clearAlpha);
+    renderer.getClearColor(scratch);
+    if (!scratch.equals(this.clearColor) || renderer.getClearAlpha() !== this.clearAlpha[0]) renderer.setClearColor(this.clearColor, this.clearAlpha[0]);
     renderer.autoClear = this.autoClear;
+    renderer.autoClearColor = this.autoClearColor;
+    renderer.autoClearDepth = this.autoClearDepth;
+    renderer.autoClearStencil = this.autoClearStencil;
     this.target = null;
   }
 }

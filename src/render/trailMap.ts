@@ -86,7 +86,13 @@ export class TrailMap {
   private readonly refillInterval: number;
   private refillTime = 0;
 
+  private readonly drops: DropBuffer;
+  /** Drops slower than this leave no trail, m/s. */
+  private readonly minSpeed: number;
+
   constructor(quad: FullScreenTriangle, drops: DropBuffer, glass: GlassUniforms, options: TrailMapOptions = {}) {
+    this.drops = drops;
+    this.minSpeed = options.minSpeed ?? 0.005;
     this.quad = quad;
     this.refillInterval = Math.max(0, options.refillInterval ?? 1 / 20);
     const width = Math.max(2, Math.round(options.resolution ?? 1024));
@@ -128,7 +134,7 @@ export class TrailMap {
         uGlassShape: glass.uGlassShape,
         uGlassSize: glass.uGlassSize,
         uDt: this.uDt,
-        uMinSpeed: { value: options.minSpeed ?? 0.005 },
+        uMinSpeed: { value: this.minSpeed },
         uTexel: this.uTexel,
       },
       ...minBlend,
@@ -240,13 +246,17 @@ export class TrailMap {
       this.refillTime = 0;
     }
 
-    this.uDt.value = step;
-    renderer.setRenderTarget(this.read);
-    renderer.render(this.dropMesh, this.quad.camera);
+    // clear under the moving drops (none moving: no pass; a float uniform boxes: set on change)
+    if (this.drops.count > 0 && this.drops.maxSpeed >= this.minSpeed) {
+      if (this.uDt.value !== step) this.uDt.value = step;
+      renderer.setRenderTarget(this.read);
+      renderer.render(this.dropMesh, this.quad.camera);
+    }
 
     if (wiper && wiper.sweptTo >= wiper.sweptFrom) {
       this.uWiper.value.set(wiper.pivotU, wiper.pivotV, wiper.innerRadius, wiper.outerRadius);
       this.uSweep.value.set(wiper.sweptFrom, wiper.sweptTo);
+      renderer.setRenderTarget(this.read);
       this.quad.render(renderer, this.wiperMaterial);
       wiper.consumeSweep();
     }

@@ -13,7 +13,7 @@ import {
 } from 'three';
 import type { BackgroundSource } from '../background/types';
 import { BackgroundBlur } from './backgroundBlur';
-import { GlassComposite, type DebugView } from './composite';
+import { GlassComposite, isDebugView, type DebugView } from './composite';
 import { DropBuffer } from './dropBuffer';
 import { DropLenses } from './dropLenses';
 import { DropNormalMap } from './dropNormalMap';
@@ -63,6 +63,10 @@ export interface WindshieldRendererOptions {
 
 /** Linear colour of what surrounds the glass (roof lining, dashboard). */
 const INTERIOR = new Color(0.012, 0.011, 0.01);
+const DEFAULT_SETTINGS = defaultWindshieldSettings();
+/** Slots of WindshieldRenderer.frame. */
+const METRES_PER_PIXEL = 0;
+const TEXELS_PER_PIXEL = 1;
 
 /**
  * Draws the simulation as seen from the driver's seat: the paper's camera (75°, 50 cm from a 45°
@@ -108,6 +112,9 @@ export class WindshieldRenderer {
   private readonly fallbackBackground: DataTexture;
   private readonly drawingBuffer = new Vector2();
   private readonly cameraDistance: number;
+  private readonly warnedSettings = new Set<string>();
+  /** This frame's scales (see measure()). */
+  private readonly frame = new Float64Array(2);
   private background: BackgroundSource | null = null;
   private lastTilt = NaN;
   private lastWidth = NaN;
@@ -138,6 +145,7 @@ export class WindshieldRenderer {
     this.sunDirection = new Vector3(0, 0.94, -0.34).normalize();
     this.scene.add(this.composite.mesh, this.dropLenses.mesh, this.wiper.mesh);
     this.scene.matrixWorldAutoUpdate = false;
+    this.scene.background = INTERIOR; // what surrounds the glass; it also clears the depth the drops test against
 
     // a dull overcast grey until a background is set
     this.fallbackBackground = new DataTexture(new Uint8Array([118, 124, 132, 255]), 1, 1, RGBAFormat, UnsignedByteType);
@@ -193,24 +201,41 @@ export class WindshieldRenderer {
     placeWindshieldCamera(this.backgroundCamera, g, this.cameraDistance);
   }
 
-  /** Glass a drawing-buffer pixel covers at the glass centre (the eye looks at it square on), m. */
-  private metresPerPixel(): number {
-    const c = this.camera;
-    return (this.cameraDistance * 2 * Math.tan((c.fov * Math.PI) / 360)) / (c.zoom * Math.max(this.drawingBuffer.y, 1));
+  /** The default of a look setting that is not a finite number, with one warning per setting. */
+  private badSetting(name: 'refractionContrast' | 'brightness'): number {
+    if (!this.warnedSettings.has(name)) {
+      this.warnedSettings.add(name);
+      console.warn(`windshield-rain: settings.${name} = ${String(this.settings[name])} is not a finite number; drawing with ${DEFAULT_SETTINGS[name]}`);
+    }
+    return DEFAULT_SETTINGS[name];
+  }
+
+  /** 'none' for a debug view that is not one, with one warning. */
+  private badDebugView(): DebugView {
+    if (!this.warnedSettings.has('debugView')) {
+      this.warnedSettings.add('debugView');
+      console.warn(`windshield-rain: settings.debugView = ${JSON.stringify(String(this.settings.debugView))} is not one of none, drops, trail, mist; showing the final image`);
+    }
+    return 'none';
   }
 
   /**
-   * Picture texels per drawing-buffer pixel where dry glass shows the picture: its cover-fitted
-   * height over the screen's, times the zoom of the view camera against the picture's camera.
+   * Scales of this frame, into `frame` (a typed array: a float returned from a call is boxed unless
+   * the call is inlined): METRES_PER_PIXEL, the glass a drawing-buffer pixel covers at the glass
+   * centre (the eye looks at it square on), m; TEXELS_PER_PIXEL, picture texels per drawing-buffer
+   * pixel where dry glass shows the picture: its cover-fitted height over the screen's, times the
+   * zoom of the view camera against the picture's camera.
    */
-  private pictureTexelsPerPixel(picture: Texture, pictureAspect: number): number {
+  private measure(picture: Texture, pictureAspect: number): void {
+    const c = this.camera;
+    const screenHeight = Math.max(this.drawingBuffer.y, 1);
+    this.frame[METRES_PER_PIXEL] = (this.cameraDistance * 2 * Math.tan((c.fov * Math.PI) / 360)) / (c.zoom * screenHeight);
     const image = picture.image as { height?: number; videoHeight?: number } | null;
     const pictureHeight = image?.videoHeight || image?.height || 1;
-    const screenHeight = Math.max(this.drawingBuffer.y, 1);
-    const ratio = this.camera.aspect / Math.max(pictureAspect, 1e-6);
+    const ratio = c.aspect / Math.max(pictureAspect, 1e-6);
     const coverScale = Math.min(1, 1 / ratio); // the share of the picture's height on screen
-    const zoom = Math.tan((this.camera.fov * Math.PI) / 360) / Math.tan((this.backgroundCamera.fov * Math.PI) / 360);
-    return (pictureHeight * coverScale * zoom) / screenHeight;
+    const zoom = Math.tan((c.fov * Math.PI) / 360) / Math.tan((this.backgroundCamera.fov * Math.PI) / 360);
+    this.frame[TEXELS_PER_PIXEL] = (pictureHeight * coverScale * zoom) / screenHeight;
   }
 
   /**
@@ -228,10 +253,11 @@ export class WindshieldRenderer {
 
     this.placeCamera();
     this.fitToDrawingBuffer();
-    this.drops.update(sim.pool);
+    this.drops.update(sim.pool, renderer);
     this.wiper.update(sim.wiper);
-    if (s.debugView !== 'none') this.wiper.mesh.visible = false;
-    this.dropLenses.mesh.visible = s.debugView === 'none' && this.drops.count > 0;
+    const debugView = isDebugView(s.debugView) ? s.debugView : this.badDebugView();
+    if (debugView !== 'none') this.wiper.mesh.visible = false;
+    this.dropLenses.mesh.visible = debugView === 'none' && this.drops.count > 0;
 
     const source = this.background;
     if (source) source.update(renderer, dt, sim.params.carSpeed / 3.6);
@@ -240,28 +266,34 @@ export class WindshieldRenderer {
     const pictureAspect = ready ? source.aspect : 1;
     // the haze also stands in for what the drops reflect, so it is kept up with the mist off too
     this.blur.update(renderer, picture, pictureAspect);
-    const texelsPerPixel = this.pictureTexelsPerPixel(picture, pictureAspect);
+    this.measure(picture, pictureAspect);
     const image = picture.image as { width?: number; height?: number; videoWidth?: number; videoHeight?: number } | null;
-    this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / texelsPerPixel);
+    this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / this.frame[TEXELS_PER_PIXEL]);
 
     // the normal map only feeds the 'drops' debug view: the lenses work out their surface in place
     this.dropNormals.updatePixelAngle(this.camera);
-    if (s.debugView === 'drops') this.dropNormals.render(renderer, this.camera);
+    if (debugView === 'drops') this.dropNormals.render(renderer, this.camera);
     this.trail.update(renderer, dt, sim.mist.coverageRate, this.mistRefillGain, sim.wiper, this.glass, this.microDroplets);
 
     const c = this.composite;
     c.setLayers(this.dropNormals.texture, this.trail.displayTexture, this.microDroplets.texture, this.blur.haze.texture, this.dryBackground.texture);
     c.setBackground(picture, pictureAspect, this.camera.aspect);
     c.setBackgroundCamera(this.backgroundCamera);
-    c.setRefraction(s.refractionContrast, s.brightness);
+    // settings are plain fields anyone may write: a non-finite one is drawn as the default (once said)
+    const contrast = Number.isFinite(s.refractionContrast) ? s.refractionContrast : this.badSetting('refractionContrast');
+    const brightness = Number.isFinite(s.brightness) ? s.brightness : this.badSetting('brightness');
+    c.setRefraction(contrast, brightness);
     const trailTexel = Math.max(sim.glass.width / this.trail.width, sim.glass.height / this.trail.height);
-    c.setMist(s.mist ? 1 : 0, this.microDroplets.tileSize, this.microDroplets.texelsPerTile, this.metresPerPixel(), trailTexel);
+    c.setMist(s.mist ? 1 : 0, this.microDroplets.tileSize, this.microDroplets.texelsPerTile, this.frame[METRES_PER_PIXEL], trailTexel);
     c.setSpecular(s.specular ? 1 : 0, this.sunDirection);
-    c.setDebugView(s.debugView);
+    c.setDebugView(debugView);
 
+    // the scene's background clears colour and depth (three sets its own clear colour for it, so
+    // the caller's stays untouched)
     renderer.setRenderTarget(output);
-    renderer.setClearColor(INTERIOR, 1);
-    renderer.clear(true, true, false);
+    renderer.autoClearColor = true;
+    renderer.autoClearDepth = true;
+    renderer.autoClearStencil = false;
     renderer.render(this.scene, this.camera);
     this.state.restore(renderer);
   }
@@ -299,11 +331,15 @@ export class WindshieldRenderer {
     this.state.save(renderer);
     const result = {
       sync: time(() => {}),
-      blur: time(() => this.blur.update(renderer, picture, aspect)),
+      blur: time(() => {
+        this.blur.invalidate();
+        this.blur.update(renderer, picture, aspect);
+      }),
       dryBackgroundCopy: time(() => {
         const image = picture.image as { width?: number; height?: number; videoWidth?: number; videoHeight?: number } | null;
         this.dryBackground.invalidate();
-        this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / this.pictureTexelsPerPixel(picture, aspect));
+        this.measure(picture, aspect);
+        this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / this.frame[TEXELS_PER_PIXEL]);
       }),
       dropMapDebugOnly: time(() => this.dropNormals.render(renderer, this.camera)),
       trail: time(() => this.trail.update(renderer, 1 / 60, this.sim.mist.coverageRate, this.mistRefillGain, null, this.glass, this.microDroplets)),

@@ -1,6 +1,6 @@
 // What the layers do: drops change the image only where they are, moving drops clear a trail that
 // rain refills, the wiper clears its swept sector, and the drops refract the video.
-import { afterEach, beforeEach, describe, expect, it } from 'vitest';
+import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { DataUtils, Vector3, VideoTexture, SRGBColorSpace, type WebGLRenderer } from 'three';
 import { WindshieldRenderer } from '../../src/render';
 import type { BackgroundSource } from '../../src/background/types';
@@ -87,6 +87,41 @@ describe('renderer behaviour', () => {
     }
     expect(changedElsewhere).toBe(0);
     for (let i = 0; i < 3; i++) expect(changedPerDrop[i]).toBeGreaterThan(Math.PI * drops[i].r ** 2 * 0.2);
+  });
+
+  it('a drop that moved between frames is drawn where it is now (its rows go straight to the GPU)', () => {
+    view.fov = 10;
+    view.render(1 / 30);
+    const dry = readCanvas(renderer);
+    const i = addDrop(sim.pool, -0.02, 0.25, 0.002);
+    view.render(1 / 30); // first upload: three's, whole texture
+    const gl = renderer.getContext() as WebGL2RenderingContext;
+    const upload = vi.spyOn(gl, 'texSubImage2D');
+    view.render(1 / 30);
+    sim.pool.posU[i] = 0.02; // 4 cm to the right
+    view.render(1 / 30);
+    // one direct upload per frame: the rows in use, from the drop array at offset 0
+    const direct = upload.mock.calls.filter((call) => call.length === 10 && call[8] instanceof Float32Array);
+    expect(direct.length).toBe(2);
+    expect(direct[1].slice(0, 6)).toEqual([gl.TEXTURE_2D, 0, 0, 0, 1024, 1]);
+    upload.mockRestore();
+    const wet = readCanvas(renderer);
+    const now = dropOnScreen(view, sim, i);
+    sim.pool.posU[i] = -0.02;
+    const before = dropOnScreen(view, sim, i);
+    let changedNow = 0;
+    let changedBefore = 0;
+    for (let y = 0; y < H; y++) {
+      for (let x = 0; x < W; x++) {
+        const k = 4 * (y * W + x);
+        const diff = Math.abs(dry[k] - wet[k]) + Math.abs(dry[k + 1] - wet[k + 1]) + Math.abs(dry[k + 2] - wet[k + 2]);
+        if (diff <= 3) continue;
+        if (Math.hypot(x + 0.5 - now.x, y + 0.5 - now.y) <= now.r + 1.5) changedNow++;
+        if (Math.hypot(x + 0.5 - before.x, y + 0.5 - before.y) <= before.r + 1.5) changedBefore++;
+      }
+    }
+    expect(changedNow).toBeGreaterThan(Math.PI * now.r ** 2 * 0.2);
+    expect(changedBefore).toBe(0);
   });
 
   it('a moving drop leaves a clear streak that rain refills', () => {

@@ -168,6 +168,36 @@ describe('render modules: create, draw, dispose', () => {
     expect(renderer.getClearAlpha()).toBe(0.5);
     expect(renderer.autoClear).toBe(true);
     expect(renderer.getRenderTarget()).toBe(null);
+    // the autoClear flags too, and the user's clear colour is never touched (three's scene
+    // background clears the glass's surroundings)
+    renderer.autoClearDepth = false;
+    renderer.autoClearStencil = true;
+    const setClear = vi.spyOn(renderer, 'setClearColor');
+    view.render(1 / 30);
+    expect(setClear).not.toHaveBeenCalled();
+    setClear.mockRestore();
+    expect(renderer.autoClearDepth).toBe(false);
+    expect(renderer.autoClearStencil).toBe(true);
+    view.dispose();
+  });
+
+  it('draws a non-finite look setting or an unknown debug view as the default, with one warning', () => {
+    const view = new WindshieldRenderer(renderer, sim, { microDroplets: { url: null }, trail: { resolution: 64 } });
+    for (let i = 0; i < 3; i++) view.render(1 / 30); // the trail under the moving drop settles
+    const reference = new Uint8Array(128 * 96 * 4);
+    const gl = renderer.getContext();
+    gl.readPixels(0, 0, 128, 96, gl.RGBA, gl.UNSIGNED_BYTE, reference);
+    const warn = vi.spyOn(console, 'warn').mockImplementation(() => {});
+    view.settings.brightness = Number.NaN;
+    view.settings.refractionContrast = Infinity;
+    (view.settings as { debugView: string }).debugView = 'sideways';
+    view.render(1 / 30);
+    view.render(1 / 30);
+    expect(warn).toHaveBeenCalledTimes(3); // one per bad setting, not per frame
+    warn.mockRestore();
+    const pixels = new Uint8Array(128 * 96 * 4);
+    gl.readPixels(0, 0, 128, 96, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+    expect(Array.from(pixels)).toEqual(Array.from(reference));
     view.dispose();
   });
 });
