@@ -76,13 +76,15 @@ export class DropGrid {
     const f = this.scalars;
     const width = f[GRID_WIDTH];
     const height = f[GRID_HEIGHT];
-    let size = f[GRID_MIN_CELL] > 1e-4 ? f[GRID_MIN_CELL] : 1e-4;
-    // no more cells than about two per drop: clearing and prefix-summing empty cells is wasted work
+    // no more cells than about two per drop: clearing and prefix-summing empty cells is wasted work.
+    // (The cell size grows in its slot, not in a local: a float that a loop updates can be boxed
+    // on every turn by a compiler that does not unbox loop variables.)
+    f[GRID_CELL] = 1e-4;
+    if (f[GRID_MIN_CELL] > 1e-4) f[GRID_CELL] = f[GRID_MIN_CELL];
     const cap = Math.min(this.maxCells, Math.max(256, 2 * count));
-    while (Math.ceil(width / size) * Math.ceil(height / size) > cap) size *= 1.25;
-    f[GRID_CELL] = size;
-    this.cols = Math.max(1, Math.ceil(width / size));
-    this.rows = Math.max(1, Math.ceil(height / size));
+    while (Math.ceil(width / f[GRID_CELL]) * Math.ceil(height / f[GRID_CELL]) > cap) f[GRID_CELL] *= 1.25;
+    this.cols = Math.max(1, Math.ceil(width / f[GRID_CELL]));
+    this.rows = Math.max(1, Math.ceil(height / f[GRID_CELL]));
     const cells = this.cols * this.rows;
     this.cellStart.fill(0, 0, cells + 1);
     this.countCells(posU, posV, count);

@@ -16,7 +16,7 @@ import { DropPool } from './pool';
 import { impactIntegral, mpLambda, normalClosingSpeed } from './rain';
 import { Random } from './random';
 import { DEG, kmh } from './units';
-import { Wiper } from './wiper';
+import { WIPER_ANGLE, WIPER_PREVIOUS_ANGLE, Wiper } from './wiper';
 
 // Slots of Simulation.scalars
 const TIME = 0; // simulated time, s
@@ -533,7 +533,8 @@ export class Simulation {
     const pool = this.pool;
     const n = pool.count;
     const { posU, posV, velU, velV, radius, pinned, wiped } = pool;
-    const sweep = w.angle - w.previousAngle;
+    const ws = w.state; // (not the getters: see Wiper.state)
+    const sweep = ws[WIPER_ANGLE] - ws[WIPER_PREVIOUS_ANGLE];
     if (sweep === 0) {
       // parked or at a reversal: the blade sheds what it carried
       if (this.carried > 0) for (let i = 0; i < n; i++) if (wiped[i] === 1) this.release(i);
@@ -558,7 +559,7 @@ export class Simulation {
         continue;
       }
       // angle of the drop relative to where the blade was, wrapped to (−π, π], in the sweep's sense
-      let rel = Math.atan2(dv, du) - w.previousAngle;
+      let rel = Math.atan2(dv, du) - ws[WIPER_PREVIOUS_ANGLE];
       rel -= 2 * Math.PI * Math.round(rel / (2 * Math.PI));
       rel *= dir;
       const margin = rad / r;
@@ -566,7 +567,7 @@ export class Simulation {
         if (wasCarried) this.release(i);
         continue;
       }
-      const a = w.angle + dir * margin * 1.05;
+      const a = ws[WIPER_ANGLE] + dir * margin * 1.05;
       const ca = Math.cos(a);
       const sa = Math.sin(a);
       posU[i] = pu + r * ca;
@@ -625,7 +626,7 @@ export class Simulation {
     const small = this.scalars[SMALL_RADIUS];
     // the longest distance a drop covered this step: integrated ones, and those the blade carried
     const w = this.wiper;
-    const bladeSweep = this.carried > 0 ? Math.abs(w.angle - w.previousAngle) * w.outerRadius : 0;
+    const bladeSweep = this.carried > 0 ? Math.abs(w.state[WIPER_ANGLE] - w.state[WIPER_PREVIOUS_ANGLE]) * w.outerRadius : 0;
     const maxSweep = Math.max(this.scalars[MAX_SWEEP], bladeSweep);
     for (let i = 0; i < n; i++) {
       if (dead[i]) continue;

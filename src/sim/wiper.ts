@@ -17,8 +17,10 @@ export const WIPER_CYCLE_SECONDS: Readonly<Record<Exclude<WiperMode, 'off'>, num
 
 // Slots of Wiper.state: the per-step floats live in a Float64Array because V8 can box (allocate)
 // a float stored into an object field, never one stored into a typed array.
-const ANGLE = 0;
-const PREVIOUS = 1;
+export const WIPER_ANGLE = 0;
+export const WIPER_PREVIOUS_ANGLE = 1;
+const ANGLE = WIPER_ANGLE;
+const PREVIOUS = WIPER_PREVIOUS_ANGLE;
 const VELOCITY = 2;
 const SWEPT_FROM = 3;
 const SWEPT_TO = 4;
@@ -38,8 +40,12 @@ export class Wiper {
   /** Strokes completed (a cycle is two). */
   strokes = 0;
 
-  /** [angle, previousAngle, angularVelocity, sweptFrom, sweptTo, phase, pauseLeft, stepSeconds] */
-  private readonly state = new Float64Array([0, 0, 0, NaN, NaN, 0, 0, 1 / 240]);
+  /**
+   * [angle, previousAngle, angularVelocity, sweptFrom, sweptTo, phase, pauseLeft, stepSeconds].
+   * The simulation's per-step path reads it directly (WIPER_ANGLE, WIPER_PREVIOUS_ANGLE): a getter
+   * returning a float that the compiler does not inline returns it boxed; read-only outside.
+   */
+  readonly state = new Float64Array([0, 0, 0, NaN, NaN, 0, 0, 1 / 240]);
 
   /** Current blade angle, rad. */
   get angle(): number {
