@@ -21,6 +21,7 @@ import {
   Mesh,
   MeshBasicMaterial,
   MeshLambertMaterial,
+  NearestFilter,
   OrthographicCamera,
   PerspectiveCamera,
   PlaneGeometry,
@@ -432,6 +433,10 @@ export class RoadSceneSource implements BackgroundSource {
   travel = 0;
 
   private readonly target: WebGLRenderTarget;
+  /** The sky as the camera sees it (it never turns), drawn when stale: the dome copies its pixels. */
+  private readonly skyCache: WebGLRenderTarget;
+  private readonly skyCacheMesh: Mesh;
+  private skyCached = false;
   /** sRGB copy of the picture for reading back (see renderTarget), made on demand. */
   private readback: WebGLRenderTarget | null = null;
   private readbackQuad: Mesh | null = null;
@@ -506,7 +511,29 @@ export class RoadSceneSource implements BackgroundSource {
         fog: false,
       }),
     );
-    const sky = new Mesh(this.own(new SphereGeometry(SKY_RADIUS, 24, 12)), skyMaterial);
+    const skyGeometry = this.own(new SphereGeometry(SKY_RADIUS, 24, 12));
+    // the full sky shader draws the cache (whenever it is stale); the dome in the scene copies it
+    this.skyCacheMesh = new Mesh(skyGeometry, skyMaterial);
+    this.skyCacheMesh.position.copy(this.camera.position);
+    this.skyCache = new WebGLRenderTarget(width, height, {
+      depthBuffer: false,
+      generateMipmaps: false,
+      minFilter: NearestFilter,
+      magFilter: NearestFilter,
+      colorSpace: LinearSRGBColorSpace,
+    });
+    const cachedSkyMaterial = this.own(
+      new ShaderMaterial({
+        uniforms: { uSkyCache: { value: this.skyCache.texture }, uSkyZenith: { value: skyZenith }, uSkyHorizon: { value: skyHorizon } },
+        defines: { SKY_CACHED: '' },
+        vertexShader: skyVertex,
+        fragmentShader: skyFragment,
+        side: BackSide,
+        depthWrite: false,
+        fog: false,
+      }),
+    );
+    const sky = new Mesh(skyGeometry, cachedSkyMaterial);
     sky.position.copy(this.camera.position);
     // drawn after everything opaque, so that only the sky left visible is shaded (SwiftShader
     // tests depth before shading); the dome is depth-tested but writes no depth
@@ -689,6 +716,8 @@ export class RoadSceneSource implements BackgroundSource {
   setSize(width: number, height: number): void {
     if (width === this.target.width && height === this.target.height) return;
     this.target.setSize(width, height);
+    this.skyCache.setSize(width, height);
+    this.skyCached = false;
     this.camera.aspect = width / height;
     this.camera.updateProjectionMatrix();
     this.updateCullFrustum();
@@ -711,6 +740,7 @@ export class RoadSceneSource implements BackgroundSource {
   /** Forces a redraw on the next update() (e.g. after the WebGL context was restored). */
   invalidate(): void {
     this.rendered = false;
+    this.skyCached = false;
   }
 
   /** Frees the render target and every geometry, material and texture the scene created. */
@@ -718,6 +748,7 @@ export class RoadSceneSource implements BackgroundSource {
     if (this.disposed) return;
     this.disposed = true;
     this.target.dispose();
+    this.skyCache.dispose();
     this.readback?.dispose();
     this.readback = null;
     this.lastRenderer = null;
@@ -871,6 +902,11 @@ export class RoadSceneSource implements BackgroundSource {
     renderer.xr.enabled = false;
     renderer.autoClear = true;
     renderer.setClearColor(this.fogColour, 1);
+    if (!this.skyCached) {
+      renderer.setRenderTarget(this.skyCache);
+      renderer.render(this.skyCacheMesh, this.camera);
+      this.skyCached = true;
+    }
     renderer.setRenderTarget(this.target);
     renderer.render(this.scene, this.camera);
     this.rendered = true;

@@ -1,5 +1,9 @@
 // Overcast rain sky: a dark-grey zenith fading to a bright misty horizon (the fog colour), with
-// soft cloud mottling from value noise.
+// soft cloud mottling from value noise. The camera never turns, so the road scene draws this once
+// into a screen-sized cache and, with SKY_CACHED defined, the dome only copies its pixel from it.
+#ifdef SKY_CACHED
+uniform sampler2D uSkyCache;
+#endif
 uniform vec3 uSkyZenith;
 uniform vec3 uSkyHorizon;
 
@@ -22,6 +26,10 @@ float valueNoise(vec3 p) {
 }
 
 void main() {
+  #ifdef SKY_CACHED
+  gl_FragColor = texelFetch(uSkyCache, ivec2(gl_FragCoord.xy), 0);
+  return;
+  #endif
   vec3 direction = normalize(vDirection);
   float elevation = max(direction.y, 0.0);
   // clouds stretched horizontally, flattening towards the horizon

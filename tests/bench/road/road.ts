@@ -44,8 +44,9 @@ function meshes(scene: Scene): Mesh[] {
   return list;
 }
 
+/** Takes objects out of the scene (not just invisible: the scene culls by setting visibility). */
 function hide(objects: Array<Object3D | null | undefined>): void {
-  for (const object of objects) if (object) object.visible = false;
+  for (const object of objects) object?.removeFromParent();
 }
 
 const rowMeshes = (s: Internals, i?: number): Mesh[] =>
