@@ -27,6 +27,7 @@ const SWEPT_TO = 4;
 const PHASE = 5;
 const PAUSE = 6;
 const STEP = 7;
+const PERIOD = 8;
 
 export class Wiper {
   mode: WiperMode = 'off';
@@ -41,11 +42,12 @@ export class Wiper {
   strokes = 0;
 
   /**
-   * [angle, previousAngle, angularVelocity, sweptFrom, sweptTo, phase, pauseLeft, stepSeconds].
+   * [angle, previousAngle, angularVelocity, sweptFrom, sweptTo, phase, pauseLeft, stepSeconds,
+   * cycle period].
    * The simulation's per-step path reads it directly (WIPER_ANGLE, WIPER_PREVIOUS_ANGLE): a getter
    * returning a float that the compiler does not inline returns it boxed; read-only outside.
    */
-  readonly state = new Float64Array([0, 0, 0, NaN, NaN, 0, 0, 1 / 240]);
+  readonly state = new Float64Array([0, 0, 0, NaN, NaN, 0, 0, 1 / 240, WIPER_CYCLE_SECONDS.low]);
 
   /** Current blade angle, rad. */
   get angle(): number {
@@ -139,24 +141,25 @@ export class Wiper {
         return;
       }
     }
-    const period = this.mode === 'off' ? WIPER_CYCLE_SECONDS.low : WIPER_CYCLE_SECONDS[this.mode];
+    // Every float of the step stays in a slot of `st`: a float local that two branches assign, or
+    // a float passed to or returned from a call the compiler does not inline, can be boxed (an
+    // allocation per step in some of V8's tiers), so angleAt() is written out here.
+    if (this.mode === 'high') st[PERIOD] = WIPER_CYCLE_SECONDS.high;
+    else st[PERIOD] = WIPER_CYCLE_SECONDS.low; // low, intermittent, and 'off' finishing its stroke
     const before = st[PHASE];
-    let next = before + dt / period;
-    if (before < 0.5 && next >= 0.5) this.strokes++;
-    if (next >= 1) {
+    st[PHASE] = before + dt / st[PERIOD];
+    if (before < 0.5 && st[PHASE] >= 0.5) this.strokes++;
+    if (st[PHASE] >= 1) {
       this.strokes++;
-      next = 0; // park at the end of the cycle; a running mode starts the next one next step
+      st[PHASE] = 0; // park at the end of the cycle; a running mode starts the next one next step
       if (this.mode === 'intermittent') st[PAUSE] = this.interval;
     }
-    st[PHASE] = next;
-    const angle = this.angleAt(next);
-    st[ANGLE] = angle;
-    st[VELOCITY] = (angle - previous) / dt;
-    const lo = angle < previous ? angle : previous;
-    const hi = angle < previous ? previous : angle;
-    const from = st[SWEPT_FROM];
-    const to = st[SWEPT_TO];
-    st[SWEPT_FROM] = from === from && from < lo ? from : lo; // from === from: not NaN
-    st[SWEPT_TO] = to === to && to > hi ? to : hi;
+    st[ANGLE] = this.parkAngle + this.sweep * 0.5 * (1 - Math.cos(2 * Math.PI * st[PHASE])); // angleAt()
+    st[VELOCITY] = (st[ANGLE] - previous) / dt;
+    // the swept interval grows to hold both ends of the step (a NaN bound, none yet, is replaced)
+    if (!(st[SWEPT_FROM] <= st[ANGLE])) st[SWEPT_FROM] = st[ANGLE];
+    if (!(st[SWEPT_FROM] <= previous)) st[SWEPT_FROM] = previous;
+    if (!(st[SWEPT_TO] >= st[ANGLE])) st[SWEPT_TO] = st[ANGLE];
+    if (!(st[SWEPT_TO] >= previous)) st[SWEPT_TO] = previous;
   }
 }
