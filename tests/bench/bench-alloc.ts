@@ -7,7 +7,7 @@
 // the `floor` case (an empty page running only the probe: the probe's own cost).
 //   npm run bench:alloc [-- --warmup 30 --seconds 15 --cases floor,demo,heavy,split,road --sites]
 // Allow the warm-up: V8 compiles hot code in tiers over tens of seconds, and the early tiers box
-// floats; after 10 s the demo showed ~15 KB a frame, after 30 s ~2 KB, the same in repeated runs.
+// floats (the renderer alone, same build: ~11 KB a frame after 10 s, 2.7 KB after 30 s, twice).
 // Cases: floor = the probe alone; demo = the demo's default scene (moderate rain) over a still
 // picture; heavy = the highway-heavy-rain preset with the wiper on; split = the coating-vs-untreated
 // split view; road = the demo as it opens, over the procedural road scene.
