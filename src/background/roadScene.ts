@@ -341,9 +341,11 @@ function box(w: number, h: number, d: number, x: number, y: number, z: number, h
   return paint(new BoxGeometry(w, h, d).translate(x, y, z), hex);
 }
 
+// Trunks and poles are open cylinders: their bottom faces the ground below the eye, a trunk's top
+// is inside the foliage and a pole's above the eye facing up (never seen, but every triangle costs).
 function conifer(): BufferGeometry {
   return merge([
-    paint(new CylinderGeometry(0.12, 0.16, 1.6, 5).translate(0, 0.8, 0), '#3b3128'),
+    paint(new CylinderGeometry(0.12, 0.16, 1.6, 5, 1, true).translate(0, 0.8, 0), '#3b3128'),
     paint(new ConeGeometry(1.5, 3.6, 7).translate(0, 3.0, 0), '#27402c'),
     paint(new ConeGeometry(1.1, 3.0, 7).translate(0, 4.8, 0), '#2c4630'),
     paint(new ConeGeometry(0.7, 2.2, 7).translate(0, 6.4, 0), '#31503a'),
@@ -352,7 +354,7 @@ function conifer(): BufferGeometry {
 
 function broadleaf(): BufferGeometry {
   return merge([
-    paint(new CylinderGeometry(0.14, 0.2, 2.4, 5).translate(0, 1.2, 0), '#3d342b'),
+    paint(new CylinderGeometry(0.14, 0.2, 2.4, 5, 1, true).translate(0, 1.2, 0), '#3d342b'),
     paint(new DodecahedronGeometry(2.0, 0).scale(1, 1.15, 1).translate(0, 3.9, 0), '#3b4f2e'),
     paint(new DodecahedronGeometry(1.3, 0).translate(0.9, 4.9, 0.4), '#44583a'),
   ]);
@@ -360,7 +362,7 @@ function broadleaf(): BufferGeometry {
 
 function lampPost(): BufferGeometry {
   return merge([
-    paint(new CylinderGeometry(0.07, 0.11, 10, 6).translate(0, 5, 0), '#8b9096'),
+    paint(new CylinderGeometry(0.07, 0.11, 10, 6, 1, true).translate(0, 5, 0), '#8b9096'),
     box(3.4, 0.1, 0.1, 1.7, 9.8, 0, '#8b9096'),
     box(0.7, 0.16, 0.3, 3.4, 9.72, 0, '#5d6268'),
   ]);
@@ -368,7 +370,7 @@ function lampPost(): BufferGeometry {
 
 function utilityPole(): BufferGeometry {
   return merge([
-    paint(new CylinderGeometry(0.11, 0.14, 9, 6).translate(0, 4.5, 0), '#4a3d30'),
+    paint(new CylinderGeometry(0.11, 0.14, 9, 6, 1, true).translate(0, 4.5, 0), '#4a3d30'),
     box(1.8, 0.1, 0.1, 0, 8.3, 0, '#4a3d30'),
     box(0.08, 0.16, 0.08, -0.75, 8.43, 0, '#c8cbc6'),
     box(0.08, 0.16, 0.08, 0.75, 8.43, 0, '#c8cbc6'),
@@ -775,9 +777,9 @@ export class RoadSceneSource implements BackgroundSource {
    * Builds a row. `layout` emits one period's objects (x, z in [0, period), uniform scale, yaw,
    * optional brightness tint); the pattern is repeated enough times that, shifted by any offset in
    * [0, period), it covers the road from behind the camera to the fog. The copies are baked into
-   * static meshes of about CHUNK_LENGTH m each, not drawn as instances: SwiftShader runs an
-   * instanced draw as one draw per instance, each a small batch on one thread, where one large draw
-   * is shared by all its threads (the woods alone cost ~40 ms less per frame).
+   * static meshes, one per side of the road and CHUNK_LENGTH m of it, not drawn as instances:
+   * SwiftShader runs an instanced draw as one draw per instance, each a small batch on one thread,
+   * where one large draw is shared by all its threads (the woods' wall time about halves).
    */
   private addRow(
     geometry: BufferGeometry,
@@ -788,32 +790,32 @@ export class RoadSceneSource implements BackgroundSource {
     const pattern: Array<[number, number, number, number, number]> = [];
     layout((x, z, scale, yaw, tintValue = 1) => pattern.push([x, z % period, scale, yaw, tintValue]));
     const copies = Math.ceil(VISIBLE_DISTANCE / period) + 2;
-    const copiesPerChunk = Math.max(1, Math.round(CHUNK_LENGTH / period));
-    const chunkCount = Math.ceil(copies / copiesPerChunk);
-    const row: RepeatingRow = { chunks: [], period, centres: new Float32Array(chunkCount * 3), radii: new Float32Array(chunkCount) };
-    const transforms: Matrix4[] = [];
-    const tints: number[] = [];
+    // chunks: each side of the road apart, CHUNK_LENGTH m of it, so that culling them is tight
+    const groups = new Map<number, { transforms: Matrix4[]; tints: number[] }>();
     for (let copy = 0; copy < copies; copy++) {
       for (const [x, z, scale, yaw, tintValue] of pattern) {
         // copy 0 starts one period behind the camera; z in the pattern counts away from it
         scratchPosition.set(x, 0, period - z - copy * period);
         scratchQuaternion.setFromAxisAngle(yAxis, yaw);
         scratchScale.setScalar(scale);
-        transforms.push(new Matrix4().compose(scratchPosition, scratchQuaternion, scratchScale));
-        tints.push(tintValue);
+        const key = 2 * Math.floor((period - scratchPosition.z) / CHUNK_LENGTH) + (x < EYE_X ? 0 : 1);
+        let group = groups.get(key);
+        if (group === undefined) groups.set(key, (group = { transforms: [], tints: [] }));
+        group.transforms.push(new Matrix4().compose(scratchPosition, scratchQuaternion, scratchScale));
+        group.tints.push(tintValue);
       }
-      if ((copy + 1) % copiesPerChunk === 0 || copy === copies - 1) {
-        const chunk = new Mesh(this.own(bake(geometry, transforms, tints)), material);
-        chunk.geometry.computeBoundingSphere();
-        const bound = chunk.geometry.boundingSphere!;
-        bound.center.toArray(row.centres, row.chunks.length * 3);
-        row.radii[row.chunks.length] = bound.radius;
-        chunk.frustumCulled = false; // culled in scroll(), with the fog's cut-off
-        row.chunks.push(chunk);
-        this.scene.add(chunk);
-        transforms.length = 0;
-        tints.length = 0;
-      }
+    }
+    const row: RepeatingRow = { chunks: [], period, centres: new Float32Array(groups.size * 3), radii: new Float32Array(groups.size) };
+    for (const key of [...groups.keys()].sort((a, b) => a - b)) {
+      const { transforms, tints } = groups.get(key)!;
+      const chunk = new Mesh(this.own(bake(geometry, transforms, tints)), material);
+      chunk.geometry.computeBoundingSphere();
+      const bound = chunk.geometry.boundingSphere!;
+      bound.center.toArray(row.centres, row.chunks.length * 3);
+      row.radii[row.chunks.length] = bound.radius;
+      chunk.frustumCulled = false; // culled in scroll(), with the fog's cut-off
+      row.chunks.push(chunk);
+      this.scene.add(chunk);
     }
     geometry.dispose();
     this.rows.push(row);

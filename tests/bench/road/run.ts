@@ -86,13 +86,13 @@ async function cpuTimed(page: import('playwright-core').Page): Promise<void> {
   const names = await page.evaluate(() => (window as unknown as RoadWindow).roadDriven!.names);
   const frames = Number(option('frames', '4'));
   const rounds = Number(option('rounds', '4'));
-  const totals = names.map(() => ({ gpu: 0, renderer: 0, wall: [] as number[], frames: 0 }));
+  const totals = names.map(() => ({ gpu: [] as number[], renderer: 0, wall: [] as number[], frames: 0 }));
   for (let round = 0; round < rounds; round++) {
     for (let index = 0; index < names.length; index++) {
       const g0 = cpuMs(gpu);
       const r0 = cpuMs(renderers);
       const wall = await page.evaluate(([i, n]) => (window as unknown as RoadWindow).roadDriven!.batch(i, n), [index, frames] as const);
-      totals[index].gpu += cpuMs(gpu) - g0;
+      totals[index].gpu.push((cpuMs(gpu) - g0) / frames);
       totals[index].renderer += cpuMs(renderers) - r0;
       totals[index].wall.push(wall / frames);
       totals[index].frames += frames;
@@ -101,9 +101,11 @@ async function cpuTimed(page: import('playwright-core').Page): Promise<void> {
   names.forEach((name, i) => {
     const t = totals[i];
     const walls = [...t.wall].sort((a, b) => a - b);
+    const gpuTimes = [...t.gpu].sort((a, b) => a - b);
     console.log(JSON.stringify({
       variant: name,
-      gpuProcessCpuMs: +(t.gpu / t.frames).toFixed(1),
+      gpuProcessCpuMs: +(gpuTimes.reduce((a, b) => a + b, 0) / gpuTimes.length).toFixed(1),
+      gpuProcessCpuMedianMs: +gpuTimes[Math.floor(gpuTimes.length / 2)].toFixed(1),
       rendererCpuMs: +(t.renderer / t.frames).toFixed(1),
       wallMinMs: +walls[0].toFixed(1),
       wallMedianMs: +walls[Math.floor(walls.length / 2)].toFixed(1),
@@ -114,7 +116,7 @@ try {
   const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
   page.on('console', (m) => (m.type() === 'error' || m.type() === 'warning') && console.error(`[page] ${m.text()}`));
   const base = server.resolvedUrls?.local[0] ?? 'http://localhost:4189/';
-  await page.goto(`${base}tests/bench/road/road.html?${query}`);
+  await page.goto(`${base}tests/bench/road/road.html?${query}${option('query', '') ? `&${option('query', '')}` : ''}`);
   await page.waitForFunction(() => (window as unknown as RoadWindow).roadResult !== undefined || (window as unknown as RoadWindow).roadError, undefined, { timeout: 600_000 });
   const error = await page.evaluate(() => (window as unknown as RoadWindow).roadError);
   if (error) throw new Error(error);
