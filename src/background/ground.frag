@@ -1,5 +1,8 @@
 // Wet road, shoulders and grass, shaded procedurally. Lane paint is box-filtered with fwidth so it
 // does not shimmer in the distance; reflections are a Fresnel-weighted sky plus tail-light streaks.
+// Two variants: GROUND_ASPHALT for the carriageway (ASPHALT_LEFT ≤ x ≤ ASPHALT_RIGHT), without it
+// for the verges and grass either side, which need no paint, water or streaks (the ground is split
+// into those strips so that each pixel runs only its own part: SwiftShader runs every line).
 #include <common>
 #include <fog_pars_fragment>
 
@@ -53,70 +56,69 @@ void main() {
   float x = vWorld.x;
   // along-road coordinate fixed to the asphalt: a mark at s stays put on the road as we drive
   float s = uTravel - vWorld.z;
-  vec2 fw = max(fwidth(vec2(x, s)), vec2(1e-4));
 
   float grain = texture2D(uNoise, vec2(x, s) * 0.25).r;
-  float blotch = texture2D(uNoise, vec2(x / 8.0, s / 24.0)).g;
   float mottle = texture2D(uNoise, vec2(x * 0.9, s) / 6.0).b;
 
-  // --- surfaces -------------------------------------------------------------------------------
-  float asphaltMask = step(ASPHALT_LEFT, x) * step(x, ASPHALT_RIGHT);
-  float vergeMask = (1.0 - asphaltMask) *
-    max(step(ASPHALT_LEFT - VERGE_WIDTH, x) * step(x, ASPHALT_LEFT),
-        step(ASPHALT_RIGHT, x) * step(x, ASPHALT_RIGHT + VERGE_WIDTH));
+#ifdef GROUND_ASPHALT
+  // the carriageway, ASPHALT_LEFT ≤ x ≤ ASPHALT_RIGHT: asphalt, paint, water, reflected lights
+  vec2 fw = max(fwidth(vec2(x, s)), vec2(1e-4));
+  float blotch = texture2D(uNoise, vec2(x / 8.0, s / 24.0)).g;
 
-  vec3 asphalt = vec3(0.055, 0.056, 0.058) * (0.75 + 0.5 * grain) * (0.8 + 0.35 * mottle);
+  vec3 albedo = vec3(0.055, 0.056, 0.058) * (0.75 + 0.5 * grain) * (0.8 + 0.35 * mottle);
   // patched / worn areas a little lighter
-  asphalt *= mix(1.0, 1.25, smoothstep(0.62, 0.7, blotch));
-  vec3 gravel = vec3(0.09, 0.085, 0.075) * (0.6 + 0.8 * grain);
-  vec3 grass = mix(vec3(0.028, 0.045, 0.02), vec3(0.06, 0.055, 0.03), mottle) * (0.7 + 0.6 * grain);
-  vec3 albedo = mix(mix(grass, gravel, vergeMask), asphalt, asphaltMask);
+  albedo *= mix(1.0, 1.25, smoothstep(0.62, 0.7, blotch));
 
   // --- paint: solid edge lines, dashed divider --------------------------------------------------
   float paint = pulse(x - LEFT_EDGE_LINE, LANE_LINE_HALF, fw.x) +
                 pulse(x - RIGHT_EDGE_LINE, LANE_LINE_HALF, fw.x) +
                 pulse(x, LANE_LINE_HALF, fw.x) * dashes(s, fw.y);
-  paint *= 0.75 + 0.25 * grain; // worn
-  albedo = mix(albedo, vec3(0.7, 0.7, 0.66), clamp(paint, 0.0, 1.0));
+  paint = clamp(paint * (0.75 + 0.25 * grain), 0.0, 1.0); // worn
+  albedo = mix(albedo, vec3(0.7, 0.7, 0.66), paint);
 
   // --- water ----------------------------------------------------------------------------------
   // wheel ruts hold a film of water; puddles where the blotch noise is high
-  float ruts = 0.0;
-  for (int lane = 0; lane < 2; lane++) {
-    float centre = lane == 0 ? -1.8 : 1.8;
-    ruts += pulse(abs(x - centre) - 0.85, 0.25, max(fw.x, 0.3));
-  }
+  float rutWidth = max(fw.x, 0.3);
+  float ruts = pulse(abs(x + 1.8) - 0.85, 0.25, rutWidth) + pulse(abs(x - 1.8) - 0.85, 0.25, rutWidth);
   float puddles = smoothstep(0.58, 0.85, blotch);
-  float wet = asphaltMask * (0.28 + 0.1 * ruts + 0.45 * puddles) * (0.85 + 0.3 * grain);
-  wet = max(wet, 0.1);
+  float wet = max((0.28 + 0.1 * ruts + 0.45 * puddles) * (0.85 + 0.3 * grain), 0.1);
+#else
+  // either side of it: the gravel verge, then grass; damp (no paint, no standing water)
+  float vergeMask = step(ASPHALT_LEFT - VERGE_WIDTH, x) * step(x, ASPHALT_RIGHT + VERGE_WIDTH);
+  vec3 gravel = vec3(0.09, 0.085, 0.075) * (0.6 + 0.8 * grain);
+  vec3 grass = mix(vec3(0.028, 0.045, 0.02), vec3(0.06, 0.055, 0.03), mottle) * (0.7 + 0.6 * grain);
+  vec3 albedo = mix(grass, gravel, vergeMask);
+  const float paint = 0.0;
+  const float wet = 0.1;
+#endif
 
   vec3 toEye = cameraPosition - vWorld;
-  float eyeDistance = length(toEye);
-  vec3 view = toEye / eyeDistance;
-  float cosTheta = clamp(view.y, 0.0, 1.0);
-  float fresnel = 0.02 + 0.98 * pow(1.0 - cosTheta, 5.0);
-  float reflectance = clamp(fresnel * wet, 0.0, 0.7) * (1.0 - 0.7 * clamp(paint, 0.0, 1.0));
+  float cosTheta = clamp(toEye.y * inversesqrt(dot(toEye, toEye)), 0.0, 1.0);
+  float grazing = 1.0 - cosTheta;
+  float grazing2 = grazing * grazing;
+  float fresnel = 0.02 + 0.98 * (grazing2 * grazing2 * grazing);
+  float reflectance = clamp(fresnel * wet, 0.0, 0.7) * (1.0 - 0.7 * paint);
 
   vec3 colour = albedo * uAmbient * (1.0 - reflectance) + skyAt(cosTheta) * reflectance;
 
+#ifdef GROUND_ASPHALT
   // tail lights mirrored in the wet asphalt: a streak from below each lamp towards the viewer,
   // exp(-along) × exp(-(dx / width)²) evaluated as one exponential per lamp
   float streaks = 0.0;
-  if (asphaltMask > 0.0) {
-    for (int i = 0; i < CAR_COUNT; i++) {
-      vec4 car = uCarLamps[i];
-      float dz = vWorld.z - car.z;                 // > 0 between the lamps and the viewer
-      float behind = max(dz, 0.0);
-      float along = dz > 0.0 ? dz * car.w : dz * dz * 8.0;
-      float width = 0.09 + 0.006 * behind;
-      float inverseWidth2 = 1.0 / (width * width);
-      float left = vWorld.x - car.x;
-      float right = vWorld.x - car.y;
-      streaks += exp2(-LOG2E * (along + left * left * inverseWidth2)) +
-                 exp2(-LOG2E * (along + right * right * inverseWidth2));
-    }
+  for (int i = 0; i < CAR_COUNT; i++) {
+    vec4 car = uCarLamps[i];
+    float dz = vWorld.z - car.z;                 // > 0 between the lamps and the viewer
+    float behind = max(dz, 0.0);
+    float along = dz > 0.0 ? dz * car.w : dz * dz * 8.0;
+    float width = 0.09 + 0.006 * behind;
+    float inverseWidth2 = 1.0 / (width * width);
+    float left = vWorld.x - car.x;
+    float right = vWorld.x - car.y;
+    streaks += exp2(-LOG2E * (along + left * left * inverseWidth2)) +
+               exp2(-LOG2E * (along + right * right * inverseWidth2));
   }
-  colour += uLightColor * streaks * (0.25 + wet) * 0.6 * asphaltMask;
+  colour += uLightColor * streaks * (0.25 + wet) * 0.6;
+#endif
 
   gl_FragColor = vec4(colour, 1.0);
   #include <tonemapping_fragment>

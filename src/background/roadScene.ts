@@ -80,6 +80,10 @@ const SKY_RADIUS = 500;
 // uTravel is wrapped to this, a multiple of every pattern period in ground.frag (18, 4, 24, 6 m)
 const TRAVEL_WRAP = 3600;
 const LIGHT_COUNT = 6;
+// The carriageway's edges (ground.frag ASPHALT_LEFT, ASPHALT_RIGHT) and the ground's extent across, m.
+const ASPHALT_LEFT = -4.7;
+const ASPHALT_RIGHT = 6.1;
+const GROUND_HALF_WIDTH = 400;
 // Length of road whose repeated roadside objects are baked into one mesh, m.
 const CHUNK_LENGTH = 60;
 
@@ -567,12 +571,28 @@ export class RoadSceneSource implements BackgroundSource {
     // UniformsUtils.merge clones values; textures and the light array are shared on purpose
     this.groundMaterial.uniforms.uNoise = { value: noise };
     this.groundMaterial.uniforms.uCarLamps = { value: this.carLamps };
-    const groundGeometry = this.own(new PlaneGeometry(800, VISIBLE_DISTANCE * 2 + 20));
-    groundGeometry.rotateX(-Math.PI / 2);
-    const ground = new Mesh(groundGeometry, this.groundMaterial);
-    ground.position.set(0, 0, -VISIBLE_DISTANCE + 10);
-    ground.renderOrder = 1; // after the objects standing on it
-    this.scene.add(ground);
+    // the carriageway and, in one mesh, the verges and grass either side: each strip its own
+    // variant of ground.frag (same uniforms), one plane 800 m wide and 580 m long in all
+    const verges = this.own(
+      new ShaderMaterial({
+        uniforms: this.groundMaterial.uniforms,
+        defines: { CAR_COUNT: CARS.length },
+        vertexShader: groundVertex,
+        fragmentShader: groundFragment,
+        fog: true,
+      }),
+    );
+    this.groundMaterial.defines.GROUND_ASPHALT = '';
+    const groundLength = VISIBLE_DISTANCE * 2 + 20;
+    const strip = (left: number, right: number): BufferGeometry =>
+      new PlaneGeometry(right - left, groundLength).rotateX(-Math.PI / 2).translate((left + right) / 2, 0, 0);
+    const asphalt = new Mesh(this.own(strip(ASPHALT_LEFT, ASPHALT_RIGHT)), this.groundMaterial);
+    const sides = new Mesh(this.own(merge([strip(-GROUND_HALF_WIDTH, ASPHALT_LEFT), strip(ASPHALT_RIGHT, GROUND_HALF_WIDTH)])), verges);
+    for (const ground of [asphalt, sides]) {
+      ground.position.set(0, 0, -VISIBLE_DISTANCE + 10);
+      ground.renderOrder = 1; // after the objects standing on it
+      this.scene.add(ground);
+    }
 
     // distant hills, fogged almost to the sky colour
     const hillMaterial = this.own(new MeshLambertMaterial({ color: '#2f3a30' }));

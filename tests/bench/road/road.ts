@@ -52,8 +52,11 @@ function hide(objects: Array<Object3D | null | undefined>): void {
 const rowMeshes = (s: Internals, i?: number): Mesh[] =>
   s.rows.filter((_, k) => i === undefined || k === i).flatMap((r): Mesh[] => r.chunks ?? [r.mesh!]);
 const sky = (s: Internals) => meshes(s.scene).find((m) => (m.material as Material).side === BackSide);
-const ground = (s: Internals) => meshes(s.scene).find((m) => m.material === s.groundMaterial);
-const plain = (s: Internals) => meshes(s.scene).filter((m) => !(m as InstancedMesh).isInstancedMesh && m !== sky(s) && m !== ground(s));
+// the ground: one mesh (before), or the carriageway and the verges (now), sharing uniforms
+const grounds = (s: Internals) => meshes(s.scene).filter((m) => (m.material as ShaderMaterial).uniforms?.uTravel !== undefined);
+const ground = (s: Internals) => grounds(s)[0];
+const plain = (s: Internals) =>
+  meshes(s.scene).filter((m) => !(m as InstancedMesh).isInstancedMesh && m !== sky(s) && !grounds(s).includes(m) && !rowMeshes(s).includes(m));
 
 const EDITS: Record<string, (s: Internals) => void> = {
   empty: (s) => hide(meshes(s.scene)),
@@ -74,11 +77,11 @@ const EDITS: Record<string, (s: Internals) => void> = {
   'no-depth-resolve': (s) => {
     (s as unknown as { target: { resolveDepthBuffer: boolean } }).target.resolveDepthBuffer = false;
   },
-  'only-ground': (s) => hide(meshes(s.scene).filter((m) => m !== ground(s))),
+  'only-ground': (s) => hide(meshes(s.scene).filter((m) => !grounds(s).includes(m))),
   'only-sky': (s) => hide(meshes(s.scene).filter((m) => m !== sky(s))),
   'only-rows': (s) => hide(meshes(s.scene).filter((m) => !rowMeshes(s).includes(m))),
   'no-sky': (s) => hide([sky(s)]),
-  'no-ground': (s) => hide([ground(s)]),
+  'no-ground': (s) => hide(grounds(s)),
   'no-hills': (s) => hide([plain(s)[0]]),
   'no-beam': (s) => hide([plain(s)[1]]),
   'no-rows': (s) => hide(rowMeshes(s)),
@@ -97,19 +100,21 @@ const EDITS: Record<string, (s: Internals) => void> = {
     for (const m of meshes(s.scene)) (m.material as Material).needsUpdate = true;
   },
   'ground-basic': (s) => {
-    ground(s)!.material = new MeshBasicMaterial({ color: 0x333333 });
+    for (const m of grounds(s)) m.material = new MeshBasicMaterial({ color: 0x333333 });
   },
   'ground-nostreaks': (s) => {
     const m = s.groundMaterial;
     m.fragmentShader = m.fragmentShader.includes('uCarLamps')
-      ? m.fragmentShader.replace(/if \(asphaltMask > 0\.0\) \{[\s\S]*?\n  }\n/, '')
+      ? m.fragmentShader.replace(/for \(int i = 0; i < CAR_COUNT[\s\S]*?\n  }\n/, '')
       : m.fragmentShader.replace(/for \(int i = 0; i < LIGHT_COUNT[\s\S]*?\n  }\n/, '');
     m.needsUpdate = true;
   },
   'ground-nonoise': (s) => {
-    const m = s.groundMaterial;
-    m.fragmentShader = m.fragmentShader.replace(/texture2D\(uNoise, [^;]*\)\.(\w)/g, '0.5');
-    m.needsUpdate = true;
+    for (const mesh of grounds(s)) {
+      const m = mesh.material as ShaderMaterial;
+      m.fragmentShader = m.fragmentShader.replace(/texture2D\(uNoise, [^;]*\)\.(\w)/g, '0.5');
+      m.needsUpdate = true;
+    }
   },
   'sky-basic': (s) => {
     sky(s)!.material = new MeshBasicMaterial({ color: 0x888888, side: BackSide, depthWrite: false, fog: false });
