@@ -17,6 +17,7 @@ import {
   LinearFilter,
   LinearSRGBColorSpace,
   LinearMipmapLinearFilter,
+  LinearMipmapNearestFilter,
   Matrix4,
   Mesh,
   MeshBasicMaterial,
@@ -185,7 +186,9 @@ function createNoiseTexture(random: () => number): DataTexture {
   texture.wrapS = RepeatWrapping;
   texture.wrapT = RepeatWrapping;
   texture.magFilter = LinearFilter;
-  texture.minFilter = LinearMipmapLinearFilter;
+  // the nearer mip level, not a blend of two: SwiftShader filters half the texels (the ground's
+  // noise ~13 of ~25 ms less), for a difference of 0.04/255 on average (the noise is soft and fogged)
+  texture.minFilter = LinearMipmapNearestFilter;
   texture.generateMipmaps = true;
   // no anisotropic filtering: SwiftShader takes up to 8 trilinear samples per fetch at the road's
   // grazing angles (~40 ms of ~75 for the ground at 1024×512), for a difference of 0.15/255 on
@@ -345,14 +348,44 @@ function box(w: number, h: number, d: number, x: number, y: number, z: number, h
   return paint(new BoxGeometry(w, h, d).translate(x, y, z), hex);
 }
 
+/**
+ * ConeGeometry(radius, height, segments) with its base as a fan from one corner (segments − 2
+ * triangles) instead of from the centre (segments): the same polygon, fewer triangles, and the
+ * bases of a tree's tiers are seen edge-on, as thin slivers whose every pixel SwiftShader's MSAA
+ * rasteriser pays for.
+ */
+function cone(radius: number, height: number, segments: number): BufferGeometry {
+  const side = new ConeGeometry(radius, height, segments, 1, true).toNonIndexed();
+  const corner = (i: number): Vector3 => {
+    const theta = (i / segments) * Math.PI * 2; // as CylinderGeometry places them
+    return new Vector3(radius * Math.sin(theta), -height / 2, radius * Math.cos(theta));
+  };
+  const positions: number[] = [];
+  for (let i = 1; i < segments - 1; i++) {
+    const [a, b, c] = [corner(0), corner(i), corner(i + 1)];
+    // facing down
+    const down = b.clone().sub(a).cross(c.clone().sub(a)).y < 0;
+    for (const v of down ? [a, b, c] : [a, c, b]) positions.push(v.x, v.y, v.z);
+  }
+  const base = new BufferGeometry();
+  base.setAttribute('position', new Float32BufferAttribute(positions, 3));
+  base.setAttribute('normal', new Float32BufferAttribute(positions.map((_, k) => (k % 3 === 1 ? -1 : 0)), 3));
+  base.setAttribute('uv', new Float32BufferAttribute(new Array((positions.length / 3) * 2).fill(0), 2));
+  const result = mergeGeometries([side, base], false);
+  side.dispose();
+  base.dispose();
+  if (result === null) throw new Error('roadScene: could not build a cone');
+  return result;
+}
+
 // Trunks and poles are open cylinders: their bottom faces the ground below the eye, a trunk's top
 // is inside the foliage and a pole's above the eye facing up (never seen, but every triangle costs).
 function conifer(): BufferGeometry {
   return merge([
     paint(new CylinderGeometry(0.12, 0.16, 1.6, 5, 1, true).translate(0, 0.8, 0), '#3b3128'),
-    paint(new ConeGeometry(1.5, 3.6, 7).translate(0, 3.0, 0), '#27402c'),
-    paint(new ConeGeometry(1.1, 3.0, 7).translate(0, 4.8, 0), '#2c4630'),
-    paint(new ConeGeometry(0.7, 2.2, 7).translate(0, 6.4, 0), '#31503a'),
+    paint(cone(1.5, 3.6, 7).translate(0, 3.0, 0), '#27402c'),
+    paint(cone(1.1, 3.0, 7).translate(0, 4.8, 0), '#2c4630'),
+    paint(cone(0.7, 2.2, 7).translate(0, 6.4, 0), '#31503a'),
   ]);
 }
 

@@ -6,6 +6,9 @@
 // `before` (the scene as it was before the SwiftShader work, tests/bench/road/before/).
 import {
   BackSide,
+  type FogExp2,
+  LinearFilter,
+  LinearMipmapNearestFilter,
   DepthTexture,
   FloatType,
   UnsignedShortType,
@@ -58,11 +61,31 @@ const ground = (s: Internals) => grounds(s)[0];
 const plain = (s: Internals) =>
   meshes(s.scene).filter((m) => !(m as InstancedMesh).isInstancedMesh && m !== sky(s) && !grounds(s).includes(m) && !rowMeshes(s).includes(m));
 
+function cullAt(s: Internals, distance: number): void {
+  const fog = s.scene.fog as FogExp2;
+  const density = fog.density;
+  fog.density = Math.sqrt(5.8) / distance;
+  (s as unknown as { updateCullFrustum(): void }).updateCullFrustum();
+  fog.density = density;
+}
+
 const EDITS: Record<string, (s: Internals) => void> = {
   empty: (s) => hide(meshes(s.scene)),
+  // rows culled nearer than the fog's cut-off, to see what the far woods cost (looks different)
+  'cull-100': (s) => cullAt(s, 100),
+  'cull-150': (s) => cullAt(s, 150),
+  'cull-200': (s) => cullAt(s, 200),
+  'noise-mip-nearest': (s) => void (s.groundMaterial.uniforms.uNoise.value.minFilter = LinearMipmapNearestFilter),
+  'noise-linear': (s) => void (s.groundMaterial.uniforms.uNoise.value.minFilter = LinearFilter),
   'aniso-1': (s) => void (s.groundMaterial.uniforms.uNoise.value.anisotropy = 1),
   'aniso-2': (s) => void (s.groundMaterial.uniforms.uNoise.value.anisotropy = 2),
   'aniso-4': (s) => void (s.groundMaterial.uniforms.uNoise.value.anisotropy = 4),
+  // pixels out of the picture: what is left is vertex processing and triangle setup
+  scissor: (s) => {
+    const target = (s as unknown as { target: WebGLRenderTarget }).target;
+    target.scissorTest = true;
+    target.scissor.set(0, 0, 1, 1);
+  },
   'depth32f': (s) => {
     const target = (s as unknown as { target: WebGLRenderTarget }).target;
     target.depthTexture = new DepthTexture(target.width, target.height, FloatType);
