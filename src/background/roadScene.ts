@@ -21,7 +21,6 @@ import {
   Matrix4,
   Mesh,
   MeshBasicMaterial,
-  MeshLambertMaterial,
   NearestFilter,
   OrthographicCamera,
   PerspectiveCamera,
@@ -531,10 +530,9 @@ export class RoadSceneSource implements BackgroundSource {
     this.scene.fog = new FogExp2(this.fogColour.getHex(), options.fogDensity ?? 0.0075);
     this.updateCullFrustum();
     const hemisphere = new HemisphereLight('#b7bec6', '#2e3129', 2.2);
-    this.scene.add(hemisphere);
     const daylight = new DirectionalLight('#c9ced4', 0.7);
     daylight.position.set(-30, 60, -40);
-    this.scene.add(daylight);
+    // the lights are not in the scene: the materials below are lit from them by hand
 
     const skyZenith = new Color(SKY_ZENITH);
     const skyHorizon = new Color(SKY_HORIZON);
@@ -628,7 +626,13 @@ export class RoadSceneSource implements BackgroundSource {
     }
 
     // distant hills, fogged almost to the sky colour
-    const hillMaterial = this.own(new MeshLambertMaterial({ color: '#2f3a30' }));
+    // unlit: the strip has no normals, so a MeshLambertMaterial (as it was) got only the
+    // hemisphere light's midpoint in SwiftShader (normalize(0) = 0; NaN on other GPUs); that
+    // colour, per pixel shaded only for the fog
+    const hillColour = new Color('#2f3a30').multiply(
+      hemisphere.color.clone().add(hemisphere.groundColor).multiplyScalar(hemisphere.intensity / 2 / Math.PI),
+    );
+    const hillMaterial = this.own(new MeshBasicMaterial({ color: hillColour }));
     this.scene.add(new Mesh(this.own(hills(random)), hillMaterial));
 
     const lambert = this.own(
@@ -650,11 +654,7 @@ export class RoadSceneSource implements BackgroundSource {
     );
 
     // median guard rail: a continuous beam (uniform along z, so it needs no scrolling) on posts
-    const railMaterial = this.own(new MeshLambertMaterial({ color: '#9ea3a6' }));
-    const beam = new Mesh(
-      this.own(new BoxGeometry(0.06, 0.32, VISIBLE_DISTANCE + 20)),
-      railMaterial,
-    );
+    const beam = new Mesh(this.own(merge([box(0.06, 0.32, VISIBLE_DISTANCE + 20, 0, 0, 0, '#9ea3a6')])), lambert);
     beam.position.set(-5.25, 0.72, -VISIBLE_DISTANCE / 2 + 5);
     this.scene.add(beam);
     this.addRow(merge([box(0.1, 0.75, 0.14, 0, 0.375, 0, '#7f8487')]), lambert, 4, (emit) => {

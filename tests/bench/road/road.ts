@@ -106,6 +106,7 @@ const EDITS: Record<string, (s: Internals) => void> = {
   'no-sky': (s) => hide([sky(s)]),
   'no-ground': (s) => hide(grounds(s)),
   'no-hills': (s) => hide([plain(s)[0]]),
+  'only-hills': (s) => hide(meshes(s.scene).filter((m) => m !== plain(s)[0])),
   'no-beam': (s) => hide([plain(s)[1]]),
   'no-rows': (s) => hide(rowMeshes(s)),
   'no-posts': (s) => hide(rowMeshes(s, 0)),
