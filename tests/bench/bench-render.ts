@@ -5,7 +5,8 @@
 // per drop count with the frame-rate ratio ours / raindrop-fx.
 //   npm run bench:render [-- --seconds 4 --drops 0,1000,10000 --impl both|windshield-rain|raindrop-fx
 //                            --sizes matched|default --background image|picture|road --profile
-//                            --capture-background --screenshots DIR --size 1280x720 --query 'k=v&…']
+//                            --capture-background --screenshots DIR --size 1280x720 --query 'k=v&…'
+//                            --repeat N]
 // --profile adds per-pass timings of ours (each pass run to completion); --capture-background
 // re-renders road.png from the procedural road scene; --screenshots saves each case's last frame.
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
@@ -94,23 +95,35 @@ try {
   console.error(`WebGL renderer: ${renderer}`);
 
   const timeout = seconds + 90;
+  // --repeat N: N alternating pairs per drop count (ours, theirs, ours, …), and the median ratio;
+  // on a machine shared with other work, alternating keeps both sides under the same load
+  const repeat = Math.max(1, Math.floor(Number(option('repeat', '1'))) || 1);
   for (const drops of cases) {
-    let ours: Record<string, unknown> | null = null;
-    let theirs: Record<string, unknown> | null = null;
-    if (impl !== 'raindrop-fx') {
-      const profile = flag('profile') ? '&profile=1' : '';
-      ours = await result(page, `${base}tests/bench/render/render.html?drops=${drops}&seconds=${seconds}&background=${background}${profile}${extraQuery}`, timeout);
-      console.log(JSON.stringify(ours));
-      await shoot(page, `windshield-rain-${drops}`);
+    const ratios: number[] = [];
+    for (let round = 0; round < repeat; round++) {
+      let ours: Record<string, unknown> | null = null;
+      let theirs: Record<string, unknown> | null = null;
+      if (impl !== 'raindrop-fx') {
+        const profile = flag('profile') ? '&profile=1' : '';
+        ours = await result(page, `${base}tests/bench/render/render.html?drops=${drops}&seconds=${seconds}&background=${background}${profile}${extraQuery}`, timeout);
+        console.log(JSON.stringify(ours));
+        await shoot(page, `windshield-rain-${drops}`);
+      }
+      if (impl !== 'windshield-rain') {
+        theirs = await result(page, `${base}tests/bench/render/raindrop-fx.html?drops=${drops}&seconds=${seconds}&sizes=${sizes}`, timeout);
+        console.log(JSON.stringify(theirs));
+        await shoot(page, `raindrop-fx-${drops}`);
+      }
+      if (ours && theirs) {
+        const ratio = Number(ours.fps) / Math.max(Number(theirs.fps), 1e-6);
+        ratios.push(ratio);
+        console.log(JSON.stringify({ ratio: +ratio.toFixed(2), drops, 'windshield-rain': ours.fps, 'raindrop-fx': theirs.fps, target: 2, pass: ratio >= 2 }));
+      }
     }
-    if (impl !== 'windshield-rain') {
-      theirs = await result(page, `${base}tests/bench/render/raindrop-fx.html?drops=${drops}&seconds=${seconds}&sizes=${sizes}`, timeout);
-      console.log(JSON.stringify(theirs));
-      await shoot(page, `raindrop-fx-${drops}`);
-    }
-    if (ours && theirs) {
-      const ratio = Number(ours.fps) / Math.max(Number(theirs.fps), 1e-6);
-      console.log(JSON.stringify({ ratio: +ratio.toFixed(2), drops, 'windshield-rain': ours.fps, 'raindrop-fx': theirs.fps, target: 2, pass: ratio >= 2 }));
+    if (ratios.length > 1) {
+      const sorted = [...ratios].sort((a, b) => a - b);
+      const median = sorted.length % 2 ? sorted[(sorted.length - 1) / 2] : (sorted[sorted.length / 2 - 1] + sorted[sorted.length / 2]) / 2;
+      console.log(JSON.stringify({ drops, medianRatio: +median.toFixed(2), ratios: ratios.map((r) => +r.toFixed(2)), target: 2, pass: median >= 2 }));
     }
   }
 } finally {
