@@ -191,6 +191,35 @@ export type GlassPresetName = keyof typeof GLASS_PRESETS;
 
 export type ValidationResult = { ok: true } | { ok: false; message: string };
 
+/**
+ * A value as a message shows it: strings quoted (so "12" is not read as 12), a BigInt or Symbol
+ * named (JSON.stringify throws on those), objects as short JSON. Never throws.
+ */
+export function describeValue(value: unknown): string {
+  switch (typeof value) {
+    case 'string':
+      return JSON.stringify(value.length > 60 ? `${value.slice(0, 57)}…` : value);
+    case 'bigint':
+      return `${value.toString()}n (a BigInt)`;
+    case 'symbol':
+      return `${value.toString()} (a Symbol)`;
+    case 'function':
+      return 'a function';
+    case 'object': {
+      if (value === null) return 'null';
+      try {
+        const text = JSON.stringify(value);
+        if (text === undefined) return 'an object';
+        return text.length > 60 ? `${text.slice(0, 57)}…` : text;
+      } catch {
+        return 'an object';
+      }
+    }
+    default:
+      return String(value); // number, boolean, undefined
+  }
+}
+
 /** Checks one value against its spec (not cross-parameter rules). */
 export function validateParam(name: string, value: unknown): ValidationResult {
   if (!Object.prototype.hasOwnProperty.call(PARAM_SPECS, name)) {
@@ -201,13 +230,14 @@ export function validateParam(name: string, value: unknown): ValidationResult {
     if (typeof value !== 'string' || !spec.options.includes(value)) {
       return {
         ok: false,
-        message: `${name}: ${JSON.stringify(value)} is not one of ${spec.options.join(', ')}`,
+        message: `${name}: ${describeValue(value)} is not one of ${spec.options.join(', ')}`,
       };
     }
     return { ok: true };
   }
   if (typeof value !== 'number' || !Number.isFinite(value)) {
-    return { ok: false, message: `${name}: ${String(value)} is not a finite number` };
+    const what = typeof value === 'string' ? 'is a string, not a number' : 'is not a finite number';
+    return { ok: false, message: `${name}: ${describeValue(value)} ${what}` };
   }
   if (value < spec.min || value > spec.max) {
     const unit = spec.unit ? ` ${spec.unit}` : '';

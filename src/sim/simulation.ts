@@ -11,7 +11,7 @@ import { AIR_DENSITY, AIR_VISCOSITY, GRAVITY, SURFACE_TENSION, WATER_DENSITY, WA
 import { capGeometry, DragTable, type CapGeometry } from './forces';
 import { meanBendCosine, type GlassShape } from './glass';
 import { DropGrid, GRID_CELL, GRID_HEIGHT, GRID_MIN_CELL, GRID_U0, GRID_V0, GRID_WIDTH } from './grid';
-import { defaultParams, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
+import { defaultParams, describeValue, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
 import { DropPool } from './pool';
 import { impactIntegral, mpLambda, normalClosingSpeed } from './rain';
 import { Random } from './random';
@@ -184,12 +184,18 @@ export class Simulation {
   set(name: string, value: unknown): SetResult {
     const r = this.trySet(this.current, name, value);
     if (!r.ok) {
-      this.warn(`${r.message}; keeping ${JSON.stringify((this.current as unknown as Record<string, unknown>)[name])}`);
+      this.warn(this.keeping(r.message, name));
       return r;
     }
     if (name === 'seed') this.rng.reseed(this.current.seed);
     this.derive();
     return r;
+  }
+
+  /** A rejection message with the value kept, for a known parameter (an unknown one keeps nothing). */
+  private keeping(message: string, name: string): string {
+    if (!Object.prototype.hasOwnProperty.call(this.current, name)) return message;
+    return `${message}; keeping ${describeValue((this.current as unknown as Record<string, unknown>)[name])}`;
   }
 
   /**
@@ -211,7 +217,7 @@ export class Simulation {
       const r = validateParam(name, value);
       out[name] = r;
       if (!r.ok) {
-        this.warn(`${r.message}; keeping ${JSON.stringify(candidate[name])}`);
+        this.warn(this.keeping(r.message, name));
         continue;
       }
       candidate[name] = value;
@@ -220,7 +226,7 @@ export class Simulation {
     if (accepted.length === 0) return out;
     const cross = validateParams(candidate as unknown as SimParams);
     if (!cross.ok) {
-      this.warn(`${cross.message}; keeping ${accepted.map((n) => `${n} = ${JSON.stringify((this.current as unknown as Record<string, unknown>)[n])}`).join(', ')}`);
+      this.warn(`${cross.message}; keeping ${accepted.map((n) => `${n} = ${describeValue((this.current as unknown as Record<string, unknown>)[n])}`).join(', ')}`);
       for (const name of accepted) out[name] = cross;
       return out;
     }

@@ -104,6 +104,16 @@ describe('robustness', () => {
     expect(warnings[0]).toMatch(/rainRate: -3 mm\/h is outside \[0, 500\]/);
     expect(warnings[4]).toMatch(/turbo.*off, intermittent, low, high/);
     expect(warnings[5]).toMatch(/recedingAngle/);
+    expect(warnings[8]).toBe('unknown parameter "noSuchParam"'); // nothing to keep
+    expect(warnings[9]).toBe('carSpeed: "90" is a string, not a number; keeping 50');
+    // values JSON cannot show are named, never thrown on
+    expect(sim.set('wiperMode', BigInt(5) as unknown as string)).toEqual({ ok: false, message: 'wiperMode: 5n (a BigInt) is not one of off, intermittent, low, high' });
+    expect(sim.set('rainRate', Symbol('x') as unknown as number).ok).toBe(false);
+    const circular: Record<string, unknown> = {};
+    circular.self = circular;
+    expect(sim.setParams({ tilt: circular as unknown as number }).tilt).toEqual({ ok: false, message: 'tilt: an object is not a finite number' });
+    expect(warnings.at(-1)).toBe("tilt: an object is not a finite number; keeping 45");
+    warnings.length = bad.length;
     expect(sim.params.rainRate).toBe(10);
     expect(sim.params.carSpeed).toBe(50);
     expect(sim.params.wiperMode).toBe('off');
