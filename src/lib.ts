@@ -6,7 +6,7 @@ import { defineWindshieldElement } from './widget/element';
 
 export * from './widget';
 export * from './sim';
-export { WindshieldRenderer, defaultWindshieldSettings, followCanvasSize, type WindshieldSettings, type WindshieldRendererOptions, type DebugView, type WindshieldSim } from './render';
+export { WindshieldRenderer, defaultWindshieldSettings, followCanvasSize, type WindshieldSettings, type WindshieldRendererOptions, type DropPass, type DebugView, type WindshieldSim } from './render';
 export {
   RoadSceneSource,
   VideoSource,

@@ -5,8 +5,9 @@
 // pixels need is compiled in or out instead: DEBUG_VIEW (0 final image, 1 drop normal map, 2 trail
 // map, 3 micro-droplet layer), MIST_RESOLVED (1 when some pixel is small enough to resolve single
 // micro-droplets), MIST_FROM_TRAIL (1 when a trail texel is at most two pixels wide, so the trail
-// map's per-texel coverage can stand in for the micro-droplet map) and FRIT (1 on the border strips
-// of the glass mesh, 0 inside).
+// map's per-texel coverage can stand in for the micro-droplet map), FRIT (1 on the border strips
+// of the glass mesh, 0 inside) and DROP_MAP (1: the drops are refracted here, through the screen-space
+// drop normal map, instead of by dropLens.frag over the glass).
 precision highp float;
 
 uniform sampler2D uDropMap;     // screen space: RG = drop normal along the tangents (u, v), B = thickness mm, A = coverage
@@ -18,7 +19,7 @@ uniform vec3 uMist;             // (amount 0…1, m per tile, texels per tile)
 
 in vec3 vBackground;
 in vec2 vSurf;
-#if MIST_RESOLVED
+#if MIST_RESOLVED || DROP_MAP
 in vec3 vView;
 in vec3 vNormal;
 in vec3 vTangentU;
@@ -77,6 +78,17 @@ void main() {
   mistColor = mix(lens, mistColor, unresolved);
 #endif
   color = mix(color, mistColor, mistCover);
+#if DROP_MAP
+  // the drops of the normal map: the same water lens as dropLens.frag, blended by coverage in
+  // linear light. Computed for every pixel (no branch): the refracted fetch takes its mip level
+  // from derivatives across 2×2 pixels, undefined in a branch that only some of them take.
+  vec4 drop = texelFetch(uDropMap, ivec2(gl_FragCoord.xy), 0);
+  vec3 Nd = normalize(vNormal);
+  vec3 nDrop = normalize(drop.x * normalize(vTangentU) + drop.y * glassTangentV() + sqrt(max(1.0 - dot(drop.xy, drop.xy), 0.0)) * Nd);
+  float tDrop;
+  vec3 dropColor = throughWater(normalize(vView), Nd, nDrop, tDrop);
+  color = mix(color, dropColor, clamp(drop.a, 0.0, 1.0));
+#endif
 #if FRIT
   color = mix(color, INTERIOR, frit(vSurf, pixel));
 #endif

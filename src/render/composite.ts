@@ -84,6 +84,7 @@ export class GlassComposite {
   private debugView = 0;
   private mistResolved = 0;
   private mistFromTrail = 0;
+  private dropMap = 0;
   /** Width of the solid black frit band, m (shared with the wiper, which hides behind it). */
   readonly fritSolid = { value: 0.012 };
   /** Width of the dotted fade of the frit inside the solid band, m. */
@@ -135,7 +136,7 @@ export class GlassComposite {
       new ShaderMaterial({
         name: frit ? 'GlassCompositeBorder' : 'GlassComposite',
         glslVersion: GLSL3,
-        defines: { FRIT: frit, DEBUG_VIEW: 0, MIST_RESOLVED: 0, MIST_FROM_TRAIL: 0 },
+        defines: { FRIT: frit, DEBUG_VIEW: 0, MIST_RESOLVED: 0, MIST_FROM_TRAIL: 0, DROP_MAP: 0 },
         vertexShader: GLASS_GLSL + vertexShader,
         fragmentShader: GLASS_GLSL + LENS_GLSL + fragmentShader,
         uniforms: { ...this.uniforms, ...this.lensUniforms },
@@ -209,18 +210,24 @@ export class GlassComposite {
     if (sunDirection) this.lensUniforms.uSunDirection.value.copy(sunDirection).normalize();
   }
 
+  /** Refract the drops of the screen-space drop normal map here (DropNormalMap; on) or leave them to DropLenses (off). */
+  setDropMap(on: boolean): void {
+    this.setDefine('dropMap', on ? 1 : 0);
+  }
+
   setDebugView(view: DebugView): void {
     this.setDefine('debugView', DEBUG_VIEW_CODES[view] ?? 0); // an unknown view: the final image
   }
 
   /** Switches a compile-time variant (three keeps each program, so switching back is free). */
-  private setDefine(name: 'debugView' | 'mistResolved' | 'mistFromTrail', value: number): void {
+  private setDefine(name: 'debugView' | 'mistResolved' | 'mistFromTrail' | 'dropMap', value: number): void {
     if (this[name] === value) return;
     this[name] = value;
     for (const m of this.materials) {
       m.defines.DEBUG_VIEW = this.debugView;
       m.defines.MIST_RESOLVED = this.mistResolved;
       m.defines.MIST_FROM_TRAIL = this.mistFromTrail;
+      m.defines.DROP_MAP = this.dropMap;
       m.needsUpdate = true;
     }
   }

@@ -12,7 +12,7 @@ float glassAxis(float grid, float inset) {
 out vec3 vBackground; // picture camera clip (x, y, w) of the view direction: picture NDC = xy / w
 out vec2 vSurf;       // surface coordinates (u, v), m
 // only what the variant reads is interpolated (a software renderer interpolates every varying)
-#if MIST_RESOLVED
+#if MIST_RESOLVED || DROP_MAP
 out vec3 vView;       // from the eye to the fragment, world, m (not unit)
 out vec3 vNormal;     // outward glass normal (the glass bends only across: exact at the vertices)
 out vec3 vTangentU;   // tangent across
@@ -24,7 +24,7 @@ void main() {
   vSurf = vec2((uv.x - 0.5) * uGlassSize.x, uv.y * uGlassSize.y);
   vec3 world = glassPoint(vSurf);
   vBackground = (uViewProjection * vec4(world - cameraPosition, 0.0)).xyw;
-#if MIST_RESOLVED
+#if MIST_RESOLVED || DROP_MAP
   vView = world - cameraPosition;
   vNormal = glassNormal(vSurf.x);
   vTangentU = glassTangentU(vSurf.x);

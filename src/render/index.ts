@@ -1,5 +1,5 @@
 /** The WebGL2 renderer of the windshield: reads the simulation, never writes it. */
-export { WindshieldRenderer, defaultWindshieldSettings, type WindshieldSettings, type WindshieldRendererOptions } from './windshieldRenderer';
+export { WindshieldRenderer, defaultWindshieldSettings, type WindshieldSettings, type WindshieldRendererOptions, type DropPass } from './windshieldRenderer';
 export { followCanvasSize, type Resizable, type CanvasSizeOptions } from './canvasSize';
 export type { DebugView } from './composite';
 export type { WindshieldSim, WiperView, MistView } from './types';

@@ -59,7 +59,19 @@ export interface WindshieldRendererOptions {
   mistRefillGain?: number;
   /** Drops drawn at most; default the pool's capacity. */
   capacity?: number;
+  /** How drops are drawn (see {@link DropPass}). Default 'lenses'. */
+  dropPass?: DropPass;
 }
+
+/**
+ * 'lenses': each drop's quad works out its water surface and refracts the background in place,
+ * over the glass (only the drops' pixels pay; the cheap choice in software rendering).
+ * 'normal-map': all drops are first drawn into a screen-size normal map (normal, thickness,
+ * coverage), which the glass pass refracts through for every pixel (paper §4.4's pipeline; drop
+ * edges blend in linear light; one full-screen half-float target more).
+ */
+export type DropPass = 'lenses' | 'normal-map';
+const DROP_PASSES: readonly DropPass[] = ['lenses', 'normal-map'];
 
 /** Linear colour of what surrounds the glass (roof lining, dashboard). */
 const INTERIOR = new Color(0.012, 0.011, 0.01);
@@ -99,6 +111,8 @@ export class WindshieldRenderer {
   readonly sunDirection: Vector3;
   /** Multiplies sim.mist.coverageRate when rain refills the trail map. */
   mistRefillGain: number;
+  /** How drops are drawn; may be changed between frames (an unknown value draws 'lenses', said once). */
+  dropPass: DropPass;
 
   private readonly renderer: WebGLRenderer;
   private readonly sim: WindshieldSim;
@@ -126,6 +140,7 @@ export class WindshieldRenderer {
     this.sim = sim;
     this.settings = { ...defaultWindshieldSettings(), ...options.settings };
     this.mistRefillGain = options.mistRefillGain ?? 1;
+    this.dropPass = options.dropPass ?? 'lenses';
     this.cameraDistance = options.cameraDistance ?? 0.5;
     this.glass.update(sim.glass);
 
@@ -210,6 +225,15 @@ export class WindshieldRenderer {
     return DEFAULT_SETTINGS[name];
   }
 
+  /** Warns once when dropPass is not a DropPass (then 'lenses' is drawn); always false. */
+  private badDropPass(): boolean {
+    if (this.dropPass !== 'lenses' && !DROP_PASSES.includes(this.dropPass) && !this.warnedSettings.has('dropPass')) {
+      this.warnedSettings.add('dropPass');
+      console.warn(`windshield-rain: dropPass = ${JSON.stringify(String(this.dropPass))} is not one of ${DROP_PASSES.join(', ')}; drawing 'lenses'`);
+    }
+    return false;
+  }
+
   /** 'none' for a debug view that is not one, with one warning. */
   private badDebugView(): DebugView {
     if (!this.warnedSettings.has('debugView')) {
@@ -257,7 +281,8 @@ export class WindshieldRenderer {
     this.wiper.update(sim.wiper);
     const debugView = isDebugView(s.debugView) ? s.debugView : this.badDebugView();
     if (debugView !== 'none') this.wiper.mesh.visible = false;
-    this.dropLenses.mesh.visible = debugView === 'none' && this.drops.count > 0;
+    const viaNormalMap = (this.dropPass === 'normal-map' || this.badDropPass()) && debugView === 'none' && this.drops.count > 0;
+    this.dropLenses.mesh.visible = debugView === 'none' && !viaNormalMap && this.drops.count > 0;
 
     const source = this.background;
     if (source) source.update(renderer, dt, sim.params.carSpeed / 3.6);
@@ -270,9 +295,10 @@ export class WindshieldRenderer {
     const image = picture.image as { width?: number; height?: number; videoWidth?: number; videoHeight?: number } | null;
     this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / this.frame[TEXELS_PER_PIXEL]);
 
-    // the normal map only feeds the 'drops' debug view: the lenses work out their surface in place
+    // the normal map feeds the 'normal-map' drop pass and the 'drops' debug view (the lenses work
+    // out their surface in place)
     this.dropNormals.updatePixelAngle(this.camera);
-    if (debugView === 'drops') this.dropNormals.render(renderer, this.camera);
+    if (debugView === 'drops' || viaNormalMap) this.dropNormals.render(renderer, this.camera);
     this.trail.update(renderer, dt, sim.mist.coverageRate, this.mistRefillGain, sim.wiper, this.glass, this.microDroplets);
 
     const c = this.composite;
@@ -287,6 +313,7 @@ export class WindshieldRenderer {
     c.setMist(s.mist ? 1 : 0, this.microDroplets.tileSize, this.microDroplets.texelsPerTile, this.frame[METRES_PER_PIXEL], trailTexel);
     c.setSpecular(s.specular ? 1 : 0, this.sunDirection);
     c.setDebugView(debugView);
+    c.setDropMap(viaNormalMap);
 
     // the scene's background clears colour and depth (three sets its own clear colour for it, so
     // the caller's stays untouched)

@@ -113,7 +113,8 @@ async function run(): Promise<BenchResult | null> {
   // created as the product creates it (src/widget/player.ts)
   const renderer = new WebGLRenderer({ canvas, antialias: false, alpha: false, powerPreference: 'high-performance' });
   const sim = createSimulation({ carSpeed: 40, rainRate: 0 }, { capacity: Math.max(1024, target * 2) });
-  const view = new WindshieldRenderer(renderer, sim);
+  // ?dropPass=normal-map draws the drops through the screen-space normal map (default: lenses)
+  const view = new WindshieldRenderer(renderer, sim, { dropPass: query.get('dropPass') === 'normal-map' ? 'normal-map' : 'lenses' });
   const background =
     backgroundKind === 'road' ? new RoadSceneSource(roadOptions(query)) : backgroundKind === 'picture' ? checkerPicture() : new ImageSource(roadPictureUrl);
   view.setBackground(background);
