@@ -7,7 +7,7 @@
 import { RoadSceneSource, createBackground, type BackgroundSource, type BackgroundSpec, type FallbackSwitch } from '../background';
 import { backgroundSpecProblem } from '../background/fallback';
 import { WindshieldRenderer, defaultWindshieldSettings, followCanvasSize, type WindshieldSettings } from '../render';
-import type { DebugView } from '../render';
+import type { DebugView, DropPass } from '../render';
 import {
   GLASS_PRESETS,
   PARAM_NAMES,
@@ -71,6 +71,8 @@ export interface PlayerOptions {
   fov?: number | 'fit';
   /** URL of the micro-droplet map (null: none); default the renderer's. */
   microDropletUrl?: string | null;
+  /** How the renderer draws drops: 'lenses' (default) or 'normal-map' (see WindshieldRenderer's DropPass). */
+  dropPass?: DropPass;
   /** Receives every message meant for a user: rejected values, background fallbacks, loop errors. */
   onMessage?: (message: string) => void;
 }
@@ -144,6 +146,7 @@ export class WindshieldPlayer {
   private readonly pixelRatioCap: number;
   private readonly roadMaxWidth: number;
   private readonly fovOption: number | 'fit';
+  private readonly dropPass: DropPass;
   private readonly microDropletUrl: string | null | undefined;
   // the last look settings known good: a field set directly to a bad value reverts to it
   private readonly goodSettings: WindshieldSettings;
@@ -221,6 +224,7 @@ export class WindshieldPlayer {
     this.pixelRatioCap = this.option('maxPixelRatio', options.maxPixelRatio, 2, (v) => typeof v === 'number' && v > 0 && v <= 8, 'a number in (0, 8]');
     this.roadMaxWidth = this.option('roadMaxWidth', options.roadMaxWidth, 1024, (v) => typeof v === 'number' && v >= 16 && v <= 8192, 'a width in [16, 8192] px');
     this.fovOption = this.option<number | 'fit'>('fov', options.fov, 'fit', (v) => v === 'fit' || (typeof v === 'number' && v >= 1 && v <= 179), "'fit' or degrees in [1, 179]");
+    this.dropPass = this.option<DropPass>('dropPass', options.dropPass, 'lenses', (v) => v === 'lenses' || v === 'normal-map', "'lenses' or 'normal-map'");
     this.microDropletUrl = this.option<string | null | undefined>('microDropletUrl', options.microDropletUrl, undefined, (v) => v === null || typeof v === 'string', 'an address or null');
 
     this.sim = createSimulation({}, { capacity, onWarning: warn });
@@ -897,10 +901,10 @@ export class WindshieldPlayer {
     this.disposeViews();
     const url = this.microDropletUrl;
     const microDroplets = url === undefined ? {} : { url };
-    this.main = new WindshieldRenderer(renderer, this.sim, { settings: this.settings, microDroplets });
+    this.main = new WindshieldRenderer(renderer, this.sim, { settings: this.settings, microDroplets, dropPass: this.dropPass });
     this.main.setBackground(this.shared);
     if (this.isSplit) {
-      this.untreated = new WindshieldRenderer(renderer, this.twin, { settings: this.settings, microDroplets });
+      this.untreated = new WindshieldRenderer(renderer, this.twin, { settings: this.settings, microDroplets, dropPass: this.dropPass });
       this.untreated.setBackground(this.shared);
     }
     this.main.setSize(this.width, this.height);

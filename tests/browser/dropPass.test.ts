@@ -4,6 +4,7 @@ import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { page } from 'vitest/browser';
 import { type WebGLRenderer } from 'three';
 import { WindshieldRenderer, type DropPass } from '../../src/render';
+import { createWindshield } from '../../src/widget';
 import { addDrop, createTestPicture, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas, TextureBackground } from './renderHelpers';
 
 const W = 320;
@@ -88,5 +89,21 @@ describe('drop passes: lenses and normal map', () => {
     expect(view.dropLenses.mesh.visible).toBe(true);
     warn.mockRestore();
     view.dispose();
+  });
+
+  it('createWindshield takes dropPass, and a bad one gets one message and the default', async () => {
+    for (const [dropPass, expected] of [['normal-map', 0], ['sideways', 1]] as const) {
+      const box = document.createElement('div');
+      box.style.width = '160px';
+      box.style.height = '90px';
+      document.body.append(box);
+      const messages: string[] = [];
+      const windshield = createWindshield(box, { dropPass: dropPass as DropPass, params: { rainRate: 30 }, onMessage: (m) => messages.push(m) });
+      await expect.poll(() => windshield.stats().frames, { timeout: 60_000, interval: 50 }).toBeGreaterThan(2);
+      expect(messages.filter((m) => m.includes('dropPass')).length).toBe(expected);
+      if (expected) expect(messages.find((m) => m.includes('dropPass'))).toMatch(/'lenses' or 'normal-map'/);
+      windshield.dispose();
+      box.remove();
+    }
   });
 });
