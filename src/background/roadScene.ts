@@ -113,6 +113,8 @@ interface RepeatingRow {
   /** Each chunk's bounding sphere in row coordinates: centre (3 floats each) and radius. */
   centres: Float32Array;
   radii: Float32Array;
+  /** Each chunk's bounding box in row coordinates: min x, y, z, max x, y, z. */
+  boxes: Float32Array;
 }
 
 /** A car ahead, driving at our speed; it drifts a little in its lane as a function of distance. */
@@ -436,7 +438,7 @@ function carBody(): BufferGeometry {
 }
 
 /** A misty hill range on the horizon: a strip between y = −2 and a noisy ridge, ±70° wide. */
-function hills(random: () => number): BufferGeometry {
+function hills(random: () => number, ridgeOut: number[]): BufferGeometry {
   const segments = 90;
   const positions = new Float32Array((segments + 1) * 2 * 3);
   const phases = [random() * 6.28, random() * 6.28, random() * 6.28];
@@ -449,6 +451,7 @@ function hills(random: () => number): BufferGeometry {
     const x = EYE_X + Math.sin(angle) * radius;
     const z = -Math.cos(angle) * radius;
     positions.set([x, -2, z, x, ridge, z], i * 6);
+    ridgeOut.push(angle, radius, ridge); // x = EYE_X + sin(angle) radius: angles from the eye
     if (i < segments) {
       const a = i * 2;
       indices.push(a, a + 2, a + 1, a + 1, a + 2, a + 3);
@@ -488,6 +491,8 @@ export class RoadSceneSource implements BackgroundSource {
   private readonly textures: Texture[] = [];
   private readonly rows: RepeatingRow[] = [];
   private readonly cullFrustum = new Frustum();
+  /** The hills' ridge per vertex, left to right: direction (rad from straight ahead), distance from the eye and height, m. */
+  private readonly hillRidge: number[] = [];
   private readonly groundMaterial: ShaderMaterial;
   /** Per car: x of its left and right tail lamp, their z, 1 / streak length (ground.frag). */
   private readonly carLamps: Vector4[] = [];
@@ -633,7 +638,7 @@ export class RoadSceneSource implements BackgroundSource {
       hemisphere.color.clone().add(hemisphere.groundColor).multiplyScalar(hemisphere.intensity / 2 / Math.PI),
     );
     const hillMaterial = this.own(new MeshBasicMaterial({ color: hillColour }));
-    this.scene.add(new Mesh(this.own(hills(random)), hillMaterial));
+    this.scene.add(new Mesh(this.own(hills(random, this.hillRidge)), hillMaterial));
 
     const lambert = this.own(
       new ShaderMaterial({
@@ -858,11 +863,20 @@ export class RoadSceneSource implements BackgroundSource {
         group.tints.push(tintValue);
       }
     }
-    const row: RepeatingRow = { chunks: [], period, centres: new Float32Array(groups.size * 3), radii: new Float32Array(groups.size) };
+    const row: RepeatingRow = {
+      chunks: [],
+      period,
+      centres: new Float32Array(groups.size * 3),
+      radii: new Float32Array(groups.size),
+      boxes: new Float32Array(groups.size * 6),
+    };
     for (const key of [...groups.keys()].sort((a, b) => a - b)) {
       const { transforms, tints } = groups.get(key)!;
       const chunk = new Mesh(this.own(bake(geometry, transforms, tints)), material);
       chunk.geometry.computeBoundingSphere();
+      chunk.geometry.computeBoundingBox();
+      chunk.geometry.boundingBox!.min.toArray(row.boxes, row.chunks.length * 6);
+      chunk.geometry.boundingBox!.max.toArray(row.boxes, row.chunks.length * 6 + 3);
       const bound = chunk.geometry.boundingSphere!;
       bound.center.toArray(row.centres, row.chunks.length * 3);
       row.radii[row.chunks.length] = bound.radius;
@@ -887,18 +901,49 @@ export class RoadSceneSource implements BackgroundSource {
 
   /** Shows only the row's chunks that can be seen at this offset (in the view, nearer than the fog's cut-off). */
   private cull(row: RepeatingRow, offset: number): void {
-    const { centres, radii } = row;
+    const { centres, radii, boxes } = row;
     for (let i = 0; i < row.chunks.length; i++) {
       scratchSphere.center.set(centres[i * 3], centres[i * 3 + 1], centres[i * 3 + 2] + offset);
       scratchSphere.radius = radii[i];
-      row.chunks[i].visible = this.cullFrustum.intersectsSphere(scratchSphere);
+      const b = i * 6;
+      row.chunks[i].visible =
+        this.cullFrustum.intersectsSphere(scratchSphere) &&
+        !this.behindHills(boxes[b], boxes[b + 2] + offset, boxes[b + 3], boxes[b + 4], boxes[b + 5] + offset);
     }
+  }
+
+  /**
+   * Whether everything in the box (x, z from min to max, up to `top`) is hidden behind the hills:
+   * beyond their ridge in every direction the box spans, and below it as the eye sees it. The ridge
+   * is straight between its vertices, so its elevation is least at one of the vertices bounding the
+   * box's directions.
+   */
+  private behindHills(minX: number, minZ: number, maxX: number, top: number, maxZ: number): boolean {
+    if (maxZ > -1) return false; // reaches beside or behind the eye
+    // nearest horizontal distance and directions (from straight ahead, +x to the right)
+    const nearestX = minX > EYE_X ? minX - EYE_X : maxX < EYE_X ? maxX - EYE_X : 0;
+    const nearest = Math.hypot(nearestX, maxZ);
+    const from = Math.min(Math.atan2(minX - EYE_X, -maxZ), Math.atan2(minX - EYE_X, -minZ));
+    const to = Math.max(Math.atan2(maxX - EYE_X, -maxZ), Math.atan2(maxX - EYE_X, -minZ));
+    const elevation = (top - EYE_HEIGHT) / nearest; // the box's highest, as a tangent
+    const ridge = this.hillRidge;
+    for (let k = 0; k < ridge.length; k++) {
+      const angle = ridge[k * 3];
+      // the vertices inside [from, to] and the one either side of it
+      const next = k + 1 < ridge.length / 3 ? ridge[k * 3 + 3] : Infinity;
+      const previous = k > 0 ? ridge[k * 3 - 3] : -Infinity;
+      if (next < from || previous > to) continue;
+      const distance = ridge[k * 3 + 1];
+      if (nearest <= distance || elevation >= (ridge[k * 3 + 2] - EYE_HEIGHT) / distance) return false;
+    }
+    return ridge.length > 0 && from >= ridge[0] && to <= ridge[ridge.length - 3];
   }
 
   /** The view frustum, its far plane where the fog leaves less than 0.3 % of an object's colour. */
   private updateCullFrustum(): void {
     const density = (this.scene.fog as FogExp2).density;
-    const cut = new PerspectiveCamera(this.camera.fov, this.camera.aspect, this.camera.near, Math.min(this.camera.far, Math.sqrt(5.8) / Math.max(density, 1e-6)));
+    const far = Math.min(this.camera.far, Math.sqrt(5.8) / Math.max(density, 1e-6));
+    const cut = new PerspectiveCamera(this.camera.fov, this.camera.aspect, this.camera.near, far);
     cut.position.copy(this.camera.position);
     cut.rotation.copy(this.camera.rotation);
     cut.updateMatrixWorld();

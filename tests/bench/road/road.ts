@@ -75,6 +75,8 @@ const EDITS: Record<string, (s: Internals) => void> = {
   'cull-100': (s) => cullAt(s, 100),
   'cull-150': (s) => cullAt(s, 150),
   'cull-200': (s) => cullAt(s, 200),
+  'cull-250': (s) => cullAt(s, 250),
+  'cull-280': (s) => cullAt(s, 280),
   'noise-mip-nearest': (s) => void (s.groundMaterial.uniforms.uNoise.value.minFilter = LinearMipmapNearestFilter),
   'noise-linear': (s) => void (s.groundMaterial.uniforms.uNoise.value.minFilter = LinearFilter),
   'aniso-1': (s) => void (s.groundMaterial.uniforms.uNoise.value.anisotropy = 1),
