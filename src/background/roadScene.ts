@@ -85,7 +85,7 @@ const ASPHALT_LEFT = -4.7;
 const ASPHALT_RIGHT = 6.1;
 const GROUND_HALF_WIDTH = 400;
 // Length of road whose repeated roadside objects are baked into one mesh, m.
-const CHUNK_LENGTH = 60;
+const CHUNK_LENGTH = 30;
 
 // Palette (sRGB hex, converted to linear by Color).
 const SKY_ZENITH = '#6f767f';
