@@ -48,6 +48,21 @@ float dashes(float s, float w) {
   return (dashIntegral(s + 0.5 * w) - dashIntegral(s - 0.5 * w)) / w;
 }
 
+#ifdef GROUND_ASPHALT
+// Both of a car's lamps mirrored at this point: exp(-along) × exp(-(dx / width)²), evaluated as
+// one exponential per lamp.
+float streak(vec4 car) {
+  float dz = vWorld.z - car.z;                 // > 0 between the lamps and the viewer
+  float along = dz > 0.0 ? dz * car.w : dz * dz * 8.0;
+  float width = 0.09 + 0.006 * max(dz, 0.0);
+  float inverseWidth2 = 1.0 / (width * width);
+  float left = vWorld.x - car.x;
+  float right = vWorld.x - car.y;
+  return exp2(-LOG2E * (along + left * left * inverseWidth2)) +
+         exp2(-LOG2E * (along + right * right * inverseWidth2));
+}
+#endif
+
 vec3 skyAt(float elevation) {
   return mix(uSkyHorizon, uSkyZenith, smoothstep(0.0, 0.7, elevation));
 }
@@ -102,21 +117,12 @@ void main() {
   vec3 colour = albedo * uAmbient * (1.0 - reflectance) + skyAt(cosTheta) * reflectance;
 
 #ifdef GROUND_ASPHALT
-  // tail lights mirrored in the wet asphalt: a streak from below each lamp towards the viewer,
-  // exp(-along) × exp(-(dx / width)²) evaluated as one exponential per lamp
+  // tail lights mirrored in the wet asphalt: a streak from below each lamp towards the viewer.
+  // STREAK_CARS is STREAK(i) for each car whose streaks can reach this strip of the carriageway
+  // (the road scene splits it across where they do), e.g. STREAK(1) STREAK(2).
   float streaks = 0.0;
-  for (int i = 0; i < CAR_COUNT; i++) {
-    vec4 car = uCarLamps[i];
-    float dz = vWorld.z - car.z;                 // > 0 between the lamps and the viewer
-    float behind = max(dz, 0.0);
-    float along = dz > 0.0 ? dz * car.w : dz * dz * 8.0;
-    float width = 0.09 + 0.006 * behind;
-    float inverseWidth2 = 1.0 / (width * width);
-    float left = vWorld.x - car.x;
-    float right = vWorld.x - car.y;
-    streaks += exp2(-LOG2E * (along + left * left * inverseWidth2)) +
-               exp2(-LOG2E * (along + right * right * inverseWidth2));
-  }
+  #define STREAK(i) streaks += streak(uCarLamps[i]);
+  STREAK_CARS
   colour += uLightColor * streaks * (0.25 + wet) * 0.6;
 #endif
 

@@ -464,6 +464,44 @@ function hills(random: () => number, ridgeOut: number[]): BufferGeometry {
 }
 
 /**
+ * The carriageway cut across into strips by the cars whose tail-light streaks can reach them:
+ * a streak (ground.frag) is < e⁻⁹ of its peak beyond 3 widths of its lamp, its width growing
+ * with the distance behind the lamp, at most the lamp's distance ahead of the eye; lanes and lamp
+ * positions from CARS and placeTraffic() (x ± 0.15 m, z ± 2.5 m). Strips narrower than 1 m are
+ * merged into a neighbour (evaluating both sets), so that there are few materials.
+ */
+function streakStrips(): Array<{ left: number; right: number; cars: number[] }> {
+  const reach = CARS.map((car) => {
+    const farthest = -(car.z - 2.5 + 2.22); // lamp distance ahead of the eye, m
+    const spread = 3 * (0.09 + 0.006 * farthest) + 0.66 + 0.15;
+    return [car.x - spread, car.x + spread];
+  });
+  const cuts = [...new Set([ASPHALT_LEFT, ASPHALT_RIGHT, ...reach.flat()])]
+    .filter((x) => x >= ASPHALT_LEFT && x <= ASPHALT_RIGHT)
+    .sort((a, b) => a - b);
+  const strips: Array<{ left: number; right: number; cars: number[] }> = [];
+  for (let i = 0; i + 1 < cuts.length; i++) {
+    const [left, right] = [cuts[i], cuts[i + 1]];
+    const cars = reach.flatMap(([from, to], car) => (from < right && to > left ? [car] : []));
+    strips.push({ left, right, cars });
+  }
+  for (let i = 0; i < strips.length; ) {
+    const narrow = strips[i].right - strips[i].left < 1;
+    if (!narrow || strips.length === 1) {
+      i++;
+      continue;
+    }
+    // into the next strip (the previous one at the right end)
+    const j = i + 1 < strips.length ? i + 1 : i - 1;
+    const [a, b] = [strips[Math.min(i, j)], strips[Math.max(i, j)]];
+    const merged = { left: a.left, right: b.right, cars: [...new Set([...a.cars, ...b.cars])].sort((p, q) => p - q) };
+    strips.splice(Math.min(i, j), 2, merged);
+    i = Math.max(0, Math.min(i, j) - 1);
+  }
+  return strips;
+}
+
+/**
  * The default background: a procedural rainy road seen from the driver's seat, rendered with
  * three.js into its own render target (whose texture is the background texture). The world
  * scrolls at the car's speed: repeated roadside objects are instanced rows shifted by the travelled
@@ -618,13 +656,21 @@ export class RoadSceneSource implements BackgroundSource {
         fog: true,
       }),
     );
-    this.groundMaterial.defines.GROUND_ASPHALT = '';
     const groundLength = VISIBLE_DISTANCE * 2 + 20;
     const strip = (left: number, right: number): BufferGeometry =>
       new PlaneGeometry(right - left, groundLength).rotateX(-Math.PI / 2).translate((left + right) / 2, 0, 0);
-    const asphalt = new Mesh(this.own(strip(ASPHALT_LEFT, ASPHALT_RIGHT)), this.groundMaterial);
-    const sides = new Mesh(this.own(merge([strip(-GROUND_HALF_WIDTH, ASPHALT_LEFT), strip(ASPHALT_RIGHT, GROUND_HALF_WIDTH)])), verges);
-    for (const ground of [asphalt, sides]) {
+    const grounds = [new Mesh(this.own(merge([strip(-GROUND_HALF_WIDTH, ASPHALT_LEFT), strip(ASPHALT_RIGHT, GROUND_HALF_WIDTH)])), verges)];
+    // the carriageway in strips across, each evaluating the streaks of only the cars that can
+    // reach it (from the first, this.groundMaterial; all share its uniforms)
+    for (const [index, { left, right, cars }] of streakStrips().entries()) {
+      const defines = { CAR_COUNT: CARS.length, GROUND_ASPHALT: '', STREAK_CARS: cars.map((i) => `STREAK(${i})`).join(' ') };
+      const material =
+        index === 0
+          ? Object.assign(this.groundMaterial, { defines })
+          : this.own(new ShaderMaterial({ uniforms: this.groundMaterial.uniforms, defines, vertexShader: groundVertex, fragmentShader: groundFragment, fog: true }));
+      grounds.push(new Mesh(this.own(strip(left, right)), material));
+    }
+    for (const ground of grounds) {
       ground.position.set(0, 0, -VISIBLE_DISTANCE + 10);
       ground.renderOrder = 1; // after the objects standing on it
       this.scene.add(ground);

@@ -129,11 +129,12 @@ const EDITS: Record<string, (s: Internals) => void> = {
     for (const m of grounds(s)) m.material = new MeshBasicMaterial({ color: 0x333333 });
   },
   'ground-nostreaks': (s) => {
-    const m = s.groundMaterial;
-    m.fragmentShader = m.fragmentShader.includes('uCarLamps')
-      ? m.fragmentShader.replace(/for \(int i = 0; i < CAR_COUNT[\s\S]*?\n  }\n/, '')
-      : m.fragmentShader.replace(/for \(int i = 0; i < LIGHT_COUNT[\s\S]*?\n  }\n/, '');
-    m.needsUpdate = true;
+    for (const mesh of grounds(s)) {
+      const m = mesh.material as ShaderMaterial;
+      if (m.defines.STREAK_CARS !== undefined) m.defines.STREAK_CARS = '';
+      else m.fragmentShader = m.fragmentShader.replace(/for \(int i = 0; i < (LIGHT|CAR)_COUNT[\s\S]*?\n  }\n/, '');
+      m.needsUpdate = true;
+    }
   },
   'ground-nonoise': (s) => {
     for (const mesh of grounds(s)) {
