@@ -591,7 +591,9 @@ export class RoadSceneSource implements BackgroundSource {
         fog: false,
       }),
     );
-    const skyGeometry = this.own(new SphereGeometry(SKY_RADIUS, 24, 12));
+    // the upper half only, down to 0.5° below the horizon: below it the ground (to 570 m) and the
+    // hills (down to ~1° below, across 140°) hide the dome, which would still be rasterised there
+    const skyGeometry = this.own(new SphereGeometry(SKY_RADIUS, 24, 7, 0, Math.PI * 2, 0, (90.5 * Math.PI) / 180));
     // the full sky shader draws the cache (whenever it is stale); the dome in the scene copies it
     this.skyCacheMesh = new Mesh(skyGeometry, skyMaterial);
     this.skyCacheMesh.position.copy(this.camera.position);
