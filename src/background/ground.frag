@@ -8,8 +8,9 @@
 
 const float LOG2E = 1.4426950408889634;
 
-// uNoise channels (tileable, 256²): r = fine grain, g = large blotches, b = medium mottling.
-// Tiles: r 4 m, g 8 m across × 24 m along, b 6 m (uTravel wraps at a multiple of 24 and 18).
+// uNoise: 8 m across × 24 m along of road (tiling), r = fine grain (repeating every 4 m), g =
+// large blotches, b = medium mottling (repeating every 8 × 6 m); one fetch for all three.
+// uTravel wraps at a multiple of 24 and 18.
 uniform sampler2D uNoise;
 // Distance travelled along the road, m, wrapped to a multiple of every pattern period.
 uniform float uTravel;
@@ -72,13 +73,14 @@ void main() {
   // along-road coordinate fixed to the asphalt: a mark at s stays put on the road as we drive
   float s = uTravel - vWorld.z;
 
-  float grain = texture2D(uNoise, vec2(x, s) * 0.25).r;
-  float mottle = texture2D(uNoise, vec2(x * 0.9, s) / 6.0).b;
+  vec3 noise = texture2D(uNoise, vec2(x / 8.0, s / 24.0)).rgb;
+  float grain = noise.r;
+  float mottle = noise.b;
 
 #ifdef GROUND_ASPHALT
   // the carriageway, ASPHALT_LEFT ≤ x ≤ ASPHALT_RIGHT: asphalt, paint, water, reflected lights
   vec2 fw = max(fwidth(vec2(x, s)), vec2(1e-4));
-  float blotch = texture2D(uNoise, vec2(x / 8.0, s / 24.0)).g;
+  float blotch = noise.g;
 
   vec3 albedo = vec3(0.055, 0.056, 0.058) * (0.75 + 0.5 * grain) * (0.8 + 0.35 * mottle);
   // patched / worn areas a little lighter

@@ -84,6 +84,9 @@ const LIGHT_COUNT = 6;
 const ASPHALT_LEFT = -4.7;
 const ASPHALT_RIGHT = 6.1;
 const GROUND_HALF_WIDTH = 400;
+// The ground's noise texture covers NOISE_WIDTH × NOISE_LENGTH m of road and tiles (ground.frag).
+const NOISE_WIDTH = 8;
+const NOISE_LENGTH = 24;
 // Length of road whose repeated roadside objects are baked into one mesh, m.
 const CHUNK_LENGTH = 30;
 
@@ -148,7 +151,7 @@ function createRandom(seed: number): () => number {
  * Tileable value noise, 256² RGBA8: r = fine grain (32 cells), g = large blotches (4 cells),
  * b = medium mottling (12 cells). Each channel sums two octaves.
  */
-function createNoiseTexture(random: () => number): DataTexture {
+function createNoise(random: () => number): Uint8Array {
   const size = 256;
   const data = new Uint8Array(size * size * 4);
   const lattice = new Float32Array(64 * 64);
@@ -182,8 +185,63 @@ function createNoiseTexture(random: () => number): DataTexture {
   octave(8, 1, 0.3);
   octave(12, 2, 0.65);
   octave(24, 2, 0.35);
-  for (let i = 3; i < data.length; i += 4) data[i] = 255;
-  const texture = new DataTexture(data, size, size, RGBAFormat);
+  return data;
+}
+
+/**
+ * The ground's noise as one texture in road coordinates, so that a pixel fetches it once, not
+ * three times: NOISE_WIDTH × NOISE_LENGTH m (8 × 24, tiling), 64 texels per m. r = the grain
+ * (the 256² noise's r over 4 m tiles, texel for texel), g = the blotches (its g over the whole
+ * tile, as ground.frag used to sample it), b = the mottling (its b over 8 × 6 m tiles; it was 6.7 ×
+ * 6 m, which does not tile 8 m).
+ */
+function createGroundNoiseTexture(noise: Uint8Array): DataTexture {
+  const size = 256;
+  const width = NOISE_WIDTH * 64;
+  const length = NOISE_LENGTH * 64;
+  const data = new Uint8Array(width * length * 4);
+  // bilinear, wrapping, of the 256² noise: per column and row, the two texels and the weight
+  const taps = (count: number, texelsPerTexel: number): { i0: Int32Array; i1: Int32Array; f: Float32Array } => {
+    const i0 = new Int32Array(count);
+    const i1 = new Int32Array(count);
+    const f = new Float32Array(count);
+    for (let i = 0; i < count; i++) {
+      const u = (i + 0.5) * texelsPerTexel - 0.5;
+      const u0 = Math.floor(u);
+      i0[i] = ((u0 % size) + size) % size;
+      i1[i] = (i0[i] + 1) % size;
+      f[i] = u - u0;
+    }
+    return { i0, i1, f };
+  };
+  const across = taps(width, size / (8 * 64)); // blotch and mottle: 8 m across the tile
+  const blotchAlong = taps(length, size / (24 * 64));
+  const mottleAlong = taps(length, size / (6 * 64));
+  for (let j = 0; j < length; j++) {
+    const grainRow = (j % size) * size * 4;
+    // rows of the blotch (g) and mottle (b) samples, and their weights
+    const b0 = blotchAlong.i0[j] * size * 4 + 1;
+    const b1 = blotchAlong.i1[j] * size * 4 + 1;
+    const bf = blotchAlong.f[j];
+    const m0 = mottleAlong.i0[j] * size * 4 + 2;
+    const m1 = mottleAlong.i1[j] * size * 4 + 2;
+    const mf = mottleAlong.f[j];
+    for (let i = 0; i < width; i++) {
+      const k = (j * width + i) * 4;
+      const a0 = across.i0[i] * 4;
+      const a1 = across.i1[i] * 4;
+      const fx = across.f[i];
+      const bTop = noise[b0 + a0] + (noise[b0 + a1] - noise[b0 + a0]) * fx;
+      const bBottom = noise[b1 + a0] + (noise[b1 + a1] - noise[b1 + a0]) * fx;
+      const mTop = noise[m0 + a0] + (noise[m0 + a1] - noise[m0 + a0]) * fx;
+      const mBottom = noise[m1 + a0] + (noise[m1 + a1] - noise[m1 + a0]) * fx;
+      data[k] = noise[grainRow + (i % size) * 4];
+      data[k + 1] = Math.round(bTop + (bBottom - bTop) * bf);
+      data[k + 2] = Math.round(mTop + (mBottom - mTop) * mf);
+      data[k + 3] = 255;
+    }
+  }
+  const texture = new DataTexture(data, width, length, RGBAFormat);
   texture.wrapS = RepeatWrapping;
   texture.wrapT = RepeatWrapping;
   texture.magFilter = LinearFilter;
@@ -625,7 +683,7 @@ export class RoadSceneSource implements BackgroundSource {
     // ground: road, shoulders and grass in one procedural plane
     // lamps far behind the camera until traffic places them: no streaks
     for (let i = 0; i < CARS.length; i++) this.carLamps.push(new Vector4(0, 0, 1000, 1));
-    const noise = this.own(createNoiseTexture(random));
+    const noise = this.own(createGroundNoiseTexture(createNoise(random)));
     this.groundMaterial = this.own(
       new ShaderMaterial({
         uniforms: UniformsUtils.merge([

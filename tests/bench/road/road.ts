@@ -139,7 +139,7 @@ const EDITS: Record<string, (s: Internals) => void> = {
   'ground-nonoise': (s) => {
     for (const mesh of grounds(s)) {
       const m = mesh.material as ShaderMaterial;
-      m.fragmentShader = m.fragmentShader.replace(/texture2D\(uNoise, [^;]*\)\.(\w)/g, '0.5');
+      m.fragmentShader = m.fragmentShader.replace(/texture2D\(uNoise, [^;]*\)\.(\w+)/g, (_, c: string) => (c.length === 1 ? '0.5' : `vec${c.length}(0.5)`));
       m.needsUpdate = true;
     }
   },
@@ -158,6 +158,8 @@ const EDITS: Record<string, (s: Internals) => void> = {
 
 interface Variant {
   name: string;
+  /** Time the constructor took (CPU, JS), ms. */
+  constructMs: number;
   source: RoadSceneSource;
   times: number[];
   calls: number;
@@ -204,12 +206,14 @@ async function run(): Promise<unknown> {
       else if (key === 'before') before = true;
       else if (key !== 'full') edits.push(key);
     }
+    const constructStart = performance.now();
     const source = before ? (new RoadSceneBefore(options) as unknown as RoadSceneSource) : new RoadSceneSource(options);
+    const constructMs = +(performance.now() - constructStart).toFixed(1);
     for (const edit of edits) {
       if (!EDITS[edit]) throw new Error(`unknown edit ${edit}`);
       EDITS[edit](source as unknown as Internals);
     }
-    return { name, source, times: [], calls: 0, triangles: 0 };
+    return { name, source, times: [], calls: 0, triangles: 0, constructMs };
   });
   // every variant sees the same sequence of distinct distances (each frame really redraws)
   let travel = 400;
@@ -248,6 +252,7 @@ async function run(): Promise<unknown> {
       minMs: +sorted[0].toFixed(1),
       calls: v.calls,
       triangles: v.triangles,
+      constructMs: v.constructMs,
     };
   });
   const full = results.find((r) => r.variant === 'full');
