@@ -107,8 +107,9 @@ const yAxis = new Vector3(0, 1, 0);
 const readbackCamera = new OrthographicCamera(-1, 1, 1, -1, -1, 1);
 
 /**
- * A row of identical objects repeating every `period` m, baked into static chunks of whole periods
- * (one mesh each) that scroll together by moving them.
+ * A row of identical objects repeating every `period` m, baked into static chunks (one mesh per
+ * side of the road and CHUNK_LENGTH m of it) that scroll together: all are moved by the travelled
+ * distance modulo the period.
  */
 interface RepeatingRow {
   chunks: Mesh[];
@@ -562,8 +563,14 @@ function streakStrips(): Array<{ left: number; right: number; cars: number[] }> 
 /**
  * The default background: a procedural rainy road seen from the driver's seat, rendered with
  * three.js into its own render target (whose texture is the background texture). The world
- * scrolls at the car's speed: repeated roadside objects are instanced rows shifted by the travelled
- * distance modulo their period, and the road surface is shaded in road coordinates.
+ * scrolls at the car's speed: repeated roadside objects are rows of static meshes shifted by the
+ * travelled distance modulo their period, and the road surface is shaded in road coordinates.
+ *
+ * Built for software WebGL (SwiftShader: CI, VMs, machines without a GPU), where the scene costs
+ * about a quarter of what it did (tests/bench/road): a linear RGBA8 target (no sRGB encoding of
+ * every MSAA sample), static merged rows culled against the view, the fog and the hills, lighting
+ * per vertex, the ground's noise in one fetch and its streaks only where they reach, the sky drawn
+ * once into a cache.
  */
 export class RoadSceneSource implements BackgroundSource {
   /** Distance driven, m. */
