@@ -77,6 +77,12 @@ const EDITS: Record<string, (s: Internals) => void> = {
   'cull-200': (s) => cullAt(s, 200),
   'cull-250': (s) => cullAt(s, 250),
   'cull-280': (s) => cullAt(s, 280),
+  // every chunk drawn (no frustum, fog or hill culling), to check that culling changes nothing
+  'no-cull': (s) => {
+    (s as unknown as { cull(row: { chunks: Mesh[] }): void }).cull = (row) => {
+      for (const chunk of row.chunks) chunk.visible = true;
+    };
+  },
   'noise-mip-nearest': (s) => void (s.groundMaterial.uniforms.uNoise.value.minFilter = LinearMipmapNearestFilter),
   'noise-linear': (s) => void (s.groundMaterial.uniforms.uNoise.value.minFilter = LinearFilter),
   'aniso-1': (s) => void (s.groundMaterial.uniforms.uNoise.value.anisotropy = 1),
@@ -168,6 +174,28 @@ interface Variant {
 
 const pixel = new Uint8Array(4);
 
+function makeVariant(name: string, width: number, height: number): Variant {
+  const options: RoadSceneOptions = { width, height };
+  const edits: string[] = [];
+  let before = false;
+  for (const part of name.split('+')) {
+    const [key, value] = part.split('=');
+    if (key === 'samples') options.samples = Number(value);
+    else if (key === 'mipmaps') options.mipmaps = value === '1';
+    else if (key === 'seed') options.seed = Number(value);
+    else if (key === 'before') before = true;
+    else if (key !== 'full') edits.push(key);
+  }
+  const constructStart = performance.now();
+  const source = before ? (new RoadSceneBefore(options) as unknown as RoadSceneSource) : new RoadSceneSource(options);
+  const constructMs = +(performance.now() - constructStart).toFixed(1);
+  for (const edit of edits) {
+    if (!EDITS[edit]) throw new Error(`unknown edit ${edit}`);
+    EDITS[edit](source as unknown as Internals);
+  }
+  return { name, source, times: [], calls: 0, triangles: 0, constructMs };
+}
+
 function frame(renderer: WebGLRenderer, variant: Variant, travel: number): number {
   const t0 = performance.now();
   variant.source.travel = travel;
@@ -190,31 +218,13 @@ async function run(): Promise<unknown> {
   const renderer = new WebGLRenderer({ canvas, antialias: false, alpha: false, powerPreference: 'high-performance' });
   renderer.info.autoReset = true;
   const [width, height] = (query.get('size') ?? '1024x512').split('x').map(Number);
+  if (query.get('compare')) return compare(renderer, query, width, height);
   if (query.get('raw')) return Object.entries(rawCosts(renderer.getContext() as WebGL2RenderingContext, width, height)).map(([k, v]) => ({ raw: k, ms: v }));
   const rounds = Number(query.get('rounds') ?? 4);
   const frames = Number(query.get('frames') ?? 4);
   const names = (query.get('variants') ?? 'full').split(',');
-  const variants: Variant[] = names.map((name) => {
-    const options: RoadSceneOptions = { width, height };
-    const edits: string[] = [];
-    let before = false;
-    for (const part of name.split('+')) {
-      const [key, value] = part.split('=');
-      if (key === 'samples') options.samples = Number(value);
-      else if (key === 'mipmaps') options.mipmaps = value === '1';
-      else if (key === 'seed') options.seed = Number(value);
-      else if (key === 'before') before = true;
-      else if (key !== 'full') edits.push(key);
-    }
-    const constructStart = performance.now();
-    const source = before ? (new RoadSceneBefore(options) as unknown as RoadSceneSource) : new RoadSceneSource(options);
-    const constructMs = +(performance.now() - constructStart).toFixed(1);
-    for (const edit of edits) {
-      if (!EDITS[edit]) throw new Error(`unknown edit ${edit}`);
-      EDITS[edit](source as unknown as Internals);
-    }
-    return { name, source, times: [], calls: 0, triangles: 0, constructMs };
-  });
+  const variants: Variant[] = names.map((name) => makeVariant(name, width, height));
+
   // every variant sees the same sequence of distinct distances (each frame really redraws)
   let travel = 400;
   if (query.get('driven')) {
@@ -267,6 +277,37 @@ async function run(): Promise<unknown> {
     renderer.render(plane, new OrthographicCamera(-1, 1, 1, -1, -1, 1));
   }
   return results;
+}
+
+/**
+ * ?compare=A,B&positions=N&step=M: renders variants A and B at N distances M m apart and reports
+ * the largest and mean difference of their pictures (linear RGBA8 bytes of the target).
+ */
+function compare(renderer: WebGLRenderer, query: URLSearchParams, width: number, height: number): unknown {
+  const [a, b] = query.get('compare')!.split(',').map((name) => makeVariant(name, width, height));
+  const positions = Number(query.get('positions') ?? 20);
+  const step = Number(query.get('step') ?? 3.1);
+  const pa = new Uint8Array(width * height * 4);
+  const pb = new Uint8Array(width * height * 4);
+  let worst = 0;
+  let worstAt = 0;
+  let sum = 0;
+  let differing = 0;
+  for (let k = 0; k < positions; k++) {
+    const travel = 400 + k * step;
+    for (const [v, pixels] of [[a, pa], [b, pb]] as const) {
+      v.source.travel = travel;
+      v.source.update(renderer, 0, 0);
+      renderer.readRenderTargetPixels((v.source as unknown as { target: WebGLRenderTarget }).target, 0, 0, width, height, pixels);
+    }
+    for (let i = 0; i < pa.length; i++) {
+      const d = Math.abs(pa[i] - pb[i]);
+      sum += d;
+      if (d > 0) differing++;
+      if (d > worst) [worst, worstAt] = [d, travel];
+    }
+  }
+  return [{ compare: query.get('compare'), positions, step, maxDifference: worst, at: worstAt, meanDifference: sum / (pa.length * positions), differingBytes: differing }];
 }
 
 declare global {

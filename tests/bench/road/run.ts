@@ -3,6 +3,7 @@
 //                                   [--size 1024x512] [--screenshot FILE (the last variant's picture)]
 //                                   [--cpu (time by Chromium's process CPU time, robust to load)]
 //                                   [--raw (raw WebGL costs: MSAA resolve, mipmaps, sRGB writes)]
+//                                   [--compare A,B --positions N --step M (largest picture difference)]
 // Prints one JSON line per variant: median and min ms per frame (to GPU completion), draw calls,
 // triangles, and ms saved against `full` when it is listed. See road.ts for the edits.
 import { readdirSync, readFileSync } from 'node:fs';
@@ -27,6 +28,7 @@ const query = new URLSearchParams({
   ...(screenshot ? { show: '1' } : {}),
   ...(argv.includes('--raw') ? { raw: '1' } : {}),
   ...(argv.includes('--cpu') ? { driven: '1' } : {}),
+  ...(option('compare', '') ? { compare: option('compare', ''), positions: option('positions', '20'), step: option('step', '3.1') } : {}),
 });
 
 await build({ configFile, logLevel: 'warn' });
