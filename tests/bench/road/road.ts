@@ -2,8 +2,8 @@
 // target with parts of the scene hidden or replaced, each frame timed to GPU completion (a 1-pixel
 // readRenderTargetPixels after the render waits for SwiftShader to finish), variants interleaved.
 //   ?variants=full,empty,no-sky,no-ground+no-fog,...&rounds=4&frames=4&size=1024x512
-// A variant is `+`-joined edits (see EDITS) and options `samples=N`, `mipmaps=0|1`, `seed=N`, and
-// `before` (the scene as it was before the SwiftShader work, tests/bench/road/before/).
+// A variant is `+`-joined edits (see EDITS) and options `samples=N`, `mipmaps=0|1`, `seed=N`. To
+// compare with an earlier version of the scene, run this page from a worktree of that commit.
 import {
   BackSide,
   type FogExp2,
@@ -25,12 +25,11 @@ import {
   type ShaderMaterial,
 } from 'three';
 import { RoadSceneSource, type RoadSceneOptions } from '../../../src/background/roadScene';
-import { RoadSceneSource as RoadSceneBefore } from './before/roadScene';
 import { rawCosts } from './raw';
 
 interface Internals {
   scene: Scene;
-  // instanced rows (before) or baked chunks (now)
+  // baked chunks (earlier versions: one instanced mesh per row)
   rows: Array<{ mesh?: InstancedMesh; chunks?: Mesh[]; period: number }>;
   groundMaterial: ShaderMaterial;
   carBodies: InstancedMesh | null;
@@ -55,7 +54,7 @@ function hide(objects: Array<Object3D | null | undefined>): void {
 const rowMeshes = (s: Internals, i?: number): Mesh[] =>
   s.rows.filter((_, k) => i === undefined || k === i).flatMap((r): Mesh[] => r.chunks ?? [r.mesh!]);
 const sky = (s: Internals) => meshes(s.scene).find((m) => (m.material as Material).side === BackSide);
-// the ground: one mesh (before), or the carriageway and the verges (now), sharing uniforms
+// the ground: the carriageway and the verges, sharing uniforms (earlier versions: one mesh)
 const grounds = (s: Internals) => meshes(s.scene).filter((m) => (m.material as ShaderMaterial).uniforms?.uTravel !== undefined);
 const ground = (s: Internals) => grounds(s)[0];
 const plain = (s: Internals) =>
@@ -177,17 +176,15 @@ const pixel = new Uint8Array(4);
 function makeVariant(name: string, width: number, height: number): Variant {
   const options: RoadSceneOptions = { width, height };
   const edits: string[] = [];
-  let before = false;
   for (const part of name.split('+')) {
     const [key, value] = part.split('=');
     if (key === 'samples') options.samples = Number(value);
     else if (key === 'mipmaps') options.mipmaps = value === '1';
     else if (key === 'seed') options.seed = Number(value);
-    else if (key === 'before') before = true;
     else if (key !== 'full') edits.push(key);
   }
   const constructStart = performance.now();
-  const source = before ? (new RoadSceneBefore(options) as unknown as RoadSceneSource) : new RoadSceneSource(options);
+  const source = new RoadSceneSource(options);
   const constructMs = +(performance.now() - constructStart).toFixed(1);
   for (const edit of edits) {
     if (!EDITS[edit]) throw new Error(`unknown edit ${edit}`);
