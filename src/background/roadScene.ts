@@ -103,6 +103,9 @@ const scratchQuaternion = new Quaternion();
 const scratchClearColor = new Color();
 const scratchTint = new Color();
 const scratchSphere = new Sphere();
+// slots of RoadSceneSource.cullScratch
+const OFFSET = 0;
+const NEAREST_X = 1;
 const yAxis = new Vector3(0, 1, 0);
 const readbackCamera = new OrthographicCamera(-1, 1, 1, -1, -1, 1);
 
@@ -596,6 +599,8 @@ export class RoadSceneSource implements BackgroundSource {
   private readonly cullFrustum = new Frustum();
   /** The hills' ridge per vertex, left to right: direction (rad from straight ahead), distance from the eye and height, m. */
   private readonly hillRidge: number[] = [];
+  /** The culling's floats: [row offset along z, m; nearest x of a box from the eye, m]. */
+  private readonly cullScratch = new Float64Array(2);
   private readonly groundMaterial: ShaderMaterial;
   /** Per car: x of its left and right tail lamp, their z, 1 / streak length (ground.frag). */
   private readonly carLamps: Vector4[] = [];
@@ -802,7 +807,10 @@ export class RoadSceneSource implements BackgroundSource {
 
     // traffic ahead, tail lights on
     if (options.traffic ?? true) {
-      this.carBodies = new InstancedMesh(this.own(carBody()), lambert, CARS.length);
+      // their own copy of the material: three compiles an instanced variant of a material, and a
+      // material drawn both instanced and not would switch program (and rebuild its parameters,
+      // an allocation-heavy lookup) twice every frame
+      this.carBodies = new InstancedMesh(this.own(carBody()), this.own(lambert.clone()), CARS.length);
       CARS.forEach((_, i) => this.carBodies!.setColorAt(i, new Color(CAR_COLOURS[i % 3])));
       const lampMaterial = this.own(new MeshBasicMaterial({ color: new Color(1, 0.04, 0.02) }));
       this.tailLamps = new InstancedMesh(this.own(new BoxGeometry(0.34, 0.13, 0.05)), lampMaterial, LIGHT_COUNT);
@@ -1003,53 +1011,66 @@ export class RoadSceneSource implements BackgroundSource {
 
   /** Moves every row and the road texture to the current travelled distance. */
   private scroll(): void {
-    for (const row of this.rows) {
-      const offset = this.travel % row.period;
-      for (const chunk of row.chunks) chunk.position.z = offset;
-      this.cull(row, offset);
+    const rows = this.rows;
+    for (let r = 0; r < rows.length; r++) {
+      const row = rows[r];
+      this.cullScratch[OFFSET] = this.travel % row.period;
+      for (let i = 0; i < row.chunks.length; i++) row.chunks[i].position.z = this.cullScratch[OFFSET];
+      this.cull(row);
     }
     this.groundMaterial.uniforms.uTravel.value = this.travel % TRAVEL_WRAP;
     this.placeTraffic();
   }
 
-  /** Shows only the row's chunks that can be seen at this offset (in the view, nearer than the fog's cut-off). */
-  private cull(row: RepeatingRow, offset: number): void {
+  /**
+   * Shows only the row's chunks that can be seen at the row's offset (cullScratch[OFFSET]): in the
+   * view, nearer than the fog's cut-off, and not behind the hills. Runs for every chunk every frame,
+   * so its floats stay in typed arrays (a float passed to a call or a variable that branches assign
+   * can be boxed, an allocation each, in some of V8's tiers).
+   */
+  private cull(row: RepeatingRow): void {
     const { centres, radii, boxes } = row;
+    const offset = this.cullScratch[OFFSET];
     for (let i = 0; i < row.chunks.length; i++) {
       scratchSphere.center.set(centres[i * 3], centres[i * 3 + 1], centres[i * 3 + 2] + offset);
       scratchSphere.radius = radii[i];
-      const b = i * 6;
-      row.chunks[i].visible =
-        this.cullFrustum.intersectsSphere(scratchSphere) &&
-        !this.behindHills(boxes[b], boxes[b + 2] + offset, boxes[b + 3], boxes[b + 4], boxes[b + 5] + offset);
+      row.chunks[i].visible = this.cullFrustum.intersectsSphere(scratchSphere) && !this.behindHills(boxes, i * 6);
     }
   }
 
   /**
-   * Whether everything in the box (x, z from min to max, up to `top`) is hidden behind the hills:
-   * beyond their ridge in every direction the box spans, and below it as the eye sees it. The ridge
-   * is straight between its vertices, so its elevation is least at one of the vertices bounding the
-   * box's directions.
+   * Whether everything in box `b` of `boxes` (min x, y, z, max x, y, z in row coordinates, moved by
+   * cullScratch[OFFSET] along z) is hidden behind the hills: beyond their ridge in every direction
+   * the box spans, and below it as the eye sees it. The ridge is straight between its vertices, so
+   * its elevation is least at one of the vertices bounding the box's directions.
    */
-  private behindHills(minX: number, minZ: number, maxX: number, top: number, maxZ: number): boolean {
+  private behindHills(boxes: Float32Array, b: number): boolean {
+    const t = this.cullScratch;
+    const offset = t[OFFSET];
+    const minX = boxes[b];
+    const maxX = boxes[b + 3];
+    const top = boxes[b + 4];
+    const minZ = boxes[b + 2] + offset;
+    const maxZ = boxes[b + 5] + offset;
     if (maxZ > -1) return false; // reaches beside or behind the eye
     // nearest horizontal distance and directions (from straight ahead, +x to the right)
-    const nearestX = minX > EYE_X ? minX - EYE_X : maxX < EYE_X ? maxX - EYE_X : 0;
-    const nearest = Math.hypot(nearestX, maxZ);
+    t[NEAREST_X] = 0;
+    if (minX > EYE_X) t[NEAREST_X] = minX - EYE_X;
+    else if (maxX < EYE_X) t[NEAREST_X] = maxX - EYE_X;
+    const nearest = Math.sqrt(t[NEAREST_X] * t[NEAREST_X] + maxZ * maxZ);
     const from = Math.min(Math.atan2(minX - EYE_X, -maxZ), Math.atan2(minX - EYE_X, -minZ));
     const to = Math.max(Math.atan2(maxX - EYE_X, -maxZ), Math.atan2(maxX - EYE_X, -minZ));
     const elevation = (top - EYE_HEIGHT) / nearest; // the box's highest, as a tangent
     const ridge = this.hillRidge;
-    for (let k = 0; k < ridge.length; k++) {
-      const angle = ridge[k * 3];
+    const vertices = ridge.length / 3;
+    for (let k = 0; k < vertices; k++) {
       // the vertices inside [from, to] and the one either side of it
-      const next = k + 1 < ridge.length / 3 ? ridge[k * 3 + 3] : Infinity;
-      const previous = k > 0 ? ridge[k * 3 - 3] : -Infinity;
-      if (next < from || previous > to) continue;
+      if (k + 1 < vertices && ridge[k * 3 + 3] < from) continue;
+      if (k > 0 && ridge[k * 3 - 3] > to) continue;
       const distance = ridge[k * 3 + 1];
       if (nearest <= distance || elevation >= (ridge[k * 3 + 2] - EYE_HEIGHT) / distance) return false;
     }
-    return ridge.length > 0 && from >= ridge[0] && to <= ridge[ridge.length - 3];
+    return vertices > 0 && from >= ridge[0] && to <= ridge[ridge.length - 3];
   }
 
   /** The view frustum, its far plane where the fog leaves less than 0.3 % of an object's colour. */
