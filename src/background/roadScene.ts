@@ -43,6 +43,7 @@ import {
   type WebGLRenderer,
 } from 'three';
 import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
+import { RendererStateGuard } from '../render/renderState';
 import type { BackgroundSource } from './types';
 import groundVertex from './ground.vert?raw';
 import groundFragment from './ground.frag?raw';
@@ -100,7 +101,6 @@ const scratchMatrix = new Matrix4();
 const scratchPosition = new Vector3();
 const scratchScale = new Vector3();
 const scratchQuaternion = new Quaternion();
-const scratchClearColor = new Color();
 const scratchTint = new Color();
 const scratchSphere = new Sphere();
 // slots of RoadSceneSource.cullScratch
@@ -601,6 +601,7 @@ export class RoadSceneSource implements BackgroundSource {
   private readonly hillRidge: number[] = [];
   /** The culling's floats: [row offset along z, m; nearest x of a box from the eye, m]. */
   private readonly cullScratch = new Float64Array(2);
+  private readonly state = new RendererStateGuard();
   private readonly groundMaterial: ShaderMaterial;
   /** Per car: x of its left and right tail lamp, their z, 1 / streak length (ground.frag). */
   private readonly carLamps: Vector4[] = [];
@@ -1122,17 +1123,7 @@ export class RoadSceneSource implements BackgroundSource {
 
   /** Renders into the target, saving and restoring the renderer's target and clear state. */
   private render(renderer: WebGLRenderer): void {
-    const previousTarget = renderer.getRenderTarget();
-    const previousFace = renderer.getActiveCubeFace();
-    const previousMipmap = renderer.getActiveMipmapLevel();
-    renderer.getClearColor(scratchClearColor);
-    const previousClearR = scratchClearColor.r;
-    const previousClearG = scratchClearColor.g;
-    const previousClearB = scratchClearColor.b;
-    const previousAlpha = renderer.getClearAlpha();
-    const previousAutoClear = renderer.autoClear;
-    const previousXr = renderer.xr.enabled;
-
+    this.state.save(renderer);
     renderer.xr.enabled = false;
     renderer.autoClear = true;
     renderer.setClearColor(this.fogColour, 1);
@@ -1147,10 +1138,7 @@ export class RoadSceneSource implements BackgroundSource {
     this.frame++;
     this.lastRenderer = renderer;
 
-    renderer.setRenderTarget(previousTarget, previousFace, previousMipmap);
-    renderer.setClearColor(scratchClearColor.setRGB(previousClearR, previousClearG, previousClearB), previousAlpha);
-    renderer.autoClear = previousAutoClear;
-    renderer.xr.enabled = previousXr;
+    this.state.restore(renderer);
   }
 }
 

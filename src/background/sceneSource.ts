@@ -11,6 +11,7 @@ import {
   type Texture,
   type WebGLRenderer,
 } from 'three';
+import { RendererStateGuard } from '../render/renderState';
 import type { BackgroundSource } from './types';
 
 /** Options of {@link SceneSource}. */
@@ -39,7 +40,6 @@ export interface SceneSourceOptions {
   onUpdate?: (dt: number, speed: number) => void;
 }
 
-const scratchClear = new Color();
 const scratchSize = new Vector2();
 
 /**
@@ -58,6 +58,7 @@ export class SceneSource implements BackgroundSource {
   private readonly target: WebGLRenderTarget;
   private readonly options: SceneSourceOptions;
   private readonly clearColor: Color;
+  private readonly state = new RendererStateGuard();
   private rendered = false;
   private disposed = false;
   private warned = false;
@@ -111,28 +112,14 @@ export class SceneSource implements BackgroundSource {
     }
     this.fitSize(renderer);
 
-    const previousTarget = renderer.getRenderTarget();
-    const previousFace = renderer.getActiveCubeFace();
-    const previousMipmap = renderer.getActiveMipmapLevel();
-    renderer.getClearColor(scratchClear);
-    const r = scratchClear.r;
-    const g = scratchClear.g;
-    const b = scratchClear.b;
-    const previousAlpha = renderer.getClearAlpha();
-    const previousAutoClear = renderer.autoClear;
-    const previousXr = renderer.xr.enabled;
-
+    this.state.save(renderer);
     renderer.xr.enabled = false;
     renderer.autoClear = true;
     renderer.setClearColor(this.clearColor, 1);
     renderer.setRenderTarget(this.target);
     renderer.render(this.scene, this.camera);
     this.rendered = true;
-
-    renderer.setRenderTarget(previousTarget, previousFace, previousMipmap);
-    renderer.setClearColor(scratchClear.setRGB(r, g, b), previousAlpha);
-    renderer.autoClear = previousAutoClear;
-    renderer.xr.enabled = previousXr;
+    this.state.restore(renderer);
   }
 
   dispose(): void {

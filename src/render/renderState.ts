@@ -3,13 +3,17 @@ import { Color, type WebGLRenderTarget, type WebGLRenderer } from 'three';
 const scratch = new Color();
 
 /**
- * Saves and restores what offscreen passes change on the renderer: the render target, the clear
- * colour and alpha, and the autoClear flags (three.js `GPUComputationRenderer.doRenderTarget`). The
- * clear colour is set back only when it changed (three's setClearColor spreads its arguments, an
- * allocation per call).
+ * Saves and restores what offscreen passes change on the renderer: the render target (with its
+ * cube face and mip level), the clear colour and alpha, the autoClear flags and xr.enabled (three.js
+ * `GPUComputationRenderer.doRenderTarget`). The clear colour is set back only when it changed
+ * (three's setClearColor spreads its arguments, an allocation per call). Used around every pass
+ * that draws into a target of its own: the windshield renderer, the road scene, SceneSource.
  */
 export class RendererStateGuard {
   private target: WebGLRenderTarget | null = null;
+  private face = 0;
+  private mipmap = 0;
+  private xr = false;
   private readonly clearColor = new Color();
   /** [0] = the clear alpha (a typed array: no boxed float per frame). */
   private readonly clearAlpha = new Float64Array(1);
@@ -20,6 +24,9 @@ export class RendererStateGuard {
 
   save(renderer: WebGLRenderer): void {
     this.target = renderer.getRenderTarget();
+    this.face = renderer.getActiveCubeFace();
+    this.mipmap = renderer.getActiveMipmapLevel();
+    this.xr = renderer.xr.enabled;
     renderer.getClearColor(this.clearColor);
     this.clearAlpha[0] = renderer.getClearAlpha();
     this.autoClear = renderer.autoClear;
@@ -29,7 +36,8 @@ export class RendererStateGuard {
   }
 
   restore(renderer: WebGLRenderer): void {
-    renderer.setRenderTarget(this.target);
+    renderer.setRenderTarget(this.target, this.face, this.mipmap);
+    renderer.xr.enabled = this.xr;
     renderer.getClearColor(scratch);
     if (!scratch.equals(this.clearColor) || renderer.getClearAlpha() !== this.clearAlpha[0]) renderer.setClearColor(this.clearColor, this.clearAlpha[0]);
     renderer.autoClear = this.autoClear;
