@@ -42,36 +42,12 @@ export const GLASS_LABELS: Readonly<Record<GlassPresetName, string>> = {
 };
 
 /**
- * Sets several parameters on `sim`. A value a cross rule rejects only because of the order (e.g.
- * lowering θ_a below the old θ_r before θ_r) is retried after the others; only the values still
- * rejected at the end are reported, through `sim`'s onWarning as usual. While retrying, `quiet` is
- * called with true so the owner of onWarning can hold intermediate warnings back.
+ * Sets several parameters on `sim` as one batch (Simulation.setParams): each value is checked on
+ * its own, then the cross rules (θ_r ≤ θ_a, Dmin < Dmax, curvature) on the result as a whole, so
+ * the order of the keys never matters, and a batch that breaks a cross rule changes none of the
+ * values it holds (a half-applied pair such as θ_r without its θ_a could leave glass that no preset
+ * or user asked for). Every rejection is reported once, through `sim`'s onWarning.
  */
-export function applyParams(
-  sim: Simulation,
-  values: Partial<SimParams> | Record<string, unknown>,
-  quiet: (on: boolean) => void = () => {},
-): Record<string, SetResult> {
-  const results: Record<string, SetResult> = {};
-  let pending = Object.keys(values);
-  quiet(true);
-  try {
-    for (let pass = 0; pass < 3 && pending.length > 0; pass++) {
-      const rejected: string[] = [];
-      for (const name of pending) {
-        const r = sim.set(name, (values as Record<string, unknown>)[name]);
-        results[name] = r;
-        if (!r.ok) rejected.push(name);
-      }
-      if (rejected.length === pending.length) break; // no progress
-      pending = rejected;
-    }
-  } finally {
-    quiet(false);
-  }
-  // report what is still rejected, once each
-  for (const name of Object.keys(results)) {
-    if (!results[name].ok) results[name] = sim.set(name, (values as Record<string, unknown>)[name]);
-  }
-  return results;
+export function applyParams(sim: Simulation, values: Partial<SimParams> | Record<string, unknown>): Record<string, SetResult> {
+  return sim.setParams(values);
 }

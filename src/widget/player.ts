@@ -281,14 +281,6 @@ export class WindshieldPlayer {
     if (!this.quiet) this.message(text);
   }
 
-  /** The `quiet` switch of applyParams(): on while it retries, then back to what it was (quietly() may be on). */
-  private hush(): (on: boolean) => void {
-    const was = this.quiet;
-    return (on) => {
-      this.quiet = on || was;
-    };
-  }
-
   // --- parameters ---------------------------------------------------------------------------
 
   /** The parameters in force. */
@@ -380,7 +372,7 @@ export class WindshieldPlayer {
         this.message(problem);
       }
     }
-    Object.assign(results, applyParams(this.sim, checked, this.hush()));
+    Object.assign(results, applyParams(this.sim, checked));
     const mirrored: Record<string, unknown> = {};
     for (const name of Object.keys(results)) {
       if (results[name].ok && !GLASS_ONLY.has(name)) mirrored[name] = this.sim.params[name as keyof SimParams];
@@ -406,7 +398,7 @@ export class WindshieldPlayer {
       const current = glassPresetOf(this.sim.params) ?? 'the custom angles';
       return { ok: false, message: `glass: ${show(value)} is not one of ${Object.keys(GLASS_PRESETS).join(', ')}; keeping ${current}` };
     }
-    const results = applyParams(this.sim, glassParams(key as GlassPresetName), this.hush());
+    const results = applyParams(this.sim, glassParams(key as GlassPresetName));
     const failed = Object.values(results).find((r) => !r.ok);
     return failed ?? { ok: true };
   }

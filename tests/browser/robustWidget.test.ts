@@ -147,6 +147,20 @@ describe('controller.set() with bad values', () => {
     expect(windshield.params.rainRate).toBe(20);
   });
 
+  it('setParams() never half-applies a pair that breaks a cross rule only together', () => {
+    const { windshield, messages } = open();
+    // FAS glass is 115° / 95°: each value alone is in range, but θr 60° > θa 50° together
+    const results = windshield.setParams({ advancingAngle: 50, recedingAngle: 60 });
+    expect(results.advancingAngle.ok).toBe(false);
+    expect(results.recedingAngle.ok).toBe(false);
+    expect([windshield.params.advancingAngle, windshield.params.recedingAngle]).toEqual([115, 95]);
+    expect(messages).toHaveLength(1);
+    expect(messages[0]).toMatch(/recedingAngle/);
+    // the same pair in a valid order-dependent form applies whole: θa down past the old θr
+    expect(windshield.setParams({ advancingAngle: 40, recedingAngle: 8 }).advancingAngle.ok).toBe(true);
+    expect([windshield.params.advancingAngle, windshield.params.recedingAngle]).toEqual([40, 8]);
+  });
+
   it('an unknown preset gets a message and changes nothing', () => {
     const { windshield, messages } = open({ params: { rainRate: 33 } });
     for (const name of ['nope', '__proto__', 'toString', '']) {
