@@ -32,16 +32,42 @@ export interface CapGeometry {
   frontalArea: number;
 }
 export function capGeometry(volume: number, contactAngle: number, out: CapGeometry): CapGeometry {
+  const t = capScratch;
+  t[CAP_VOLUME] = volume;
+  t[CAP_ANGLE] = contactAngle;
+  capGeometrySlots(t);
+  out.contactRadius = t[CAP_CONTACT];
+  out.footprintRadius = t[CAP_FOOTPRINT];
+  out.height = t[CAP_HEIGHT];
+  out.frontalArea = t[CAP_FRONTAL];
+  return out;
+}
+
+// Slots of capGeometrySlots()'s array: inputs volume (m³) and static angle (rad), outputs as in
+// CapGeometry. The simulation's per-drop path uses the array form: a float passed to or returned
+// from a call, or a float variable that a branch reassigns, can be boxed (allocated) by some of
+// V8's compilers, while typed-array slots never are.
+export const CAP_VOLUME = 0;
+export const CAP_ANGLE = 1;
+export const CAP_CONTACT = 2;
+export const CAP_FOOTPRINT = 3;
+export const CAP_HEIGHT = 4;
+export const CAP_FRONTAL = 5;
+const capScratch = new Float64Array(6);
+
+/** capGeometry() in the slots of `t` (CAP_*): reads volume and angle, writes the geometry. */
+export function capGeometrySlots(t: Float64Array): void {
   // θ → 0 is a film of unbounded radius (ρ = ∞, contact radius ∞ · 0 = NaN): the cap stops at 1°
-  const theta = contactAngle > CAP_MIN_ANGLE ? contactAngle : CAP_MIN_ANGLE;
+  if (!(t[CAP_ANGLE] > CAP_MIN_ANGLE)) t[CAP_ANGLE] = CAP_MIN_ANGLE;
+  const theta = t[CAP_ANGLE];
   const c = Math.cos(theta);
   const s = Math.sin(theta);
-  const rho = Math.cbrt((3 * volume) / (Math.PI * (2 + c) * (1 - c) * (1 - c)));
-  out.contactRadius = rho * s;
-  out.footprintRadius = theta >= Math.PI / 2 ? rho : rho * s;
-  out.height = rho * (1 - c);
-  out.frontalArea = rho * rho * (theta - s * c);
-  return out;
+  const rho = Math.cbrt((3 * t[CAP_VOLUME]) / (Math.PI * (2 + c) * (1 - c) * (1 - c)));
+  t[CAP_CONTACT] = rho * s;
+  t[CAP_FOOTPRINT] = rho * s;
+  if (theta >= Math.PI / 2) t[CAP_FOOTPRINT] = rho;
+  t[CAP_HEIGHT] = rho * (1 - c);
+  t[CAP_FRONTAL] = rho * rho * (theta - s * c);
 }
 
 /** Smallest static angle capGeometry() models, rad (1°): a 3 µL drop is then 12 mm wide and 0.05 mm high. */

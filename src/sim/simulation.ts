@@ -8,7 +8,7 @@
  * merge → spawn rain → cull. Pure TypeScript: no DOM, no three.js, no allocation per step.
  */
 import { AIR_DENSITY, AIR_VISCOSITY, GRAVITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
-import { capGeometry, DragTable, type CapGeometry } from './forces';
+import { CAP_ANGLE, CAP_CONTACT, CAP_FOOTPRINT, CAP_FRONTAL, CAP_HEIGHT, CAP_VOLUME, capGeometrySlots, DragTable } from './forces';
 import { meanBendCosine, type GlassShape } from './glass';
 import { DropGrid, GRID_CELL, GRID_HEIGHT, GRID_MIN_CELL, GRID_U0, GRID_V0, GRID_WIDTH } from './grid';
 import { defaultParams, describeValue, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
@@ -142,7 +142,8 @@ export class Simulation {
   private carried = 0;
   /** [cos θ_r − cos θ_a], refreshed by derive(). */
   private readonly hysteresis = new Float64Array(1);
-  private readonly shape: CapGeometry = { contactRadius: 0, footprintRadius: 0, height: 0, frontalArea: 0 };
+  /** refreshDrop()'s shape, in the slots of capGeometrySlots() (CAP_*). */
+  private readonly shapeSlots = new Float64Array(6);
 
   // SI constants derived from the parameters when they change.
   private dt = 1 / 240;
@@ -294,28 +295,32 @@ export class Simulation {
     const p = this.current;
     const pool = this.pool;
     const vol = pool.volume[i];
-    // hemisphere (the merge path: locals only, a float stored into an object field can allocate)
-    let footprint = Math.cbrt((1.5 * vol) / Math.PI); // hemisphereRadius(), inlined
-    let contact = footprint;
-    let h = footprint;
-    let frontal = 0.5 * Math.PI * footprint * footprint;
+    // the shape's floats go through typed-array slots (see capGeometrySlots): this runs on every
+    // merge, and a float variable that a branch reassigns can be boxed by some of V8's compilers
+    const t = this.shapeSlots;
     if (p.dropShape === 'cap') {
-      const shape = capGeometry(vol, 0.5 * (p.advancingAngle + p.recedingAngle) * DEG, this.shape);
-      footprint = shape.footprintRadius;
-      contact = shape.contactRadius;
-      h = shape.height;
-      frontal = shape.frontalArea;
+      t[CAP_VOLUME] = vol;
+      t[CAP_ANGLE] = 0.5 * (p.advancingAngle + p.recedingAngle) * DEG;
+      capGeometrySlots(t);
+    } else {
+      // hemisphere: footprint = contact = height = R, frontal area π R²/2 (hemisphereRadius(), inlined)
+      t[CAP_FOOTPRINT] = Math.cbrt((1.5 * vol) / Math.PI);
+      t[CAP_CONTACT] = t[CAP_FOOTPRINT];
+      t[CAP_HEIGHT] = t[CAP_FOOTPRINT];
+      t[CAP_FRONTAL] = 0.5 * Math.PI * t[CAP_FOOTPRINT] * t[CAP_FOOTPRINT];
     }
-    pool.radius[i] = footprint;
+    const h = t[CAP_HEIGHT];
+    pool.radius[i] = t[CAP_FOOTPRINT];
     pool.height[i] = h;
     pool.mass[i] = WATER_DENSITY * vol;
     // retention k γ 2R_c (cos θ_r − cos θ_a), N; Δcos is cached when the parameters change
-    pool.retention[i] = p.retentionCoefficient * SURFACE_TENSION * 2 * contact * this.hysteresis[0];
+    pool.retention[i] = p.retentionCoefficient * SURFACE_TENSION * 2 * t[CAP_CONTACT] * this.hysteresis[0];
     const delta = p.boundaryLayerHeight * 1e-3;
-    const s = h < delta ? Math.pow(h / delta, p.boundaryLayerExponent) : 1;
-    pool.windFactor[i] = s;
+    pool.windFactor[i] = 1;
+    if (h < delta) pool.windFactor[i] = Math.pow(h / delta, p.boundaryLayerExponent);
+    const s = pool.windFactor[i];
     // D = ½ ρ_a C_D S s² |V| V with S the frontal area (π R²/2 for the hemisphere)
-    pool.dragFactor[i] = 0.5 * AIR_DENSITY * frontal * s * s;
+    pool.dragFactor[i] = 0.5 * AIR_DENSITY * t[CAP_FRONTAL] * s * s;
     pool.rolling[i] = p.rollingCoefficient * WATER_VISCOSITY * h;
     pool.settled[i] = 0;
   }
@@ -730,12 +735,16 @@ export class Simulation {
     const mb = mass[big];
     const ms = mass[small];
     const mt = mb + ms;
-    const uBig = big === this.contactOf ? this.scalars[CONTACT_U] : posU[big];
-    const vBig = big === this.contactOf ? this.scalars[CONTACT_V] : posV[big];
-    const uSmall = small === this.contactOf ? this.scalars[CONTACT_U] : posU[small];
-    const vSmall = small === this.contactOf ? this.scalars[CONTACT_V] : posV[small];
-    posU[big] = (mb * uBig + ms * uSmall) / mt;
-    posV[big] = (mb * vBig + ms * vSmall) / mt;
+    // a drop met along its swept path merges from the point of contact: put it there first (its
+    // position is replaced by the merged centre, or it dies). In the arrays rather than in float
+    // variables chosen by a branch, which some of V8's compilers box.
+    const met = this.contactOf;
+    if (met === big || met === small) {
+      posU[met] = this.scalars[CONTACT_U];
+      posV[met] = this.scalars[CONTACT_V];
+    }
+    posU[big] = (mb * posU[big] + ms * posU[small]) / mt;
+    posV[big] = (mb * posV[big] + ms * posV[small]) / mt;
     velU[big] = (mb * velU[big] + ms * velU[small]) / mt;
     velV[big] = (mb * velV[big] + ms * velV[small]) / mt;
     volume[big] += volume[small];
