@@ -67,7 +67,7 @@ export class SceneSource implements BackgroundSource {
   constructor(scene: Object3D, camera: Camera, options: SceneSourceOptions = {}) {
     this.scene = scene;
     this.camera = camera;
-    this.options = options;
+    this.options = { ...options }; // a copy: setSize() changes it, never the caller's object
     this.clearColor = new Color(options.clearColor ?? 0x000000);
     const mipmaps = options.mipmaps ?? true;
     this.target = new WebGLRenderTarget(1, 1, {

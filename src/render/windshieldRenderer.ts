@@ -218,29 +218,27 @@ export class WindshieldRenderer {
 
   /** The default of a look setting that is not a finite number, with one warning per setting. */
   private badSetting(name: 'refractionContrast' | 'brightness'): number {
-    if (!this.warnedSettings.has(name)) {
-      this.warnedSettings.add(name);
-      console.warn(`windshield-rain: settings.${name} = ${String(this.settings[name])} is not a finite number; drawing with ${DEFAULT_SETTINGS[name]}`);
-    }
+    this.warnOnce(name, `settings.${name} = ${String(this.settings[name])} is not a finite number; drawing with ${DEFAULT_SETTINGS[name]}`);
     return DEFAULT_SETTINGS[name];
-  }
-
-  /** Warns once when dropPass is not a DropPass (then 'lenses' is drawn); always false. */
-  private badDropPass(): boolean {
-    if (this.dropPass !== 'lenses' && !DROP_PASSES.includes(this.dropPass) && !this.warnedSettings.has('dropPass')) {
-      this.warnedSettings.add('dropPass');
-      console.warn(`windshield-rain: dropPass = ${JSON.stringify(String(this.dropPass))} is not one of ${DROP_PASSES.join(', ')}; drawing 'lenses'`);
-    }
-    return false;
   }
 
   /** 'none' for a debug view that is not one, with one warning. */
   private badDebugView(): DebugView {
-    if (!this.warnedSettings.has('debugView')) {
-      this.warnedSettings.add('debugView');
-      console.warn(`windshield-rain: settings.debugView = ${JSON.stringify(String(this.settings.debugView))} is not one of none, drops, trail, mist; showing the final image`);
-    }
+    this.warnOnce('debugView', `settings.debugView = ${JSON.stringify(String(this.settings.debugView))} is not one of none, drops, trail, mist; showing the final image`);
     return 'none';
+  }
+
+  /** 'lenses' for a dropPass that is not a DropPass, with one warning. */
+  private badDropPass(): DropPass {
+    this.warnOnce('dropPass', `dropPass = ${JSON.stringify(String(this.dropPass))} is not one of ${DROP_PASSES.join(', ')}; drawing 'lenses'`);
+    return 'lenses';
+  }
+
+  /** Says `message` the first time `key` goes wrong (the frame loop asks every frame). */
+  private warnOnce(key: string, message: string): void {
+    if (this.warnedSettings.has(key)) return;
+    this.warnedSettings.add(key);
+    console.warn(`windshield-rain: ${message}`);
   }
 
   /**
@@ -281,7 +279,8 @@ export class WindshieldRenderer {
     this.wiper.update(sim.wiper);
     const debugView = isDebugView(s.debugView) ? s.debugView : this.badDebugView();
     if (debugView !== 'none') this.wiper.mesh.visible = false;
-    const viaNormalMap = (this.dropPass === 'normal-map' || this.badDropPass()) && debugView === 'none' && this.drops.count > 0;
+    const dropPass = DROP_PASSES.includes(this.dropPass) ? this.dropPass : this.badDropPass();
+    const viaNormalMap = dropPass === 'normal-map' && debugView === 'none' && this.drops.count > 0;
     this.dropLenses.mesh.visible = debugView === 'none' && !viaNormalMap && this.drops.count > 0;
 
     const source = this.background;

@@ -109,11 +109,6 @@ export class Wiper {
     this.state[SWEPT_TO] = NaN;
   }
 
-  /** Blade angle at a cycle phase: park + sweep (1 − cos 2πφ)/2, stopping smoothly at both ends. */
-  angleAt(phase: number): number {
-    return this.parkAngle + this.sweep * 0.5 * (1 - Math.cos(2 * Math.PI * phase));
-  }
-
   /** Advances the blade by dt seconds. */
   advance(dt: number): void {
     const saved = this.state[STEP];
@@ -143,7 +138,7 @@ export class Wiper {
     }
     // Every float of the step stays in a slot of `st`: a float local that two branches assign, or
     // a float passed to or returned from a call the compiler does not inline, can be boxed (an
-    // allocation per step in some of V8's tiers), so angleAt() is written out here.
+    // allocation per step in some of V8's tiers).
     if (this.mode === 'high') st[PERIOD] = WIPER_CYCLE_SECONDS.high;
     else st[PERIOD] = WIPER_CYCLE_SECONDS.low; // low, intermittent, and 'off' finishing its stroke
     const before = st[PHASE];
@@ -154,7 +149,8 @@ export class Wiper {
       st[PHASE] = 0; // park at the end of the cycle; a running mode starts the next one next step
       if (this.mode === 'intermittent') st[PAUSE] = this.interval;
     }
-    st[ANGLE] = this.parkAngle + this.sweep * 0.5 * (1 - Math.cos(2 * Math.PI * st[PHASE])); // angleAt()
+    // the blade angle at the cycle phase φ: park + sweep (1 − cos 2πφ)/2, stopping smoothly at both ends
+    st[ANGLE] = this.parkAngle + this.sweep * 0.5 * (1 - Math.cos(2 * Math.PI * st[PHASE]));
     st[VELOCITY] = (st[ANGLE] - previous) / dt;
     // the swept interval grows to hold both ends of the step (a NaN bound, none yet, is replaced)
     if (!(st[SWEPT_FROM] <= st[ANGLE])) st[SWEPT_FROM] = st[ANGLE];

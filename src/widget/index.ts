@@ -3,5 +3,5 @@ export { WindshieldRainElement, defineWindshieldElement, WINDSHIELD_TAG } from '
 export { createWindshield, WindshieldController, backgroundFromUrl, presetParams, type WindshieldOptions } from './controller';
 export { WindshieldPlayer, LOOK_SETTINGS, DEBUG_VIEWS, type PlayerOptions, type PlayerStats, type LookSetting } from './player';
 export { SCENE_PRESETS, baseSceneParams, type ScenePreset, type ScenePresetName } from './presets';
-export { glassParams, glassPresetOf, glassLabel, applyParams, GLASS_LABELS } from './params';
+export { glassParams, glassPresetOf, glassLabel, GLASS_LABELS } from './params';
 export { bindGui, type GuiBinding, type GuiOptions } from './gui';

@@ -1,9 +1,9 @@
 /**
- * Parameter helpers shared by the demo and the widget: the glass presets as parameter sets, and a
- * way to apply several values at once whatever order the cross rules (θ_r ≤ θ_a, D_min < D_max)
- * would demand one at a time.
+ * Parameter helpers shared by the demo and the widget: the glass presets as parameter sets and
+ * their names. (Several values at once: Simulation.setParams, which checks the cross rules on the
+ * batch as a whole.)
  */
-import { GLASS_PRESETS, type GlassPresetName, type SetResult, type SimParams, type Simulation } from '../sim';
+import { GLASS_PRESETS, type GlassPresetName, type SimParams } from '../sim';
 
 /** The glass parameters a preset sets. Hydrophilic (untreated) glass needs the spherical-cap shape. */
 export function glassParams(name: GlassPresetName): Pick<SimParams, 'advancingAngle' | 'recedingAngle' | 'dropShape'> {
@@ -41,13 +41,3 @@ export const GLASS_LABELS: Readonly<Record<GlassPresetName, string>> = {
   superhydrophobic: 'superhydrophobic',
 };
 
-/**
- * Sets several parameters on `sim` as one batch (Simulation.setParams): each value is checked on
- * its own, then the cross rules (θ_r ≤ θ_a, Dmin < Dmax, curvature) on the result as a whole, so
- * the order of the keys never matters, and a batch that breaks a cross rule changes none of the
- * values it holds (a half-applied pair such as θ_r without its θ_a could leave glass that no preset
- * or user asked for). Every rejection is reported once, through `sim`'s onWarning.
- */
-export function applyParams(sim: Simulation, values: Partial<SimParams> | Record<string, unknown>): Record<string, SetResult> {
-  return sim.setParams(values);
-}

@@ -23,7 +23,7 @@ import {
 import { Vector2, WebGLRenderer, type Texture } from 'three';
 import { backgroundFromUrl } from './backgroundUrl';
 import { errorText, notANumber, show } from './describe';
-import { applyParams, glassLabel, glassParams, glassPresetOf } from './params';
+import { glassLabel, glassParams, glassPresetOf } from './params';
 
 /** The look settings a controller accepts by name, besides the simulation parameters. */
 export const LOOK_SETTINGS = ['refractionContrast', 'brightness', 'mist', 'specular', 'debugView'] as const;
@@ -230,7 +230,7 @@ export class WindshieldPlayer {
     this.sim = createSimulation({}, { capacity, onWarning: warn });
     this.twin = createSimulation({}, { capacity, onWarning: () => {} });
     if (options.params !== undefined) this.applyParams(options.params);
-    applyParams(this.twin, glassParams('untreated'));
+    this.twin.setParams(glassParams('untreated'));
     this.settings = defaultWindshieldSettings();
     if (options.settings !== undefined) {
       if (typeof options.settings !== 'object' || options.settings === null) this.message(`settings: ${show(options.settings)} is not an object of look settings; using the defaults.`);
@@ -372,12 +372,12 @@ export class WindshieldPlayer {
         this.message(problem);
       }
     }
-    Object.assign(results, applyParams(this.sim, checked));
+    Object.assign(results, this.sim.setParams(checked));
     const mirrored: Record<string, unknown> = {};
     for (const name of Object.keys(results)) {
       if (results[name].ok && !GLASS_ONLY.has(name)) mirrored[name] = this.sim.params[name as keyof SimParams];
     }
-    applyParams(this.twin, mirrored);
+    this.twin.setParams(mirrored);
     this.dirty = true;
     this.changed('params');
     return results;
@@ -398,7 +398,7 @@ export class WindshieldPlayer {
       const current = glassPresetOf(this.sim.params) ?? 'the custom angles';
       return { ok: false, message: `glass: ${show(value)} is not one of ${Object.keys(GLASS_PRESETS).join(', ')}; keeping ${current}` };
     }
-    const results = applyParams(this.sim, glassParams(key as GlassPresetName));
+    const results = this.sim.setParams(glassParams(key as GlassPresetName));
     const failed = Object.values(results).find((r) => !r.ok);
     return failed ?? { ok: true };
   }
@@ -501,7 +501,7 @@ export class WindshieldPlayer {
     if (split) {
       const mirrored: Record<string, unknown> = {};
       for (const name of PARAM_NAMES) if (!GLASS_ONLY.has(name)) mirrored[name] = this.sim.params[name];
-      applyParams(this.twin, mirrored);
+      this.twin.setParams(mirrored);
       this.reset();
     }
     if (this.renderer !== null) this.buildViews();
