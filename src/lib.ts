@@ -1,12 +1,30 @@
 /**
- * windshield-rain, the library: the <windshield-rain> element (registered on import in a browser),
- * createWindshield(), the headless simulation and the WebGL2 renderer.
+ * `windshield-rain`: the API, without side effects (importing it registers nothing; import
+ * `windshield-rain/element` for the tag, or call defineWindshieldElement()). The headless
+ * simulation alone is `windshield-rain/sim`.
  */
-import { defineWindshieldElement } from './widget/element';
-
-export * from './widget';
-export * from './sim';
-export { WindshieldRenderer, defaultWindshieldSettings, followCanvasSize, type WindshieldSettings, type WindshieldRendererOptions, type DropPass, type DebugView, type WindshieldSim } from './render';
+export * from './entries/sim';
+export { createWindshield, WindshieldController, presetParams, backgroundFromUrl, type WindshieldOptions } from './widget/controller';
+export { WindshieldRainElement, defineWindshieldElement, WINDSHIELD_TAG } from './widget/element';
+export { LOOK_SETTINGS, DEBUG_VIEWS, type WindshieldPlayer, type PlayerOptions, type PlayerStats, type LookSetting } from './widget/player';
+export { SCENE_PRESETS, type ScenePreset, type ScenePresetName } from './widget/presets';
+export {
+  WindshieldRenderer,
+  defaultWindshieldSettings,
+  followCanvasSize,
+  placeWindshieldCamera,
+  type WindshieldSettings,
+  type WindshieldRendererOptions,
+  type DropPass,
+  type DebugView,
+  type WindshieldSim,
+  type WiperView,
+  type MistView,
+  type MicroDropletOptions,
+  type Resizable,
+  type CanvasSizeOptions,
+  type ViewOptions,
+} from './render';
 export {
   RoadSceneSource,
   VideoSource,
@@ -15,13 +33,21 @@ export {
   CanvasSource,
   SceneSource,
   TextureSource,
-  type SceneSourceOptions,
-  type TextureSourceOptions,
   createBackground,
   FallbackSwitch,
   type BackgroundSource,
   type BackgroundSpec,
   type BackgroundKind,
+  type CreateBackgroundOptions,
+  type ErrorHandler,
+  type LoadableSource,
+  type RoadSceneOptions,
+  type MediaSourceOptions,
+  type VideoSourceOptions,
+  type WebcamSourceOptions,
+  type SceneSourceOptions,
+  type TextureSourceOptions,
+  type CanvasSourceOptions,
+  type ImageSourceOptions,
 } from './background';
-
-defineWindshieldElement();
+export type { LoadStatus } from './background/loadStatus';

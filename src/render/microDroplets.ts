@@ -13,7 +13,7 @@ import {
 export interface MicroDropletOptions {
   /**
    * URL of the precomputed micro-droplet map; null loads nothing (the layer stays dry until
-   * setTexture()). Default `${BASE_URL}textures/microdroplets.png`.
+   * setTexture()). Default: the map shipped beside the code ({@link defaultMicroDropletUrl}).
    */
   url?: string | null;
   /** A texture to use instead of loading one (not owned: the caller disposes it). */
@@ -24,9 +24,13 @@ export interface MicroDropletOptions {
   onError?: (message: string) => void;
 }
 
-/** The default URL of the micro-droplet map, resolved against Vite's base URL. */
+/**
+ * The default URL of the micro-droplet map: the file shipped beside the code, found relative to
+ * this module, so it resolves from the standalone file, through a bundler (which copies it like
+ * any asset) and under any sub-path.
+ */
 export function defaultMicroDropletUrl(): string {
-  return `${import.meta.env.BASE_URL ?? '/'}textures/microdroplets.png`;
+  return new URL('../assets/microdroplets.webp', import.meta.url).href;
 }
 
 /**

@@ -1,7 +1,7 @@
 /**
  * Regenerate the precomputed micro-droplet normal map (paper §4.2):
  *
- *   npm run gen:mist [-- --drops 10000000 --seed 1 --size 1024 --out public/textures/microdroplets.png]
+ *   npm run gen:mist [-- --drops 10000000 --seed 1 --size 1024 --out src/assets/microdroplets-1024.png]
  *
  * Rains the drops, bakes the texture, writes the PNG and a JSON sidecar (channel layout, scale of
  * the thickness channel, statistics), and prints the statistics as JSON.
@@ -25,7 +25,7 @@ const seed = Number(option('seed', String(DEFAULT_MIST_PARAMS.seed)));
 // than a texel and only the larger ones (up to ~0.55 mm across) are resolved, which the renderer
 // treats as it treats micro-droplets at driving distance: as averaged coverage and normals.
 const size = Number(option('size', '1024'));
-const out = option('out', 'public/textures/microdroplets.png');
+const out = option('out', 'src/assets/microdroplets-1024.png'); // the master; scripts/package/encode-map.ts makes the shipped WebP from it
 
 const started = performance.now();
 const mist = generateMist({ drops, seed });

@@ -9,13 +9,12 @@ import {
   CanvasSource,
   ImageSource,
   RoadSceneSource,
-  WindshieldPlayer,
-  bindGui,
   createWindshield,
   defineWindshieldElement,
   type WindshieldController,
   type WindshieldRainElement,
 } from '../../src/lib';
+import { WindshieldPlayer, bindGui } from '../../src/widget';
 
 const cleanups: Array<() => void> = [];
 

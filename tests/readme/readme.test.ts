@@ -15,7 +15,7 @@ describe('README tells the truth', () => {
   it('the Simulation API example runs as printed', async () => {
     const block = /<!-- example:start -->\s*```ts\n([\s\S]*?)```/.exec(readme);
     expect(block).not.toBeNull();
-    const code = block![1].replace("from './src/sim'", `from '${resolve(root, 'src/sim').replaceAll('\\', '/')}'`);
+    const code = block![1].replace("from 'windshield-rain/sim'", `from '${resolve(root, 'src/entries/sim').replaceAll('\\', '/')}'`);
     const file = resolve(__dirname, 'example.generated.ts');
     writeFileSync(file, code);
     const log = vi.spyOn(console, 'log').mockImplementation(() => {});
