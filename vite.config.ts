@@ -90,7 +90,7 @@ export default defineConfig(({ mode }) => {
         ...packageBuild({ emptyOutDir: false }),
         minify: true, // the file a page loads as is
         lib: { entry: resolve(root, 'src/entries/standalone.ts'), formats: ['es'], fileName: () => 'windshield-rain.js' },
-        rolldownOptions: { output: { assetFileNames: '[name][extname]' } },
+        rolldownOptions: { output: { assetFileNames: '[name][extname]', minify: true } },
       },
     };
   }

@@ -1,2 +1,2 @@
 // The embed example: importing the library registers <windshield-rain>; the page's markup does the rest.
-import '../lib';
+import '../entries/element'; // registers <windshield-rain>

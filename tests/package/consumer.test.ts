@@ -1,0 +1,281 @@
+// The package as a user gets it: `npm pack`, the tarball installed (npm install, offline) into
+// apps in a temporary folder, built and opened in Chromium from a static server that answers 404
+// for anything it does not have (no SPA fallback that would answer a missing file with HTML):
+//   - a Vite + TypeScript app with the README's bundler and own-three.js-app examples, served
+//     under a sub-path, and type-checked under moduleResolution bundler, node16 and nodenext with
+//     skipLibCheck false, including a file of typos that must each fail to compile;
+//   - a plain page that loads only the standalone file (the README's HTML example);
+//   - the ES modules with an older three.js (the low end of the peer range) through an import map;
+//   - an app that imports only windshield-rain/sim (its bundle must hold no three.js);
+//   - the README's Node examples under plain `node`, and require() from CommonJS.
+// three, lil-gui, vite and typescript are linked from this repository's node_modules (the peers
+// are not downloaded: the install stays offline and quick, and there is one three.js).
+import { execFile } from 'node:child_process';
+import { cpSync, existsSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, statSync, symlinkSync, writeFileSync } from 'node:fs';
+import { createServer, type Server } from 'node:http';
+import { tmpdir } from 'node:os';
+import { extname, join, resolve } from 'node:path';
+import { promisify } from 'node:util';
+import { gzipSync } from 'node:zlib';
+import { chromium, type Browser, type Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+
+const run = promisify(execFile);
+const root = resolve(import.meta.dirname, '../..');
+const fixtures = resolve(import.meta.dirname, 'fixtures');
+const readme = readFileSync(resolve(root, 'README.md'), 'utf8');
+const MINUTES = 60_000;
+
+/** The code block between `<!-- name:start -->` and `<!-- name:end -->` in the README. */
+function readmeBlock(name: string): string {
+  const block = new RegExp(`<!-- ${name}:start -->\\s*\`\`\`\\w*\\n([\\s\\S]*?)\`\`\`\\s*<!-- ${name}:end -->`).exec(readme);
+  if (!block) throw new Error(`README has no ${name} block`);
+  return block[1];
+}
+
+async function sh(command: string, args: string[], cwd: string): Promise<string> {
+  try {
+    const { stdout, stderr } = await run(command, args, { cwd, maxBuffer: 64 * 1024 * 1024, env: { ...process.env, NODE_OPTIONS: '' } });
+    return stdout + stderr;
+  } catch (error) {
+    const e = error as { stdout?: string; stderr?: string; message: string };
+    throw new Error(`${command} ${args.join(' ')} (in ${cwd}) failed:\n${e.stdout ?? ''}${e.stderr ?? ''}\n${e.message}`);
+  }
+}
+
+let work = '';
+let tarball = '';
+let server: Server;
+let base = '';
+let browser: Browser;
+const served: Array<{ path: string; status: number; type: string }> = [];
+
+const CONTENT_TYPES: Record<string, string> = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.mjs': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.json': 'application/json',
+  '.webp': 'image/webp',
+  '.png': 'image/png',
+  '.svg': 'image/svg+xml',
+};
+
+/** A static server: URL prefixes to folders, index.html for a folder, 404 for anything else. */
+function serve(routes: Record<string, string>): Promise<string> {
+  server = createServer((request, response) => {
+    const path = decodeURIComponent(new URL(request.url ?? '/', 'http://x').pathname);
+    if (path === '/favicon.ico') {
+      // the browser's own guess, not the page's: answered empty so that it logs no 404
+      response.writeHead(204).end();
+      return;
+    }
+    const prefix = Object.keys(routes).find((p) => path.startsWith(p));
+    let file = prefix === undefined ? null : join(routes[prefix], path.slice(prefix.length));
+    if (file !== null && path.endsWith('/')) file = join(file, 'index.html');
+    const ok = file !== null && !file.includes('..') && existsSync(file) && statSync(file).isFile();
+    const type = ok ? (CONTENT_TYPES[extname(file!)] ?? 'application/octet-stream') : 'text/plain';
+    served.push({ path, status: ok ? 200 : 404, type });
+    response.writeHead(ok ? 200 : 404, { 'content-type': type });
+    response.end(ok ? readFileSync(file!) : 'not found');
+  });
+  return new Promise((done) => server.listen(0, '127.0.0.1', () => done(`http://127.0.0.1:${(server.address() as { port: number }).port}`)));
+}
+
+/** Opens `path`, collecting console errors and warnings, page errors and failed responses. */
+async function open(path: string): Promise<{ page: Page; problems: string[]; warnings: string[] }> {
+  const page = await browser.newPage({ viewport: { width: 720, height: 480 }, deviceScaleFactor: 1 });
+  const problems: string[] = [];
+  const warnings: string[] = [];
+  page.on('console', (message) => {
+    if (message.type() === 'error') problems.push(`console error: ${message.text()}`);
+    if (message.type() === 'warning') warnings.push(message.text());
+  });
+  page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
+  page.on('response', (response) => {
+    if (response.status() >= 400) problems.push(`${response.status()} ${response.url()}`);
+  });
+  await page.goto(base + path, { waitUntil: 'domcontentloaded' });
+  return { page, problems, warnings };
+}
+
+/** Two pictures of `selector` some frames apart differ, and the first is not one flat colour. */
+async function expectAnimates(page: Page, selector: string): Promise<void> {
+  const picture = () =>
+    page.evaluate(async (sel) => {
+      const target = document.querySelector(sel)!;
+      const canvas = (target instanceof HTMLCanvasElement ? target : target.shadowRoot?.querySelector('canvas') ?? target.querySelector('canvas')) as HTMLCanvasElement | null;
+      if (!canvas) return null;
+      // the frame on screen, copied through a 2D canvas once the browser has drawn it
+      await new Promise(requestAnimationFrame);
+      const copy = document.createElement('canvas');
+      copy.width = 64;
+      copy.height = 32;
+      const context = copy.getContext('2d')!;
+      context.drawImage(canvas, 0, 0, 64, 32);
+      return Array.from(context.getImageData(0, 0, 64, 32).data);
+    }, selector);
+  await page.waitForFunction(
+    (sel) => {
+      const target = document.querySelector(sel);
+      const canvas = target instanceof HTMLCanvasElement ? target : target?.shadowRoot?.querySelector('canvas') ?? target?.querySelector('canvas');
+      return !!canvas && canvas.width > 0;
+    },
+    selector,
+    { timeout: 2 * MINUTES },
+  );
+  const first = await picture();
+  expect(first, `${selector} has a canvas`).not.toBeNull();
+  let changed = false;
+  for (let attempt = 0; attempt < 40 && !changed; attempt++) {
+    await page.waitForTimeout(500);
+    const next = await picture();
+    changed = next!.some((v, i) => v !== first![i]);
+  }
+  expect(changed, `${selector} animates`).toBe(true);
+  const grey = first!.filter((_, i) => i % 4 === 0);
+  expect(Math.max(...grey) - Math.min(...grey), `${selector} draws more than one flat colour`).toBeGreaterThan(8);
+}
+
+/** The map was asked for under `prefix`, answered 200 as image/webp, and nothing 404'd or came back as HTML. */
+function expectMapServed(prefix: string): void {
+  const map = served.filter((r) => r.path.startsWith(prefix) && /microdroplets[^/]*\.webp$/.test(r.path));
+  expect(map.length, `the micro-droplet map was requested under ${prefix}`).toBeGreaterThan(0);
+  for (const r of map) expect(r, 'the map is answered as an image').toMatchObject({ status: 200, type: 'image/webp' });
+  const missing = served.filter((r) => r.path.startsWith(prefix) && r.status !== 200 && !r.path.endsWith('/favicon.ico'));
+  expect(missing).toEqual([]);
+}
+
+beforeAll(async () => {
+  work = mkdtempSync(join(tmpdir(), 'windshield-rain-consumer-'));
+  // what prepack runs (vite builds, declarations, custom-elements.json), then the packing alone
+  await sh('npm', ['run', 'build:lib'], root);
+  const packed = JSON.parse(await sh('npm', ['pack', '--json', '--ignore-scripts', '--pack-destination', work], root)) as Array<{ filename: string }>;
+  tarball = join(work, packed[0].filename);
+
+  for (const name of ['app', 'sim-only', 'three-r170']) cpSync(join(fixtures, name), join(work, name), { recursive: true });
+  writeFileSync(join(work, 'package.json'), JSON.stringify({ name: 'consumer', private: true, type: 'module' }));
+  // the tarball alone (its peers are linked below instead of downloaded)
+  await sh('npm', ['install', '--offline', '--legacy-peer-deps', '--no-audit', '--no-fund', '--ignore-scripts', tarball], work);
+  for (const name of ['three', 'lil-gui', 'vite', 'typescript', '@types/three']) {
+    mkdirSync(resolve(work, 'node_modules', name, '..'), { recursive: true });
+    symlinkSync(resolve(root, 'node_modules', name), resolve(work, 'node_modules', name), 'dir');
+  }
+  // the README's examples, as printed
+  writeFileSync(join(work, 'app/src/main.ts'), readmeBlock('install-bundler'));
+  writeFileSync(join(work, 'app/src/own.ts'), readmeBlock('own-scene'));
+  mkdirSync(join(work, 'static'));
+  writeFileSync(join(work, 'static/index.html'), readmeBlock('install-html'));
+  for (const file of ['windshield-rain.js', 'microdroplets.webp']) cpSync(join(work, 'node_modules/windshield-rain/dist/lib', file), join(work, 'static', file));
+  writeFileSync(join(work, 'install-node.mjs'), readmeBlock('install-node'));
+  writeFileSync(join(work, 'sim-api.mjs'), readmeBlock('example'));
+
+  const vite = join(work, 'node_modules/vite/bin/vite.js');
+  await Promise.all([sh('node', [vite, 'build'], join(work, 'app')), sh('node', [vite, 'build'], join(work, 'sim-only'))]);
+
+  base = await serve({
+    '/sub/app/': join(work, 'app/dist'),
+    '/static/': join(work, 'static'),
+    '/sim-only/': join(work, 'sim-only/dist'),
+    '/r170/': join(work, 'three-r170'),
+    '/modules/three/': resolve(root, 'node_modules/three-r170'),
+    '/modules/lil-gui/': resolve(root, 'node_modules/lil-gui'),
+    '/modules/windshield-rain/': join(work, 'node_modules/windshield-rain'),
+  });
+  browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
+    args: ['--no-sandbox', '--disable-background-networking', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+  });
+}, 8 * MINUTES);
+
+afterAll(async () => {
+  await browser?.close();
+  await new Promise<void>((done) => (server ? server.close(() => done()) : done()));
+  if (work) rmSync(work, { recursive: true, force: true });
+});
+
+describe('the packed package, installed into fresh apps', () => {
+  it('the Vite + TypeScript app, under a sub-path: element, createWindshield and WindshieldRenderer draw and animate, the map loads, no errors', async () => {
+    const { page, problems, warnings } = await open('/sub/app/');
+    await page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: MINUTES });
+    await expectAnimates(page, 'windshield-rain');
+    await expectAnimates(page, '#glass');
+    await expectAnimates(page, '#own');
+    expectMapServed('/sub/app/');
+    expect(problems).toEqual([]);
+    expect(warnings.filter((w) => /Multiple instances of Three\.js/.test(w))).toEqual([]);
+    await page.close();
+  }, 6 * MINUTES);
+
+  it('the plain page with only the standalone file (no import map): the tag is defined, animates and finds the map beside the file', async () => {
+    const { page, problems } = await open('/static/');
+    await page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: MINUTES });
+    await expectAnimates(page, 'windshield-rain');
+    expectMapServed('/static/');
+    expect(served.filter((r) => r.path.startsWith('/static/') && r.type.startsWith('text/javascript')).map((r) => r.path)).toEqual(['/static/windshield-rain.js']);
+    expect(problems).toEqual([]);
+    await page.close();
+  }, 4 * MINUTES);
+
+  it('the ES modules with three 0.170.0 (the low end of the peer range) through an import map', async () => {
+    const { page, problems } = await open('/r170/');
+    await page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: MINUTES });
+    await expectAnimates(page, 'windshield-rain');
+    expect(await page.evaluate(async () => (await import('three')).REVISION)).toBe('170');
+    expectMapServed('/modules/windshield-rain/');
+    expect(problems).toEqual([]);
+    await page.close();
+  }, 4 * MINUTES);
+
+  it('an app that imports only windshield-rain/sim bundles no three.js and runs', async () => {
+    const js = readdirSync(join(work, 'sim-only/dist/assets')).filter((f) => f.endsWith('.js'));
+    const code = js.map((f) => readFileSync(join(work, 'sim-only/dist/assets', f), 'utf8')).join('\n');
+    expect(code).not.toMatch(/three\.js|WebGLRenderer|REVISION/i);
+    const { page, problems } = await open('/sim-only/');
+    await page.waitForFunction(() => /\d+ drops/.test(document.querySelector('#out')?.textContent ?? ''), undefined, { timeout: MINUTES });
+    expect(problems).toEqual([]);
+    await page.close();
+  }, 2 * MINUTES);
+
+  it("the README's Node examples run under plain node, and CommonJS can require() the package", async () => {
+    expect(await sh('node', ['install-node.mjs'], work)).toMatch(/^\d+ drops on the glass after 10\.00 s\n$/);
+    const api = await sh('node', ['sim-api.mjs'], work);
+    expect(api).toMatch(/\d+ drops; [\d.]+ µL;/);
+    expect(api).toContain('rainRate: -1 mm/h is outside [0, 500] mm/h');
+    const cjs = await sh(
+      'node',
+      ['-e', "const sim = require('windshield-rain/sim'); const api = require('windshield-rain'); const s = sim.createSimulation({ seed: 2 }); s.update(1); console.log(typeof api.createWindshield, typeof api.WindshieldRenderer, s.time.toFixed(2), require('windshield-rain/package.json').name)"],
+      work,
+    );
+    expect(cjs.trim()).toBe('function function 1.00 windshield-rain');
+  }, 2 * MINUTES);
+
+  it('the app type-checks under moduleResolution bundler, node16 and nodenext with skipLibCheck false', async () => {
+    const tsc = join(work, 'node_modules/typescript/bin/tsc');
+    const results = await Promise.allSettled(['bundler', 'node16', 'nodenext'].map((r) => sh('node', [tsc, '-p', `tsconfig.${r}.json`], join(work, 'app'))));
+    for (const result of results) if (result.status === 'rejected') throw result.reason;
+  }, 4 * MINUTES);
+
+  it('publint and attw --pack report no problems on the tarball', async () => {
+    expect(await sh(join(root, 'node_modules/.bin/publint'), ['run', tarball], root)).toContain('All good!');
+    expect(await sh(join(root, 'node_modules/.bin/attw'), [tarball, '--format', 'ascii'], root)).toContain('No problems found');
+  }, 3 * MINUTES);
+
+  it('the tarball holds only what a user needs, and the sizes stay within budget', async () => {
+    const listing = (await sh('tar', ['-tzf', tarball], work)).trim().split('\n').map((f) => f.replace(/^package\//, '')).sort();
+    for (const file of listing) expect(file).toMatch(/^(package\.json|README\.md|LICENSE|CHANGELOG\.md|custom-elements\.json|dist\/lib\/[\w.-]+\.(js|cjs|d\.ts|d\.cts|webp))$/);
+    for (const file of ['LICENSE', 'CHANGELOG.md', 'custom-elements.json', 'dist/lib/windshield-rain.js', 'dist/lib/microdroplets.webp']) expect(listing).toContain(file);
+
+    const lib = join(work, 'node_modules/windshield-rain/dist/lib');
+    const gzip = (file: string): number => gzipSync(readFileSync(file), { level: 9 }).length;
+    const standalone = gzip(join(lib, 'windshield-rain.js'));
+    const map = statSync(join(lib, 'microdroplets.webp')).size;
+    const simOnly = readdirSync(join(work, 'sim-only/dist/assets')).filter((f) => f.endsWith('.js')).reduce((sum, f) => sum + gzip(join(work, 'sim-only/dist/assets', f)), 0);
+    const app = readdirSync(join(work, 'app/dist/assets')).filter((f) => f.endsWith('.js')).reduce((sum, f) => sum + gzip(join(work, 'app/dist/assets', f)), 0);
+    const figures = { simOnlyAppGzip: simOnly, viteAppGzip: app, standaloneGzip: standalone, map, standaloneFirstLoad: standalone + map };
+    console.log('package sizes (bytes):', JSON.stringify(figures));
+    expect(simOnly).toBeLessThan(30_000);
+    expect(standalone + map).toBeLessThanOrEqual(600_000);
+    expect(map).toBeLessThan(300_000);
+  });
+});
