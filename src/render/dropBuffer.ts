@@ -100,12 +100,24 @@ export class DropBuffer {
     const gl = renderer.getContext() as WebGL2RenderingContext;
     const state = renderer.state;
     state.bindTexture(gl.TEXTURE_2D, handle);
-    state.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
-    state.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
-    state.pixelStorei(gl.UNPACK_ALIGNMENT, 4);
-    state.pixelStorei(gl.UNPACK_ROW_LENGTH, 0);
-    state.pixelStorei(gl.UNPACK_SKIP_PIXELS, 0);
-    state.pixelStorei(gl.UNPACK_SKIP_ROWS, 0);
+    // through three's cache of the unpack state where it keeps one (recent releases); older ones
+    // (0.170, the peer range's low end) cache none and set it before each of their own uploads,
+    // so the context's own call is right there
+    if (typeof state.pixelStorei === 'function') {
+      state.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
+      state.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+      state.pixelStorei(gl.UNPACK_ALIGNMENT, 4);
+      state.pixelStorei(gl.UNPACK_ROW_LENGTH, 0);
+      state.pixelStorei(gl.UNPACK_SKIP_PIXELS, 0);
+      state.pixelStorei(gl.UNPACK_SKIP_ROWS, 0);
+    } else {
+      gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
+      gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+      gl.pixelStorei(gl.UNPACK_ALIGNMENT, 4);
+      gl.pixelStorei(gl.UNPACK_ROW_LENGTH, 0);
+      gl.pixelStorei(gl.UNPACK_SKIP_PIXELS, 0);
+      gl.pixelStorei(gl.UNPACK_SKIP_ROWS, 0);
+    }
     gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, ROW_TEXELS, rows, gl.RGBA, gl.FLOAT, d, 0);
   }
 

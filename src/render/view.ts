@@ -25,3 +25,14 @@ export function placeWindshieldCamera(camera: PerspectiveCamera, glass: GlassSha
   camera.lookAt(centre.x, centre.y, centre.z);
   camera.updateMatrixWorld();
 }
+
+/**
+ * The "fit" view: the widest vertical field of view, degrees, in which the glass still fills the
+ * picture, leaving 10 % of it beyond each edge across and up the slope, for an eye `distance`
+ * behind its centre and a picture of `aspect` (width / height).
+ */
+export function fitFieldOfView(glass: GlassShape, aspect: number, distance = 0.5): number {
+  const up = (0.9 * 0.5 * glass.height) / distance;
+  const across = (0.9 * 0.5 * glass.width) / distance / Math.max(aspect, 1e-6);
+  return (2 * Math.atan(Math.min(up, across)) * 180) / Math.PI;
+}

@@ -244,10 +244,10 @@ describe('the packed package, installed into fresh apps', () => {
     expect(api).toContain('rainRate: -1 mm/h is outside [0, 500] mm/h');
     const cjs = await sh(
       'node',
-      ['-e', "const sim = require('windshield-rain/sim'); const api = require('windshield-rain'); const s = sim.createSimulation({ seed: 2 }); s.update(1); console.log(typeof api.createWindshield, typeof api.WindshieldRenderer, s.time.toFixed(2), require('windshield-rain/package.json').name)"],
+      ['-e', "const sim = require('windshield-rain/sim'); const api = require('windshield-rain'); const s = sim.createSimulation({ seed: 2 }); s.update(0.05); console.log(typeof api.createWindshield, typeof api.WindshieldRenderer, s.time.toFixed(2), require('windshield-rain/package.json').name)"],
       work,
     );
-    expect(cjs.trim()).toBe('function function 1.00 windshield-rain');
+    expect(cjs.trim()).toBe('function function 0.05 windshield-rain');
   }, 2 * MINUTES);
 
   it('the app type-checks under moduleResolution bundler, node16 and nodenext with skipLibCheck false', async () => {
