@@ -1,7 +1,8 @@
 /**
  * The forces of the paper (§3.2–3.5), each a small function in SI units, and the hemisphere shape
- * (§3.1). The simulation caches the per-drop constants of these formulas and evaluates them in its
- * hot loop; these functions are the reference the tests check and the validation page plots.
+ * (§3.1). The simulation computes each drop's constants with them when its volume or the
+ * parameters change, and its integration evaluates reynolds() and DragTable.lookup() per moving
+ * drop: the functions the tests check and the validation page plots are the ones the step runs.
  */
 import { AIR_DENSITY, AIR_VISCOSITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
 
@@ -32,42 +33,16 @@ export interface CapGeometry {
   frontalArea: number;
 }
 export function capGeometry(volume: number, contactAngle: number, out: CapGeometry): CapGeometry {
-  const t = capScratch;
-  t[CAP_VOLUME] = volume;
-  t[CAP_ANGLE] = contactAngle;
-  capGeometrySlots(t);
-  out.contactRadius = t[CAP_CONTACT];
-  out.footprintRadius = t[CAP_FOOTPRINT];
-  out.height = t[CAP_HEIGHT];
-  out.frontalArea = t[CAP_FRONTAL];
-  return out;
-}
-
-// Slots of capGeometrySlots()'s array: inputs volume (m³) and static angle (rad), outputs as in
-// CapGeometry. The simulation's per-drop path uses the array form: a float passed to or returned
-// from a call, or a float variable that a branch reassigns, can be boxed (allocated) by some of
-// V8's compilers, while typed-array slots never are.
-export const CAP_VOLUME = 0;
-export const CAP_ANGLE = 1;
-export const CAP_CONTACT = 2;
-export const CAP_FOOTPRINT = 3;
-export const CAP_HEIGHT = 4;
-export const CAP_FRONTAL = 5;
-const capScratch = new Float64Array(6);
-
-/** capGeometry() in the slots of `t` (CAP_*): reads volume and angle, writes the geometry. */
-export function capGeometrySlots(t: Float64Array): void {
   // θ → 0 is a film of unbounded radius (ρ = ∞, contact radius ∞ · 0 = NaN): the cap stops at 1°
-  if (!(t[CAP_ANGLE] > CAP_MIN_ANGLE)) t[CAP_ANGLE] = CAP_MIN_ANGLE;
-  const theta = t[CAP_ANGLE];
+  const theta = contactAngle > CAP_MIN_ANGLE ? contactAngle : CAP_MIN_ANGLE;
   const c = Math.cos(theta);
   const s = Math.sin(theta);
-  const rho = Math.cbrt((3 * t[CAP_VOLUME]) / (Math.PI * (2 + c) * (1 - c) * (1 - c)));
-  t[CAP_CONTACT] = rho * s;
-  t[CAP_FOOTPRINT] = rho * s;
-  if (theta >= Math.PI / 2) t[CAP_FOOTPRINT] = rho;
-  t[CAP_HEIGHT] = rho * (1 - c);
-  t[CAP_FRONTAL] = rho * rho * (theta - s * c);
+  const rho = Math.cbrt((3 * volume) / (Math.PI * (2 + c) * (1 - c) * (1 - c)));
+  out.contactRadius = rho * s;
+  out.footprintRadius = theta >= Math.PI / 2 ? rho : rho * s;
+  out.height = rho * (1 - c);
+  out.frontalArea = rho * rho * (theta - s * c);
+  return out;
 }
 
 /** Smallest static angle capGeometry() models, rad (1°): a 3 µL drop is then 12 mm wide and 0.05 mm high. */
@@ -89,12 +64,13 @@ export function reynolds(speed: number, radius: number): number {
 }
 
 /**
- * Drag coefficient of a smooth sphere, Morrison (2013), valid for Re 0.1 … 1e6. At and below
- * Re = 1e-6 the Stokes term 24/Re alone is used (the other terms are negligible and the power
- * terms would overflow); Re ≤ 0 gives +∞ (no flow: dragForce() returns 0 for it).
+ * Drag coefficient of a smooth sphere, Morrison (2013), valid for Re 0.1 … 1e6. Below Re 0.1 only
+ * the first two terms, in their Stokes limit 24/Re + 0.52 Re: the drag-crisis term, fitted above
+ * Re 10⁵, would leave a spurious tail 0.411 (Re/2.63e5)^0.06 there (+0.07 % at Re 0.1). Re ≤ 0
+ * gives +∞ (no flow: dragForce() returns 0 for it).
  */
 export function dragCoefficient(re: number): number {
-  if (!(re > 1e-6)) return re > 0 ? 24 / re : Infinity;
+  if (!(re >= 0.1)) return re > 0 ? 24 / re + 0.52 * re : Infinity;
   const a = re / 5;
   const b = re / 2.63e5;
   const c = re / 1e6;
@@ -166,14 +142,16 @@ export function criticalAngle(volume: number, advancing: number, receding: numbe
 
 /**
  * Drag coefficient lookup over log10(Re) ∈ [−1, 6], 128 samples per decade, linear interpolation
- * (relative error < 0.1 % against Morrison). The hot loop uses it instead of three pow() calls.
+ * (relative error < 0.1 % against Morrison); dragCoefficient() itself below Re 0.1, where it has
+ * no power terms. The simulation's integration calls it for every moving drop, in place of three
+ * pow() calls.
  */
 export class DragTable {
   static readonly MIN_LOG = -1;
   static readonly PER_DECADE = 128;
   static readonly SIZE = 7 * 128 + 2;
-  /** C_D at log10(Re) = MIN_LOG + i / PER_DECADE (the hot loop reads it directly). */
-  readonly values = new Float64Array(DragTable.SIZE);
+  /** C_D at log10(Re) = MIN_LOG + i / PER_DECADE. */
+  private readonly values = new Float64Array(DragTable.SIZE);
 
   constructor() {
     for (let i = 0; i < DragTable.SIZE; i++) {
@@ -181,7 +159,7 @@ export class DragTable {
     }
   }
 
-  /** C_D(Re); exact Morrison below Re 0.1 (Stokes-dominated), clamped above 1e6. */
+  /** C_D(Re): dragCoefficient() itself below Re 0.1, clamped above 1e6. */
   lookup(re: number): number {
     if (re < 0.1) return dragCoefficient(re);
     let x = (Math.log10(re) - DragTable.MIN_LOG) * DragTable.PER_DECADE;

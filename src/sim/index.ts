@@ -18,4 +18,4 @@ export {
   type SimulationOptions,
   type SetResult,
 } from './simulation';
-export * from './validation';
+export * from './experiments';

@@ -94,8 +94,8 @@ export class DropPool {
 
   /**
    * Appends a drop at rest at the origin with a fresh id and returns its index (−1 when full); the
-   * caller writes its position and volume into the arrays. Takes no floating-point arguments, so
-   * the hot rain loop calls it without boxing numbers.
+   * caller writes its position and volume into the arrays. Takes no floating-point arguments (see
+   * simulation.ts on allocation).
    */
   claim(): number {
     if (this.count >= this.capacity) return -1;

@@ -90,8 +90,113 @@ export function impactIntegral(
 }
 
 /**
- * Samples one impact diameter (mm): an MP draw accepted with probability v_n(D)/v_n(Dmax), so sizes
- * follow N(D) v_n(D). Returns NaN if 1000 draws are all rejected (v_n ≡ 0: parked with no fall).
+ * Impact diameters (mm): Marshall–Palmer draws by the inverse CDF on [Dmin, Dmax], accepted with
+ * probability v_n(D)/v_n(Dmax), so sizes follow N(D) v_n(D). v_n is tabulated at 1024 even steps
+ * over [Dmin, Dmax] when configured (piecewise-linear like the Gunn–Kinzer data it comes from).
+ * count() draws how many impacts a step gets and fill() their diameters into an array, taking no
+ * float argument and returning none: the simulation's rain stage calls them every step (see
+ * simulation.ts on allocation).
+ */
+export class ImpactSampler {
+  private lambda = 1;
+  private dMin = 0.1;
+  private dMax = 6;
+  private carSpeed = 0;
+  private tilt = 0;
+  private eMin = 1;
+  private eSpan = 0.5;
+  private vnScale = 1;
+  /** Mean impacts per draw of count(). */
+  private mean = 0;
+  private expMinusMean = 1;
+  /** v_n at the table's points, m/s. */
+  private readonly vn = new Float64Array(1025);
+
+  constructor() {
+    this.configure(1, 0.1, 6, 0, 0);
+  }
+
+  /**
+   * The rain and glass the draws are for: Λ (mm⁻¹), the diameter range (mm), car speed (m/s), tilt
+   * (rad), and the mean number of impacts count() draws (a step's, ≥ 0).
+   */
+  configure(lambda: number, dMin: number, dMax: number, carSpeed: number, tilt: number, meanCount = 0): void {
+    this.mean = meanCount > 0 ? meanCount : 0;
+    this.expMinusMean = Math.exp(-this.mean);
+    if (lambda === this.lambda && dMin === this.dMin && dMax === this.dMax && carSpeed === this.carSpeed && tilt === this.tilt) return;
+    this.lambda = lambda;
+    this.dMin = dMin;
+    this.dMax = dMax;
+    this.carSpeed = carSpeed;
+    this.tilt = tilt;
+    this.eMin = Math.exp(-lambda * dMin);
+    this.eSpan = this.eMin - Math.exp(-lambda * dMax);
+    const last = this.vn.length - 1;
+    this.vnScale = last / (dMax - dMin);
+    for (let k = 0; k <= last; k++) this.vn[k] = normalClosingSpeed(dMin + ((dMax - dMin) * k) / last, carSpeed, tilt);
+  }
+
+  /**
+   * A Poisson-distributed number of impacts of the configured mean: below a mean of 30 by
+   * inversion of the cumulative distribution (one uniform), above by the normal approximation
+   * (rounded, at least 0).
+   */
+  count(rng: Random): number {
+    const mean = this.mean;
+    if (!(mean > 0)) return 0;
+    if (mean < 30) {
+      const x = rng.next();
+      let n = 0;
+      let p = this.expMinusMean; // P(N = n)
+      let cdf = p;
+      while (x >= cdf && n < 1000) {
+        n++;
+        p *= mean / n;
+        cdf += p;
+      }
+      return n;
+    }
+    const gauss = Math.sqrt(-2 * Math.log(rng.nextOpen())) * Math.cos(2 * Math.PI * rng.next());
+    return Math.max(0, Math.round(mean + Math.sqrt(mean) * gauss));
+  }
+
+  /**
+   * Writes `count` impact diameters (mm) into out[0 … count−1]; NaN for a draw whose 1000 tries
+   * were all rejected (v_n ≡ 0: parked with no fall).
+   */
+  fill(rng: Random, out: Float64Array, count: number): void {
+    const vn = this.vn;
+    const last = vn.length - 1;
+    const vMax = vn[last];
+    const lambda = this.lambda;
+    const dMin = this.dMin;
+    const eMin = this.eMin;
+    const eSpan = this.eSpan;
+    const scale = this.vnScale;
+    for (let k = 0; k < count; k++) {
+      out[k] = NaN;
+      for (let tries = 0; tries < 1000 && vMax > 0; tries++) {
+        // mpInverseCdf(u) with u uniform in (0, 1)
+        const d = -Math.log(eMin - rng.nextOpen() * eSpan) / lambda;
+        let x = (d - dMin) * scale;
+        if (x < 0) x = 0;
+        else if (x > last) x = last;
+        const j = Math.min(x | 0, last - 1);
+        if (rng.next() * vMax < vn[j] + (x - j) * (vn[j + 1] - vn[j])) {
+          out[k] = d;
+          break;
+        }
+      }
+    }
+  }
+}
+
+const oneSampler = new ImpactSampler();
+const oneImpact = new Float64Array(1);
+
+/**
+ * Samples one impact diameter (mm) with an ImpactSampler: sizes follow N(D) v_n(D). Returns NaN
+ * if 1000 draws are all rejected (v_n ≡ 0: parked with no fall).
  */
 export function sampleImpactDiameter(
   rng: Random,
@@ -101,11 +206,7 @@ export function sampleImpactDiameter(
   carSpeed: number,
   tilt: number,
 ): number {
-  const vMax = normalClosingSpeed(dMax, carSpeed, tilt);
-  if (!(vMax > 0)) return NaN;
-  for (let tries = 0; tries < 1000; tries++) {
-    const d = mpInverseCdf(rng.nextOpen(), lambda, dMin, dMax);
-    if (rng.next() * vMax < normalClosingSpeed(d, carSpeed, tilt)) return d;
-  }
-  return NaN;
+  oneSampler.configure(lambda, dMin, dMax, carSpeed, tilt);
+  oneSampler.fill(rng, oneImpact, 1);
+  return oneImpact[0];
 }

@@ -1,12 +1,17 @@
 /**
- * Seeded random stream (sfc32, seeded through splitmix32): fast, 32-bit state words, identical in
- * Node and every browser. No allocation per call.
+ * Seeded random stream (sfc32, Chris Doty-Humphrey's Small Fast Counting generator, 128-bit state,
+ * seeded through splitmix32 so any integer seed gives a well-mixed state): fast, identical in Node
+ * and every browser. No allocation per call: the state is an Int32Array, and each method runs the
+ * generator itself rather than calling another for its bits (see simulation.ts on allocation: a
+ * 32-bit result is no small integer, so it is boxed like a float when returned un-inlined).
  */
+
+/** 2^−32: a uniform float from 32 random bits. */
+const INV_2_32 = 2.3283064365386963e-10;
+
 export class Random {
-  private a = 0;
-  private b = 0;
-  private c = 0;
-  private d = 0;
+  /** sfc32 state a, b, c, d. */
+  private readonly state = new Int32Array(4);
 
   constructor(seed: number) {
     this.reseed(seed);
@@ -21,35 +26,57 @@ export class Random {
       z = Math.imul(z ^ (z >>> 13), 0xc2b2ae35);
       return (z ^ (z >>> 16)) >>> 0;
     };
-    this.a = next();
-    this.b = next();
-    this.c = next();
-    this.d = next();
-    for (let i = 0; i < 12; i++) this.nextInt32();
+    for (let i = 0; i < 4; i++) this.state[i] = next();
+    for (let i = 0; i < 12; i++) this.nextInt32(); // discard the warm-up outputs
   }
 
+  /** The next 32 random bits as a signed integer. */
+  nextInt32(): number {
+    const st = this.state;
+    const a = st[0];
+    const b = st[1];
+    const c = st[2];
+    const d = st[3];
+    const t = (((a + b) | 0) + d) | 0;
+    st[0] = b ^ (b >>> 9);
+    st[1] = (c + (c << 3)) | 0;
+    st[2] = (((c << 21) | (c >>> 11)) + t) | 0;
+    st[3] = (d + 1) | 0;
+    return t;
+  }
+
+  /** The next 32 random bits as an unsigned integer. */
   nextUint32(): number {
     return this.nextInt32() >>> 0;
   }
 
-  /** The next 32 random bits as a signed integer (a small integer: returned without boxing). */
-  nextInt32(): number {
-    const t = (((this.a + this.b) | 0) + this.d) | 0;
-    this.d = (this.d + 1) | 0;
-    this.a = this.b ^ (this.b >>> 9);
-    this.b = (this.c + (this.c << 3)) | 0;
-    this.c = (this.c << 21) | (this.c >>> 11);
-    this.c = (this.c + t) | 0;
-    return t;
-  }
-
-  /** Uniform in [0, 1). */
+  /** Uniform in [0, 1): nextUint32() · 2^−32. */
   next(): number {
-    return (this.nextInt32() >>> 0) * 2.3283064365386963e-10;
+    const st = this.state;
+    const a = st[0];
+    const b = st[1];
+    const c = st[2];
+    const d = st[3];
+    const t = (((a + b) | 0) + d) | 0;
+    st[0] = b ^ (b >>> 9);
+    st[1] = (c + (c << 3)) | 0;
+    st[2] = (((c << 21) | (c >>> 11)) + t) | 0;
+    st[3] = (d + 1) | 0;
+    return (t >>> 0) * INV_2_32;
   }
 
-  /** Uniform in (0, 1): safe for logarithms. */
+  /** Uniform in (0, 1), safe for logarithms: (nextUint32() + ½) · 2^−32. */
   nextOpen(): number {
-    return ((this.nextInt32() >>> 0) + 0.5) * 2.3283064365386963e-10;
+    const st = this.state;
+    const a = st[0];
+    const b = st[1];
+    const c = st[2];
+    const d = st[3];
+    const t = (((a + b) | 0) + d) | 0;
+    st[0] = b ^ (b >>> 9);
+    st[1] = (c + (c << 3)) | 0;
+    st[2] = (((c << 21) | (c >>> 11)) + t) | 0;
+    st[3] = (d + 1) | 0;
+    return ((t >>> 0) + 0.5) * INV_2_32;
   }
 }

@@ -5,31 +5,29 @@
  * constraint); drops merge on contact, rain arrives with Marshall–Palmer sizes, a wiper sweeps.
  *
  * A fixed step is a list of stages: wiper kinematics → forces + integrate → wiper push → hash →
- * merge → spawn rain → cull. Pure TypeScript: no DOM, no three.js, no allocation per step.
+ * merge → spawn rain → cull. Pure TypeScript: no DOM, no three.js.
+ *
+ * No allocation per step. A float passed to or returned from a call the compiler does not inline
+ * is boxed (a heap allocation) by V8, and so is a 32-bit integer (it is no small integer); at 10⁴
+ * drops × 240 steps a second that is the garbage collector's work. So every per-drop quantity
+ * lives in the pool's typed arrays; the loops over drops keep their floats in locals and in those
+ * arrays; a float crosses a call only into a small leaf function (the forces of forces.ts,
+ * Random.next(), DragTable.lookup(), impactAcross()), which the optimising compiler inlines into a
+ * hot loop; larger calls take drop indices and read their floats from the arrays or from fields
+ * set when the parameters change. Code that runs once a step warms up slowly (it may run in a
+ * tier that does not inline) and is kept to few such calls. `npm run bench:sim` reports the bytes
+ * allocated per step.
  */
-import { AIR_DENSITY, AIR_VISCOSITY, GRAVITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
-import { CAP_ANGLE, CAP_CONTACT, CAP_FOOTPRINT, CAP_FRONTAL, CAP_HEIGHT, CAP_VOLUME, capGeometrySlots, DragTable } from './forces';
-import { meanBendCosine, type GlassShape } from './glass';
-import { DropGrid, GRID_CELL, GRID_HEIGHT, GRID_MIN_CELL, GRID_U0, GRID_V0, GRID_WIDTH } from './grid';
+import { AIR_DENSITY, GRAVITY } from './constants';
+import { boundaryLayerFactor, capGeometry, dropMass, DragTable, frontalArea, hemisphereRadius, retentionForce, reynolds, rollingResistance, type CapGeometry } from './forces';
+import { impactAcross, meanBendCosine, type GlassShape } from './glass';
+import { DropGrid } from './grid';
 import { defaultParams, describeValue, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
 import { DropPool } from './pool';
-import { impactIntegral, mpLambda, normalClosingSpeed } from './rain';
+import { ImpactSampler, impactIntegral, mpLambda } from './rain';
 import { Random } from './random';
 import { DEG, kmh } from './units';
-import { WIPER_ANGLE, WIPER_PREVIOUS_ANGLE, Wiper } from './wiper';
-
-// Slots of Simulation.scalars
-const TIME = 0; // simulated time, s
-const MAX_RADIUS = 1; // largest drop radius, m
-const ACCUMULATOR = 2; // frame time not yet stepped, s
-const MAX_SWEEP = 3; // longest distance an active drop covered in the last integration, m
-const SMALL_RADIUS = 4; // below it a drop counts as small for the neighbour search, m
-const SEARCH_REACH = 5; // reach of the next searchAround(), m
-const CONTACT_U = 6; // where touching() found the moving drop when it met the other, m
-const CONTACT_V = 7;
-
-/** 2^−32: uniform floats from random 32-bit integers, drawn in the caller (a call returning a float would box it). */
-const INV_2_32 = 2.3283064365386963e-10;
+import { Wiper } from './wiper';
 
 /** Water bookkeeping, volumes in m³. added + rained = on glass + removed, always. */
 export interface WaterBudget {
@@ -117,33 +115,34 @@ export class Simulation {
   readonly mist: MistRate = { coverageRate: 0, volumeRate: 0, impactRate: 0 };
   /** Fixed steps taken. */
   steps = 0;
-  /**
-   * The per-step floats, in the slots named at the top of this file. A Float64Array because V8
-   * can box (allocate) a float stored into an object field, never one stored into a typed array.
-   */
-  private readonly scalars = new Float64Array(8);
 
   /** Simulated time, s. */
   get time(): number {
-    return this.scalars[TIME];
+    return this.simulatedTime;
   }
   /** Largest drop radius after the last step, m. */
   get maxRadius(): number {
-    return this.scalars[MAX_RADIUS];
+    return this.largestRadius;
   }
 
   private readonly current: SimParams;
   private readonly rng!: Random;
   private readonly grid: DropGrid;
   private readonly dragTable = new DragTable();
+  private readonly impacts = new ImpactSampler();
+  /** A batch of the step's impact diameters, mm. */
+  private readonly impactDiameters = new Float64Array(256);
   private readonly dead: Uint8Array;
   private readonly warn: (message: string) => void;
-  /** Drops the wiper carried in the last step (a merge may have absorbed some). */
-  private carried = 0;
-  /** [cos θ_r − cos θ_a], refreshed by derive(). */
-  private readonly hysteresis = new Float64Array(1);
-  /** refreshDrop()'s shape, in the slots of capGeometrySlots() (CAP_*). */
-  private readonly shapeSlots = new Float64Array(6);
+  /** refreshDrop()'s spherical-cap shape. */
+  private readonly shape: CapGeometry = { contactRadius: 0.5, footprintRadius: 0.5, height: 0.5, frontalArea: 0.5 };
+
+  private simulatedTime = 0;
+  private largestRadius = 0;
+  /** Frame time not yet stepped, s. */
+  private accumulator = 0;
+  /** Longest distance an active drop covered in the last integration, m. */
+  private maxSweep = 0;
 
   // SI constants derived from the parameters when they change.
   private dt = 1 / 240;
@@ -153,9 +152,10 @@ export class Simulation {
   private airV = 0;
   /** Impacts per unit glass area and time, averaged over the bent glass, m⁻² s⁻¹. */
   private impactRatePerArea = 0;
-  private lambda = 1;
-  /** sin(W / 2R_c) of the bent glass (0 when flat): rain lands across it with density ∝ cos(u/R_c). */
-  private impactSinHalf = 0;
+  /** [cos θ_r − cos θ_a]'s angles, rad, and the cap's static angle (θ_a + θ_r)/2. */
+  private advancing = 0;
+  private receding = 0;
+  private staticAngle = 0;
 
   constructor(params: Partial<SimParams> = {}, options: SimulationOptions = {}) {
     this.warn = options.onWarning ?? ((m) => console.warn(`[windshield sim] ${m}`));
@@ -176,21 +176,16 @@ export class Simulation {
   }
 
   /**
-   * Sets one parameter. An invalid value (NaN, wrong type, out of range, breaking a cross rule) is
-   * rejected with a message, reported through onWarning, and the previous value is kept.
-   * Changing `seed` restarts the random stream.
+   * Sets one parameter: setParams() with a batch of one. An invalid value (NaN, wrong type, out of
+   * range, breaking a cross rule) is rejected with a message, reported through onWarning, and the
+   * previous value is kept. Changing `seed` restarts the random stream.
    */
   set<K extends ParamName>(name: K, value: SimParams[K]): SetResult;
   set(name: string, value: unknown): SetResult;
   set(name: string, value: unknown): SetResult {
-    const r = this.trySet(this.current, name, value);
-    if (!r.ok) {
-      this.warn(this.keeping(r.message, name));
-      return r;
-    }
-    if (name === 'seed') this.rng.reseed(this.current.seed);
-    this.derive();
-    return r;
+    const batch: Record<string, unknown> = {};
+    Object.defineProperty(batch, name, { value, enumerable: true, configurable: true, writable: true });
+    return this.applyBatch(batch)[name];
   }
 
   /** A rejection message with the value kept, for a known parameter (an unknown one keeps nothing). */
@@ -227,7 +222,9 @@ export class Simulation {
     if (accepted.length === 0) return out;
     const cross = validateParams(candidate as unknown as SimParams);
     if (!cross.ok) {
-      this.warn(`${cross.message}; keeping ${accepted.map((n) => `${n} = ${describeValue((this.current as unknown as Record<string, unknown>)[n])}`).join(', ')}`);
+      const was = (n: string): string => describeValue((this.current as unknown as Record<string, unknown>)[n]);
+      // a batch of one (set()) names only the value kept; a larger batch names each
+      this.warn(`${cross.message}; keeping ${accepted.length === 1 ? was(accepted[0]) : accepted.map((n) => `${n} = ${was(n)}`).join(', ')}`);
       for (const name of accepted) out[name] = cross;
       return out;
     }
@@ -238,21 +235,6 @@ export class Simulation {
       this.derive();
     }
     return out;
-  }
-
-  private trySet(target: SimParams, name: string, value: unknown): ValidationResult {
-    const single = validateParam(name, value);
-    if (!single.ok) return single;
-    const key = name as ParamName;
-    const record = target as unknown as Record<string, unknown>;
-    const previous = record[key];
-    record[key] = value;
-    const all = validateParams(target);
-    if (!all.ok) {
-      record[key] = previous;
-      return all;
-    }
-    return single;
   }
 
   /** Recomputes SI constants, rain rates and every drop's cached coefficients. */
@@ -269,22 +251,21 @@ export class Simulation {
     this.airU = kmh(p.crosswind);
     this.airV = kmh(p.carSpeed) * p.airflowFactor;
     const u = kmh(p.carSpeed);
-    this.lambda = mpLambda(Math.max(p.rainRate, 1e-9));
     // the flux of PHYSICS.md is that through the centreline's normal; across the bend the normal
     // leans sideways by φ = u/R_c and the closing speed falls as cos φ (glass.ts meanBendCosine)
     const bend = meanBendCosine(g);
-    this.impactSinHalf = g.curvatureRadius > 0 ? Math.sin((0.5 * g.width) / g.curvatureRadius) : 0;
     this.impactRatePerArea = bend * impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, p.dropDiameterMax);
-    this.hysteresis[0] = Math.cos(p.recedingAngle * DEG) - Math.cos(p.advancingAngle * DEG);
-    const vn = this.closingSpeeds;
-    for (let k = 0; k < vn.length; k++) {
-      vn[k] = normalClosingSpeed(p.dropDiameterMin + ((p.dropDiameterMax - p.dropDiameterMin) * k) / (vn.length - 1), u, g.tilt);
-    }
+    const impactsPerStep = this.impactRatePerArea * g.width * g.height * this.dt;
+    this.impacts.configure(mpLambda(Math.max(p.rainRate, 1e-9)), p.dropDiameterMin, p.dropDiameterMax, u, g.tilt, impactsPerStep);
+    this.advancing = p.advancingAngle * DEG;
+    this.receding = p.recedingAngle * DEG;
+    this.staticAngle = 0.5 * (this.advancing + this.receding);
     const mistTop = Math.min(p.mistDiameter, p.dropDiameterMax);
     const r3 = Math.cbrt(4); // raindrop of diameter D → hemisphere radius D / ∛4
     this.mist.impactRate = bend * impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop);
     this.mist.volumeRate = bend * impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop, (d) => (Math.PI / 6) * (d * 1e-3) ** 3);
     this.mist.coverageRate = bend * impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop, (d) => Math.PI * ((d * 1e-3) / r3) ** 2);
+    this.grid.setBounds(-0.5 * g.width, 0, g.width, g.height);
     this.wiper.stepSeconds = p.timeStep;
     this.wiper.configure(p.wiperMode, p.wiperPivotU, p.wiperPivotV, p.wiperInnerRadius, p.wiperLength, p.wiperParkAngle * DEG, p.wiperSweep * DEG, p.wiperInterval);
     for (let i = 0; i < this.pool.count; i++) this.refreshDrop(i);
@@ -295,33 +276,27 @@ export class Simulation {
     const p = this.current;
     const pool = this.pool;
     const vol = pool.volume[i];
-    // the shape's floats go through typed-array slots (see capGeometrySlots): this runs on every
-    // merge, and a float variable that a branch reassigns can be boxed by some of V8's compilers
-    const t = this.shapeSlots;
+    const t = this.shape;
     if (p.dropShape === 'cap') {
-      t[CAP_VOLUME] = vol;
-      t[CAP_ANGLE] = 0.5 * (p.advancingAngle + p.recedingAngle) * DEG;
-      capGeometrySlots(t);
+      capGeometry(vol, this.staticAngle, t);
     } else {
-      // hemisphere: footprint = contact = height = R, frontal area π R²/2 (hemisphereRadius(), inlined)
-      t[CAP_FOOTPRINT] = Math.cbrt((1.5 * vol) / Math.PI);
-      t[CAP_CONTACT] = t[CAP_FOOTPRINT];
-      t[CAP_HEIGHT] = t[CAP_FOOTPRINT];
-      t[CAP_FRONTAL] = 0.5 * Math.PI * t[CAP_FOOTPRINT] * t[CAP_FOOTPRINT];
+      // the paper's hemisphere: footprint = contact = height = R
+      const r = hemisphereRadius(vol);
+      t.footprintRadius = r;
+      t.contactRadius = r;
+      t.height = r;
+      t.frontalArea = frontalArea(r);
     }
-    const h = t[CAP_HEIGHT];
-    pool.radius[i] = t[CAP_FOOTPRINT];
+    const h = t.height;
+    pool.radius[i] = t.footprintRadius;
     pool.height[i] = h;
-    pool.mass[i] = WATER_DENSITY * vol;
-    // retention k γ 2R_c (cos θ_r − cos θ_a), N; Δcos is cached when the parameters change
-    pool.retention[i] = p.retentionCoefficient * SURFACE_TENSION * 2 * t[CAP_CONTACT] * this.hysteresis[0];
-    const delta = p.boundaryLayerHeight * 1e-3;
-    pool.windFactor[i] = 1;
-    if (h < delta) pool.windFactor[i] = Math.pow(h / delta, p.boundaryLayerExponent);
-    const s = pool.windFactor[i];
-    // D = ½ ρ_a C_D S s² |V| V with S the frontal area (π R²/2 for the hemisphere)
-    pool.dragFactor[i] = 0.5 * AIR_DENSITY * t[CAP_FRONTAL] * s * s;
-    pool.rolling[i] = p.rollingCoefficient * WATER_VISCOSITY * h;
+    pool.mass[i] = dropMass(vol);
+    pool.retention[i] = retentionForce(t.contactRadius, this.advancing, this.receding, p.retentionCoefficient);
+    const s = boundaryLayerFactor(h, p.boundaryLayerHeight * 1e-3, p.boundaryLayerExponent);
+    pool.windFactor[i] = s;
+    // D = ½ ρ_a C_D S s² |V| V with S the frontal area: dragForce() with C_D and |V| left out
+    pool.dragFactor[i] = 0.5 * AIR_DENSITY * t.frontalArea * s * s;
+    pool.rolling[i] = rollingResistance(1, h, p.rollingCoefficient);
     pool.settled[i] = 0;
   }
 
@@ -352,7 +327,7 @@ export class Simulation {
     this.budget.addedVolume += volume;
     this.budget.onGlassCount = this.pool.count;
     this.budget.onGlassVolume += volume;
-    this.scalars[MAX_RADIUS] = Math.max(this.scalars[MAX_RADIUS], this.pool.radius[i]);
+    this.largestRadius = Math.max(this.largestRadius, this.pool.radius[i]);
     return this.pool.id[i];
   }
 
@@ -381,12 +356,11 @@ export class Simulation {
   reset(): void {
     this.pool.clear();
     for (const k of Object.keys(this.budget) as (keyof WaterBudget)[]) this.budget[k] = 0;
-    this.scalars[TIME] = 0;
+    this.simulatedTime = 0;
     this.steps = 0;
-    this.scalars[ACCUMULATOR] = 0;
-    this.scalars[MAX_RADIUS] = 0;
-    this.scalars[MAX_SWEEP] = 0;
-    this.carried = 0;
+    this.accumulator = 0;
+    this.largestRadius = 0;
+    this.maxSweep = 0;
     this.rng.reseed(this.current.seed);
     this.wiper.reset();
   }
@@ -404,38 +378,68 @@ export class Simulation {
       delta = 0;
     }
     if (delta > p.maxFrameDelta) delta = p.maxFrameDelta;
-    this.scalars[ACCUMULATOR] += delta * p.timeScale;
+    this.accumulator += delta * p.timeScale;
     const threshold = this.dt * (1 - 1e-9); // absorbs round-off so equal totals give equal steps
     let n = 0;
-    while (this.scalars[ACCUMULATOR] >= threshold && n < p.maxSubsteps) {
+    while (this.accumulator >= threshold && n < p.maxSubsteps) {
       this.step();
-      this.scalars[ACCUMULATOR] -= this.dt;
+      this.accumulator -= this.dt;
       n++;
     }
-    if (this.scalars[ACCUMULATOR] >= threshold) this.scalars[ACCUMULATOR] = 0; // over the substep cap: drop the rest
-    if (this.scalars[ACCUMULATOR] < 0) this.scalars[ACCUMULATOR] = 0;
+    if (this.accumulator >= threshold) this.accumulator = 0; // over the substep cap: drop the rest
+    if (this.accumulator < 0) this.accumulator = 0;
     return n;
   }
 
-  /** One fixed step of `timeStep` seconds. Never throws; a failure is reported and the step skipped. */
+  /**
+   * One fixed step of `timeStep` seconds. Never throws. The stages run in order and each leaves
+   * the pool consistent; if one throws (a bug: inputs are checked when they arrive), the stages
+   * before it have applied, the ones after it are skipped, and the clean-up still runs (merged-away
+   * and non-finite drops removed, the budget recounted), so time advances with a step that is part
+   * done, never with a broken pool. The failure is reported with the stage's name.
+   */
   step(): void {
+    let stage = 0;
     try {
-      const dt = this.dt;
-      // (the stages read the step from this.dt: a float argument would be boxed on every call)
       this.wiper.step(); // wiper kinematics
+      stage = 1;
       this.integrate(); // forces → semi-implicit integration on the surface
-      this.wipe(); // the blade pushes the drops it meets
+      stage = 2;
+      if (this.wiper.pushing) this.wiper.carry(this.pool); // the blade pushes the drops it meets
+      stage = 3;
       this.dead.fill(0, 0, this.pool.count); // nothing has merged away yet this step
       if (this.pool.count > 1) {
         this.hash(); // counting-sort grid of drop centres
+        stage = 4;
         this.merge(); // coalescence of touching drops
       }
+      stage = 5;
       this.spawn(); // rain impacts
+      stage = 6;
       this.cull(); // remove dead and departed drops, update render fields and the budget
-      this.scalars[TIME] += dt;
-      this.steps++;
     } catch (error) {
-      this.warn(`step failed and was skipped: ${(error as Error)?.message ?? String(error)}`);
+      this.stepFailed(stage, error);
+    }
+    this.simulatedTime += this.dt;
+    this.steps++;
+  }
+
+  private stepFailed(stage: number, error: unknown): void {
+    const names = ['wiper', 'integrate', 'wiper push', 'neighbour grid', 'merge', 'rain', 'clean-up'];
+    let reason = 'unknown error';
+    try {
+      reason = error instanceof Error ? error.message : describeValue(error);
+    } catch {
+      // a hostile error object: keep the generic reason
+    }
+    const skipped = stage < 6 ? `the stages after ${names[stage]} were skipped this step, the clean-up ran` : 'the pool was left as the clean-up found it';
+    this.warn(`step ${this.steps} failed in ${names[stage]} (${reason}); the stages before it applied, ${skipped}`);
+    if (stage < 6) {
+      try {
+        this.cull();
+      } catch {
+        // nothing more can be done this step; the next step's clean-up tries again
+      }
     }
   }
 
@@ -455,16 +459,12 @@ export class Simulation {
     const gv = -GRAVITY * this.sinTilt;
     const airU = this.airU;
     const airV = this.airV;
-    const reScale = (2 * AIR_DENSITY) / AIR_VISCOSITY;
-    const cdTable = this.dragTable.values;
-    const cdLast = DragTable.SIZE - 2;
+    const drag = this.dragTable;
     let maxR = 0;
-    let sumR = 0;
     let maxSweep2 = 0;
     for (let i = 0; i < n; i++) {
       const r = radius[i];
       if (r > maxR) maxR = r;
-      sumR += r;
       if (settled[i] !== 0 || wiped[i] === 1) continue; // still pinned as last checked / the blade moves it
       const m = mass[i];
       const gu = rc > 0 ? gCosTilt * Math.sin(posU[i] / rc) : 0; // towards the lower sides of the bulge
@@ -474,18 +474,8 @@ export class Simulation {
       const relU = airU - vu;
       const relV = airV - vv;
       const rel = Math.sqrt(relU * relU + relV * relV);
-      const re = reScale * rel * windFactor[i] * height[i]; // Re = ρ_a V' 2h / μ_a
-      // C_D(Re) from the table, inlined (a call returning a double would allocate a heap number)
-      let cd: number;
-      if (re < 0.1) {
-        cd = re > 1e-12 ? 24 / re + 0.52 * re : 2.4e13; // Stokes regime of Morrison's curve
-      } else {
-        let x = (Math.log10(re) + 1) * 128; // (log10 Re − MIN_LOG) × PER_DECADE
-        if (x >= cdLast) x = cdLast;
-        const k = x | 0;
-        cd = cdTable[k] + (x - k) * (cdTable[k + 1] - cdTable[k]);
-      }
-      const kDrag = rel > 0 ? dragFactor[i] * cd * rel : 0; // kg/s: D = kDrag (V_air − v)
+      // D = ½ ρ_a C_D(Re) S V'² along the relative wind, V' = s |V|: linear in V with kDrag, kg/s
+      const kDrag = rel > 0 ? dragFactor[i] * drag.lookup(reynolds(rel * windFactor[i], height[i])) * rel : 0;
       // driving force on the drop as it moves now, N
       const fu = m * gu + kDrag * relU;
       const fv = m * gv + kDrag * relV;
@@ -531,91 +521,17 @@ export class Simulation {
       const sweep2 = nu * nu + nv * nv;
       if (sweep2 > maxSweep2) maxSweep2 = sweep2;
     }
-    this.scalars[MAX_RADIUS] = maxR;
-    this.scalars[MAX_SWEEP] = Math.sqrt(maxSweep2) * dt;
-    // drops up to twice the mean radius are "small": the grid cells fit two of them
-    this.scalars[SMALL_RADIUS] = Math.max(n > 0 ? (2 * sumR) / n : 0, 2e-4);
-  }
-
-  /** Drops the moving blade meets are carried just ahead of it at its speed; at a reversal or stop they are left behind (shed). */
-  private wipe(): void {
-    const dt = this.dt;
-    const w = this.wiper;
-    const pool = this.pool;
-    const n = pool.count;
-    const { posU, posV, velU, velV, radius, pinned, wiped } = pool;
-    const ws = w.state; // (not the getters: see Wiper.state)
-    const sweep = ws[WIPER_ANGLE] - ws[WIPER_PREVIOUS_ANGLE];
-    if (sweep === 0) {
-      // parked or at a reversal: the blade sheds what it carried
-      if (this.carried > 0) for (let i = 0; i < n; i++) if (wiped[i] === 1) this.release(i);
-      this.carried = 0;
-      return;
-    }
-    let carriedNow = 0;
-    const dir = sweep > 0 ? 1 : -1;
-    const omega = sweep / dt;
-    const pu = w.pivotU;
-    const pv = w.pivotV;
-    const rIn = w.innerRadius;
-    const rOut = w.outerRadius;
-    for (let i = 0; i < n; i++) {
-      const du = posU[i] - pu;
-      const dv = posV[i] - pv;
-      const r = Math.sqrt(du * du + dv * dv);
-      const rad = radius[i];
-      const wasCarried = wiped[i] === 1;
-      if (r < rIn - rad || r > rOut + rad || r === 0) {
-        if (wasCarried) this.release(i);
-        continue;
-      }
-      // angle of the drop relative to where the blade was, wrapped to (−π, π], in the sweep's sense
-      let rel = Math.atan2(dv, du) - ws[WIPER_PREVIOUS_ANGLE];
-      rel -= 2 * Math.PI * Math.round(rel / (2 * Math.PI));
-      rel *= dir;
-      const margin = rad / r;
-      if (rel < -margin || rel > Math.abs(sweep) + margin) {
-        if (wasCarried) this.release(i);
-        continue;
-      }
-      const a = ws[WIPER_ANGLE] + dir * margin * 1.05;
-      const ca = Math.cos(a);
-      const sa = Math.sin(a);
-      posU[i] = pu + r * ca;
-      posV[i] = pv + r * sa;
-      velU[i] = -omega * r * sa;
-      velV[i] = omega * r * ca;
-      pinned[i] = 0;
-      wiped[i] = 1;
-      pool.settled[i] = 0;
-      carriedNow++;
-    }
-    this.carried = carriedNow;
-  }
-
-  private release(i: number): void {
-    const pool = this.pool;
-    pool.wiped[i] = 0;
-    pool.settled[i] = 0;
-    pool.velU[i] = 0;
-    pool.velV[i] = 0;
-    pool.pinned[i] = 1;
+    this.largestRadius = maxR;
+    this.maxSweep = Math.sqrt(maxSweep2) * dt;
   }
 
   /**
-   * Sorts drop centres into a grid whose cells are two small-drop diameters wide: few drops search
-   * (only active and large ones), so coarse cells that are cheap to rebuild win.
+   * Sorts drop centres into a grid whose cells are two small-drop diameters wide (grid.ts): few
+   * drops search (only active and large ones), so coarse cells that are cheap to rebuild win.
    */
   private hash(): void {
-    const g = this.glass;
     const pool = this.pool;
-    const f = this.grid.scalars;
-    f[GRID_U0] = -0.5 * g.width;
-    f[GRID_V0] = 0;
-    f[GRID_WIDTH] = g.width;
-    f[GRID_HEIGHT] = g.height;
-    f[GRID_MIN_CELL] = 4 * this.scalars[SMALL_RADIUS];
-    this.grid.rebuild(pool.posU, pool.posV, pool.count);
+    this.grid.rebuild(pool.posU, pool.posV, pool.radius, pool.count);
   }
 
   /**
@@ -632,13 +548,16 @@ export class Simulation {
     const dt = this.dt;
     const pool = this.pool;
     const n = pool.count;
-    const { velU, velV, radius, settled } = pool;
+    const { posU, posV, velU, velV, radius, settled } = pool;
     const dead = this.dead;
-    const small = this.scalars[SMALL_RADIUS];
+    const small = this.grid.smallRadius;
     // the longest distance a drop covered this step: integrated ones, and those the blade carried
-    const w = this.wiper;
-    const bladeSweep = this.carried > 0 ? Math.abs(w.state[WIPER_ANGLE] - w.state[WIPER_PREVIOUS_ANGLE]) * w.outerRadius : 0;
-    const maxSweep = Math.max(this.scalars[MAX_SWEEP], bladeSweep);
+    const maxSweep = Math.max(this.maxSweep, this.wiper.carrySweep);
+    const grid = this.grid;
+    const { cellStart, sorted, cols, rows } = grid;
+    const cellSize = grid.cellSize;
+    const originU = grid.originU;
+    const originV = grid.originV;
     for (let i = 0; i < n; i++) {
       if (dead[i]) continue;
       const r = radius[i];
@@ -648,56 +567,38 @@ export class Simulation {
       // small neighbours are within r + small of the segment; a large drop also waits for any
       // active drop whose segment ends up to maxSweep away
       const reach = r > small ? 2 * r + sweep + maxSweep + small : r + small + sweep;
-      this.scalars[SEARCH_REACH] = reach;
-      this.searchAround(i);
-    }
-  }
-
-  /** v_n(D) at 1024 evenly spaced diameters over [Dmin, Dmax], m/s (rebuilt when parameters change). */
-  private readonly closingSpeeds = new Float64Array(1025);
-
-  /** Tests drop i against every drop with a centre within `searchReach` of its segment (m). */
-  private searchAround(i: number): void {
-    const reach = this.scalars[SEARCH_REACH];
-    const dt = this.dt;
-    const { posU, posV, velU, velV } = this.pool;
-    const dead = this.dead;
-    const grid = this.grid;
-    const { cellStart, sorted, cols, rows } = grid;
-    const cellSize = grid.scalars[GRID_CELL];
-    const originU = grid.scalars[GRID_U0];
-    const originV = grid.scalars[GRID_V0];
-    // the bounding box of i's own segment, grown by the reach
-    const u1 = posU[i];
-    const v1 = posV[i];
-    const u0 = u1 - velU[i] * dt;
-    const v0 = v1 - velV[i] * dt;
-    let cx0 = Math.floor((Math.min(u0, u1) - reach - originU) / cellSize);
-    let cx1 = Math.floor((Math.max(u0, u1) + reach - originU) / cellSize);
-    let cy0 = Math.floor((Math.min(v0, v1) - reach - originV) / cellSize);
-    let cy1 = Math.floor((Math.max(v0, v1) + reach - originV) / cellSize);
-    if (cx0 < 0) cx0 = 0;
-    if (cy0 < 0) cy0 = 0;
-    if (cx1 >= cols) cx1 = cols - 1;
-    if (cy1 >= rows) cy1 = rows - 1;
-    for (let cy = cy0; cy <= cy1; cy++) {
-      for (let cx = cx0; cx <= cx1; cx++) {
-        const c = cy * cols + cx;
-        const end = cellStart[c + 1];
-        for (let s = cellStart[c]; s < end; s++) {
-          const j = sorted[s];
-          if (j === i || dead[j]) continue;
-          if (this.touching(i, j)) {
-            const survivor = this.coalesce(i, j);
-            if (survivor !== i) return; // i emptied into j
+      // every drop with a centre within `reach` of i's segment: the cells of the segment's bounding box grown by it
+      const u1 = posU[i];
+      const v1 = posV[i];
+      const u0 = u1 - velU[i] * dt;
+      const v0 = v1 - velV[i] * dt;
+      let cx0 = Math.floor((Math.min(u0, u1) - reach - originU) / cellSize);
+      let cx1 = Math.floor((Math.max(u0, u1) + reach - originU) / cellSize);
+      let cy0 = Math.floor((Math.min(v0, v1) - reach - originV) / cellSize);
+      let cy1 = Math.floor((Math.max(v0, v1) + reach - originV) / cellSize);
+      if (cx0 < 0) cx0 = 0;
+      if (cy0 < 0) cy0 = 0;
+      if (cx1 >= cols) cx1 = cols - 1;
+      if (cy1 >= rows) cy1 = rows - 1;
+      search: for (let cy = cy0; cy <= cy1; cy++) {
+        for (let cx = cx0; cx <= cx1; cx++) {
+          const c = cy * cols + cx;
+          const end = cellStart[c + 1];
+          for (let s = cellStart[c]; s < end; s++) {
+            const j = sorted[s];
+            if (j === i || dead[j]) continue;
+            if (this.meet(i, j) && this.coalesce(i, j) !== i) break search; // i emptied into j
           }
         }
       }
     }
   }
 
-  /** Do drops a and b touch, now or along the segment the faster of them covered this step? */
-  private touching(a: number, b: number): boolean {
+  /**
+   * Do drops a and b touch, now or along the segment the faster of them covered this step? If
+   * they do, the moving one is put back where it met the other, the point the merge starts from.
+   */
+  private meet(a: number, b: number): boolean {
     const dt = this.dt;
     const { posU, posV, velU, velV, radius } = this.pool;
     const sa = velU[a] * velU[a] + velV[a] * velV[a];
@@ -716,16 +617,12 @@ export class Simulation {
     const dv = posV[o] - (v0 + t * sv);
     const touch = radius[a] + radius[b];
     if (du * du + dv * dv >= touch * touch) return false;
-    // the moving drop met the other at t along its path: merge there
-    this.scalars[CONTACT_U] = u0 + t * su;
-    this.scalars[CONTACT_V] = v0 + t * sv;
-    this.contactOf = m;
+    posU[m] = u0 + t * su;
+    posV[m] = v0 + t * sv;
     return true;
   }
 
-  private contactOf = -1;
-
-  /** Merges a and b (touching() found them) into the larger; returns the survivor's index. */
+  /** Merges a and b (meet() found them and placed them) into the larger; returns the survivor's index. */
   private coalesce(a: number, b: number): number {
     const pool = this.pool;
     const { posU, posV, velU, velV, volume, mass } = pool;
@@ -735,14 +632,6 @@ export class Simulation {
     const mb = mass[big];
     const ms = mass[small];
     const mt = mb + ms;
-    // a drop met along its swept path merges from the point of contact: put it there first (its
-    // position is replaced by the merged centre, or it dies). In the arrays rather than in float
-    // variables chosen by a branch, which some of V8's compilers box.
-    const met = this.contactOf;
-    if (met === big || met === small) {
-      posU[met] = this.scalars[CONTACT_U];
-      posV[met] = this.scalars[CONTACT_V];
-    }
     posU[big] = (mb * posU[big] + ms * posU[small]) / mt;
     posV[big] = (mb * posV[big] + ms * posV[small]) / mt;
     velU[big] = (mb * velU[big] + ms * velU[small]) / mt;
@@ -756,7 +645,7 @@ export class Simulation {
     volume[small] = 0;
     this.dead[small] = 1;
     this.refreshDrop(big);
-    if (pool.radius[big] > this.scalars[MAX_RADIUS]) this.scalars[MAX_RADIUS] = pool.radius[big];
+    if (pool.radius[big] > this.largestRadius) this.largestRadius = pool.radius[big];
     return big;
   }
 
@@ -766,60 +655,34 @@ export class Simulation {
    * rest at random points: uniform up the slope, ∝ cos(u/R_c) across a bent glass.
    */
   private spawn(): void {
-    const dt = this.dt;
     const p = this.current;
     if (!(p.rainRate > 0) || !(this.impactRatePerArea > 0)) return;
     const g = this.glass;
     const rng = this.rng;
-    // Poisson number of impacts this step (Knuth below a mean of 30, rounded normal above), inlined
-    const mean = this.impactRatePerArea * g.width * g.height * dt;
-    let count = 0;
-    if (mean < 30) {
-      const limit = Math.exp(-mean);
-      let prod = ((rng.nextInt32() >>> 0) + 0.5) * INV_2_32;
-      while (prod > limit) {
-        count++;
-        prod *= ((rng.nextInt32() >>> 0) + 0.5) * INV_2_32;
-      }
-    } else {
-      const gauss = Math.sqrt(-2 * Math.log(((rng.nextInt32() >>> 0) + 0.5) * INV_2_32)) * Math.cos(2 * Math.PI * (rng.nextInt32() >>> 0) * INV_2_32);
-      count = Math.max(0, Math.round(mean + Math.sqrt(mean) * gauss));
+    const count = this.impacts.count(rng);
+    const diameters = this.impactDiameters;
+    for (let done = 0; done < count; done += diameters.length) {
+      const batch = Math.min(diameters.length, count - done);
+      this.impacts.fill(rng, diameters, batch);
+      this.deposit(batch);
     }
+  }
+
+  /** Rain impacts of the diameters in impactDiameters[0 … count−1] land at random points. */
+  private deposit(count: number): void {
+    const p = this.current;
+    const g = this.glass;
+    const rng = this.rng;
     const pool = this.pool;
     const b = this.budget;
-    // inverse-CDF Marshall–Palmer draws accepted with v_n(D) / v_n(Dmax), inlined (see
-    // sampleImpactDiameter in rain.ts) with v_n tabulated over [Dmin, Dmax] when parameters change
-    const lambda = this.lambda;
-    const eMin = Math.exp(-lambda * p.dropDiameterMin);
-    const eSpan = eMin - Math.exp(-lambda * p.dropDiameterMax);
-    const vn = this.closingSpeeds;
-    const vnLast = vn.length - 1;
-    const vnScale = vnLast / (p.dropDiameterMax - p.dropDiameterMin);
-    const vMax = vn[vnLast];
-    const dMin = p.dropDiameterMin;
-    const rc = g.curvatureRadius;
-    const sinHalf = this.impactSinHalf;
+    const diameters = this.impactDiameters;
     for (let k = 0; k < count; k++) {
-      let d = NaN;
-      for (let tries = 0; tries < 1000 && vMax > 0; tries++) {
-        const candidate = -Math.log(eMin - ((rng.nextInt32() >>> 0) + 0.5) * INV_2_32 * eSpan) / lambda;
-        let x = (candidate - dMin) * vnScale;
-        if (x < 0) x = 0;
-        else if (x > vnLast) x = vnLast;
-        const j = Math.min(x | 0, vnLast - 1);
-        const speed = vn[j] + (x - j) * (vn[j + 1] - vn[j]);
-        if ((rng.nextInt32() >>> 0) * INV_2_32 * vMax < speed) {
-          d = candidate;
-          break;
-        }
-      }
+      const d = diameters[k];
       if (!(d > 0)) continue;
       const dm = d * 1e-3;
       const vol = (Math.PI / 6) * dm * dm * dm;
-      // across the bend the impact density is ∝ cos(u/R_c) (glass.ts impactAcross, inlined)
-      const x = (rng.nextInt32() >>> 0) * INV_2_32;
-      const u = rc > 0 ? rc * Math.asin((2 * x - 1) * sinHalf) : (x - 0.5) * g.width;
-      const v = (rng.nextInt32() >>> 0) * INV_2_32 * g.height;
+      const u = impactAcross(g, rng.next());
+      const v = rng.next() * g.height;
       if (d < p.mistDiameter) {
         b.mistCount++;
         b.mistVolume += vol;
@@ -836,7 +699,7 @@ export class Simulation {
       pool.volume[i] = vol;
       this.dead[i] = 0;
       this.refreshDrop(i);
-      if (pool.radius[i] > this.scalars[MAX_RADIUS]) this.scalars[MAX_RADIUS] = pool.radius[i];
+      if (pool.radius[i] > this.largestRadius) this.largestRadius = pool.radius[i];
       b.rainedCount++;
       b.rainedVolume += vol;
     }
@@ -882,7 +745,6 @@ export class Simulation {
       if (settled[i] === 2) settled[i] = 1; // searched once while pinned: nothing new can touch it
       const s = Math.sqrt(velU[i] * velU[i] + velV[i] * velV[i]);
       speed[i] = s;
-      // Math.min keeps this in unboxed floats (a ?: with a parameter that may be a small integer would box)
       stretch[i] = Math.min(1 + stretchPerSpeed * s, maxStretch);
       onGlass += volume[i];
     }

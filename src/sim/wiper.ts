@@ -2,11 +2,13 @@
  * The wiper: a blade on an arm turning about a pivot in the glass's (u, v) plane. One cycle is an
  * out stroke from the park angle through the sweep angle and the return stroke, with a smooth
  * (cosine) angle profile that stops at both ends. Modes: off (finishes the stroke under way, then
- * parks), intermittent (one cycle, then a pause), low and high (continuous).
+ * parks), intermittent (one cycle, then a pause), low and high (continuous). The moving blade
+ * carries the drops it meets (carry()).
  *
  * Angles in radians, measured from +u towards +v about the pivot.
  */
 import type { WiperMode } from './params';
+import type { DropPool } from './pool';
 
 /** Cycle period of each running mode, s (low ≈ 45, high ≈ 65 cycles per minute). */
 export const WIPER_CYCLE_SECONDS: Readonly<Record<Exclude<WiperMode, 'off'>, number>> = {
@@ -14,20 +16,6 @@ export const WIPER_CYCLE_SECONDS: Readonly<Record<Exclude<WiperMode, 'off'>, num
   low: 60 / 45,
   high: 60 / 65,
 };
-
-// Slots of Wiper.state: the per-step floats live in a Float64Array because V8 can box (allocate)
-// a float stored into an object field, never one stored into a typed array.
-export const WIPER_ANGLE = 0;
-export const WIPER_PREVIOUS_ANGLE = 1;
-const ANGLE = WIPER_ANGLE;
-const PREVIOUS = WIPER_PREVIOUS_ANGLE;
-const VELOCITY = 2;
-const SWEPT_FROM = 3;
-const SWEPT_TO = 4;
-const PHASE = 5;
-const PAUSE = 6;
-const STEP = 7;
-const PERIOD = 8;
 
 export class Wiper {
   mode: WiperMode = 'off';
@@ -40,45 +28,38 @@ export class Wiper {
   interval = 0;
   /** Strokes completed (a cycle is two). */
   strokes = 0;
-
-  /**
-   * [angle, previousAngle, angularVelocity, sweptFrom, sweptTo, phase, pauseLeft, stepSeconds,
-   * cycle period].
-   * The simulation's per-step path reads it directly (WIPER_ANGLE, WIPER_PREVIOUS_ANGLE): a getter
-   * returning a float that the compiler does not inline returns it boxed; read-only outside.
-   */
-  readonly state = new Float64Array([0, 0, 0, NaN, NaN, 0, 0, 1 / 240, WIPER_CYCLE_SECONDS.low]);
+  /** Seconds per step(), s. */
+  stepSeconds = 1 / 240;
+  /** Drops the blade carried in the last carry() (a merge may have absorbed some since). */
+  carried = 0;
 
   /** Current blade angle, rad. */
-  get angle(): number {
-    return this.state[ANGLE];
-  }
+  angle = 0;
   /** Blade angle before the last step, rad. */
-  get previousAngle(): number {
-    return this.state[PREVIOUS];
-  }
+  previousAngle = 0;
   /** Angular velocity over the last step, rad/s (sign = direction). */
-  get angularVelocity(): number {
-    return this.state[VELOCITY];
-  }
+  angularVelocity = 0;
   /** Smallest and largest angle swept since the last consumeSweep() (NaN when none). */
-  get sweptFrom(): number {
-    return this.state[SWEPT_FROM];
-  }
-  get sweptTo(): number {
-    return this.state[SWEPT_TO];
-  }
-  /** Seconds per step(), s. */
-  get stepSeconds(): number {
-    return this.state[STEP];
-  }
-  set stepSeconds(seconds: number) {
-    this.state[STEP] = seconds;
-  }
+  sweptFrom = NaN;
+  sweptTo = NaN;
+  /** Position in the cycle, [0, 1); 0 is parked. */
+  private phase = 0;
+  /** Seconds left of the intermittent pause. */
+  private pauseLeft = 0;
 
   /** True while the blade moves. */
   get active(): boolean {
-    return this.state[VELOCITY] !== 0;
+    return this.angularVelocity !== 0;
+  }
+
+  /** Does carry() have work: the blade moved in the last step, or it holds drops to shed? */
+  get pushing(): boolean {
+    return this.angle !== this.previousAngle || this.carried > 0;
+  }
+
+  /** Distance the blade's tip covered in the last step while it carried drops, m (0 when it carried none). */
+  get carrySweep(): number {
+    return this.carried > 0 ? Math.abs(this.angle - this.previousAngle) * this.outerRadius : 0;
   }
 
   configure(mode: WiperMode, pivotU: number, pivotV: number, inner: number, length: number, park: number, sweep: number, interval: number): void {
@@ -90,72 +71,136 @@ export class Wiper {
     this.parkAngle = park;
     this.sweep = sweep;
     this.interval = interval;
-    if (this.state[PHASE] === 0) this.state[ANGLE] = this.state[PREVIOUS] = park;
+    if (this.phase === 0) this.angle = this.previousAngle = park;
   }
 
   reset(): void {
-    const st = this.state;
-    st[PHASE] = 0;
-    st[PAUSE] = 0;
-    st[ANGLE] = st[PREVIOUS] = this.parkAngle;
-    st[VELOCITY] = 0;
+    this.phase = 0;
+    this.pauseLeft = 0;
+    this.angle = this.previousAngle = this.parkAngle;
+    this.angularVelocity = 0;
     this.strokes = 0;
+    this.carried = 0;
     this.consumeSweep();
   }
 
   /** Forgets the swept interval (the renderer calls this after clearing the mist under it). */
   consumeSweep(): void {
-    this.state[SWEPT_FROM] = NaN;
-    this.state[SWEPT_TO] = NaN;
+    this.sweptFrom = NaN;
+    this.sweptTo = NaN;
   }
 
   /** Advances the blade by dt seconds. */
   advance(dt: number): void {
-    const saved = this.state[STEP];
-    this.state[STEP] = dt;
+    const saved = this.stepSeconds;
+    this.stepSeconds = dt;
     this.step();
-    this.state[STEP] = saved;
+    this.stepSeconds = saved;
   }
 
-  /** Advances the blade by one step of `stepSeconds` (no float argument or field: nothing is boxed). */
+  /** Advances the blade by one step of `stepSeconds`. */
   step(): void {
-    const st = this.state;
-    const dt = st[STEP];
-    const previous = st[ANGLE];
-    st[PREVIOUS] = previous;
-    if (st[PHASE] === 0) {
+    const dt = this.stepSeconds;
+    const previous = this.angle;
+    this.previousAngle = previous;
+    if (this.phase === 0) {
       // Parked: start a cycle when the mode asks for one.
       if (this.mode === 'off') {
-        st[VELOCITY] = 0;
-        st[ANGLE] = this.parkAngle;
+        this.angularVelocity = 0;
+        this.angle = this.parkAngle;
         return;
       }
-      if (this.mode === 'intermittent' && st[PAUSE] > 0) {
-        st[PAUSE] -= dt;
-        st[VELOCITY] = 0;
+      if (this.mode === 'intermittent' && this.pauseLeft > 0) {
+        this.pauseLeft -= dt;
+        this.angularVelocity = 0;
         return;
       }
     }
-    // Every float of the step stays in a slot of `st`: a float local that two branches assign, or
-    // a float passed to or returned from a call the compiler does not inline, can be boxed (an
-    // allocation per step in some of V8's tiers).
-    if (this.mode === 'high') st[PERIOD] = WIPER_CYCLE_SECONDS.high;
-    else st[PERIOD] = WIPER_CYCLE_SECONDS.low; // low, intermittent, and 'off' finishing its stroke
-    const before = st[PHASE];
-    st[PHASE] = before + dt / st[PERIOD];
-    if (before < 0.5 && st[PHASE] >= 0.5) this.strokes++;
-    if (st[PHASE] >= 1) {
+    // low, intermittent, and 'off' finishing its stroke run at the low rate
+    const period = this.mode === 'high' ? WIPER_CYCLE_SECONDS.high : WIPER_CYCLE_SECONDS.low;
+    const before = this.phase;
+    this.phase = before + dt / period;
+    if (before < 0.5 && this.phase >= 0.5) this.strokes++;
+    if (this.phase >= 1) {
       this.strokes++;
-      st[PHASE] = 0; // park at the end of the cycle; a running mode starts the next one next step
-      if (this.mode === 'intermittent') st[PAUSE] = this.interval;
+      this.phase = 0; // park at the end of the cycle; a running mode starts the next one next step
+      if (this.mode === 'intermittent') this.pauseLeft = this.interval;
     }
     // the blade angle at the cycle phase φ: park + sweep (1 − cos 2πφ)/2, stopping smoothly at both ends
-    st[ANGLE] = this.parkAngle + this.sweep * 0.5 * (1 - Math.cos(2 * Math.PI * st[PHASE]));
-    st[VELOCITY] = (st[ANGLE] - previous) / dt;
+    this.angle = this.parkAngle + this.sweep * 0.5 * (1 - Math.cos(2 * Math.PI * this.phase));
+    this.angularVelocity = (this.angle - previous) / dt;
     // the swept interval grows to hold both ends of the step (a NaN bound, none yet, is replaced)
-    if (!(st[SWEPT_FROM] <= st[ANGLE])) st[SWEPT_FROM] = st[ANGLE];
-    if (!(st[SWEPT_FROM] <= previous)) st[SWEPT_FROM] = previous;
-    if (!(st[SWEPT_TO] >= st[ANGLE])) st[SWEPT_TO] = st[ANGLE];
-    if (!(st[SWEPT_TO] >= previous)) st[SWEPT_TO] = previous;
+    const lo = Math.min(this.angle, previous);
+    const hi = Math.max(this.angle, previous);
+    if (!(this.sweptFrom <= lo)) this.sweptFrom = lo;
+    if (!(this.sweptTo >= hi)) this.sweptTo = hi;
   }
+
+  /**
+   * The blade pushes the drops it meets: each one the moving blade swept over in the last step is
+   * carried just ahead of it at its speed; at a reversal or stop, and when it slips off the blade's
+   * ends, a drop is left behind (released, at rest). Call after step().
+   */
+  carry(pool: DropPool): void {
+    const n = pool.count;
+    const { posU, posV, velU, velV, radius, pinned, wiped, settled } = pool;
+    const sweep = this.angle - this.previousAngle;
+    if (sweep === 0) {
+      // parked or at a reversal: the blade sheds what it carried
+      if (this.carried > 0) for (let i = 0; i < n; i++) if (wiped[i] === 1) release(pool, i);
+      this.carried = 0;
+      return;
+    }
+    let carriedNow = 0;
+    const dir = sweep > 0 ? 1 : -1;
+    const omega = sweep / this.stepSeconds;
+    const pu = this.pivotU;
+    const pv = this.pivotV;
+    const rIn = this.innerRadius;
+    const rOut = this.outerRadius;
+    const from = this.previousAngle;
+    const to = this.angle;
+    const span = Math.abs(sweep);
+    for (let i = 0; i < n; i++) {
+      const du = posU[i] - pu;
+      const dv = posV[i] - pv;
+      const r = Math.sqrt(du * du + dv * dv);
+      const rad = radius[i];
+      const wasCarried = wiped[i] === 1;
+      if (r < rIn - rad || r > rOut + rad || r === 0) {
+        if (wasCarried) release(pool, i);
+        continue;
+      }
+      // angle of the drop relative to where the blade was, wrapped to (−π, π], in the sweep's sense
+      let rel = Math.atan2(dv, du) - from;
+      rel -= 2 * Math.PI * Math.round(rel / (2 * Math.PI));
+      rel *= dir;
+      const margin = rad / r;
+      if (rel < -margin || rel > span + margin) {
+        if (wasCarried) release(pool, i);
+        continue;
+      }
+      const a = to + dir * margin * 1.05;
+      const ca = Math.cos(a);
+      const sa = Math.sin(a);
+      posU[i] = pu + r * ca;
+      posV[i] = pv + r * sa;
+      velU[i] = -omega * r * sa;
+      velV[i] = omega * r * ca;
+      pinned[i] = 0;
+      wiped[i] = 1;
+      settled[i] = 0;
+      carriedNow++;
+    }
+    this.carried = carriedNow;
+  }
+}
+
+/** Leaves drop i behind at rest where the blade dropped it. */
+function release(pool: DropPool, i: number): void {
+  pool.wiped[i] = 0;
+  pool.settled[i] = 0;
+  pool.velU[i] = 0;
+  pool.velV[i] = 0;
+  pool.pinned[i] = 1;
 }

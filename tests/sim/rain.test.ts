@@ -151,7 +151,7 @@ describe('terminal speed and impact flux', () => {
     expect(sim.mist.coverageRate).toBeGreaterThan(0);
   });
 
-  it('the simulation’s own (inlined) sampler lands sizes distributed as N(D) v_n(D) (χ², p > 0.001)', () => {
+  it('the simulation’s sampler (ImpactSampler, as sampleImpactDiameter) lands sizes distributed as N(D) v_n(D) (χ², p > 0.001)', () => {
     // parked car, 45°: v_n = v_t(D) cos α, so the acceptance by v_n(D)/v_n(Dmax) shapes the sizes strongly.
     // Expected shares come from PHYSICS.md alone (Gunn–Kinzer table typed here, trapezoid rule).
     const gkD = [0, 0.2, 0.5, 1.0, 1.4, 2.0, 3.0, 4.0, 5.0, 5.8];
