@@ -4,10 +4,13 @@ import {
   Color,
   Mesh,
   MeshBasicMaterial,
+  InstancedMesh,
+  Matrix4,
   OrthographicCamera,
   PlaneGeometry,
   Scene,
   SRGBColorSpace,
+  Vector3,
   WebGLRenderer,
   WebGLRenderTarget,
   type Texture,
@@ -138,7 +141,7 @@ describe('RoadSceneSource', () => {
     road.update(renderer, 1 / 60, 25);
     expect(road.ready).toBe(true);
     expect(road.aspect).toBeCloseTo(160 / 90);
-    const pixels = readTarget(road.renderTarget);
+    const pixels = readTarget(road.readbackTarget());
 
     const sky = meanLuma(pixels, 160, 90, 0, 15);
     const roadSurface = meanLuma(pixels, 160, 90, 70, 90);
@@ -162,14 +165,14 @@ describe('RoadSceneSource', () => {
   it('moves with the car: speed changes the picture, standing still keeps it identical', () => {
     const road = new RoadSceneSource({ width: 160, height: 90 });
     road.update(renderer, 1 / 30, 0);
-    const first = readTarget(road.renderTarget);
+    const first = readTarget(road.readbackTarget());
     road.invalidate(); // redraw, not just skip: the picture itself must not change
     road.update(renderer, 1 / 30, 0);
-    const still = readTarget(road.renderTarget);
+    const still = readTarget(road.readbackTarget());
     expect(difference(first, still)).toBe(0);
 
     road.update(renderer, 1 / 30, 30); // 1 m further
-    const moved = readTarget(road.renderTarget);
+    const moved = readTarget(road.readbackTarget());
     expect(road.travel).toBeCloseTo(1);
     expect(difference(first, moved)).toBeGreaterThan(0.5);
 
@@ -183,10 +186,10 @@ describe('RoadSceneSource', () => {
     const road = new RoadSceneSource({ width: 160, height: 90 });
     road.travel = 7200; // a multiple of every pattern period: the same picture as at 0
     road.update(renderer, 0, 0);
-    const far = readTarget(road.renderTarget);
+    const far = readTarget(road.readbackTarget());
     road.travel = 0;
     road.update(renderer, 0, 0);
-    const start = readTarget(road.renderTarget);
+    const start = readTarget(road.readbackTarget());
     expect(difference(far, start)).toBeLessThan(0.5);
     road.dispose();
   });
@@ -210,7 +213,7 @@ describe('RoadSceneSource', () => {
     road.setSize(128, 32);
     expect(road.aspect).toBe(4);
     road.update(renderer, 0, 0);
-    expect(road.renderTarget.width).toBe(128);
+    expect(road.readbackTarget().width).toBe(128);
     expect(road.ready).toBe(true);
     road.dispose();
   });
@@ -224,11 +227,46 @@ describe('RoadSceneSource', () => {
     expect(memory()).toEqual(baseline);
   });
 
+  it('fades the tail-light halos with the fog density it was given', () => {
+    // The halos are drawn over the fog (additive, unfogged): each must keep the fraction of its
+    // colour that three's FogExp2 leaves at its depth, exp(−(density · depth)²), for any density.
+    for (const fogDensity of [0.0075, 0.02, 0.05]) {
+      const road = new RoadSceneSource({ width: 32, height: 16, fogDensity });
+      road.update(renderer, 1 / 60, 25);
+      const halos = (road as unknown as { traffic: { halos: InstancedMesh } }).traffic.halos;
+      const matrix = new Matrix4();
+      const position = new Vector3();
+      const colour = new Color();
+      for (let lamp = 0; lamp < halos.count; lamp++) {
+        halos.getMatrixAt(lamp, matrix);
+        halos.getColorAt(lamp, colour);
+        const depth = -position.setFromMatrixPosition(matrix).z; // the camera at z = 0 looks along −z
+        expect(colour.r, `lamp ${lamp}, density ${fogDensity}`).toBeCloseTo(Math.exp(-((fogDensity * depth) ** 2)), 3);
+      }
+      road.dispose();
+    }
+  });
+
   it('looks like a rainy road from the driver seat (test-results/screenshots/road.png)', async () => {
+    const errors = vi.spyOn(console, 'error');
     const road = new RoadSceneSource({ width: 1024, height: 512 });
     road.update(renderer, 1 / 60, 25);
-    const pixels = readTarget(road.renderTarget);
+    const pixels = readTarget(road.readbackTarget());
     road.dispose();
+    // a picture, not a flat colour: sky above the horizon brighter than the road, detail in both
+    const sky = meanLuma(pixels, 1024, 512, 0, 80);
+    const roadSurface = meanLuma(pixels, 1024, 512, 400, 512);
+    expect(sky).toBeGreaterThan(roadSurface + 30);
+    let sum = 0;
+    let sumSquares = 0;
+    for (let i = 0; i < pixels.length; i += 4) {
+      const y = luma(pixels, i);
+      sum += y;
+      sumSquares += y * y;
+    }
+    const n = pixels.length / 4;
+    expect(Math.sqrt(sumSquares / n - (sum / n) ** 2)).toBeGreaterThan(15);
+    expect(errors).not.toHaveBeenCalled();
     await page.viewport(1024, 512);
     const canvas = showPixels(pixels, 1024, 512);
     await page.elementLocator(canvas).screenshot({ path: '../../test-results/screenshots/road.png' });

@@ -32,10 +32,7 @@ interface Internals {
   // baked chunks (earlier versions: one instanced mesh per row)
   rows: Array<{ mesh?: InstancedMesh; chunks?: Mesh[]; period: number }>;
   groundMaterial: ShaderMaterial;
-  carBodies: InstancedMesh | null;
-  tailLamps: InstancedMesh | null;
-  halos: InstancedMesh | null;
-  spray: InstancedMesh | null;
+  traffic: { bodies: InstancedMesh; lamps: InstancedMesh; halos: InstancedMesh; spray: InstancedMesh } | null;
 }
 
 function meshes(scene: Scene): Mesh[] {
@@ -122,10 +119,10 @@ const EDITS: Record<string, (s: Internals) => void> = {
   'no-delineators': (s) => hide(rowMeshes(s, 3)),
   'no-conifers': (s) => hide(rowMeshes(s, 4)),
   'no-broadleaves': (s) => hide(rowMeshes(s, 5)),
-  'no-traffic': (s) => hide([s.carBodies, s.tailLamps, s.halos, s.spray]),
-  'no-cars': (s) => hide([s.carBodies]),
-  'no-halos': (s) => hide([s.halos]),
-  'no-spray': (s) => hide([s.spray]),
+  'no-traffic': (s) => hide([s.traffic?.bodies, s.traffic?.lamps, s.traffic?.halos, s.traffic?.spray]),
+  'no-cars': (s) => hide([s.traffic?.bodies]),
+  'no-halos': (s) => hide([s.traffic?.halos]),
+  'no-spray': (s) => hide([s.traffic?.spray]),
   'no-fog': (s) => {
     s.scene.fog = null;
     for (const m of meshes(s.scene)) (m.material as Material).needsUpdate = true;

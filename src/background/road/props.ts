@@ -1,0 +1,252 @@
+// The scene's pure geometry: the low-poly props, their baking into rows, the hills and the
+// carriageway's strips. Nothing here touches a renderer.
+import {
+  BoxGeometry,
+  BufferGeometry,
+  Color,
+  ConeGeometry,
+  CylinderGeometry,
+  DodecahedronGeometry,
+  Float32BufferAttribute,
+  type Matrix4,
+  Vector3,
+} from 'three';
+import { mergeGeometries } from 'three/addons/utils/BufferGeometryUtils.js';
+import { ASPHALT_LEFT, ASPHALT_RIGHT, CAR_DRIFT, CARS, EYE_X, TAIL_LAMP } from './layout';
+
+/** Gives every vertex of `geometry` one colour (for merged, vertex-coloured low-poly models). */
+export function paint(geometry: BufferGeometry, hex: string): BufferGeometry {
+  const colour = new Color(hex);
+  const count = geometry.getAttribute('position').count;
+  const colours = new Float32Array(count * 3);
+  for (let i = 0; i < count; i++) colour.toArray(colours, i * 3);
+  geometry.setAttribute('color', new Float32BufferAttribute(colours, 3));
+  return geometry;
+}
+
+/**
+ * Merges parts (each disposed) into one non-indexed geometry for flat shading: zero-area triangles
+ * (a cone's tip) dropped, every vertex given its triangle's normal.
+ */
+export function merge(parts: BufferGeometry[]): BufferGeometry {
+  // polyhedra are non-indexed, boxes and cones indexed: merge them all as triangle soup
+  const soups = parts.map((part) => (part.index === null ? part : part.toNonIndexed()));
+  const merged = mergeGeometries(soups, false);
+  for (const part of new Set([...parts, ...soups])) part.dispose();
+  if (merged === null) throw new Error('roadScene: could not merge geometries');
+  const flat = withoutDegenerateTriangles(merged);
+  flat.computeVertexNormals(); // non-indexed: the face normals
+  return flat;
+}
+
+/** A copy of non-indexed `geometry` (disposed) without its zero-area triangles. */
+export function withoutDegenerateTriangles(geometry: BufferGeometry): BufferGeometry {
+  const position = geometry.getAttribute('position');
+  const keep: number[] = [];
+  const a = new Vector3();
+  const b = new Vector3();
+  const c = new Vector3();
+  for (let t = 0; t < position.count / 3; t++) {
+    a.fromBufferAttribute(position, 3 * t);
+    b.fromBufferAttribute(position, 3 * t + 1).sub(a);
+    c.fromBufferAttribute(position, 3 * t + 2).sub(a);
+    if (b.cross(c).lengthSq() > 1e-12) keep.push(t);
+  }
+  const result = new BufferGeometry();
+  for (const name of Object.keys(geometry.attributes)) {
+    const source = geometry.getAttribute(name);
+    const size = source.itemSize;
+    const array = new Float32Array(keep.length * 3 * size);
+    keep.forEach((t, i) => {
+      for (let k = 0; k < 3 * size; k++) array[i * 3 * size + k] = source.array[3 * t * size + k];
+    });
+    result.setAttribute(name, new Float32BufferAttribute(array, size));
+  }
+  geometry.dispose();
+  return result;
+}
+
+/**
+ * Copies of non-indexed `geometry` (position, normal, colour) placed by `transforms` (rotation and
+ * uniform scale), their colours times `tints`, as one static geometry.
+ */
+export function bake(geometry: BufferGeometry, transforms: Matrix4[], tints: number[]): BufferGeometry {
+  const position = geometry.getAttribute('position');
+  const normal = geometry.getAttribute('normal');
+  const colour = geometry.getAttribute('color');
+  const n = position.count;
+  const positions = new Float32Array(transforms.length * n * 3);
+  const normals = new Float32Array(transforms.length * n * 3);
+  const colours = new Float32Array(transforms.length * n * 3);
+  const vertex = new Vector3();
+  transforms.forEach((matrix, copy) => {
+    for (let i = 0; i < n; i++) {
+      const k = (copy * n + i) * 3;
+      vertex.fromBufferAttribute(position, i).applyMatrix4(matrix).toArray(positions, k);
+      vertex.fromBufferAttribute(normal, i).transformDirection(matrix).toArray(normals, k);
+      for (let c = 0; c < 3; c++) colours[k + c] = colour.array[i * 3 + c] * tints[copy];
+    }
+  });
+  const baked = new BufferGeometry();
+  baked.setAttribute('position', new Float32BufferAttribute(positions, 3));
+  baked.setAttribute('normal', new Float32BufferAttribute(normals, 3));
+  baked.setAttribute('color', new Float32BufferAttribute(colours, 3));
+  return baked;
+}
+
+export function box(w: number, h: number, d: number, x: number, y: number, z: number, hex: string) {
+  return paint(new BoxGeometry(w, h, d).translate(x, y, z), hex);
+}
+
+/**
+ * ConeGeometry(radius, height, segments) with its base as a fan from one corner (segments − 2
+ * triangles) instead of from the centre (segments): the same polygon, fewer triangles, and the
+ * bases of a tree's tiers are seen edge-on, as thin slivers whose every pixel SwiftShader's MSAA
+ * rasteriser pays for.
+ */
+export function cone(radius: number, height: number, segments: number): BufferGeometry {
+  const side = new ConeGeometry(radius, height, segments, 1, true).toNonIndexed();
+  const corner = (i: number): Vector3 => {
+    const theta = (i / segments) * Math.PI * 2; // as CylinderGeometry places them
+    return new Vector3(radius * Math.sin(theta), -height / 2, radius * Math.cos(theta));
+  };
+  const positions: number[] = [];
+  for (let i = 1; i < segments - 1; i++) {
+    const [a, b, c] = [corner(0), corner(i), corner(i + 1)];
+    // facing down
+    const down = b.clone().sub(a).cross(c.clone().sub(a)).y < 0;
+    for (const v of down ? [a, b, c] : [a, c, b]) positions.push(v.x, v.y, v.z);
+  }
+  const base = new BufferGeometry();
+  base.setAttribute('position', new Float32BufferAttribute(positions, 3));
+  base.setAttribute('normal', new Float32BufferAttribute(positions.map((_, k) => (k % 3 === 1 ? -1 : 0)), 3));
+  base.setAttribute('uv', new Float32BufferAttribute(new Array((positions.length / 3) * 2).fill(0), 2));
+  const result = mergeGeometries([side, base], false);
+  side.dispose();
+  base.dispose();
+  if (result === null) throw new Error('roadScene: could not build a cone');
+  return result;
+}
+
+// Trunks and poles are open cylinders: their bottom faces the ground below the eye, a trunk's top
+// is inside the foliage and a pole's above the eye facing up (never seen, but every triangle costs).
+export function conifer(): BufferGeometry {
+  return merge([
+    paint(new CylinderGeometry(0.12, 0.16, 1.6, 5, 1, true).translate(0, 0.8, 0), '#3b3128'),
+    paint(cone(1.5, 3.6, 7).translate(0, 3.0, 0), '#27402c'),
+    paint(cone(1.1, 3.0, 7).translate(0, 4.8, 0), '#2c4630'),
+    paint(cone(0.7, 2.2, 7).translate(0, 6.4, 0), '#31503a'),
+  ]);
+}
+
+export function broadleaf(): BufferGeometry {
+  return merge([
+    paint(new CylinderGeometry(0.14, 0.2, 2.4, 5, 1, true).translate(0, 1.2, 0), '#3d342b'),
+    paint(new DodecahedronGeometry(2.0, 0).scale(1, 1.15, 1).translate(0, 3.9, 0), '#3b4f2e'),
+    paint(new DodecahedronGeometry(1.3, 0).translate(0.9, 4.9, 0.4), '#44583a'),
+  ]);
+}
+
+export function lampPost(): BufferGeometry {
+  return merge([
+    paint(new CylinderGeometry(0.07, 0.11, 10, 6, 1, true).translate(0, 5, 0), '#8b9096'),
+    box(3.4, 0.1, 0.1, 1.7, 9.8, 0, '#8b9096'),
+    box(0.7, 0.16, 0.3, 3.4, 9.72, 0, '#5d6268'),
+  ]);
+}
+
+export function utilityPole(): BufferGeometry {
+  return merge([
+    paint(new CylinderGeometry(0.11, 0.14, 9, 6, 1, true).translate(0, 4.5, 0), '#4a3d30'),
+    box(1.8, 0.1, 0.1, 0, 8.3, 0, '#4a3d30'),
+    box(0.08, 0.16, 0.08, -0.75, 8.43, 0, '#c8cbc6'),
+    box(0.08, 0.16, 0.08, 0.75, 8.43, 0, '#c8cbc6'),
+  ]);
+}
+
+export function delineator(): BufferGeometry {
+  return merge([
+    box(0.12, 1.0, 0.1, 0, 0.5, 0, '#d9dbd8'),
+    box(0.125, 0.22, 0.105, 0, 0.78, 0, '#1b1b1b'),
+    box(0.06, 0.1, 0.11, 0, 0.78, 0, '#e39a2a'),
+  ]);
+}
+
+/** A generic hatchback seen from behind; the rear is at z = +2.2. */
+export function carBody(): BufferGeometry {
+  return merge([
+    box(1.8, 0.75, 4.4, 0, 0.62, 0, '#ffffff'),
+    box(1.55, 0.55, 2.3, 0, 1.27, 0.35, '#ffffff'),
+    box(1.3, 0.42, 0.04, 0, 1.29, 1.51, '#101418'), // rear window
+    box(1.82, 0.18, 0.1, 0, 0.32, 2.2, '#222222'), // bumper
+    box(0.3, 0.62, 0.7, -0.78, 0.31, 1.35, '#111111'), // wheels
+    box(0.3, 0.62, 0.7, 0.78, 0.31, 1.35, '#111111'),
+    box(0.3, 0.62, 0.7, -0.78, 0.31, -1.35, '#111111'),
+    box(0.3, 0.62, 0.7, 0.78, 0.31, -1.35, '#111111'),
+  ]);
+}
+
+/** A misty hill range on the horizon: a strip between y = −2 and a noisy ridge, ±70° wide. */
+export function hills(random: () => number, ridgeOut: number[]): BufferGeometry {
+  const segments = 90;
+  const positions = new Float32Array((segments + 1) * 2 * 3);
+  const phases = [random() * 6.28, random() * 6.28, random() * 6.28];
+  const indices: number[] = [];
+  for (let i = 0; i <= segments; i++) {
+    const angle = (i / segments - 0.5) * (140 * Math.PI) / 180;
+    const radius = 190 + 25 * Math.sin(angle * 5 + phases[0]);
+    const ridge = 12 + 7 * Math.sin(angle * 3 + phases[1]) + 4 * Math.sin(angle * 11 + phases[2]) +
+      2 * Math.sin(angle * 29);
+    const x = EYE_X + Math.sin(angle) * radius;
+    const z = -Math.cos(angle) * radius;
+    positions.set([x, -2, z, x, ridge, z], i * 6);
+    ridgeOut.push(angle, radius, ridge); // x = EYE_X + sin(angle) radius: angles from the eye
+    if (i < segments) {
+      const a = i * 2;
+      indices.push(a, a + 2, a + 1, a + 1, a + 2, a + 3);
+    }
+  }
+  const geometry = new BufferGeometry();
+  geometry.setAttribute('position', new Float32BufferAttribute(positions, 3));
+  geometry.setIndex(indices);
+  return geometry;
+}
+
+/**
+ * The carriageway cut across into strips by the cars whose tail-light streaks can reach them:
+ * a streak (ground.frag) is < e⁻⁹ of its peak beyond 3 widths of its lamp, its width growing
+ * with the distance behind the lamp, at most the lamp's distance ahead of the eye; lanes and lamp
+ * positions from CARS and CAR_DRIFT. Strips narrower than 1 m are
+ * merged into a neighbour (evaluating both sets), so that there are few materials.
+ */
+export function streakStrips(): Array<{ left: number; right: number; cars: number[] }> {
+  const reach = CARS.map((car) => {
+    const farthest = -(car.z - CAR_DRIFT.along + TAIL_LAMP.behind); // lamp distance ahead of the eye, m
+    const spread = 3 * (0.09 + 0.006 * farthest) + TAIL_LAMP.halfSpacing + CAR_DRIFT.across;
+    return [car.x - spread, car.x + spread];
+  });
+  const cuts = [...new Set([ASPHALT_LEFT, ASPHALT_RIGHT, ...reach.flat()])]
+    .filter((x) => x >= ASPHALT_LEFT && x <= ASPHALT_RIGHT)
+    .sort((a, b) => a - b);
+  const strips: Array<{ left: number; right: number; cars: number[] }> = [];
+  for (let i = 0; i + 1 < cuts.length; i++) {
+    const [left, right] = [cuts[i], cuts[i + 1]];
+    const cars = reach.flatMap(([from, to], car) => (from < right && to > left ? [car] : []));
+    strips.push({ left, right, cars });
+  }
+  for (let i = 0; i < strips.length; ) {
+    const narrow = strips[i].right - strips[i].left < 1;
+    if (!narrow || strips.length === 1) {
+      i++;
+      continue;
+    }
+    // into the next strip (the previous one at the right end)
+    const j = i + 1 < strips.length ? i + 1 : i - 1;
+    const [a, b] = [strips[Math.min(i, j)], strips[Math.max(i, j)]];
+    const merged = { left: a.left, right: b.right, cars: [...new Set([...a.cars, ...b.cars])].sort((p, q) => p - q) };
+    strips.splice(Math.min(i, j), 2, merged);
+    i = Math.max(0, Math.min(i, j) - 1);
+  }
+  return strips;
+}
+

@@ -1,0 +1,154 @@
+import {
+  AdditiveBlending,
+  BoxGeometry,
+  Color,
+  InstancedMesh,
+  Matrix4,
+  MeshBasicMaterial,
+  PlaneGeometry,
+  Quaternion,
+  Vector3,
+  type BufferGeometry,
+  type Material,
+  type Object3D,
+  type ShaderMaterial,
+  type Texture,
+  type Vector4,
+} from 'three';
+import { CAR_COLOURS, CAR_DRIFT, CARS, LIGHT_COUNT, TAIL_LAMP, type Car } from './layout';
+import { carBody } from './props';
+import { createGlowTexture } from './textures';
+
+// Per-frame scratch (no allocation in place()).
+const scratchMatrix = new Matrix4();
+const scratchPosition = new Vector3();
+const scratchScale = new Vector3();
+const scratchQuaternion = new Quaternion();
+const scratchTint = new Color();
+
+/**
+ * The fraction of an object's colour that three's FogExp2 leaves at view depth `depth` m:
+ * exp(−(density · depth)²) (three's fog_fragment mixes in the fog by 1 − this).
+ */
+export function fogTransmittance(density: number, depth: number): number {
+  return Math.exp(-((density * depth) ** 2));
+}
+
+/** Where `car` is after `travel` m: it keeps our speed but drifts slowly in its lane. Writes (x, 0, z) into `out`. */
+export function carPosition(car: Car, travel: number, out: Vector3): Vector3 {
+  return out.set(
+    car.x + CAR_DRIFT.across * Math.sin(travel / 41 + car.phase),
+    0,
+    car.z + CAR_DRIFT.along * Math.sin(travel / 97 + car.phase * 1.7),
+  );
+}
+
+/**
+ * The cars ahead (CARS) with their tail lights on: bodies, lamps, the lamps' halos and the spray
+ * behind the wheels, one instanced mesh each; owns their geometries, materials and textures.
+ * The halos are unfogged (additive, over the fog): they fade with the scene's own fog density.
+ */
+export class Traffic {
+  readonly bodies: InstancedMesh;
+  readonly lamps: InstancedMesh;
+  readonly halos: InstancedMesh;
+  readonly spray: InstancedMesh;
+  private readonly resources: Array<BufferGeometry | Material | Texture> = [];
+
+  /**
+   * `lit` is the roadside's per-vertex Lambert material (road/flat.vert); `carLamps` receives, per
+   * car, x of its left and right tail lamp, their z and 1 / streak length (ground.frag).
+   */
+  constructor(lit: ShaderMaterial, private readonly carLamps: Vector4[]) {
+    // their own copy of the material: three compiles an instanced variant of a material, and a
+    // material drawn both instanced and not would switch program (and rebuild its parameters,
+    // an allocation-heavy lookup) twice every frame
+    this.bodies = new InstancedMesh(this.own(carBody()), this.own(lit.clone()), CARS.length);
+    CARS.forEach((_, i) => this.bodies.setColorAt(i, new Color(CAR_COLOURS[i % 3])));
+    const lampMaterial = this.own(new MeshBasicMaterial({ color: new Color(1, 0.04, 0.02) }));
+    this.lamps = new InstancedMesh(this.own(new BoxGeometry(0.34, 0.13, 0.05)), lampMaterial, LIGHT_COUNT);
+    const glow = this.own(createGlowTexture());
+    const haloMaterial = this.own(
+      new MeshBasicMaterial({
+        map: glow,
+        color: new Color(1, 0.07, 0.03),
+        transparent: true,
+        blending: AdditiveBlending,
+        depthWrite: false,
+        fog: false,
+      }),
+    );
+    this.halos = new InstancedMesh(this.own(new PlaneGeometry(1.7, 1.3)), haloMaterial, LIGHT_COUNT);
+    // road spray thrown up behind each car, lit grey by the overcast sky
+    const sprayMaterial = this.own(
+      new MeshBasicMaterial({
+        map: glow,
+        color: new Color('#9aa0a6'),
+        transparent: true,
+        opacity: 0.55,
+        depthWrite: false,
+      }),
+    );
+    this.spray = new InstancedMesh(this.own(new PlaneGeometry(3.4, 1.4)), sprayMaterial, CARS.length);
+    for (const mesh of this.meshes) mesh.frustumCulled = false;
+    this.halos.renderOrder = 2;
+    this.spray.renderOrder = 1;
+  }
+
+  get meshes(): readonly Object3D[] {
+    return [this.bodies, this.lamps, this.halos, this.spray];
+  }
+
+  /**
+   * Places the cars after `travel` m, for an eye at z = `eyeZ` looking along −z through fog of
+   * `fogDensity` (1/m): the halos shrink and fade as the fog hides their lamps.
+   */
+  place(travel: number, fogDensity: number, eyeZ: number): void {
+    scratchQuaternion.identity();
+    for (let i = 0; i < CARS.length; i++) {
+      const car = CARS[i];
+      carPosition(car, travel, scratchPosition);
+      const x = scratchPosition.x;
+      const z = scratchPosition.z;
+      scratchScale.set(1, car.scaleY, 1);
+      this.bodies.setMatrixAt(i, scratchMatrix.compose(scratchPosition, scratchQuaternion, scratchScale));
+      // spray: low and wide behind the rear wheels, thinning with distance
+      scratchScale.set(1, 1, 1);
+      this.spray.setMatrixAt(i, scratchMatrix.compose(scratchPosition.set(x, 0.55, z + 2.9), scratchQuaternion, scratchScale));
+      const lampY = TAIL_LAMP.height * car.scaleY;
+      const lampZ = z + TAIL_LAMP.behind;
+      const haloZ = lampZ + 0.1;
+      const haze = fogTransmittance(fogDensity, eyeZ - haloZ);
+      this.carLamps[i].set(x - TAIL_LAMP.halfSpacing, x + TAIL_LAMP.halfSpacing, lampZ, 1 / (0.22 * Math.max(eyeZ - lampZ, 1)));
+      for (let side = 0; side < 2; side++) {
+        const lamp = i * 2 + side;
+        const lampX = x + (side === 0 ? -TAIL_LAMP.halfSpacing : TAIL_LAMP.halfSpacing);
+        this.lamps.setMatrixAt(lamp, scratchMatrix.compose(scratchPosition.set(lampX, lampY, lampZ), scratchQuaternion, scratchScale));
+        // halos face the camera (it never turns)
+        scratchScale.setScalar(0.6 + 0.4 * haze);
+        this.halos.setMatrixAt(lamp, scratchMatrix.compose(scratchPosition.set(lampX, lampY, haloZ), scratchQuaternion, scratchScale));
+        this.halos.setColorAt(lamp, scratchTint.setScalar(haze));
+        scratchScale.set(1, 1, 1);
+      }
+    }
+    this.bodies.instanceMatrix.needsUpdate = true;
+    this.lamps.instanceMatrix.needsUpdate = true;
+    this.halos.instanceMatrix.needsUpdate = true;
+    if (this.halos.instanceColor !== null) this.halos.instanceColor.needsUpdate = true;
+    this.spray.instanceMatrix.needsUpdate = true;
+  }
+
+  dispose(): void {
+    for (const mesh of [this.bodies, this.lamps, this.halos, this.spray]) {
+      mesh.removeFromParent();
+      mesh.dispose();
+    }
+    for (const resource of this.resources) resource.dispose();
+    this.resources.length = 0;
+  }
+
+  private own<T extends BufferGeometry | Material | Texture>(resource: T): T {
+    this.resources.push(resource);
+    return resource;
+  }
+}
