@@ -1,6 +1,6 @@
 // The windshield as the driver sees it: the background through dry glass and through the
 // micro-droplet layer (weighted by the trail density), paper §4.2; the drops are drawn over it by
-// dropLens.frag. Needs glass.glsl and lens.glsl.
+// dropLens.frag.
 // Software renderers (SwiftShader) run every branch of a shader for every pixel, so what only some
 // pixels need is compiled in or out instead: DEBUG_VIEW (0 final image, 1 drop normal map, 2 trail
 // map, 3 micro-droplet layer), MIST_RESOLVED (1 when some pixel is small enough to resolve single
@@ -9,6 +9,8 @@
 // of the glass mesh, 0 inside) and DROP_MAP (1: the drops are refracted here, through the screen-space
 // drop normal map, instead of by dropLens.frag over the glass).
 precision highp float;
+
+#include "lens.glsl"
 
 uniform sampler2D uDropMap;     // screen space: RG = drop normal along the tangents (u, v), B = thickness mm, A = coverage
 uniform sampler2D uTrailMap;    // glass UV (TrailMap.displayTexture, 8 bits): R = micro-droplet density (1 covered, 0 cleared), G = R × micro-droplet coverage
@@ -34,7 +36,7 @@ vec3 mistNormal(vec4 mist, vec3 Tu, vec3 Tv, vec3 N) {
   vec2 mn = (mist.rg * 2.0 - 1.0) / max(mist.a, 0.02);
   float len2 = dot(mn, mn);
   if (len2 > 1.0) mn *= inversesqrt(len2);
-  return normalize(mn.x * Tu + mn.y * Tv + sqrt(max(1.0 - dot(mn, mn), 0.0)) * N);
+  return normalFromTangential(mn, Tu, Tv, N);
 }
 #endif
 
@@ -84,7 +86,7 @@ void main() {
   // from derivatives across 2×2 pixels, undefined in a branch that only some of them take.
   vec4 drop = texelFetch(uDropMap, ivec2(gl_FragCoord.xy), 0);
   vec3 Nd = normalize(vNormal);
-  vec3 nDrop = normalize(drop.x * normalize(vTangentU) + drop.y * glassTangentV() + sqrt(max(1.0 - dot(drop.xy, drop.xy), 0.0)) * Nd);
+  vec3 nDrop = normalFromTangential(drop.xy, normalize(vTangentU), glassTangentV(), Nd);
   float tDrop;
   vec3 dropColor = throughWater(normalize(vView), Nd, nDrop, tDrop);
   color = mix(color, dropColor, clamp(drop.a, 0.0, 1.0));

@@ -13,13 +13,13 @@ import {
   type PerspectiveCamera,
   type Texture,
 } from 'three';
-import { GLASS_GLSL, type GlassUniforms } from './glassUniforms';
-import lensChunk from './lens.glsl?raw';
+import type { GlassUniforms } from './glassUniforms';
+import { chunkAlone, resolveIncludes } from './shaderIncludes';
 import vertexShader from './composite.vert?raw';
 import fragmentShader from './composite.frag?raw';
 
 /** GLSL of the water lens, frit and sRGB encode (lens.glsl); after GLASS_GLSL, in fragment shaders. */
-export const LENS_GLSL = lensChunk;
+export const LENS_GLSL = chunkAlone('lens.glsl');
 
 /** What the debug view shows instead of the final image. */
 export type DebugView = 'none' | 'drops' | 'trail' | 'mist';
@@ -137,8 +137,8 @@ export class GlassComposite {
         name: frit ? 'GlassCompositeBorder' : 'GlassComposite',
         glslVersion: GLSL3,
         defines: { FRIT: frit, DEBUG_VIEW: 0, MIST_RESOLVED: 0, MIST_FROM_TRAIL: 0, DROP_MAP: 0 },
-        vertexShader: GLASS_GLSL + vertexShader,
-        fragmentShader: GLASS_GLSL + LENS_GLSL + fragmentShader,
+        vertexShader: resolveIncludes(vertexShader, 'composite.vert'),
+        fragmentShader: resolveIncludes(fragmentShader, 'composite.frag'),
         uniforms: { ...this.uniforms, ...this.lensUniforms },
         side: DoubleSide,
         blending: NoBlending,

@@ -1,7 +1,9 @@
-// The glass mesh: a grid over glass UV, bent onto the windshield here (needs glass.glsl). Whatever
+// The glass mesh: a grid over glass UV, bent onto the windshield here. Whatever
 // is linear in the world position is computed here and interpolated (exact: each triangle is flat).
 // position.xy = grid coordinates: < 0 the near edge, 0…1 the inside of the glass (inset by the frit
 // band), > 1 the far edge; the border strips between them are the only part that shades the frit.
+#include "glass.glsl"
+
 uniform mat4 uViewProjection; // projection × view of the camera the picture was taken with
 uniform float uFritBand;      // width of the border strips, m
 
@@ -21,7 +23,7 @@ out vec3 vTangentU;   // tangent across
 void main() {
   vec2 inset = min(vec2(uFritBand) / uGlassSize, vec2(0.45));
   vec2 uv = vec2(glassAxis(position.x, inset.x), glassAxis(position.y, inset.y));
-  vSurf = vec2((uv.x - 0.5) * uGlassSize.x, uv.y * uGlassSize.y);
+  vSurf = glassSurface(uv);
   vec3 world = glassPoint(vSurf);
   vBackground = (uViewProjection * vec4(world - cameraPosition, 0.0)).xyw;
 #if MIST_RESOLVED || DROP_MAP

@@ -1,13 +1,13 @@
 import { BufferAttribute, BufferGeometry, DataTexture, FloatType, NearestFilter, RGBAFormat, type WebGLRenderer } from 'three';
 import type { DropPool } from '../sim/pool';
 import dropDataChunk from './dropData.glsl?raw';
-import dropQuadChunk from './dropQuad.glsl?raw';
 import dropShapeChunk from './dropShape.glsl?raw';
+import { chunkAlone } from './shaderIncludes';
 
 /** GLSL of the drop fetch (fetchDrop(), aDrop, aMotion, corner); prepend it to a drop vertex shader. */
 export const DROP_DATA_GLSL = dropDataChunk;
 /** GLSL of a drop's quad (dropQuad(), uPixelAngle); after GLASS_GLSL and DROP_DATA_GLSL. */
-export const DROP_QUAD_GLSL = dropQuadChunk;
+export const DROP_QUAD_GLSL = chunkAlone('dropQuad.glsl');
 /** GLSL of a drop's surface at a fragment (dropSurface(), dropDepth()); in drop fragment shaders. */
 export const DROP_SHAPE_GLSL = dropShapeChunk;
 

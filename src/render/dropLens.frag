@@ -1,9 +1,12 @@
 // A drop on the glass, refracting the background as a water lens (paper §4.3–4.4), blended over
 // the glass by its coverage (SrcAlpha, OneMinusSrcAlpha). Its surface comes straight from the
 // drop's shape (dropShape.glsl), no normal map in between; where drops overlap, the depth test on
-// the water thickness lets the thicker one win (union of heights). Needs glass.glsl, lens.glsl and
-// dropShape.glsl. Only the drops' quads run this, not every pixel of the glass.
+// the water thickness lets the thicker one win (union of heights). Only the drops' quads run this,
+// not every pixel of the glass.
 precision highp float;
+
+#include "lens.glsl"
+#include "dropShape.glsl"
 
 in vec2 vLocal;
 in vec3 vAxes;
@@ -20,7 +23,7 @@ void main() {
   float pixel = length(fwidth(vSurf));
   vec4 drop = dropSurface(vLocal, vAxes, vHeight, vAxis, vCoverageScale);
   vec3 N = normalize(vNormal);
-  vec3 nDrop = normalize(drop.x * normalize(vTangentU) + drop.y * glassTangentV() + sqrt(max(1.0 - dot(drop.xy, drop.xy), 0.0)) * N);
+  vec3 nDrop = normalFromTangential(drop.xy, normalize(vTangentU), glassTangentV(), N);
   float t;
   vec3 lens = throughWater(normalize(vView), N, nDrop, t);
   // the frit hides drops too (the glass under them applied it already)

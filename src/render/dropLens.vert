@@ -1,6 +1,7 @@
 // The drops over the glass: each drop's quad (dropQuad.glsl), with its shape for dropShape.glsl
-// and what the lens shading needs of the glass under it. Needs glass.glsl, dropData.glsl and
-// dropQuad.glsl.
+// and what the lens shading needs of the glass under it.
+
+#include "dropQuad.glsl"
 
 out vec2 vLocal;          // fragment in the drop frame, m: x along the motion, y across
 out vec3 vAxes;           // (front semi-axis, rear semi-axis, half-width), m

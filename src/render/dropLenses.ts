@@ -1,7 +1,7 @@
 import { CustomBlending, DoubleSide, GLSL3, LessEqualDepth, Mesh, OneMinusSrcAlphaFactor, ShaderMaterial, SrcAlphaFactor } from 'three';
-import { DROP_DATA_GLSL, DROP_QUAD_GLSL, DROP_SHAPE_GLSL, type DropBuffer } from './dropBuffer';
-import { LENS_GLSL, type LensUniforms } from './composite';
-import { GLASS_GLSL } from './glassUniforms';
+import type { DropBuffer } from './dropBuffer';
+import type { LensUniforms } from './composite';
+import { resolveIncludes } from './shaderIncludes';
 import vertexShader from './dropLens.vert?raw';
 import fragmentShader from './dropLens.frag?raw';
 
@@ -22,8 +22,8 @@ export class DropLenses {
     this.material = new ShaderMaterial({
       name: 'DropLenses',
       glslVersion: GLSL3,
-      vertexShader: GLASS_GLSL + DROP_DATA_GLSL + DROP_QUAD_GLSL + vertexShader,
-      fragmentShader: GLASS_GLSL + LENS_GLSL + DROP_SHAPE_GLSL + fragmentShader,
+      vertexShader: resolveIncludes(vertexShader, 'dropLens.vert'),
+      fragmentShader: resolveIncludes(fragmentShader, 'dropLens.frag'),
       uniforms: { ...drops.uniforms, ...lens, uPixelAngle: pixelAngle },
       side: DoubleSide,
       // (three turns NormalBlending off on opaque materials; the lenses must stay in the opaque

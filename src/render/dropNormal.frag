@@ -1,7 +1,9 @@
 // Drop normal map texel (screen space): RG = unit surface normal's components along the glass
-// tangents (u, v), B = water thickness in mm, A = coverage (antialiased edge). Needs dropShape.glsl.
+// tangents (u, v), B = water thickness in mm, A = coverage (antialiased edge).
 // Depth = 1 − thickness / 1 cm, so where drops overlap the thicker water wins (union of heights).
 precision highp float;
+
+#include "dropShape.glsl"
 
 in vec2 vLocal;
 in vec3 vAxes;

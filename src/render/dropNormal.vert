@@ -1,5 +1,6 @@
 // One drop per quad, drawn with the view camera into the screen-space drop normal map.
-// Needs glass.glsl, dropData.glsl and dropQuad.glsl.
+
+#include "dropQuad.glsl"
 
 out vec2 vLocal;          // fragment in the drop frame, m: x along the motion, y across
 out vec3 vAxes;           // (front semi-axis, rear semi-axis, half-width), m

@@ -12,8 +12,9 @@ import {
   type Texture,
   type WebGLRenderer,
 } from 'three';
-import { DROP_DATA_GLSL, DROP_QUAD_GLSL, DROP_SHAPE_GLSL, type DropBuffer } from './dropBuffer';
-import { GLASS_GLSL, type GlassUniforms } from './glassUniforms';
+import type { DropBuffer } from './dropBuffer';
+import type { GlassUniforms } from './glassUniforms';
+import { resolveIncludes } from './shaderIncludes';
 import vertexShader from './dropNormal.vert?raw';
 import fragmentShader from './dropNormal.frag?raw';
 
@@ -44,8 +45,8 @@ export class DropNormalMap {
     this.material = new ShaderMaterial({
       name: 'DropNormalMap',
       glslVersion: GLSL3,
-      vertexShader: GLASS_GLSL + DROP_DATA_GLSL + DROP_QUAD_GLSL + vertexShader,
-      fragmentShader: DROP_SHAPE_GLSL + fragmentShader,
+      vertexShader: resolveIncludes(vertexShader, 'dropNormal.vert'),
+      fragmentShader: resolveIncludes(fragmentShader, 'dropNormal.frag'),
       uniforms: { ...drops.uniforms, uGlassShape: glass.uGlassShape, uGlassSize: glass.uGlassSize, uPixelAngle: this.uPixelAngle },
       blending: NoBlending,
       depthTest: true,

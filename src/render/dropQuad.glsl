@@ -1,8 +1,10 @@
-// Where a drop's quad goes (needs glass.glsl and dropData.glsl; call fetchDrop() first), shared by
-// the drop normal map (dropNormal.vert) and the lenses drawn over the glass (dropLens.vert), so
-// both cover exactly the same pixels. Drop shape: a hemisphere of radius R (paper §3.1) stretched
+// Where a drop's quad goes (call fetchDrop() first), shared by the drop normal map (dropNormal.vert)
+// and the lenses drawn over the glass (dropLens.vert), so both cover exactly the same pixels. Drop shape: a hemisphere of radius R (paper §3.1) stretched
 // along its motion into a teardrop of the same volume: semi-axes R·(1 + 0.4(s−1)) ahead and
 // R·(1 + 1.6(s−1)) behind (total length 2Rs), half-width R/√s and apex height R/√s.
+
+#include "glass.glsl"
+#include "dropData.glsl"
 
 uniform float uPixelAngle; // radians per pixel at the image centre (2 tan(fov/2) / height)
 

@@ -42,3 +42,14 @@ vec3 glassTangentV() {
 vec2 glassUv(vec2 s) {
   return vec2(s.x / uGlassSize.x + 0.5, s.y / uGlassSize.y);
 }
+
+// The surface point of glass UV uv: the inverse of glassUv().
+vec2 glassSurface(vec2 uv) {
+  return vec2((uv.x - 0.5) * uGlassSize.x, uv.y * uGlassSize.y);
+}
+
+// A water surface's unit normal from its components along the glass tangents Tu, Tv (a drop's or
+// a micro-droplet's slope, |tangential| ≤ 1), N the glass normal: the rest of it along N.
+vec3 normalFromTangential(vec2 tangential, vec3 Tu, vec3 Tv, vec3 N) {
+  return normalize(tangential.x * Tu + tangential.y * Tv + sqrt(max(1.0 - dot(tangential, tangential), 0.0)) * N);
+}

@@ -1,6 +1,6 @@
 // Shared by the glass (composite.frag) and the drops over it (dropLens.frag): the background seen
-// through water, the frit and the sRGB encode. Needs glass.glsl. All colour is linear until the
-// final encode.
+// through water, the frit and the sRGB encode. All colour is linear until the final encode.
+#include "glass.glsl"
 uniform sampler2D uBackground;  // background picture, RGB colour (decoded to linear by the sampler), mipmapped
 uniform sampler2D uHaze;        // background UV: RGB = √(the background blurred, linear) (BackgroundBlur.haze): read with hazeColor()
 uniform mat4 uViewProjection;   // projection × view of the camera the picture was taken with: direction → picture

@@ -1,5 +1,8 @@
 // A moving drop's footprint over the last frame, drawn in glass UV space: a capsule from where the
-// drop was dt ago to where it is, as wide as the drop's contact line. Needs glass.glsl and dropData.glsl.
+// drop was dt ago to where it is, as wide as the drop's contact line.
+
+#include "glass.glsl"
+#include "dropData.glsl"
 
 uniform float uDt;       // s
 uniform float uMinSpeed; // m/s; slower drops leave no trail

@@ -17,9 +17,10 @@ import {
   type WebGLRenderer,
   UnsignedByteType,
 } from 'three';
-import { DROP_DATA_GLSL, type DropBuffer } from './dropBuffer';
+import type { DropBuffer } from './dropBuffer';
 import type { FullScreenTriangle } from './fullScreenTriangle';
-import { GLASS_GLSL, type GlassUniforms } from './glassUniforms';
+import type { GlassUniforms } from './glassUniforms';
+import { resolveIncludes } from './shaderIncludes';
 import type { WiperView } from './types';
 import fullscreenVert from './fullscreen.vert?raw';
 import restoreFrag from './trailRestore.frag?raw';
@@ -109,7 +110,7 @@ export class TrailMap {
       name: 'TrailRestore',
       glslVersion: GLSL3,
       vertexShader: fullscreenVert,
-      fragmentShader: restoreFrag,
+      fragmentShader: resolveIncludes(restoreFrag, 'trailRestore.frag'),
       uniforms: { uPrevious: this.uPrevious, uRefill: this.uRefill, uMistMap: this.uMistMap, uMistTile: this.uMistTile, uGlassSize: glass.uGlassSize },
       blending: NoBlending,
       depthTest: false,
@@ -127,7 +128,7 @@ export class TrailMap {
     this.dropMaterial = new ShaderMaterial({
       name: 'TrailDrops',
       glslVersion: GLSL3,
-      vertexShader: GLASS_GLSL + DROP_DATA_GLSL + dropVert,
+      vertexShader: resolveIncludes(dropVert, 'trailDrop.vert'),
       fragmentShader: dropFrag,
       uniforms: {
         ...drops.uniforms,
@@ -143,7 +144,7 @@ export class TrailMap {
       name: 'TrailWiper',
       glslVersion: GLSL3,
       vertexShader: fullscreenVert,
-      fragmentShader: wiperFrag,
+      fragmentShader: resolveIncludes(wiperFrag, 'trailWiper.frag'),
       uniforms: {
         uGlassSize: glass.uGlassSize,
         uWiper: this.uWiper,

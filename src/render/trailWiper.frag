@@ -1,7 +1,8 @@
 // The wiper's swept sector since the last frame; MIN blending clears the micro-droplets in it.
 precision highp float;
 
-uniform vec2 uGlassSize;     // (W, H), m
+#include "glass.glsl"
+
 uniform vec4 uWiper;         // (pivot u m, pivot v m, inner radius m, outer radius m)
 uniform vec2 uSweep;         // swept angles (from, to), rad from +u towards +v, from ≤ to
 uniform float uBladeHalfWidth; // m: the blade's own width widens the sector
@@ -14,7 +15,7 @@ layout(location = 1) out vec4 fragDisplay;
 const float PI = 3.14159265358979;
 
 void main() {
-  vec2 s = vec2((vUv.x - 0.5) * uGlassSize.x, vUv.y * uGlassSize.y);
+  vec2 s = glassSurface(vUv);
   vec2 d = s - uWiper.xy;
   float r = length(d);
   float middle = 0.5 * (uSweep.x + uSweep.y);

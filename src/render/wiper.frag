@@ -1,6 +1,8 @@
 // Black rubber, a dark painted frame and arm, rounded by a soft highlight; hidden off the glass and
-// behind the black frit band (needs glass.glsl for uGlassSize).
+// behind the black frit band.
 precision highp float;
+
+#include "glass.glsl"
 
 uniform float uFritSolid; // m
 
@@ -16,6 +18,5 @@ void main() {
   float bulge = sqrt(max(1.0 - vAcross * vAcross, 0.0));
   float highlight = pow(max(1.0 - abs(vAcross - 0.35), 0.0), 8.0) * (vPart == 2 ? 0.02 : 0.06);
   vec3 c = base * (0.55 + 0.45 * bulge) + highlight;
-  c = mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
-  fragColor = vec4(c, 1.0);
+  fragColor = sRGBTransferOETF(vec4(c, 1.0)); // three's encode (colorspace_pars_fragment)
 }

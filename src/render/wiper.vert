@@ -1,5 +1,7 @@
-// The wiper, built about its pivot in the glass plane and placed on the glass (needs glass.glsl).
+// The wiper, built about its pivot in the glass plane and placed on the glass.
 // position = (radial fraction 0…1, lateral offset m, part: 0 arm, 1 blade frame, 2 rubber).
+#include "glass.glsl"
+
 uniform vec4 uWiper;      // (pivot u m, pivot v m, inner radius m, outer radius m)
 uniform float uWiperAngle; // rad from +u towards +v
 

@@ -1,5 +1,6 @@
 import { BufferGeometry, DoubleSide, Float32BufferAttribute, GLSL3, Mesh, NoBlending, ShaderMaterial, Vector4 } from 'three';
-import { GLASS_GLSL, type GlassUniforms } from './glassUniforms';
+import type { GlassUniforms } from './glassUniforms';
+import { resolveIncludes } from './shaderIncludes';
 import type { WiperView } from './types';
 import vertexShader from './wiper.vert?raw';
 import fragmentShader from './wiper.frag?raw';
@@ -38,8 +39,8 @@ export class WiperMesh {
     this.material = new ShaderMaterial({
       name: 'Wiper',
       glslVersion: GLSL3,
-      vertexShader: GLASS_GLSL + vertexShader,
-      fragmentShader: GLASS_GLSL + fragmentShader,
+      vertexShader: resolveIncludes(vertexShader, 'wiper.vert'),
+      fragmentShader: resolveIncludes(fragmentShader, 'wiper.frag'),
       uniforms: {
         uGlassShape: glass.uGlassShape,
         uGlassSize: glass.uGlassSize,

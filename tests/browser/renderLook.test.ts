@@ -4,7 +4,7 @@ import { page } from 'vitest/browser';
 import { RoadSceneSource } from '../../src/background/roadScene';
 import { WindshieldRenderer } from '../../src/render';
 import { createSimulation, type Simulation } from '../../src/sim';
-import { createTestMicroDroplets, createTestRenderer, destroyTestRenderer } from './renderHelpers';
+import { createTestMicroDroplets, createTestRenderer, destroyTestRenderer, readCanvas } from './renderHelpers';
 
 const WIDTH = 640;
 const HEIGHT = 360;
@@ -22,6 +22,45 @@ function scatterDrops(sim: Simulation, count: number, seed = 7): void {
 async function shoot(renderer: { domElement: HTMLCanvasElement }, name: string): Promise<void> {
   await page.screenshot({ element: renderer.domElement, path: `../../test-results/screenshots/${name}.png` });
 }
+
+const luma = (p: Uint8Array, i: number): number => 0.2126 * p[i] + 0.7152 * p[i + 1] + 0.0722 * p[i + 2];
+
+/** Standard deviation of the luma over the picture, 0–255: a broken frame is often one flat colour. */
+function lumaDeviation(pixels: Uint8Array): number {
+  let sum = 0;
+  let squares = 0;
+  for (let i = 0; i < pixels.length; i += 4) {
+    const y = luma(pixels, i);
+    sum += y;
+    squares += y * y;
+  }
+  const n = pixels.length / 4;
+  return Math.sqrt(Math.max(squares / n - (sum / n) ** 2, 0));
+}
+
+/**
+ * Pixels the 'drops' debug view shows covered by a drop: coverage × (½ + ½ normal, thickness),
+ * black where there is none (the dark grey around the glass is ~26).
+ */
+function dropMask(debugDrops: Uint8Array): Uint8Array {
+  const mask = new Uint8Array(debugDrops.length / 4);
+  for (let k = 0; k < mask.length; k++) mask[k] = Math.max(debugDrops[4 * k], debugDrops[4 * k + 1], debugDrops[4 * k + 2]) > 60 ? 1 : 0;
+  return mask;
+}
+
+/** Mean absolute RGB difference of two frames over the pixels where `mask` is `where`. */
+function meanDifference(a: Uint8Array, b: Uint8Array, mask: Uint8Array, where: number): number {
+  let sum = 0;
+  let n = 0;
+  for (let k = 0; k < mask.length; k++) {
+    if (mask[k] !== where) continue;
+    for (let c = 0; c < 3; c++) sum += Math.abs(a[4 * k + c] - b[4 * k + c]);
+    n += 3;
+  }
+  return n > 0 ? sum / n : 0;
+}
+
+const fraction = (mask: Uint8Array): number => mask.reduce((sum, m) => sum + m, 0) / mask.length;
 
 describe('the look (screenshots)', () => {
   const cleanups: (() => void)[] = [];
@@ -71,6 +110,7 @@ describe('the look (screenshots)', () => {
   });
 
   it('drops blown up the glass at speed', async () => {
+    const errors = vi.spyOn(console, 'error');
     const { renderer, sim, view } = await setup({ carSpeed: 110, rainRate: 0 });
     scatterDrops(sim, 600, 11);
     for (let i = 0; i < 5; i++) {
@@ -78,16 +118,34 @@ describe('the look (screenshots)', () => {
       view.render(1 / 30);
     }
     await shoot(renderer, 'drops-at-speed');
+    const wet = readCanvas(renderer);
     view.settings.debugView = 'trail';
     view.render(0);
     await shoot(renderer, 'debug-trail-at-speed');
+    view.settings.debugView = 'drops';
+    view.render(0);
+    const drops = dropMask(readCanvas(renderer));
     view.settings.debugView = 'none';
+    sim.pool.clear(); // the same glass, mist and trails, without the drops
+    view.render(0);
+    const dry = readCanvas(renderer);
+    // a picture; drops on a part of it, and they change their own pixels, not the rest
+    expect(lumaDeviation(wet)).toBeGreaterThan(10);
+    expect(fraction(drops)).toBeGreaterThan(0.002); // ~0.5 %: thin streaks
+    expect(fraction(drops)).toBeLessThan(0.5);
+    const inside = meanDifference(wet, dry, drops, 1);
+    const outside = meanDifference(wet, dry, drops, 0);
+    expect(inside).toBeGreaterThan(8);
+    expect(inside).toBeGreaterThan(5 * outside);
+    scatterDrops(sim, 600, 11);
     view.fov = 20;
     view.render(0);
     await shoot(renderer, 'drops-at-speed-closeup');
+    expect(errors).not.toHaveBeenCalled();
   });
 
   it('after a wiper stroke', async () => {
+    const errors = vi.spyOn(console, 'error');
     const { renderer, sim, view } = await setup({ carSpeed: 30, rainRate: 8, wiperMode: 'high' });
     scatterDrops(sim, 800, 5);
     for (let i = 0; i < 16; i++) {
@@ -101,5 +159,34 @@ describe('the look (screenshots)', () => {
       view.render(1 / 30);
     }
     await shoot(renderer, 'after-wiper-stroke');
+    const picture = readCanvas(renderer);
+    expect(lumaDeviation(picture)).toBeGreaterThan(10);
+    // The swept glass (cleared in the trail map) holds far fewer drops than the glass the blade
+    // has not reached: drop coverage per pixel in each, from the debug views of this frame.
+    view.settings.debugView = 'trail';
+    view.render(0);
+    const trail = readCanvas(renderer);
+    view.settings.debugView = 'drops';
+    view.render(0);
+    const drops = dropMask(readCanvas(renderer));
+    let swept = 0;
+    let sweptDrops = 0;
+    let unswept = 0;
+    let unsweptDrops = 0;
+    for (let k = 0; k < drops.length; k++) {
+      const density = trail[4 * k]; // 0 cleared … 255 covered; the dark grey around the glass is ~26
+      if (density < 10) {
+        swept++;
+        sweptDrops += drops[k];
+      } else if (density > 200) {
+        unswept++;
+        unsweptDrops += drops[k];
+      }
+    }
+    expect(swept / drops.length).toBeGreaterThan(0.05);
+    expect(unswept / drops.length).toBeGreaterThan(0.05);
+    expect(unsweptDrops / unswept).toBeGreaterThan(0.01);
+    expect(sweptDrops / swept).toBeLessThan(0.5 * (unsweptDrops / unswept));
+    expect(errors).not.toHaveBeenCalled();
   });
 });

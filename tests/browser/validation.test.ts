@@ -1,13 +1,15 @@
 // The validation page in Chromium: its three uPlot charts render with their series, the controls
 // recompute them, and a screenshot (test-results/screenshots/validation.png) shows the look.
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it, vi, type MockInstance } from 'vitest';
 import { page } from 'vitest/browser';
 import { mountValidationPage, type ValidationPage } from '../../src/validation/main';
 
 let container: HTMLDivElement;
 let view: ValidationPage;
+let errors: MockInstance<typeof console.error>;
 
 beforeAll(async () => {
+  errors = vi.spyOn(console, 'error');
   await page.viewport(1200, 900);
   container = document.createElement('div');
   document.body.append(container);
@@ -21,6 +23,40 @@ afterAll(() => {
 });
 
 const legendText = (chart: Element): string => chart.querySelector('.u-legend')?.textContent ?? '';
+
+/**
+ * What a screenshot shows: the standard deviation of its luma (0–255) and the fraction of its
+ * pixels that differ from its most common colour (the page's background) by more than 24 levels,
+ * and the fraction of strongly coloured pixels (channels more than 80 levels apart).
+ */
+async function pictureStats(base64: string): Promise<{ deviation: number; ink: number; coloured: number }> {
+  const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+  const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+  const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+  const context = canvas.getContext('2d')!;
+  context.drawImage(bitmap, 0, 0);
+  const { data } = context.getImageData(0, 0, bitmap.width, bitmap.height);
+  const counts = new Map<number, number>();
+  let sum = 0;
+  let squares = 0;
+  for (let i = 0; i < data.length; i += 4) {
+    const y = 0.2126 * data[i] + 0.7152 * data[i + 1] + 0.0722 * data[i + 2];
+    sum += y;
+    squares += y * y;
+    const key = (data[i] << 16) | (data[i + 1] << 8) | data[i + 2];
+    counts.set(key, (counts.get(key) ?? 0) + 1);
+  }
+  const background = [...counts.entries()].reduce((a, b) => (b[1] > a[1] ? b : a))[0];
+  let ink = 0;
+  let coloured = 0;
+  for (let i = 0; i < data.length; i += 4) {
+    if (Math.max(data[i], data[i + 1], data[i + 2]) - Math.min(data[i], data[i + 1], data[i + 2]) > 80) coloured++;
+    const d = Math.max(Math.abs(data[i] - (background >> 16)), Math.abs(data[i + 1] - ((background >> 8) & 255)), Math.abs(data[i + 2] - (background & 255)));
+    if (d > 24) ink++;
+  }
+  const n = data.length / 4;
+  return { deviation: Math.sqrt(Math.max(squares / n - (sum / n) ** 2, 0)), ink: ink / n, coloured: coloured / n };
+}
 
 describe('the validation page', () => {
   it('renders three uPlot charts with non-empty canvases', () => {
@@ -98,20 +134,36 @@ describe('the validation page', () => {
     await new Promise((r) => setTimeout(r, 100));
     const header = container.querySelector<HTMLElement>('header')!;
     header.scrollIntoView();
-    await page.screenshot({ element: header, path: '../../test-results/screenshots/validation-header.png' });
+    const shots: Array<{ name: string; base64: string }> = [];
+    const shoot = async (element: HTMLElement, name: string): Promise<void> => {
+      const { base64 } = await page.screenshot({ element, path: `../../test-results/screenshots/${name}.png`, base64: true });
+      shots.push({ name, base64 });
+    };
+    await shoot(header, 'validation-header');
     const cards = [...container.querySelectorAll<HTMLElement>('.card')];
     for (let k = 0; k < cards.length; k++) {
       // a card can be taller than the frame: its text and controls, then its figure
       const intro = cards[k].querySelector<HTMLElement>('h2')!;
       intro.scrollIntoView();
-      await page.screenshot({ element: cards[k], path: `../../test-results/screenshots/validation-card${k + 1}.png` });
+      await shoot(cards[k], `validation-card${k + 1}`);
       const figure = cards[k].querySelector<HTMLElement>('figure')!;
       figure.scrollIntoView();
-      await page.screenshot({ element: figure, path: `../../test-results/screenshots/validation-chart${k + 1}.png` });
+      await shoot(figure, `validation-chart${k + 1}`);
     }
     // the whole page, scaled
     await page.viewport(1100, Math.ceil(container.scrollHeight) + 20);
     await new Promise((r) => setTimeout(r, 100));
-    await page.screenshot({ element: container, path: '../../test-results/screenshots/validation.png' });
+    await shoot(container, 'validation');
+    // every shot shows something: text or a chart over the page's background, not a blank box
+    for (const { name, base64 } of shots) {
+      const { deviation, ink } = await pictureStats(base64);
+      expect(deviation, name).toBeGreaterThan(5);
+      expect(ink, name).toBeGreaterThan(0.01);
+    }
+    // each figure shows its plotted series: coloured lines, not only grey axes and text
+    for (const { name, base64 } of shots.filter((s) => s.name.startsWith('validation-chart'))) {
+      expect((await pictureStats(base64)).coloured, name).toBeGreaterThan(0.002);
+    }
+    expect(errors).not.toHaveBeenCalled();
   });
 });
