@@ -72,6 +72,6 @@ export {
   type GlassShape,
   type Vec3,
 } from '../sim/glass';
-export { windAcceleration, accelerationCurve, zoneBoundaries } from '../sim/validation';
+export { windAcceleration, accelerationCurve, zoneBoundaries } from '../sim/experiments';
 export type { DropPool } from '../sim/pool';
 export type { Wiper } from '../sim/wiper';
