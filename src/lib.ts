@@ -4,7 +4,16 @@
  * simulation alone is `windshield-rain/sim`.
  */
 export * from './entries/sim';
-export { createWindshield, WindshieldController, presetParams, backgroundFromUrl, type WindshieldOptions } from './widget/controller';
+export {
+  createWindshield,
+  WindshieldController,
+  presetParams,
+  backgroundFromUrl,
+  type WindshieldOptions,
+  type WindshieldValues,
+  type WindshieldValueName,
+  type BackgroundChoice,
+} from './widget/controller';
 export { WindshieldRainElement, defineWindshieldElement, WINDSHIELD_TAG } from './widget/element';
 export { LOOK_SETTINGS, DEBUG_VIEWS, type WindshieldPlayer, type PlayerOptions, type PlayerStats, type LookSetting } from './widget/player';
 export { SCENE_PRESETS, type ScenePreset, type ScenePresetName } from './widget/presets';
@@ -51,3 +60,4 @@ export {
   type ImageSourceOptions,
 } from './background';
 export type { LoadStatus } from './background/loadStatus';
+export type { WindshieldRainAttributes } from './entries/jsx';

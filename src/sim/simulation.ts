@@ -181,7 +181,11 @@ export class Simulation {
    * previous value is kept. Changing `seed` restarts the random stream.
    */
   set<K extends ParamName>(name: K, value: SimParams[K]): SetResult;
-  set(name: string, value: unknown): SetResult;
+  /**
+   * A name known only at run time (a GUI, a query string), checked when called. A literal name
+   * must be a parameter's, with a value of its type: `set('rainRat', 20)` does not compile.
+   */
+  set<N extends string>(name: string extends N ? N : never, value: unknown): SetResult;
   set(name: string, value: unknown): SetResult {
     const batch: Record<string, unknown> = {};
     Object.defineProperty(batch, name, { value, enumerable: true, configurable: true, writable: true });
@@ -200,6 +204,9 @@ export class Simulation {
    * recedingAngle: 8 }` works in any key order. If the cross rules fail, none of the batch is
    * applied. Results by name.
    */
+  setParams(values: Partial<SimParams>): Record<string, SetResult>;
+  /** A batch built at run time (`Record<string, unknown>`); an object literal must use parameter names. */
+  setParams<T extends Record<string, unknown>>(values: T & (string extends keyof T ? unknown : never)): Record<string, SetResult>;
   setParams(values: Partial<SimParams> | Record<string, unknown>): Record<string, SetResult> {
     return this.applyBatch(values);
   }

@@ -4,10 +4,10 @@
  */
 import type { BackgroundSpec } from '../background';
 import type { WindshieldSettings } from '../render';
-import type { SetResult, SimParams, Simulation } from '../sim';
+import type { GlassPresetName, SetResult, SimParams, Simulation } from '../sim';
 import type { WebGLRenderer } from 'three';
 import { show } from './describe';
-import { LOOK_SETTINGS, WindshieldPlayer, type PlayerOptions, type PlayerStats } from './player';
+import { LOOK_SETTINGS, WindshieldPlayer, type LookSetting, type PlayerOptions, type PlayerStats } from './player';
 import { SCENE_PRESETS, baseSceneParams, type ScenePresetName } from './presets';
 
 export { backgroundFromUrl } from './backgroundUrl';
@@ -17,6 +17,18 @@ export interface WindshieldOptions extends PlayerOptions {
   /** Scene to start from; `params` apply on top. Default 'default' (8 mm/h, 60 km/h, FAS glass). */
   preset?: ScenePresetName;
 }
+
+/** Everything set()/get()/setParams() take by name: the simulation's parameters, `glass` (a preset) and the look. */
+export type WindshieldValues = SimParams & { glass: GlassPresetName } & Pick<WindshieldSettings, LookSetting>;
+export type WindshieldValueName = keyof WindshieldValues;
+
+/** A background by kind: a video or image needs its `url` or `file`, a canvas its `canvas`. */
+export type BackgroundChoice =
+  | { kind: 'road' }
+  | { kind: 'webcam' }
+  | { kind: 'video' | 'image'; url: string; file?: undefined }
+  | { kind: 'video' | 'image'; file: Blob; url?: undefined }
+  | { kind: 'canvas'; canvas: HTMLCanvasElement | OffscreenCanvas };
 
 const isPreset = (name: unknown): name is ScenePresetName =>
   typeof name === 'string' && Object.prototype.hasOwnProperty.call(SCENE_PRESETS, name);
@@ -67,6 +79,9 @@ export class WindshieldController {
    * setting, or `glass` to a preset (untreated, silicone, fas, ods, superhydrophobic). Returns
    * {ok, message}; a rejected value is reported and the value in force kept.
    */
+  set<K extends WindshieldValueName>(name: K, value: WindshieldValues[K]): SetResult;
+  /** A name known only at run time, checked when called; a literal name must be a known one. */
+  set<N extends string>(name: string extends N ? N : never, value: unknown): SetResult;
   set(name: string, value: unknown): SetResult {
     return this.player.set(name, value);
   }
@@ -76,7 +91,10 @@ export class WindshieldController {
    * need: simulation parameters, `glass` (applied first) and look settings. Each bad value is
    * reported once and the value in force kept; the others apply. Returns each result by name.
    */
-  setParams(values: Partial<SimParams> | Record<string, unknown>): Record<string, SetResult> {
+  setParams(values: Partial<WindshieldValues>): Record<string, SetResult>;
+  /** A batch built at run time (`Record<string, unknown>`); an object literal must use known names. */
+  setParams<T extends Record<string, unknown>>(values: T & (string extends keyof T ? unknown : never)): Record<string, SetResult>;
+  setParams(values: Partial<WindshieldValues> | Record<string, unknown>): Record<string, SetResult> {
     if (typeof values !== 'object' || values === null || Array.isArray(values)) return this.player.applyParams(values);
     const results: Record<string, SetResult> = {};
     const simulation: Record<string, unknown> = {};
@@ -91,6 +109,8 @@ export class WindshieldController {
   }
 
   /** A parameter or look setting by name. */
+  get<K extends WindshieldValueName>(name: K): WindshieldValues[K];
+  get<N extends string>(name: string extends N ? N : never): unknown;
   get(name: string): unknown {
     return this.player.get(name);
   }
@@ -131,6 +151,7 @@ export class WindshieldController {
   }
 
   /** A video, image, webcam or canvas behind the glass (a URL string is guessed by its extension). */
+  setBackground(spec: BackgroundChoice | string): void;
   setBackground(spec: BackgroundSpec | string): void {
     this.player.setBackground(spec);
   }
@@ -148,6 +169,9 @@ export class WindshieldController {
    * Loads a scene preset: the base scene plus its changes (split view included); restarts the glass.
    * An unknown name is reported and changes nothing.
    */
+  preset(name: ScenePresetName): SetResult;
+  /** A name known only at run time, checked when called; a literal must be a preset's. */
+  preset<N extends string>(name: string extends N ? N : never): SetResult;
   preset(name: string): SetResult {
     if (!isPreset(name)) {
       const message = unknownPreset(name);

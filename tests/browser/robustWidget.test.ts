@@ -75,7 +75,7 @@ describe('controller.set() with bad values', () => {
     const bad: unknown[] = [NaN, Infinity, -Infinity, '', '  12 ', '1e3', null, undefined, {}, [], -1, 1e308, true, BigInt(12), Symbol('x')];
     for (const value of bad) {
       messages.length = 0;
-      const result = windshield.set('rainRate', value);
+      const result = windshield.set('rainRate' as string, value);
       expect(result.ok, `rainRate = ${String(value)}`).toBe(false);
       expect(messages, `rainRate = ${String(value)}`).toHaveLength(1);
       expect(messages[0]).toContain('rainRate');
@@ -84,14 +84,14 @@ describe('controller.set() with bad values', () => {
     }
     // a string is quoted, so "12" does not read as the number 12
     messages.length = 0;
-    windshield.set('carSpeed', '90');
+    windshield.set('carSpeed' as string, '90');
     expect(messages[0]).toMatch(/carSpeed: "90" is a string, not a number; keeping 60/);
     // unknown names and enum values
     messages.length = 0;
-    expect(windshield.set('rainrate', 5).ok).toBe(false);
-    expect(windshield.set('wiperMode', 'turbo').ok).toBe(false);
-    expect(windshield.set('wiperMode', BigInt(1)).ok).toBe(false); // the simulation's own message would throw on a BigInt
-    expect(windshield.set('debugView', '<b>x</b>').ok).toBe(false);
+    expect(windshield.set('rainrate' as string, 5).ok).toBe(false);
+    expect(windshield.set('wiperMode' as string, 'turbo').ok).toBe(false);
+    expect(windshield.set('wiperMode' as string, BigInt(1)).ok).toBe(false); // the simulation's own message would throw on a BigInt
+    expect(windshield.set('debugView' as string, '<b>x</b>').ok).toBe(false);
     expect(windshield.set('brightness', NaN).ok).toBe(false);
     expect(messages).toHaveLength(5);
     expect(windshield.settings.brightness).toBeGreaterThan(0);
@@ -104,12 +104,12 @@ describe('controller.set() with bad values', () => {
 
   it('takes glass preset names in any case, and says which names exist', () => {
     const { windshield, messages } = open();
-    expect(windshield.set('glass', 'SuperHydrophobic').ok).toBe(true);
+    expect(windshield.set('glass' as string, 'SuperHydrophobic').ok).toBe(true);
     expect([windshield.params.advancingAngle, windshield.params.recedingAngle]).toEqual([155, 148]);
-    expect(windshield.set('glass', ' ODS ').ok).toBe(true);
+    expect(windshield.set('glass' as string, ' ODS ').ok).toBe(true);
     expect([windshield.params.advancingAngle, windshield.params.recedingAngle]).toEqual([105, 90]);
     expect(messages).toEqual([]);
-    expect(windshield.set('glass', 'teflon').ok).toBe(false);
+    expect(windshield.set('glass' as string, 'teflon').ok).toBe(false);
     expect(messages).toHaveLength(1);
     expect(messages[0]).toMatch(/glass: "teflon" is not one of untreated, silicone, fas, ods, superhydrophobic/);
     expect(windshield.params.advancingAngle).toBe(105);
@@ -119,14 +119,14 @@ describe('controller.set() with bad values', () => {
     const { windshield } = open();
     expect(windshield.get('rainRate')).toBe(8);
     expect(windshield.get('brightness')).toBe(windshield.settings.brightness);
-    expect(windshield.get('__proto__')).toBeUndefined();
-    expect(windshield.get('constructor')).toBeUndefined();
-    expect(windshield.get('toString')).toBeUndefined();
+    expect(windshield.get('__proto__' as string)).toBeUndefined();
+    expect(windshield.get('constructor' as string)).toBeUndefined();
+    expect(windshield.get('toString' as string)).toBeUndefined();
   });
 
   it('setParams() applies the good values of a mixed batch and reports each bad one once', () => {
     const { windshield, messages } = open();
-    const results = windshield.setParams({ rainRate: 20, carSpeed: NaN, wiperMode: 'turbo', bogus: 1, crosswind: -30 });
+    const results = windshield.setParams({ rainRate: 20, carSpeed: NaN, wiperMode: 'turbo', bogus: 1, crosswind: -30 } as Record<string, unknown>);
     expect(results.rainRate.ok).toBe(true);
     expect(results.crosswind.ok).toBe(true);
     expect(results.carSpeed.ok).toBe(false);

@@ -95,7 +95,8 @@ async function open(path: string): Promise<{ page: Page; problems: string[]; war
   page.on('response', (response) => {
     if (response.status() >= 400) problems.push(`${response.status()} ${response.url()}`);
   });
-  await page.goto(base + path, { waitUntil: 'domcontentloaded' });
+  // generous: software WebGL on a loaded machine can hold a page's main thread for long
+  await page.goto(base + path, { waitUntil: 'domcontentloaded', timeout: 3 * MINUTES });
   return { page, problems, warnings };
 }
 
@@ -197,7 +198,7 @@ afterAll(async () => {
 describe('the packed package, installed into fresh apps', () => {
   it('the Vite + TypeScript app, under a sub-path: element, createWindshield and WindshieldRenderer draw and animate, the map loads, no errors', async () => {
     const { page, problems, warnings } = await open('/sub/app/');
-    await page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: MINUTES });
+    await page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: 3 * MINUTES });
     await expectAnimates(page, 'windshield-rain');
     await expectAnimates(page, '#glass');
     await expectAnimates(page, '#own');
@@ -209,17 +210,17 @@ describe('the packed package, installed into fresh apps', () => {
 
   it('the plain page with only the standalone file (no import map): the tag is defined, animates and finds the map beside the file', async () => {
     const { page, problems } = await open('/static/');
-    await page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: MINUTES });
+    await page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: 3 * MINUTES });
     await expectAnimates(page, 'windshield-rain');
     expectMapServed('/static/');
     expect(served.filter((r) => r.path.startsWith('/static/') && r.type.startsWith('text/javascript')).map((r) => r.path)).toEqual(['/static/windshield-rain.js']);
     expect(problems).toEqual([]);
     await page.close();
-  }, 4 * MINUTES);
+  }, 8 * MINUTES);
 
   it('the ES modules with three 0.170.0 (the low end of the peer range) through an import map', async () => {
     const { page, problems } = await open('/r170/');
-    await page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: MINUTES });
+    await page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: 3 * MINUTES });
     await expectAnimates(page, 'windshield-rain');
     expect(await page.evaluate(async () => (await import('three')).REVISION)).toBe('170');
     expectMapServed('/modules/windshield-rain/');
@@ -247,13 +248,25 @@ describe('the packed package, installed into fresh apps', () => {
       ['-e', "const sim = require('windshield-rain/sim'); const api = require('windshield-rain'); const s = sim.createSimulation({ seed: 2 }); s.update(0.05); console.log(typeof api.createWindshield, typeof api.WindshieldRenderer, s.time.toFixed(2), require('windshield-rain/package.json').name)"],
       work,
     );
-    expect(cjs.trim()).toBe('function function 0.05 windshield-rain');
+    // (stderr may carry three's own notice that its CommonJS build is deprecated)
+    expect(cjs.split('\n')[0]).toBe('function function 0.05 windshield-rain');
   }, 2 * MINUTES);
 
-  it('the app type-checks under moduleResolution bundler, node16 and nodenext with skipLibCheck false', async () => {
+  it('the app type-checks under moduleResolution bundler, node16 and nodenext with skipLibCheck false, and every typo fails to compile', async () => {
     const tsc = join(work, 'node_modules/typescript/bin/tsc');
     const results = await Promise.allSettled(['bundler', 'node16', 'nodenext'].map((r) => sh('node', [tsc, '-p', `tsconfig.${r}.json`], join(work, 'app'))));
     for (const result of results) if (result.status === 'rejected') throw result.reason;
+    // the typo file is really checked: without its expect-error lines it fails once per typo
+    const typos = readFileSync(join(work, 'app/src/typos.ts'), 'utf8');
+    const expected = typos.match(/@ts-expect-error/g)!.length;
+    expect(expected).toBe(10);
+    writeFileSync(join(work, 'app/src/typos.ts'), typos.replaceAll('// @ts-expect-error', '// expected error'));
+    const failed = await sh('node', [tsc, '-p', 'tsconfig.bundler.json'], join(work, 'app')).then(
+      () => '',
+      (error: Error) => error.message,
+    );
+    const lines = new Set(Array.from(failed.matchAll(/src\/typos\.ts\((\d+),\d+\): error/g), (m) => m[1]));
+    expect(lines.size).toBe(expected);
   }, 4 * MINUTES);
 
   it('publint and attw --pack report no problems on the tarball', async () => {

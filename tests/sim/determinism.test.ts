@@ -107,7 +107,7 @@ describe('robustness', () => {
     expect(warnings[8]).toBe('unknown parameter "noSuchParam"'); // nothing to keep
     expect(warnings[9]).toBe('carSpeed: "90" is a string, not a number; keeping 50');
     // values JSON cannot show are named, never thrown on
-    expect(sim.set('wiperMode', BigInt(5) as unknown as string)).toEqual({ ok: false, message: 'wiperMode: 5n (a BigInt) is not one of off, intermittent, low, high' });
+    expect(sim.set('wiperMode', BigInt(5) as never)).toEqual({ ok: false, message: 'wiperMode: 5n (a BigInt) is not one of off, intermittent, low, high' });
     expect(sim.set('rainRate', Symbol('x') as unknown as number).ok).toBe(false);
     const circular: Record<string, unknown> = {};
     circular.self = circular;

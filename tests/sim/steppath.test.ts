@@ -45,8 +45,8 @@ describe('the step runs the tested functions', () => {
     expect(warnings.at(-1)).toBe('recedingAngle (120°) must not exceed advancingAngle (105°); keeping recedingAngle = 90, tilt = 45');
     expect(sim.params).toEqual(before);
     // a name that is an Object.prototype key is an unknown parameter, not a prototype change
-    expect(sim.set('__proto__', { tilt: 3 }).ok).toBe(false);
-    expect(sim.set('toString', 1).ok).toBe(false);
+    expect(sim.set('__proto__' as string, { tilt: 3 }).ok).toBe(false);
+    expect(sim.set('toString' as string, 1).ok).toBe(false);
     expect(sim.params).toEqual(before);
     expect(sim.set('tilt', 30)).toEqual({ ok: true });
     expect(sim.params.tilt).toBe(30);

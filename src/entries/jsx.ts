@@ -1,0 +1,49 @@
+/**
+ * The attributes of <windshield-rain> as JSX and template type checkers see them. Numbers may be
+ * given as numbers or as their decimal text; flags are present or absent.
+ */
+import type { GlassPresetName, WiperMode } from '../sim/params';
+import type { WindshieldRainElement } from '../widget/element';
+
+export interface WindshieldRainAttributes {
+  /** Rain rate, mm/h (0–500). */
+  rain?: number | `${number}`;
+  /** Car speed, km/h (0–400). */
+  speed?: number | `${number}`;
+  /** Crosswind, km/h (−200–200, + to the right). */
+  crosswind?: number | `${number}`;
+  wiper?: WiperMode;
+  /** Pause between intermittent strokes, s (0–60). */
+  'wiper-interval'?: number | `${number}`;
+  /** 0–10. */
+  'time-scale'?: number | `${number}`;
+  /** Integer ≥ 0. */
+  seed?: number | `${number}`;
+  glass?: GlassPresetName;
+  /** An image or video URL, or `webcam`; empty: the road scene. */
+  src?: string;
+  paused?: boolean;
+  gui?: boolean;
+  split?: boolean;
+  /** `false` hides the micro-droplet layer. */
+  mist?: boolean | 'true' | 'false';
+  id?: string;
+  class?: string;
+  className?: string;
+  style?: string | Record<string, string | number>;
+  slot?: string;
+  ref?: unknown;
+  children?: unknown;
+}
+
+declare global {
+  // JSX with a global JSX namespace (Preact's and React's classic runtimes, Vue, Solid through
+  // their own augmentation); React 19's namespace is the module's: see the README.
+  namespace JSX {
+    interface IntrinsicElements {
+      'windshield-rain': WindshieldRainAttributes;
+    }
+  }
+}
+
+export type { WindshieldRainElement };
