@@ -101,7 +101,7 @@ describe('renderer behaviour', () => {
     sim.pool.posU[i] = 0.02; // 4 cm to the right
     view.render(1 / 30);
     // one direct upload per frame: the rows in use, from the drop array at offset 0
-    const direct = upload.mock.calls.filter((call) => call.length === 10 && call[8] instanceof Float32Array);
+    const direct = upload.mock.calls.filter((call: unknown[]) => call.length === 10 && call[8] instanceof Float32Array);
     expect(direct.length).toBe(2);
     expect(direct[1].slice(0, 6)).toEqual([gl.TEXTURE_2D, 0, 0, 0, 1024, 1]);
     upload.mockRestore();

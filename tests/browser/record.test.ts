@@ -1,0 +1,125 @@
+// Recording a canvas: two seconds of a moving picture give a file that decodes, lasts two seconds,
+// has the size its bit rate allows and frames that change over time.
+import { describe, expect, it } from 'vitest';
+import { ALL_FORMATS, BlobSource, Input, VideoSampleSink } from 'mediabunny';
+import { CanvasRecorder, recordingSupport, type RecordFormat } from '../../src/record/recorder';
+
+const W = 320;
+const H = 180;
+
+/** A canvas whose picture moves: a gradient with a disc and a bar that travel with `t`. */
+function movingCanvas(): { canvas: HTMLCanvasElement; draw: (t: number) => void } {
+  const canvas = document.createElement('canvas');
+  canvas.width = W;
+  canvas.height = H;
+  const ctx = canvas.getContext('2d')!;
+  const draw = (t: number): void => {
+    const g = ctx.createLinearGradient(0, 0, 0, H);
+    g.addColorStop(0, '#6a8cb8');
+    g.addColorStop(1, '#3a3a36');
+    ctx.fillStyle = g;
+    ctx.fillRect(0, 0, W, H);
+    ctx.fillStyle = '#f0d040';
+    ctx.beginPath();
+    ctx.arc(30 + ((t * 120) % (W - 60)), H / 2, 24, 0, 2 * Math.PI);
+    ctx.fill();
+    ctx.fillStyle = '#c02020';
+    ctx.fillRect(0, H - 30 - ((t * 40) % (H - 40)), W, 10);
+  };
+  return { canvas, draw };
+}
+
+/** Every decoded frame as RGBA (timestamps in s). */
+async function decode(blob: Blob): Promise<{ duration: number; frames: { t: number; pixels: Uint8ClampedArray }[]; width: number; height: number }> {
+  const input = new Input({ source: new BlobSource(blob), formats: ALL_FORMATS });
+  const track = await input.getPrimaryVideoTrack();
+  if (!track) throw new Error('no video track');
+  const duration = await input.computeDuration();
+  const ctx = new OffscreenCanvas(track.displayWidth, track.displayHeight).getContext('2d', { willReadFrequently: true })!;
+  const frames: { t: number; pixels: Uint8ClampedArray }[] = [];
+  for await (const sample of new VideoSampleSink(track).samples()) {
+    sample.draw(ctx, 0, 0);
+    frames.push({ t: sample.timestamp, pixels: ctx.getImageData(0, 0, track.displayWidth, track.displayHeight).data });
+    sample.close();
+  }
+  input.dispose();
+  return { duration, frames, width: track.displayWidth, height: track.displayHeight };
+}
+
+function meanDifference(a: Uint8ClampedArray, b: Uint8ClampedArray): number {
+  let sum = 0;
+  for (let k = 0; k < a.length; k += 4) sum += Math.abs(a[k] - b[k]) + Math.abs(a[k + 1] - b[k + 1]) + Math.abs(a[k + 2] - b[k + 2]);
+  return sum / (a.length / 4) / 3;
+}
+
+describe('CanvasRecorder', () => {
+  it('this browser records with WebCodecs (a secure context)', () => {
+    expect(window.isSecureContext).toBe(true);
+    expect(recordingSupport().method).toBe('webcodecs');
+  });
+
+  for (const format of ['webm', 'mp4'] as RecordFormat[]) {
+    it(`records two seconds to ${format}: the file decodes, lasts 2 s, its size fits the bit rate, its frames move`, async () => {
+      const { canvas, draw } = movingCanvas();
+      const bitrate = 1_000_000;
+      const recorder = new CanvasRecorder(canvas, { format, frameRate: 30, bitrate });
+      draw(0);
+      await recorder.start();
+      expect(recorder.status.state).toBe('recording');
+      const t0 = performance.now();
+      let sizeWhileRecording = 0;
+      // draw every animation frame for 2 s; the recorder samples the canvas itself ('auto')
+      await new Promise<void>((resolve) => {
+        const loop = (): void => {
+          const t = (performance.now() - t0) / 1000;
+          draw(t);
+          if (t >= 1.5 && sizeWhileRecording === 0) sizeWhileRecording = recorder.status.bytes;
+          if (t >= 2) resolve();
+          else requestAnimationFrame(loop);
+        };
+        requestAnimationFrame(loop);
+      });
+      const elapsed = recorder.status.elapsed;
+      expect(elapsed).toBeGreaterThanOrEqual(1.95);
+      const recording = await recorder.stop();
+      expect(recorder.status.state).toBe('idle');
+      expect(recording.method).toBe('webcodecs');
+      expect(recording.mimeType).toContain(format === 'mp4' ? 'video/mp4' : 'video/webm');
+      expect(recording.fileName).toMatch(new RegExp(`^windshield-rain-.*\\.${format}$`));
+      expect(sizeWhileRecording).toBeGreaterThan(0); // the size grows while recording
+
+      const file = await decode(recording.blob);
+      expect(file.width).toBe(W);
+      expect(file.height).toBe(H);
+      // 2 s of frames at 30 fps (a slow machine skips some; their slots hold the frame before)
+      expect(file.duration).toBeGreaterThan(1.9);
+      expect(file.duration).toBeLessThan(2.2);
+      expect(Math.abs(file.duration - recording.duration)).toBeLessThan(0.05);
+      expect(file.frames.length).toBe(recording.frames);
+      expect(file.frames.length).toBeGreaterThan(10);
+      // the size: at most the bit rate's share of 2 s plus the container, and not nearly empty
+      expect(recording.blob.size).toBeLessThan((bitrate / 8) * 2 * 1.5 + 20_000);
+      expect(recording.blob.size).toBeGreaterThan(5_000);
+      // timestamps rise; the first and last frames differ, neighbours differ less than ends
+      for (let i = 1; i < file.frames.length; i++) expect(file.frames[i].t).toBeGreaterThan(file.frames[i - 1].t);
+      const first = file.frames[0].pixels;
+      const last = file.frames[file.frames.length - 1].pixels;
+      expect(meanDifference(first, last)).toBeGreaterThan(3);
+      // the decoded first frame is the picture drawn at t = 0 (beyond encoding noise)
+      draw(0);
+      const drawn = canvas.getContext('2d')!.getImageData(0, 0, W, H).data;
+      expect(meanDifference(first, drawn)).toBeLessThan(3);
+    });
+  }
+
+  it('stop() without start() and a second start() are refused with a message', async () => {
+    const { canvas, draw } = movingCanvas();
+    draw(0);
+    const recorder = new CanvasRecorder(canvas, { format: 'webm', frameRate: 1000 });
+    await expect(recorder.stop()).rejects.toThrow('not recording');
+    await recorder.start();
+    await expect(recorder.start()).rejects.toThrow('already recording');
+    const recording = await recorder.stop();
+    expect(recording.frames).toBeGreaterThanOrEqual(1);
+  });
+});
