@@ -1,0 +1,455 @@
+/**
+ * Frame-exact offline rendering: every frame of a video through the windshield, at a chosen size,
+ * the simulation stepped by exactly the time between the video's frames, as fast as the machine
+ * renders (not in real time), encoded to WebM or MP4; optionally with ground truth per frame.
+ *
+ * Decoding: mediabunny's demuxer reads the container (MP4, WebM, MOV, MKV…) and its VideoSampleSink
+ * decodes packet by packet with WebCodecs' VideoDecoder. That yields each coded frame exactly once,
+ * in presentation order, with its own timestamp and duration; seeking a <video> element frame by
+ * frame is not exact (currentTime lands on a frame only by luck of rounding, variable frame rates
+ * and B-frames make it worse, and requestVideoFrameCallback may skip frames).
+ */
+import {
+  CanvasTexture,
+  LinearFilter,
+  LinearMipmapLinearFilter,
+  NearestFilter,
+  RGBAFormat,
+  SRGBColorSpace,
+  TextureLoader,
+  UnsignedByteType,
+  Vector3,
+  WebGLRenderTarget,
+  WebGLRenderer,
+  type Texture,
+} from 'three';
+import type { BackgroundSource } from '../background/types';
+import { WindshieldRenderer, defaultMicroDropletUrl, MicroDropletMap, type WindshieldSim, type WiperView } from '../render';
+import { DropPool, createSimulation, surfaceFrame, surfacePoint, type Simulation, type Vec3 } from '../sim';
+import { defaultBitrate, type RecordCodec, type RecordFormat } from './recorder';
+import { resolveScene, type OfflineScene, type ResolvedScene } from './scene';
+
+export interface OfflineRenderOptions {
+  /** The video: a File/Blob, an ArrayBuffer, or a URL (fetched with range requests). */
+  input: Blob | ArrayBuffer | string;
+  scene?: OfflineScene;
+  /** Output size, pixels (even numbers, 16…4096); default the input's. */
+  width?: number;
+  height?: number;
+  /** Simulated seconds of rain before the first frame (the glass is wet from frame 0). Default 5. */
+  warmup?: number;
+  format?: RecordFormat;
+  codec?: RecordCodec;
+  /** Bits per second of the output; default ~0.2 bit per pixel per frame. */
+  bitrate?: number;
+  /** Also compute ground truth per frame (given to onFrame). */
+  groundTruth?: boolean;
+  /** URL of the micro-droplet map (default the package's); null for none. */
+  microDropletUrl?: string | null;
+  /** Called after each frame with its ground truth (when asked for); awaited (backpressure). */
+  onFrame?: (frame: OfflineFrame) => void | Promise<void>;
+  onProgress?: (progress: OfflineProgress) => void;
+  /** Aborting cancels the render: the promise rejects with an AbortError, nothing is kept. */
+  signal?: AbortSignal;
+}
+
+export interface OfflineProgress {
+  /** Frames rendered and encoded. */
+  done: number;
+  /** Frames in the input (from its packet count; null until known). */
+  total: number | null;
+  /** Frames per second so far. */
+  fps: number;
+  /** Estimated seconds left (NaN while unknown). */
+  remaining: number;
+  /** Seconds since the render began. */
+  elapsed: number;
+}
+
+/** One drop of a frame's ground truth, in output pixels (origin top left, y down) and glass units. */
+export interface DropRecord {
+  id: number;
+  /** Centre of the contact area on the glass, output pixels. */
+  x: number;
+  y: number;
+  /** Contact radius, output pixels (across the glass at the drop) and mm. */
+  radiusPx: number;
+  radiusMm: number;
+  /** Velocity along the glass (u across, v up the slope), mm/s, and on screen, px/s. */
+  velocityMm: [number, number];
+  velocityPx: [number, number];
+  /** Held by contact-angle hysteresis. */
+  pinned: boolean;
+  /** Carried by the wiper blade. */
+  wiped: boolean;
+  /** Volume, µL (mm³). */
+  volumeUl: number;
+}
+
+export interface GroundTruth {
+  /** The same frame through dry glass (no drops, no micro-droplets), RGBA8, rows from the top. */
+  clean: Uint8Array;
+  /** The rained frame as encoded, RGBA8, rows from the top. */
+  rained: Uint8Array;
+  /** Drop coverage 0…1 per pixel (antialiased edges), rows from the top. */
+  coverage: Float32Array;
+  /** Water thickness over the glass, mm, per pixel. */
+  thickness: Float32Array;
+  /** Drop surface normal along the glass tangents (u across, v up the slope), 2 per pixel; the normal's glass-normal part is √(1 − u² − v²). */
+  normal: Float32Array;
+  /** Micro-droplet (trail) density 0…1 per pixel: 1 covered by micro-droplets, 0 wiped or swept clean by a drop. */
+  density: Float32Array;
+  drops: DropRecord[];
+}
+
+export interface OfflineFrame {
+  index: number;
+  /** Presentation time of the frame, s (the input's). */
+  timestamp: number;
+  duration: number;
+  width: number;
+  height: number;
+  groundTruth: GroundTruth | null;
+}
+
+export interface OfflineResult {
+  video: Blob;
+  mimeType: string;
+  frames: number;
+  /** Each output frame's timestamp, s (the input's). */
+  timestamps: number[];
+  width: number;
+  height: number;
+  /** Seconds the render took and its speed. */
+  seconds: number;
+  fps: number;
+  scene: ResolvedScene;
+}
+
+/** A background whose texture is a 2D canvas that the caller draws each decoded frame into. */
+class FrameBackground implements BackgroundSource {
+  readonly texture: CanvasTexture<OffscreenCanvas>;
+  readonly context: OffscreenCanvasRenderingContext2D;
+  readonly aspect: number;
+  ready = false;
+
+  constructor(width: number, height: number) {
+    const canvas = new OffscreenCanvas(width, height);
+    this.context = canvas.getContext('2d', { alpha: false })!;
+    this.texture = new CanvasTexture(canvas);
+    this.texture.colorSpace = SRGBColorSpace;
+    this.texture.minFilter = LinearMipmapLinearFilter;
+    this.texture.magFilter = LinearFilter;
+    this.texture.generateMipmaps = true;
+    this.aspect = width / height;
+  }
+
+  update(): void {}
+
+  show(): void {
+    this.texture.needsUpdate = true;
+    this.ready = true;
+  }
+
+  dispose(): void {
+    this.texture.dispose();
+  }
+}
+
+/** The wiper as the dry twin sees it: the same blade, but the twin never takes its sweep. */
+class BorrowedWiper implements WiperView {
+  constructor(private readonly wiper: WiperView) {}
+  get pivotU(): number {
+    return this.wiper.pivotU;
+  }
+  get pivotV(): number {
+    return this.wiper.pivotV;
+  }
+  get innerRadius(): number {
+    return this.wiper.innerRadius;
+  }
+  get outerRadius(): number {
+    return this.wiper.outerRadius;
+  }
+  get angle(): number {
+    return this.wiper.angle;
+  }
+  readonly sweptFrom = NaN;
+  readonly sweptTo = NaN;
+  consumeSweep(): void {}
+}
+
+function abortError(): Error {
+  return new DOMException('The render was cancelled', 'AbortError');
+}
+
+function checkSize(name: string, value: number | undefined, fallback: number): number {
+  if (value === undefined) return Math.max(16, Math.min(4096, Math.round(fallback / 2) * 2));
+  if (!Number.isInteger(value) || value < 16 || value > 4096 || value % 2 !== 0) {
+    throw new RangeError(`${name} ${String(value)} must be an even whole number of pixels in [16, 4096]`);
+  }
+  return value;
+}
+
+const point: Vec3 = { x: 0, y: 0, z: 0 };
+const tangentU: Vec3 = { x: 0, y: 0, z: 0 };
+const tangentV: Vec3 = { x: 0, y: 0, z: 0 };
+const normal: Vec3 = { x: 0, y: 0, z: 0 };
+
+/** Projects glass point (u, v) into output pixels (top-left origin) into `out`; false behind the eye. */
+function project(view: WindshieldRenderer, sim: Simulation, u: number, v: number, width: number, height: number, out: Vector3): boolean {
+  surfacePoint(sim.glass, u, v, point);
+  out.set(point.x, point.y, point.z).project(view.camera);
+  if (!(out.z > -1 && out.z < 1)) return false;
+  out.set(((out.x + 1) / 2) * width, ((1 - out.y) / 2) * height, out.z);
+  return true;
+}
+
+/** The drops of this frame whose centre is on screen. */
+export function visibleDrops(view: WindshieldRenderer, sim: Simulation, width: number, height: number): DropRecord[] {
+  const pool = sim.pool;
+  const centre = new Vector3();
+  const edge = new Vector3();
+  const ahead = new Vector3();
+  const drops: DropRecord[] = [];
+  const eps = 1e-3; // s: velocity on screen by a short step along it
+  for (let i = 0; i < pool.count; i++) {
+    const u = pool.posU[i];
+    const v = pool.posV[i];
+    if (!project(view, sim, u, v, width, height, centre)) continue;
+    if (centre.x < 0 || centre.y < 0 || centre.x >= width || centre.y >= height) continue;
+    const r = pool.radius[i];
+    surfaceFrame(sim.glass, u, tangentU, tangentV, normal);
+    // radius on screen: across the glass (u), where the view foreshortens least
+    project(view, sim, u + r, v, width, height, edge);
+    const radiusPx = Math.hypot(edge.x - centre.x, edge.y - centre.y);
+    project(view, sim, u + pool.velU[i] * eps, v + pool.velV[i] * eps, width, height, ahead);
+    const round = (x: number, digits: number): number => Number(x.toFixed(digits));
+    drops.push({
+      id: pool.id[i],
+      x: round(centre.x, 2),
+      y: round(centre.y, 2),
+      radiusPx: round(radiusPx, 3),
+      radiusMm: round(r * 1000, 4),
+      velocityMm: [round(pool.velU[i] * 1000, 3), round(pool.velV[i] * 1000, 3)],
+      velocityPx: [round((ahead.x - centre.x) / eps, 2), round((ahead.y - centre.y) / eps, 2)],
+      pinned: pool.pinned[i] === 1,
+      wiped: pool.wiped[i] === 1,
+      volumeUl: round(pool.volume[i] * 1e9, 5),
+    });
+  }
+  return drops;
+}
+
+/** Rows of a width × height image of `channels` values, read bottom-up (GL), returned top-down. */
+function flipRows<T extends Uint8Array | Float32Array>(data: T, width: number, height: number, channels: number): T {
+  const row = width * channels;
+  const out = new (data.constructor as new (n: number) => T)(data.length);
+  for (let y = 0; y < height; y++) out.set(data.subarray((height - 1 - y) * row, (height - y) * row), y * row);
+  return out;
+}
+
+/**
+ * Renders `options.input` through the windshield. Resolves with the encoded video when every frame
+ * is done; rejects with a clear message for an unreadable input, a bad size, or a browser without
+ * WebCodecs, and with an AbortError when cancelled.
+ */
+export async function renderOffline(options: OfflineRenderOptions): Promise<OfflineResult> {
+  if (typeof VideoDecoder !== 'function' || typeof VideoEncoder !== 'function') {
+    throw new Error('Offline rendering needs WebCodecs (VideoDecoder and VideoEncoder): Chrome, Edge, Safari 16.4+ or Firefox 130+, in a secure context');
+  }
+  const signal = options.signal;
+  if (signal?.aborted) throw abortError();
+  const mb = await import('mediabunny');
+  const source =
+    typeof options.input === 'string'
+      ? new mb.UrlSource(options.input)
+      : options.input instanceof Blob
+        ? new mb.BlobSource(options.input)
+        : new mb.BufferSource(options.input);
+  const input = new mb.Input({ source, formats: mb.ALL_FORMATS });
+  let renderer: WebGLRenderer | null = null;
+  let view: WindshieldRenderer | null = null;
+  let dry: WindshieldRenderer | null = null;
+  let background: FrameBackground | null = null;
+  let mist: Texture | null = null;
+  const targets: WebGLRenderTarget[] = [];
+  let output: import('mediabunny').Output | null = null;
+  try {
+    let track: import('mediabunny').InputVideoTrack | null;
+    try {
+      track = await input.getPrimaryVideoTrack();
+    } catch (error) {
+      throw new Error(`The input could not be read as a video: ${(error as Error).message}`);
+    }
+    if (track === null) throw new Error('The input has no video track');
+    if (!(await track.canDecode())) throw new Error(`This browser cannot decode the input's ${track.codec ?? 'unknown'} video`);
+    const inWidth = track.displayWidth;
+    const inHeight = track.displayHeight;
+    const width = checkSize('width', options.width, inWidth);
+    const height = checkSize('height', options.height, options.width !== undefined && options.height === undefined ? (options.width * inHeight) / inWidth : inHeight);
+    const warmup = options.warmup ?? 5;
+    if (!(Number.isFinite(warmup) && warmup >= 0 && warmup <= 600)) throw new RangeError(`warmup ${String(options.warmup)} must be seconds in [0, 600]`);
+    const stats = await track.computePacketStats().catch(() => null);
+    const total = stats ? stats.packetCount : null;
+
+    const scene = resolveScene(options.scene);
+    for (const warning of scene.warnings) console.warn(`windshield-rain: ${warning}`);
+    const sim = createSimulation(scene.params, { onWarning: (m) => console.warn(`windshield-rain: ${m}`) });
+
+    const canvas = new OffscreenCanvas(width, height);
+    renderer = new WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true, powerPreference: 'high-performance' });
+    renderer.setPixelRatio(1);
+    renderer.setSize(width, height, false);
+    const gl = renderer.getContext();
+
+    // the micro-droplet map is loaded before the first frame: the same inputs give the same frames
+    const mistUrl = options.microDropletUrl === undefined ? defaultMicroDropletUrl() : options.microDropletUrl;
+    if (mistUrl) {
+      try {
+        mist = await new TextureLoader().loadAsync(mistUrl);
+        MicroDropletMap.configure(mist);
+      } catch {
+        console.warn(`windshield-rain: micro-droplet map ${mistUrl} did not load; rendering without micro-droplets`);
+      }
+    }
+    const microDroplets = mist ? { texture: mist } : { url: null };
+    view = new WindshieldRenderer(renderer, sim, { settings: { ...scene.look }, dropPass: scene.dropPass, microDroplets, fov: scene.fov });
+    view.setSize(width, height);
+    background = new FrameBackground(inWidth, inHeight);
+    view.setBackground(background);
+
+    const groundTruth = options.groundTruth === true;
+    let scratch: WebGLRenderTarget | null = null;
+    if (groundTruth) {
+      const drySim: WindshieldSim = { pool: new DropPool(1), glass: sim.glass, wiper: new BorrowedWiper(sim.wiper), mist: { coverageRate: 0 }, params: sim.params };
+      dry = new WindshieldRenderer(renderer, drySim, { settings: { ...scene.look, mist: false }, dropPass: scene.dropPass, microDroplets: { url: null }, capacity: 1, fov: scene.fov });
+      dry.setSize(width, height);
+      dry.setBackground(background);
+      scratch = new WebGLRenderTarget(width, height, { type: UnsignedByteType, format: RGBAFormat, minFilter: NearestFilter, magFilter: NearestFilter, depthBuffer: true, generateMipmaps: false });
+      targets.push(scratch);
+    }
+
+    // the encoder
+    const format = options.format === 'mp4' ? 'mp4' : 'webm';
+    const bitrate = options.bitrate ?? 2 * defaultBitrate(width, height, 30);
+    const candidates: RecordCodec[] = format === 'mp4' ? ['avc', 'vp9', 'av1'] : ['vp9', 'vp8', 'av1'];
+    const wanted = options.codec ? [options.codec, ...candidates] : candidates;
+    const codec = await mb.getFirstEncodableVideoCodec(wanted, { width, height, bitrate });
+    if (codec === null) throw new Error(`This browser encodes none of ${wanted.join(', ')} at ${width}×${height}`);
+    const target = new mb.BufferTarget();
+    output = new mb.Output({ format: format === 'mp4' ? new mb.Mp4OutputFormat({ fastStart: 'in-memory' }) : new mb.WebMOutputFormat(), target });
+    const videoSource = new mb.CanvasSource(canvas, { codec, bitrate, keyFrameInterval: 2 });
+    output.addVideoTrack(videoSource);
+    await output.start();
+
+    const rgba = groundTruth ? new Uint8Array(width * height * 4) : null;
+    const floats = groundTruth ? new Float32Array(width * height * 4) : null;
+    const timestamps: number[] = [];
+    const started = performance.now();
+    let lastTime = NaN;
+    let simulated = 0;
+    /** Steps the simulation by `seconds` exactly (in slices the update's clamps allow). */
+    const advance = (seconds: number): void => {
+      const slice = Math.min(sim.params.maxFrameDelta, sim.params.maxSubsteps * sim.params.timeStep) * 0.999;
+      let left = seconds;
+      simulated = 0;
+      while (left > 1e-12) {
+        const dt = Math.min(left, slice);
+        simulated += sim.update(dt) * sim.params.timeStep;
+        left -= dt;
+      }
+    };
+    const readRgba = (): Uint8Array => {
+      gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, rgba!);
+      return flipRows(rgba!, width, height, 4);
+    };
+
+    const sink = new mb.VideoSampleSink(track);
+    let index = 0;
+    for await (const sample of sink.samples()) {
+      try {
+        if (signal?.aborted) throw abortError();
+        sample.draw(background.context, 0, 0, inWidth, inHeight);
+        background.show();
+        if (index === 0 && warmup > 0) {
+          // the rain of the warm-up, rendered (trails build up) but not kept
+          const frames = Math.ceil(warmup / 0.1);
+          for (let k = 0; k < frames; k++) {
+            advance(warmup / frames);
+            renderer.setRenderTarget(null);
+            view.render(simulated);
+          }
+        }
+        advance(index === 0 ? 0 : sample.timestamp - lastTime);
+        lastTime = sample.timestamp;
+        renderer.setRenderTarget(null);
+        view.render(simulated);
+        const duration = sample.duration > 0 ? sample.duration : 0;
+        await videoSource.add(sample.timestamp, duration);
+        timestamps.push(sample.timestamp);
+
+        let truth: GroundTruth | null = null;
+        if (groundTruth && dry && scratch && floats) {
+          renderer.setRenderTarget(null);
+          const rained = readRgba();
+          // the drop normal map (normal, thickness, coverage) of the drops just drawn
+          view.dropNormals.render(renderer, view.camera);
+          gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, floats);
+          const map = flipRows(floats, width, height, 4);
+          const n = width * height;
+          const normals = new Float32Array(2 * n);
+          const thickness = new Float32Array(n);
+          const coverage = new Float32Array(n);
+          for (let p = 0; p < n; p++) {
+            const a = map[4 * p + 3];
+            coverage[p] = Math.min(1, Math.max(0, a));
+            normals[2 * p] = a > 0 ? map[4 * p] : 0;
+            normals[2 * p + 1] = a > 0 ? map[4 * p + 1] : 0;
+            thickness[p] = a > 0 ? Math.max(0, map[4 * p + 2]) : 0;
+          }
+          // the trail density, as the 'trail' debug view shows it (nothing advances: dt = 0)
+          const look = view.settings.debugView;
+          view.settings.debugView = 'trail';
+          renderer.setRenderTarget(scratch);
+          view.render(0);
+          view.settings.debugView = look;
+          const trail = readRgba();
+          const density = new Float32Array(n);
+          for (let p = 0; p < n; p++) density[p] = trail[4 * p] / 255;
+          // the dry twin: the same picture, camera and wiper, no water
+          renderer.setRenderTarget(scratch);
+          dry.render(simulated);
+          const clean = readRgba();
+          renderer.setRenderTarget(null);
+          truth = { clean, rained, coverage, thickness, normal: normals, density, drops: visibleDrops(view, sim, width, height) };
+        }
+        if (options.onFrame) await options.onFrame({ index, timestamp: sample.timestamp, duration, width, height, groundTruth: truth });
+      } finally {
+        sample.close();
+      }
+      index++;
+      const elapsed = (performance.now() - started) / 1000;
+      const fps = index / Math.max(elapsed, 1e-6);
+      options.onProgress?.({ done: index, total, fps, remaining: total === null ? NaN : Math.max(0, total - index) / fps, elapsed });
+    }
+    if (signal?.aborted) throw abortError();
+    if (index === 0) throw new Error('The input video has no frames');
+    await output.finalize();
+    const mimeType = await output.getMimeType();
+    const seconds = (performance.now() - started) / 1000;
+    return { video: new Blob([target.buffer!], { type: mimeType }), mimeType, frames: index, timestamps, width, height, seconds, fps: index / seconds, scene };
+  } catch (error) {
+    if (output !== null && output.state !== 'finalized' && output.state !== 'canceled') await output.cancel().catch(() => {});
+    throw error;
+  } finally {
+    input.dispose();
+    view?.dispose();
+    dry?.dispose();
+    background?.dispose();
+    mist?.dispose();
+    for (const t of targets) t.dispose();
+    renderer?.dispose();
+    renderer?.forceContextLoss();
+  }
+}
