@@ -1,0 +1,86 @@
+/**
+ * The page the batch command (scripts/render.ts) drives in headless Chromium: window.renderJob runs
+ * one offline render and sends every file to the command's server (POST /__render/out/<name>).
+ */
+import { dropsLine, frameStem, groundTruthPngs } from './groundTruthFiles';
+import { renderOffline, type OfflineProgress } from './offline';
+import type { OfflineScene } from './scene';
+
+export interface RenderJob {
+  /** A URL the page can fetch (the command serves local files at /__render/input). */
+  input: string;
+  scene: OfflineScene;
+  width?: number;
+  height?: number;
+  warmup?: number;
+  format?: 'webm' | 'mp4';
+  bitrate?: number;
+  groundTruth: boolean;
+}
+
+export interface RenderSummary {
+  frames: number;
+  width: number;
+  height: number;
+  seconds: number;
+  fps: number;
+  videoBytes: number;
+  groundTruthBytes: number;
+  file: string;
+}
+
+declare global {
+  interface Window {
+    renderJob: (job: RenderJob) => Promise<RenderSummary>;
+    reportProgress?: (progress: OfflineProgress) => void;
+  }
+}
+
+async function put(name: string, body: Blob | Uint8Array | string): Promise<void> {
+  const response = await fetch(`/__render/out/${name}`, { method: 'POST', body: body as BodyInit });
+  if (!response.ok) throw new Error(`writing ${name} failed: ${response.status} ${await response.text()}`);
+}
+
+window.renderJob = async (job: RenderJob): Promise<RenderSummary> => {
+  const status = document.getElementById('status')!;
+  status.textContent = 'rendering';
+  let groundTruthBytes = 0;
+  const lines: string[] = [];
+  const writes: Promise<void>[] = [];
+  const result = await renderOffline({
+    input: job.input,
+    scene: job.scene,
+    width: job.width,
+    height: job.height,
+    warmup: job.warmup,
+    format: job.format,
+    bitrate: job.bitrate,
+    groundTruth: job.groundTruth,
+    onProgress: (p) => window.reportProgress?.(p),
+    onFrame: async (frame) => {
+      if (!job.groundTruth) return;
+      lines.push(dropsLine(frame));
+      const files = await groundTruthPngs(frame);
+      for (const [suffix, data] of Object.entries(files)) {
+        groundTruthBytes += data.length;
+        writes.push(put(`gt/${frameStem(frame.index)}-${suffix}`, data));
+      }
+      // at most a few frames of files in flight
+      if (writes.length > 20) await Promise.all(writes.splice(0));
+    },
+  });
+  await Promise.all(writes);
+  const file = `rained.${result.mimeType.includes('mp4') ? 'mp4' : 'webm'}`;
+  await put(file, result.video);
+  if (job.groundTruth) {
+    const jsonl = lines.join('\n') + '\n';
+    groundTruthBytes += jsonl.length;
+    await put('drops.jsonl', jsonl);
+  }
+  await put(
+    'scene.json',
+    JSON.stringify({ input: job.input, preset: result.scene.preset, params: result.scene.params, look: result.scene.look, dropPass: result.scene.dropPass, fov: result.scene.fov, warmup: job.warmup ?? 5, width: result.width, height: result.height, frames: result.frames, timestamps: result.timestamps, warnings: result.scene.warnings }, null, 2),
+  );
+  status.textContent = 'done';
+  return { frames: result.frames, width: result.width, height: result.height, seconds: result.seconds, fps: result.fps, videoBytes: result.video.size, groundTruthBytes, file };
+};
