@@ -62,18 +62,21 @@ export async function encodePngSamples(width: number, height: number, channels: 
   return out;
 }
 
-/** The PNG files of a frame's ground truth, by file name suffix (`clean.png`, `mask.png`, …). */
+/** The PNG files of a frame's ground truth, by file name suffix (`rained.png` (lossless), `clean.png`, `mask.png`, …). */
 export async function groundTruthPngs(frame: OfflineFrame): Promise<Record<string, Uint8Array>> {
   const truth = frame.groundTruth;
   if (truth === null) return {};
   const { width, height } = frame;
   const n = width * height;
-  const rgb = new Uint8Array(3 * n);
-  for (let p = 0; p < n; p++) {
-    rgb[3 * p] = truth.clean[4 * p];
-    rgb[3 * p + 1] = truth.clean[4 * p + 1];
-    rgb[3 * p + 2] = truth.clean[4 * p + 2];
-  }
+  const rgbOf = (rgba: Uint8Array): Uint8Array => {
+    const rgb = new Uint8Array(3 * n);
+    for (let p = 0; p < n; p++) {
+      rgb[3 * p] = rgba[4 * p];
+      rgb[3 * p + 1] = rgba[4 * p + 1];
+      rgb[3 * p + 2] = rgba[4 * p + 2];
+    }
+    return rgb;
+  };
   const mask = new Uint8Array(n);
   const density = new Uint8Array(n);
   const thickness = new Uint16Array(n);
@@ -89,14 +92,15 @@ export async function groundTruthPngs(frame: OfflineFrame): Promise<Record<strin
     normal[3 * p + 1] = Math.round((nv * 0.5 + 0.5) * 255);
     normal[3 * p + 2] = Math.round((nn * 0.5 + 0.5) * 255);
   }
-  const [clean, maskPng, thicknessPng, normalPng, densityPng] = await Promise.all([
-    encodePngSamples(width, height, 3, 8, rgb),
+  const [rained, clean, maskPng, thicknessPng, normalPng, densityPng] = await Promise.all([
+    encodePngSamples(width, height, 3, 8, rgbOf(truth.rained)),
+    encodePngSamples(width, height, 3, 8, rgbOf(truth.clean)),
     encodePngSamples(width, height, 1, 8, mask),
     encodePngSamples(width, height, 1, 16, thickness),
     encodePngSamples(width, height, 3, 8, normal),
     encodePngSamples(width, height, 1, 8, density),
   ]);
-  return { 'clean.png': clean, 'mask.png': maskPng, 'thickness.png': thicknessPng, 'normal.png': normalPng, 'density.png': densityPng };
+  return { 'rained.png': rained, 'clean.png': clean, 'mask.png': maskPng, 'thickness.png': thicknessPng, 'normal.png': normalPng, 'density.png': densityPng };
 }
 
 /** One line of drops.jsonl: the frame, its time and its visible drops. */

@@ -58,7 +58,7 @@ export interface OfflineProgress {
   done: number;
   /** Frames in the input (from its packet count; null until known). */
   total: number | null;
-  /** Frames per second so far. */
+  /** Frames per second so far (after the first frame, which includes start-up and warm-up). */
   fps: number;
   /** Estimated seconds left (NaN while unknown). */
   remaining: number;
@@ -120,8 +120,9 @@ export interface OfflineResult {
   timestamps: number[];
   width: number;
   height: number;
-  /** Seconds the render took and its speed. */
+  /** Seconds the whole render took (start-up, warm-up and shader compiles included). */
   seconds: number;
+  /** Frames per second after the first frame (the steady speed). */
   fps: number;
   scene: ResolvedScene;
 }
@@ -347,6 +348,7 @@ export async function renderOffline(options: OfflineRenderOptions): Promise<Offl
     const floats = groundTruth ? new Float32Array(width * height * 4) : null;
     const timestamps: number[] = [];
     const started = performance.now();
+    let firstDone = started;
     let lastTime = NaN;
     let simulated = 0;
     /** Steps the simulation by `seconds` exactly (in slices the update's clamps allow). */
@@ -429,16 +431,21 @@ export async function renderOffline(options: OfflineRenderOptions): Promise<Offl
         sample.close();
       }
       index++;
-      const elapsed = (performance.now() - started) / 1000;
-      const fps = index / Math.max(elapsed, 1e-6);
+      const now = performance.now();
+      if (index === 1) firstDone = now;
+      const elapsed = (now - started) / 1000;
+      // the speed of the frames after the first (which also pays for shader compiles and the warm-up)
+      const fps = index === 1 ? 1 / Math.max(elapsed, 1e-6) : (index - 1) / Math.max((now - firstDone) / 1000, 1e-6);
       options.onProgress?.({ done: index, total, fps, remaining: total === null ? NaN : Math.max(0, total - index) / fps, elapsed });
     }
     if (signal?.aborted) throw abortError();
     if (index === 0) throw new Error('The input video has no frames');
     await output.finalize();
     const mimeType = await output.getMimeType();
-    const seconds = (performance.now() - started) / 1000;
-    return { video: new Blob([target.buffer!], { type: mimeType }), mimeType, frames: index, timestamps, width, height, seconds, fps: index / seconds, scene };
+    const end = performance.now();
+    const seconds = (end - started) / 1000;
+    const fps = index > 1 ? (index - 1) / ((end - firstDone) / 1000) : index / seconds;
+    return { video: new Blob([target.buffer!], { type: mimeType }), mimeType, frames: index, timestamps, width, height, seconds, fps, scene };
   } catch (error) {
     if (output !== null && output.state !== 'finalized' && output.state !== 'canceled') await output.cancel().catch(() => {});
     throw error;
