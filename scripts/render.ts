@@ -9,7 +9,8 @@
  * Options: --input FILE|URL (required), --out DIR (default out/), --preset NAME, --seed N,
  * --size WxH (default the input's), --ground-truth, --scene FILE.json (an OfflineScene: preset,
  * params, seed, look, dropPass, fov; flags override it), --param name=value (repeatable),
- * --warmup SECONDS (default 5), --format webm|mp4, --bitrate BITS_PER_S, --fov DEGREES.
+ * --warmup SECONDS (default 5), --frames N (the first N only), --format webm|mp4,
+ * --bitrate BITS_PER_S, --fov DEGREES.
  */
 import { createReadStream, existsSync, mkdirSync, readFileSync, statSync } from 'node:fs';
 import { writeFile } from 'node:fs/promises';
@@ -39,6 +40,7 @@ const { values } = parseArgs({
     scene: { type: 'string' },
     param: { type: 'string', multiple: true },
     warmup: { type: 'string' },
+    frames: { type: 'string' },
     format: { type: 'string' },
     bitrate: { type: 'string' },
     fov: { type: 'string' },
@@ -176,6 +178,7 @@ try {
     warmup: number('warmup', values.warmup),
     format: values.format as RenderJob['format'],
     bitrate: number('bitrate', values.bitrate),
+    maxFrames: number('frames', values.frames),
     groundTruth: values['ground-truth']!,
   };
   const summary: RenderSummary = await page.evaluate((j) => window.renderJob(j), job);

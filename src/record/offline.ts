@@ -42,6 +42,8 @@ export interface OfflineRenderOptions {
   codec?: RecordCodec;
   /** Bits per second of the output; default ~0.2 bit per pixel per frame. */
   bitrate?: number;
+  /** Render only the first this many frames (default all). */
+  maxFrames?: number;
   /** Also compute ground truth per frame (given to onFrame). */
   groundTruth?: boolean;
   /** URL of the micro-droplet map (default the package's); null for none. */
@@ -291,8 +293,10 @@ export async function renderOffline(options: OfflineRenderOptions): Promise<Offl
     const height = checkSize('height', options.height, options.width !== undefined && options.height === undefined ? (options.width * inHeight) / inWidth : inHeight);
     const warmup = options.warmup ?? 5;
     if (!(Number.isFinite(warmup) && warmup >= 0 && warmup <= 600)) throw new RangeError(`warmup ${String(options.warmup)} must be seconds in [0, 600]`);
+    const maxFrames = options.maxFrames ?? Infinity;
+    if (!(maxFrames >= 1)) throw new RangeError(`maxFrames ${String(options.maxFrames)} must be at least 1`);
     const stats = await track.computePacketStats().catch(() => null);
-    const total = stats ? stats.packetCount : null;
+    const total = stats ? Math.min(stats.packetCount, maxFrames) : Number.isFinite(maxFrames) ? maxFrames : null;
 
     const scene = resolveScene(options.scene);
     for (const warning of scene.warnings) console.warn(`windshield-rain: ${warning}`);
@@ -370,6 +374,10 @@ export async function renderOffline(options: OfflineRenderOptions): Promise<Offl
     const sink = new mb.VideoSampleSink(track);
     let index = 0;
     for await (const sample of sink.samples()) {
+      if (index >= maxFrames) {
+        sample.close();
+        break;
+      }
       try {
         if (signal?.aborted) throw abortError();
         sample.draw(background.context, 0, 0, inWidth, inHeight);

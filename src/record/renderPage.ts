@@ -15,6 +15,7 @@ export interface RenderJob {
   warmup?: number;
   format?: 'webm' | 'mp4';
   bitrate?: number;
+  maxFrames?: number;
   groundTruth: boolean;
 }
 
@@ -55,6 +56,7 @@ window.renderJob = async (job: RenderJob): Promise<RenderSummary> => {
     warmup: job.warmup,
     format: job.format,
     bitrate: job.bitrate,
+    maxFrames: job.maxFrames,
     groundTruth: job.groundTruth,
     onProgress: (p) => window.reportProgress?.(p),
     onFrame: async (frame) => {
