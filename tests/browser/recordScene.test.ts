@@ -1,0 +1,95 @@
+// The scene as a JSON file and user presets: what is saved comes back, bad files are refused with
+// a message, entries that cannot be read are reported and left out.
+import { afterEach, describe, expect, it } from 'vitest';
+import GUI from 'lil-gui';
+import { defaultWindshieldSettings } from '../../src/render';
+import { baseSceneParams } from '../../src/widget/presets';
+import { readSceneFile, sceneFileText } from '../../src/record/sceneFile';
+import { addUserPresets } from '../../src/record/userPresets';
+import type { SceneState } from '../../src/demo/urlState';
+
+/** Storage in memory with the Storage interface. */
+class MemoryStorage implements Storage {
+  private data = new Map<string, string>();
+  get length(): number {
+    return this.data.size;
+  }
+  clear(): void {
+    this.data.clear();
+  }
+  getItem(key: string): string | null {
+    return this.data.get(key) ?? null;
+  }
+  key(index: number): string | null {
+    return [...this.data.keys()][index] ?? null;
+  }
+  removeItem(key: string): void {
+    this.data.delete(key);
+  }
+  setItem(key: string, value: string): void {
+    this.data.set(key, value);
+  }
+}
+
+describe('scene files', () => {
+  it('a scene written to a file reads back with every parameter and the look', () => {
+    const params = { ...baseSceneParams(), rainRate: 23.5, advancingAngle: 60, recedingAngle: 40, dropShape: 'cap' as const, wiperMode: 'low' as const, seed: 99 };
+    const look = { ...defaultWindshieldSettings(), brightness: 1.7, mist: false };
+    const text = sceneFileText(params, look, true, 'https://example.com/clip.mp4');
+    const warnings: string[] = [];
+    const state = readSceneFile(text, (m) => warnings.push(m))!;
+    expect(warnings).toEqual([]);
+    expect(state.params).toEqual(params);
+    expect(state.look).toEqual({ refractionContrast: look.refractionContrast, brightness: 1.7, mist: false, specular: true, debugView: 'none' });
+    expect(state.split).toBe(true);
+    expect(state.background).toBe('https://example.com/clip.mp4');
+  });
+
+  it('refuses what is not a scene file, and reports entries it cannot read', () => {
+    const warnings: string[] = [];
+    expect(readSceneFile('{ not json', (m) => warnings.push(m))).toBeNull();
+    expect(readSceneFile('[1, 2]', (m) => warnings.push(m))).toBeNull();
+    expect(readSceneFile('{"format": "something-else"}', (m) => warnings.push(m))).toBeNull();
+    expect(warnings[0]).toMatch(/^Scene file: not JSON/);
+    expect(warnings[1]).toMatch(/^Scene file: not a scene/);
+    expect(warnings[2]).toContain('is not windshield-rain-scene');
+    warnings.length = 0;
+    const state = readSceneFile(JSON.stringify({ params: { rainRate: 'lots', carSpeed: 90, nonsense: 1, tilt: [1] } }), (m) => warnings.push(m))!;
+    expect(state.params).toEqual({ carSpeed: 90 });
+    expect(warnings.join('\n')).toContain('rainRate="lots" is not a number');
+    expect(warnings.join('\n')).toContain('unknown setting "nonsense"');
+    expect(warnings.join('\n')).toContain('tilt = [1] is not a number, word or flag');
+  });
+});
+
+describe('user presets', () => {
+  let gui: GUI | null = null;
+  afterEach(() => gui?.destroy());
+
+  it('saves the scene under a name in storage, loads it back as one batch, deletes it', () => {
+    gui = new GUI({ injectStyles: false });
+    const storage = new MemoryStorage();
+    let params = { ...baseSceneParams(), rainRate: 12 };
+    const applied: SceneState[] = [];
+    const messages: string[] = [];
+    const options = { storage, current: () => sceneFileText(params, defaultWindshieldSettings(), false), apply: (s: SceneState) => applied.push(s), onMessage: (m: string) => messages.push(m) };
+    const presets = addUserPresets(gui, options);
+    expect(presets.names()).toEqual([]);
+    expect(presets.save('wet highway')).toBe(true);
+    params = { ...params, rainRate: 1 };
+    expect(presets.save('drizzle')).toBe(true);
+    expect(presets.names()).toEqual(['drizzle', 'wet highway']);
+    // stored, so a new panel on the same storage (the next visit) finds them
+    const again = addUserPresets(gui, options);
+    expect(again.names()).toEqual(['drizzle', 'wet highway']);
+    expect(again.load('wet highway')).toBe(true);
+    expect(applied[0].params.rainRate).toBe(12);
+    expect(again.load('nothing')).toBe(false);
+    expect(messages.at(-1)).toBe('No preset "nothing".');
+    expect(again.remove('drizzle')).toBe(true);
+    expect(presets.names()).toEqual(['wet highway']);
+    expect(presets.save('  ')).toBe(false);
+    expect(messages.at(-1)).toBe('A preset needs a name.');
+    expect(JSON.parse(storage.getItem('windshield-rain.presets')!)).toHaveProperty('wet highway');
+  });
+});
