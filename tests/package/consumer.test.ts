@@ -222,7 +222,7 @@ describe('the packed package, installed into fresh apps', () => {
     const { page, problems } = await open('/r170/');
     await page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: 3 * MINUTES });
     await expectAnimates(page, 'windshield-rain');
-    expect(await page.evaluate(async () => (await import('three')).REVISION)).toBe('170');
+    expect(await page.evaluate(() => (window as unknown as { threeRevision?: string }).threeRevision)).toBe('170');
     expectMapServed('/modules/windshield-rain/');
     expect(problems).toEqual([]);
     await page.close();
