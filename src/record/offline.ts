@@ -26,7 +26,7 @@ import {
 import type { BackgroundSource } from '../background/types';
 import { WindshieldRenderer, defaultMicroDropletUrl, MicroDropletMap, type WindshieldSim, type WiperView } from '../render';
 import { DropPool, createSimulation, surfaceFrame, surfacePoint, type Simulation, type Vec3 } from '../sim';
-import { defaultBitrate, type RecordCodec, type RecordFormat } from './recorder';
+import { defaultBitrate, type RecordCodec, type RecordFormat } from '../widget/recorder';
 import { resolveScene, type OfflineScene, type ResolvedScene } from './scene';
 
 export interface OfflineRenderOptions {
@@ -327,7 +327,7 @@ export async function renderOffline(options: OfflineRenderOptions): Promise<Offl
     const groundTruth = options.groundTruth === true;
     let scratch: WebGLRenderTarget | null = null;
     if (groundTruth) {
-      const drySim: WindshieldSim = { pool: new DropPool(1), glass: sim.glass, wiper: new BorrowedWiper(sim.wiper), mist: { coverageRate: 0 }, params: sim.params };
+      const drySim = { pool: new DropPool(1), glass: sim.glass, wiper: new BorrowedWiper(sim.wiper), mist: { coverageRate: 0 }, params: sim.params } as WindshieldSim;
       dry = new WindshieldRenderer(renderer, drySim, { settings: { ...scene.look, mist: false }, dropPass: scene.dropPass, microDroplets: { url: null }, capacity: 1, fov: scene.fov });
       dry.setSize(width, height);
       dry.setBackground(background);

@@ -4,7 +4,7 @@
  * browser cannot record. Styled by the project stylesheet (classes only: it runs under a strict
  * Content-Security-Policy).
  */
-import { downloadBlob, recordingSupport, type Recording, type RecordingStatus } from './recorder';
+import { downloadBlob, recordingSupport, type Recording, type RecordingStatus } from '../widget/recorder';
 
 /** What the control drives (the widget controller's record(), stop() and recordingStatus). */
 export interface Recordable {

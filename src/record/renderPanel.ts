@@ -4,7 +4,7 @@
  * frames per second, time left), cancel, and the file offered for download. Ground truth for
  * datasets is the batch command's job (`npm run render -- --ground-truth`): it writes files.
  */
-import { downloadBlob, recordingFileName } from './recorder';
+import { downloadBlob, recordingFileName } from '../widget/recorder';
 import { formatElapsed } from './recordControl';
 import type { OfflineScene } from './scene';
 

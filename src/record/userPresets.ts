@@ -8,7 +8,7 @@
  */
 import type GUI from 'lil-gui';
 import type { Controller } from 'lil-gui';
-import { downloadBlob, recordingFileName } from './recorder';
+import { downloadBlob, recordingFileName } from '../widget/recorder';
 import { readSceneFile } from './sceneFile';
 import type { SceneState } from '../demo/urlState';
 

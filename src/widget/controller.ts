@@ -9,6 +9,7 @@ import type { WebGLRenderer } from 'three';
 import { show } from './describe';
 import { LOOK_SETTINGS, WindshieldPlayer, type PlayerOptions, type PlayerStats } from './player';
 import { SCENE_PRESETS, baseSceneParams, type ScenePresetName } from './presets';
+import type { CanvasRecorder, Recording, RecordingStatus, RecordOptions } from './recorder';
 
 export { backgroundFromUrl } from './backgroundUrl';
 
@@ -36,6 +37,8 @@ export class WindshieldController {
   readonly player: WindshieldPlayer;
   private readonly ownedCanvas: HTMLCanvasElement | null;
   private disposed = false;
+  private recorder: CanvasRecorder | null = null;
+  private restoreFrameHook: (() => void) | null = null;
 
   constructor(player: WindshieldPlayer, ownedCanvas: HTMLCanvasElement | null = null) {
     this.player = player;
@@ -162,10 +165,55 @@ export class WindshieldController {
     return { ok: true };
   }
 
+  /**
+   * Starts recording what the canvas shows, each frame as it is drawn (WebM/VP9 by default,
+   * `format: 'mp4'` for H.264; see CanvasRecorder). Rejects, saying why, where the browser cannot
+   * record or a recording runs already. The recorder's code loads on the first call.
+   */
+  async record(options: Omit<RecordOptions, 'capture'> = {}): Promise<void> {
+    if (this.recorder?.recording) throw new Error('already recording');
+    const canvas = this.player.webgl?.domElement;
+    if (!canvas) throw new Error('Recording is not available: no canvas is attached');
+    const { CanvasRecorder } = await import('./recorder');
+    const recorder = new CanvasRecorder(canvas, { ...options, capture: 'manual' });
+    await recorder.start();
+    this.recorder = recorder;
+    // the picture of a WebGL canvas is only there right after it is drawn: capture then
+    const previous = this.player.onFrame;
+    this.restoreFrameHook = () => {
+      if (this.player.onFrame === hook) this.player.onFrame = previous;
+    };
+    const hook = (player: WindshieldPlayer): void => {
+      previous?.(player);
+      recorder.capture();
+    };
+    this.player.onFrame = hook;
+  }
+
+  /** Ends the recording and gives the file (blob, mimeType, fileName, duration, frames). */
+  async stop(): Promise<Recording> {
+    const recorder = this.recorder;
+    if (!recorder?.recording) throw new Error('not recording');
+    this.restoreFrameHook?.();
+    this.restoreFrameHook = null;
+    try {
+      return await recorder.stop();
+    } finally {
+      this.recorder = null;
+    }
+  }
+
+  /** State, elapsed seconds, bytes and frames of the recording (state 'idle' when none). */
+  get recordingStatus(): RecordingStatus {
+    return this.recorder?.status ?? { state: 'idle', method: null, elapsed: 0, bytes: 0, frames: 0 };
+  }
+
   /** Stops the loop and the observers, frees the GPU resources and the WebGL context. */
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
+    this.restoreFrameHook?.();
+    void this.recorder?.cancel();
     this.player.dispose();
     this.ownedCanvas?.remove();
   }

@@ -5,3 +5,4 @@ export { WindshieldPlayer, LOOK_SETTINGS, DEBUG_VIEWS, type PlayerOptions, type 
 export { SCENE_PRESETS, baseSceneParams, type ScenePreset, type ScenePresetName } from './presets';
 export { glassParams, glassPresetOf, glassLabel, GLASS_LABELS } from './params';
 export { bindGui, type GuiBinding, type GuiOptions } from './gui';
+export { CanvasRecorder, recordingSupport, downloadBlob, type Recording, type RecordingStatus, type RecordOptions, type RecordFormat, type RecordCodec, type RecordMethod } from './recorder';

@@ -2,7 +2,7 @@
 // has the size its bit rate allows and frames that change over time.
 import { describe, expect, it } from 'vitest';
 import { ALL_FORMATS, BlobSource, Input, VideoSampleSink } from 'mediabunny';
-import { CanvasRecorder, recordingSupport, type RecordFormat } from '../../src/record/recorder';
+import { CanvasRecorder, recordingSupport, type RecordFormat } from '../../src/widget/recorder';
 
 const W = 320;
 const H = 180;
@@ -91,15 +91,15 @@ describe('CanvasRecorder', () => {
       const file = await decode(recording.blob);
       expect(file.width).toBe(W);
       expect(file.height).toBe(H);
-      // 2 s of frames at 30 fps (a slow machine skips some; their slots hold the frame before)
-      expect(file.duration).toBeGreaterThan(1.9);
-      expect(file.duration).toBeLessThan(2.2);
+      // as long as the recording ran (a slow machine draws fewer frames; each shows until the next)
+      expect(recording.duration).toBeGreaterThanOrEqual(1.95);
+      expect(recording.duration).toBeLessThan(elapsed + 5); // (stop() itself waits for the encoder)
       expect(Math.abs(file.duration - recording.duration)).toBeLessThan(0.05);
       expect(file.frames.length).toBe(recording.frames);
-      expect(file.frames.length).toBeGreaterThan(10);
+      expect(file.frames.length).toBeGreaterThanOrEqual(3); // (a loaded machine encodes few)
       // the size: at most the bit rate's share of 2 s plus the container, and not nearly empty
       expect(recording.blob.size).toBeLessThan((bitrate / 8) * 2 * 1.5 + 20_000);
-      expect(recording.blob.size).toBeGreaterThan(5_000);
+      expect(recording.blob.size).toBeGreaterThan(2_000);
       // timestamps rise; the first and last frames differ, neighbours differ less than ends
       for (let i = 1; i < file.frames.length; i++) expect(file.frames[i].t).toBeGreaterThan(file.frames[i - 1].t);
       const first = file.frames[0].pixels;
@@ -121,5 +121,53 @@ describe('CanvasRecorder', () => {
     await expect(recorder.start()).rejects.toThrow('already recording');
     const recording = await recorder.stop();
     expect(recording.frames).toBeGreaterThanOrEqual(1);
+  });
+});
+
+describe('controller.record()', () => {
+  it('records the widget as it draws: the file decodes and its frames move', async () => {
+    const { createWindshield } = await import('../../src/widget');
+    const box = document.createElement('div');
+    box.style.width = '320px';
+    box.style.height = '160px';
+    document.body.appendChild(box);
+    const controller = createWindshield(box, { params: { rainRate: 30, carSpeed: 60 } });
+    try {
+      expect(controller.recordingStatus.state).toBe('idle');
+      await expect(controller.stop()).rejects.toThrow('not recording');
+      // the first frame (shader compiles) can take seconds in a software renderer
+      await expect.poll(() => controller.stats().frames, { timeout: 60_000, interval: 100 }).toBeGreaterThan(1);
+      await controller.record({ format: 'webm', frameRate: 30 });
+      await expect(controller.record()).rejects.toThrow('already recording');
+      expect(controller.recordingStatus.state).toBe('recording');
+      await new Promise((resolve) => setTimeout(resolve, 2000));
+      // a loaded software renderer may draw a frame every few seconds: at least three frames
+      await expect.poll(() => controller.recordingStatus.frames, { timeout: 60_000, interval: 100 }).toBeGreaterThanOrEqual(3);
+      const status = controller.recordingStatus;
+      expect(status.elapsed).toBeGreaterThanOrEqual(1.95);
+      expect(status.frames).toBeGreaterThan(0);
+      const before = performance.now();
+      const recording = await controller.stop();
+      const stopMs = performance.now() - before;
+      expect(controller.recordingStatus.state).toBe('idle');
+      const file = await decode(recording.blob);
+      expect(file.frames.length).toBe(recording.frames);
+      expect(file.frames.length).toBeGreaterThanOrEqual(3);
+      // frames come as the widget draws them (a slow software renderer draws few); the file lasts
+      // as long as the recording ran
+      expect(Math.abs(file.duration - recording.duration)).toBeLessThan(0.05);
+      expect(recording.duration).toBeGreaterThanOrEqual(status.elapsed - 0.05);
+      expect(recording.duration).toBeLessThanOrEqual(status.elapsed + stopMs / 1000 + 0.05);
+      expect(file.width).toBe(controller.renderer!.domElement.width);
+      // the road moves and the rain falls: the last frame is not the first
+      expect(meanDifference(file.frames[0].pixels, file.frames[file.frames.length - 1].pixels)).toBeGreaterThan(1);
+      // not black: the picture was captured right after it was drawn
+      let sum = 0;
+      for (let k = 0; k < file.frames[0].pixels.length; k += 4) sum += file.frames[0].pixels[k + 1];
+      expect(sum / (file.frames[0].pixels.length / 4)).toBeGreaterThan(10);
+    } finally {
+      controller.dispose();
+      box.remove();
+    }
   });
 });

@@ -114,7 +114,12 @@ export class CanvasRecorder {
   private extension = '';
   // WebCodecs
   private output: import('mediabunny').Output | null = null;
-  private source: import('mediabunny').CanvasSource | null = null;
+  private source: import('mediabunny').VideoSampleSource | null = null;
+  private mb: Mediabunny | null = null;
+  /** The last frame taken, held until the next (or the stop) says how long it shows. */
+  private held: import('mediabunny').VideoSample | null = null;
+  private heldIndex = 0;
+  private adding: Promise<void> = Promise.resolve();
   private target: import('mediabunny').BufferTarget | null = null;
   // MediaRecorder
   private mediaRecorder: MediaRecorder | null = null;
@@ -171,7 +176,8 @@ export class CanvasRecorder {
       };
       const outputFormat = format === 'mp4' ? new mb.Mp4OutputFormat({ fastStart: 'in-memory' }) : new mb.WebMOutputFormat();
       this.output = new mb.Output({ format: outputFormat, target: this.target });
-      this.source = new mb.CanvasSource(this.canvas, { codec, bitrate, keyFrameInterval: 2, sizeChangeBehavior: 'cover' });
+      this.mb = mb;
+      this.source = new mb.VideoSampleSource({ codec, bitrate, keyFrameInterval: 2, sizeChangeBehavior: 'cover' });
       this.output.addVideoTrack(this.source, { frameRate: this.options.frameRate });
       await this.output.start();
       // (getMimeType() waits for the first encoded frame: asked in stop())
@@ -212,8 +218,10 @@ export class CanvasRecorder {
 
   /**
    * Adds what the canvas shows now, if a frame of the file is due (the file has frameRate frames per
-   * second of recording; frames drawn in between are skipped, and a frame comes while the encoder
-   * is still busy with the last is dropped rather than queued). Never throws.
+   * second of recording; frames drawn in between are skipped, and a frame that comes while the
+   * encoder is still busy is dropped rather than queued: the one before shows longer). Each frame
+   * is held until the next one (or stop()) fixes how long it shows, so the file lasts as long as the
+   * recording did however few frames a slow machine draws. Never throws.
    */
   capture(): void {
     if (this.state !== 'recording' || this.method !== 'webcodecs' || this.source === null || this.pending) return;
@@ -224,18 +232,34 @@ export class CanvasRecorder {
     // behind (a slow page): the frame takes the slot of now, the file holds the last one meanwhile
     const k = this.frames === 0 ? 0 : Math.max(this.nextIndex, Math.round(elapsed * rate));
     try {
-      this.pending = true;
+      const sample = new this.mb!.VideoSample(this.canvas, { timestamp: k / rate, duration: 1 / rate });
       this.frames++;
       this.nextIndex = k + 1;
-      this.source.add(k / rate, 1 / rate).then(
-        () => {
-          this.pending = false;
-        },
-        (error: unknown) => this.fail(error),
-      );
+      this.release(k);
+      this.held = sample;
+      this.heldIndex = k;
     } catch (error) {
       this.fail(error);
     }
+  }
+
+  /** Sends the held frame to the encoder, showing until frame index `until`. */
+  private release(until: number): void {
+    const held = this.held;
+    if (held === null || this.source === null) return;
+    this.held = null;
+    held.setDuration(Math.max(1, until - this.heldIndex) / this.options.frameRate);
+    this.pending = true;
+    this.adding = this.source.add(held).then(
+      () => {
+        this.pending = false;
+        held.close();
+      },
+      (error: unknown) => {
+        held.close();
+        this.fail(error);
+      },
+    );
   }
 
   private fail(error: unknown): void {
@@ -265,6 +289,11 @@ export class CanvasRecorder {
           await this.output?.cancel();
           throw this.failure;
         }
+        await this.adding;
+        // the last frame shows until the recording stopped
+        this.release(Math.max(this.heldIndex + 1, Math.round(duration * this.options.frameRate)));
+        await this.adding;
+        if (this.failure) throw this.failure;
         await this.output!.finalize();
         this.mimeType = await this.output!.getMimeType();
         const buffer = this.target!.buffer!;
@@ -273,7 +302,7 @@ export class CanvasRecorder {
           blob: new Blob([buffer], { type: this.mimeType }),
           mimeType: this.mimeType,
           fileName: recordingFileName(this.extension),
-          duration: this.nextIndex / this.options.frameRate,
+          duration: Math.max(this.heldIndex + 1, Math.round(duration * this.options.frameRate)) / this.options.frameRate,
           frames: this.frames,
           method: 'webcodecs',
         };
@@ -288,6 +317,8 @@ export class CanvasRecorder {
       this.bytes = blob.size;
       return { blob, mimeType: this.mimeType, fileName: recordingFileName(this.extension), duration, frames: 0, method: 'mediarecorder' };
     } finally {
+      this.held?.close();
+      this.held = null;
       this.output = null;
       this.source = null;
       this.target = null;
@@ -305,6 +336,8 @@ export class CanvasRecorder {
       await this.output?.cancel();
       this.mediaRecorder?.stop();
     } finally {
+      this.held?.close();
+      this.held = null;
       this.output = null;
       this.source = null;
       this.target = null;
