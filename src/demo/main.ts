@@ -12,6 +12,8 @@ import type { BackgroundSpec } from '../background';
 import { StatsReadout } from './stats';
 import { Toasts } from './toast';
 import { readSceneState, writeSceneState } from './urlState';
+import { GUI_CSS } from '../widget/styles';
+import { addDemoPanel } from '../record/demoPanel';
 
 /** window.windshield: the controller, plus the panel and the link of the scene. */
 export class DemoController extends WindshieldController {
@@ -77,7 +79,11 @@ const player = new WindshieldPlayer({
 // (the player checks every value, the look settings above included, and reports what it rejects)
 player.applyParams(state.params);
 
-const binding = bindGui(player, { full: true });
+// lil-gui's stylesheet as a constructed sheet: its injected <style> is blocked by the page's CSP
+const guiSheet = new CSSStyleSheet();
+guiSheet.replaceSync(GUI_CSS);
+document.adoptedStyleSheets = [...document.adoptedStyleSheets, guiSheet];
+const binding = bindGui(player, { full: true, gui: { injectStyles: false } });
 const gui = binding.gui;
 
 // presets
@@ -125,6 +131,13 @@ footer.append(validation, embed, keys);
 gui.$children.append(footer);
 
 const controller = new DemoController(player, binding);
+addDemoPanel(gui, controller, { onMessage: message, onApplied: () => binding.refresh(), background: () => new URLSearchParams(writeSceneState(player.params, player.settings, false, player.backgroundRequest)).get('bg') ?? undefined });
+// like the widget: visitors who ask for reduced motion start paused, and press space to play
+if (globalThis.matchMedia?.('(prefers-reduced-motion: reduce)').matches) {
+  player.pause();
+  binding.refresh();
+  message('Paused, as your system asks for reduced motion: press space or untick "pause" to play.');
+}
 window.windshield = controller;
 
 // split-view labels, the link, the panel: after every change

@@ -4,7 +4,7 @@
  * by the player and the control reverts to the value in force, so nothing invalid reaches the sim.
  */
 import GUI, { type Controller } from 'lil-gui';
-import { GLASS_PRESETS, PARAM_SPECS, WIPER_MODES, type GlassPresetName, type NumberSpec, type ParamName } from '../sim';
+import { GLASS_PRESETS, PARAM_NAMES, PARAM_SPECS, WIPER_MODES, type GlassPresetName, type NumberSpec, type ParamName } from '../sim';
 import { parseDecimal, show } from './describe';
 import { GLASS_LABELS, glassPresetOf } from './params';
 import { DEBUG_VIEWS, LOOK_RANGES, type WindshieldPlayer } from './player';
@@ -160,7 +160,7 @@ export function bindGui(player: WindshieldPlayer, options: GuiOptions): GuiBindi
         : folder(group).add(model, name, number.min, number.max, number.integer ? 1 : undefined);
     }
     const unit = spec.unit ? ` (${spec.unit})` : '';
-    controller.name(extra?.label ?? `${LABELS[name] ?? name}${unit}`);
+    controller.name(extra?.label ?? `${LABELS[name] ?? name.replace(/([A-Z])/g, ' $1').toLowerCase()}${unit}`);
     controller.domElement.title = extra?.title ?? spec.description;
     return track(name, controller, () => player.params[name], (value) => player.set(name, value).ok);
   };
@@ -255,6 +255,18 @@ export function bindGui(player: WindshieldPlayer, options: GuiOptions): GuiBindi
     sim.add(actions, 'reset').name('reset (empty glass)');
     param('simulation', 'seed');
     param('simulation', 'timeScale');
+  }
+
+  // every other parameter, in a closed 'advanced' folder of its group (units in the labels)
+  if (full) {
+    const shown = new Set(bound.map((b) => b.name));
+    for (const name of PARAM_NAMES) {
+      if (shown.has(name)) continue;
+      const group = PARAM_SPECS[name].group;
+      const key = `${group} · advanced`;
+      folders[key] ??= folder(group).addFolder('advanced').close();
+      param(key, name);
+    }
   }
 
   const binding: GuiBinding = {
