@@ -93,3 +93,31 @@ describe('user presets', () => {
     expect(JSON.parse(storage.getItem('windshield-rain.presets')!)).toHaveProperty('wet highway');
   });
 });
+
+describe('the full panel', () => {
+  it('shows every parameter, the ones beyond the main folders in closed advanced folders, with units', async () => {
+    const { WindshieldPlayer } = await import('../../src/widget/player');
+    const { bindGui } = await import('../../src/widget/gui');
+    const { PARAM_NAMES, PARAM_SPECS } = await import('../../src/sim');
+    const player = new WindshieldPlayer({ onMessage: () => {} });
+    const binding = bindGui(player, { full: true, gui: { injectStyles: false } });
+    try {
+      const controllers = binding.gui.controllersRecursive();
+      for (const name of PARAM_NAMES) {
+        const c = controllers.find((k) => k.property === name);
+        expect(c, name).toBeDefined();
+        const unit = PARAM_SPECS[name].unit;
+        if (unit) expect(c!._name, name).toContain(`(${unit})`);
+      }
+      const advanced = binding.gui.foldersRecursive().filter((f) => f._title === 'advanced');
+      expect(advanced.length).toBeGreaterThanOrEqual(4);
+      for (const f of advanced) expect(f._closed).toBe(true);
+      // changing an advanced one goes through the simulation like the rest
+      const pivot = controllers.find((k) => k.property === 'wiperPivotU')!;
+      pivot.setValue(0.1);
+      expect(player.params.wiperPivotU).toBe(0.1);
+    } finally {
+      binding.destroy();
+    }
+  });
+});
