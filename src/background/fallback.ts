@@ -2,7 +2,8 @@ import type { Texture, WebGLRenderer } from 'three';
 import { CanvasSource, ImageSource } from './imageSource';
 import type { ErrorHandler, LoadableSource } from './loadStatus';
 import { RoadSceneSource, type RoadSceneOptions } from './roadScene';
-import type { BackgroundSource } from './types';
+import type { BackgroundSource } from '../render/types';
+import { errorText } from '../sim/describe';
 import { VideoSource, WebcamSource } from './videoSource';
 
 /** The kinds of background a user can pick. */
@@ -209,9 +210,4 @@ function isCanvas(value: unknown): boolean {
     (typeof HTMLCanvasElement !== 'undefined' && value instanceof HTMLCanvasElement) ||
     (typeof OffscreenCanvas !== 'undefined' && value instanceof OffscreenCanvas)
   );
-}
-
-function errorText(error: unknown): string {
-  const text = error instanceof Error ? error.message : String(error);
-  return text.replace(/[.\s]+$/, '') || 'unknown error';
 }

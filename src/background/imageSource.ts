@@ -1,6 +1,6 @@
 import { CanvasTexture, SRGBColorSpace, Texture, type WebGLRenderer } from 'three';
 import { diagnoseUrl, displayName, LoadStatus, type ErrorHandler, type LoadableSource } from './loadStatus';
-import type { BackgroundSource } from './types';
+import type { BackgroundSource } from '../render/types';
 import { validTimeout } from './videoSource';
 
 /** Options of {@link ImageSource}. */

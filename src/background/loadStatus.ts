@@ -1,4 +1,5 @@
-import type { BackgroundSource } from './types';
+import type { BackgroundSource } from '../render/types';
+import { clip } from '../sim/describe';
 
 /** A background that loads asynchronously and can fail (video, image, webcam). */
 export interface LoadableSource extends BackgroundSource {
@@ -76,9 +77,6 @@ export function displayName(input: string | Blob): string {
   return `"${clip(name)}"`;
 }
 
-function clip(text: string): string {
-  return text.length > 60 ? `${text.slice(0, 57)}…` : text;
-}
 
 /**
  * Works out why `url` could not be used as a `kind` ('video', 'image'): fetches it (headers only,

@@ -12,7 +12,7 @@ import {
   type WebGLRenderer,
 } from 'three';
 import { RendererStateGuard } from '../render/renderState';
-import type { BackgroundSource } from './types';
+import type { BackgroundSource } from '../render/types';
 
 /** Options of {@link SceneSource}. */
 export interface SceneSourceOptions {
@@ -45,8 +45,9 @@ const scratchSize = new Vector2();
 /**
  * A three.js scene of yours — the road, the city, the driving simulator's world — rendered with
  * your camera into a render target every frame and refracted through the drops. Use it with a
- * {@link WindshieldRenderer} on the same WebGLRenderer as the scene. It owns only its render
- * target: the scene, its camera and their resources stay yours.
+ * {@link WindshieldRenderer} on the same WebGLRenderer as the scene, and call update() once per
+ * frame before the renderer draws (the renderer only samples the texture). It owns only its
+ * render target: the scene, its camera and their resources stay yours.
  *
  * Colour: three.js renders into targets in linear space and applies `renderer.toneMapping` only
  * on the canvas, so the scene arrives untone-mapped; an HDR scene is clipped at 1 (tone-map it in

@@ -5,10 +5,9 @@
  * (a glass preset: its angles and drop shape; angles given in the link win).
  */
 import { GLASS_PRESETS, PARAM_NAMES, PARAM_SPECS, type GlassPresetName, type ParamName, type SimParams } from '../sim';
-import { defaultWindshieldSettings, type WindshieldSettings } from '../render';
-import { parseDecimal } from '../widget/describe';
+import { LOOK_NAMES, LOOK_SPECS, defaultWindshieldSettings, isLookName, type WindshieldSettings } from '../render';
+import { clip, parseDecimal } from '../sim/describe';
 import { glassParams } from '../widget/params';
-import { LOOK_SETTINGS, type LookSetting } from '../widget/player';
 import { SCENE_PRESETS, baseSceneParams, type ScenePresetName } from '../widget/presets';
 import type { BackgroundSpec } from '../background';
 
@@ -21,8 +20,6 @@ export interface SceneState {
   preset?: ScenePresetName;
 }
 
-const BOOLEAN_LOOK = new Set<string>(['mist', 'specular']);
-
 /**
  * Reads the query string; every value that cannot be read is reported through `warn` and left out
  * (values are only parsed here: the player checks their ranges and reports what it rejects).
@@ -34,7 +31,7 @@ export function readSceneState(search: string, warn: (message: string) => void):
   const params = state.params as Record<string, unknown>;
   const look = state.look as Record<string, unknown>;
   let glass: Partial<SimParams> | null = null;
-  const quoted = (raw: string): string => JSON.stringify(raw.length > 60 ? `${raw.slice(0, 57)}…` : raw);
+  const quoted = (raw: string): string => JSON.stringify(clip(raw));
   for (const [key, raw] of query) {
     const value = raw.trim();
     if ((PARAM_NAMES as string[]).includes(key)) {
@@ -44,12 +41,13 @@ export function readSceneState(search: string, warn: (message: string) => void):
         if (!Number.isFinite(number)) warn(`Link: ${key}=${quoted(raw)} is not a number; ignored.`);
         else params[key] = number;
       } else params[key] = value.toLowerCase(); // checked by the simulation
-    } else if ((LOOK_SETTINGS as readonly string[]).includes(key)) {
-      if (BOOLEAN_LOOK.has(key)) {
+    } else if (isLookName(key)) {
+      const kind = LOOK_SPECS[key].kind;
+      if (kind === 'flag') {
         const flag = readFlag(value);
         if (flag === null) warn(`Link: ${key}=${quoted(raw)} is not true or false; ignored.`);
         else look[key] = flag;
-      } else if (key === 'debugView') look[key] = value.toLowerCase();
+      } else if (kind === 'choice') look[key] = value.toLowerCase(); // checked by the player
       else {
         const number = parseDecimal(value);
         if (!Number.isFinite(number)) warn(`Link: ${key}=${quoted(raw)} is not a number; ignored.`);
@@ -97,7 +95,7 @@ export function writeSceneState(
   for (const name of PARAM_NAMES) {
     if (params[name] !== base[name]) query.set(name, String(params[name]));
   }
-  for (const name of LOOK_SETTINGS as readonly LookSetting[]) {
+  for (const name of LOOK_NAMES) {
     if (look[name] !== baseLook[name]) query.set(name, String(look[name]));
   }
   if (split) query.set('split', '1');

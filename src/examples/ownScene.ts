@@ -18,6 +18,7 @@ export function rainOverMyWorld(canvas: HTMLCanvasElement, world: Scene, driverC
     const dt = Math.max(0, (now - last) / 1000);
     last = now;
     sim.update(dt); // fixed 1/240 s steps inside: the same rain at any frame rate
+    background.update(renderer, dt, sim.params.carSpeed / 3.6); // the source is yours: you advance it
     windshield.render(dt); // your world, refracted through every drop, then the wiper
   });
 

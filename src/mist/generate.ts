@@ -1,7 +1,7 @@
 /**
  * The static micro-droplet distribution of paper §4.2: rain many tiny drops one by one onto a
  * periodic unit tile of glass, merging drops that touch, and keep what is left. Pure and
- * deterministic for a seed; no DOM, no three.js, so it runs in Node (src/tools/gen-mist.ts) and in a
+ * deterministic for a seed; no DOM, no three.js, so it runs in Node (scripts/gen-mist.ts) and in a
  * browser alike.
  *
  * Units. Positions and radii are in tile units: the tile is the unit square [0, 1)², periodic in x

@@ -14,6 +14,7 @@ import {
   type Texture,
 } from 'three';
 import { GLASS_GLSL, type GlassUniforms } from './glassUniforms';
+import type { DebugView } from './settings';
 import lensChunk from './lens.glsl?raw';
 import vertexShader from './composite.vert?raw';
 import fragmentShader from './composite.frag?raw';
@@ -21,14 +22,8 @@ import fragmentShader from './composite.frag?raw';
 /** GLSL of the water lens, frit and sRGB encode (lens.glsl); after GLASS_GLSL, in fragment shaders. */
 export const LENS_GLSL = lensChunk;
 
-/** What the debug view shows instead of the final image. */
-export type DebugView = 'none' | 'drops' | 'trail' | 'mist';
+/** composite.frag's DEBUG_VIEW value of each debug view (the views themselves: settings.ts). */
 const DEBUG_VIEW_CODES: Record<DebugView, number> = { none: 0, drops: 1, trail: 2, mist: 3 };
-
-/** True for a known debug view. */
-export function isDebugView(value: unknown): value is DebugView {
-  return typeof value === 'string' && Object.prototype.hasOwnProperty.call(DEBUG_VIEW_CODES, value);
-}
 
 const ACROSS_SEGMENTS = 96; // the glass bends only across; up the slope it is straight
 const UP_SEGMENTS = 2;

@@ -1,8 +1,24 @@
 /** The WebGL2 renderer of the windshield: reads the simulation, never writes it. */
-export { WindshieldRenderer, defaultWindshieldSettings, type WindshieldSettings, type WindshieldRendererOptions, type DropPass } from './windshieldRenderer';
+export { WindshieldRenderer, type WindshieldRendererOptions } from './windshieldRenderer';
+export {
+  DEBUG_VIEWS,
+  DROP_PASSES,
+  EYE_DISTANCE,
+  LOOK_NAMES,
+  LOOK_SPECS,
+  Look,
+  defaultWindshieldSettings,
+  isLookName,
+  validateLook,
+  type DebugView,
+  type DropPass,
+  type LookName,
+  type LookResult,
+  type LookSpec,
+  type WindshieldSettings,
+} from './settings';
 export { followCanvasSize, type Resizable, type CanvasSizeOptions } from './canvasSize';
-export type { DebugView } from './composite';
-export type { WindshieldSim, WiperView, MistView } from './types';
+export type { BackgroundSource, WindshieldSim, WiperView, MistView } from './types';
 export { MicroDropletMap, defaultMicroDropletUrl, type MicroDropletOptions } from './microDroplets';
 export { DropBuffer, DROP_DATA_GLSL, DROP_QUAD_GLSL } from './dropBuffer';
 export { DropNormalMap } from './dropNormalMap';

@@ -11,9 +11,8 @@ import {
   type Texture,
   type WebGLRenderer,
 } from 'three';
-import type { BackgroundSource } from '../background/types';
 import { BackgroundBlur } from './backgroundBlur';
-import { GlassComposite, isDebugView, type DebugView } from './composite';
+import { GlassComposite } from './composite';
 import { DropBuffer } from './dropBuffer';
 import { DropLenses } from './dropLenses';
 import { DropNormalMap } from './dropNormalMap';
@@ -23,33 +22,19 @@ import { LinearBackground } from './linearBackground';
 import { MicroDropletMap, type MicroDropletOptions } from './microDroplets';
 import { RendererStateGuard } from './renderState';
 import { TrailMap, type TrailMapOptions } from './trailMap';
-import type { WindshieldSim } from './types';
+import { DROP_PASSES, EYE_DISTANCE, Look, type DropPass, type WindshieldSettings } from './settings';
+import type { BackgroundSource, WindshieldSim } from './types';
 import { placeWindshieldCamera } from './view';
 import { WiperMesh } from './wiperMesh';
 
-/** The look, bound directly by a GUI; read every frame. */
-export interface WindshieldSettings {
-  /** Contrast of the image refracted by the drops (1 = as is), paper §4.3. */
-  refractionContrast: number;
-  /** Brightness of the image refracted by the drops (1 = as is; > 1: lenses gather light). */
-  brightness: number;
-  /** Draw the micro-droplet (mist) layer. */
-  mist: boolean;
-  /** Draw the sun glint the drops focus. */
-  specular: boolean;
-  /** Show a layer instead of the final image. */
-  debugView: DebugView;
-}
-
-export function defaultWindshieldSettings(): WindshieldSettings {
-  return { refractionContrast: 1.25, brightness: 1.3, mist: true, specular: true, debugView: 'none' };
-}
-
 export interface WindshieldRendererOptions {
+  /** The look to start from (see LOOK_SPECS); a bad value is reported and its default used. */
   settings?: Partial<WindshieldSettings>;
+  /** A look shared with other renderers (the split view's halves); `settings` is then ignored. */
+  look?: Look;
   /** Vertical field of view, degrees. Default 75. */
   fov?: number;
-  /** Eye distance from the glass centre along its inward normal, m. Default 0.5. */
+  /** Eye distance from the glass centre along its inward normal, m. Default EYE_DISTANCE (0.5). */
   cameraDistance?: number;
   /** The micro-droplet map (URL, injected texture, tile size). */
   microDroplets?: MicroDropletOptions;
@@ -63,19 +48,8 @@ export interface WindshieldRendererOptions {
   dropPass?: DropPass;
 }
 
-/**
- * 'lenses': each drop's quad works out its water surface and refracts the background in place,
- * over the glass (only the drops' pixels pay; the cheap choice in software rendering).
- * 'normal-map': all drops are first drawn into a screen-size normal map (normal, thickness,
- * coverage), which the glass pass refracts through for every pixel (paper §4.4's pipeline; drop
- * edges blend in linear light; one full-screen half-float target more).
- */
-export type DropPass = 'lenses' | 'normal-map';
-const DROP_PASSES: readonly DropPass[] = ['lenses', 'normal-map'];
-
 /** Linear colour of what surrounds the glass (roof lining, dashboard). */
 const INTERIOR = new Color(0.012, 0.011, 0.01);
-const DEFAULT_SETTINGS = defaultWindshieldSettings();
 /** Slots of WindshieldRenderer.frame. */
 const METRES_PER_PIXEL = 0;
 const TEXELS_PER_PIXEL = 1;
@@ -98,7 +72,7 @@ export class WindshieldRenderer {
    * view, so narrowing `fov` zooms into the picture and the drops alike, like a real lens.
    */
   readonly backgroundCamera: PerspectiveCamera;
-  /** The look; change the fields directly. */
+  /** The look; change the fields directly (a bad value goes back to the last good one, said once per change). */
   readonly settings: WindshieldSettings;
   readonly dropNormals: DropNormalMap;
   readonly trail: TrailMap;
@@ -126,7 +100,8 @@ export class WindshieldRenderer {
   private readonly fallbackBackground: DataTexture;
   private readonly drawingBuffer = new Vector2();
   private readonly cameraDistance: number;
-  private readonly warnedSettings = new Set<string>();
+  private readonly look: Look;
+  private dropPassWarned = false;
   /** This frame's scales (see measure()). */
   private readonly frame = new Float64Array(2);
   private background: BackgroundSource | null = null;
@@ -138,10 +113,11 @@ export class WindshieldRenderer {
   constructor(renderer: WebGLRenderer, sim: WindshieldSim, options: WindshieldRendererOptions = {}) {
     this.renderer = renderer;
     this.sim = sim;
-    this.settings = { ...defaultWindshieldSettings(), ...options.settings };
+    this.look = options.look ?? new Look(options.settings, (message) => console.warn(`windshield-rain: ${message}`));
+    this.settings = this.look.settings;
     this.mistRefillGain = options.mistRefillGain ?? 1;
     this.dropPass = options.dropPass ?? 'lenses';
-    this.cameraDistance = options.cameraDistance ?? 0.5;
+    this.cameraDistance = options.cameraDistance ?? EYE_DISTANCE;
     this.glass.update(sim.glass);
 
     const size = renderer.getDrawingBufferSize(this.drawingBuffer);
@@ -169,7 +145,10 @@ export class WindshieldRenderer {
     this.placeCamera();
   }
 
-  /** The picture seen through the glass (not owned: the caller disposes it); null for plain grey. */
+  /**
+   * The picture seen through the glass; null for plain grey. Not owned: the caller advances it
+   * (update(), once per frame) and disposes it.
+   */
   setBackground(source: BackgroundSource | null): void {
     this.background = source;
   }
@@ -216,29 +195,13 @@ export class WindshieldRenderer {
     placeWindshieldCamera(this.backgroundCamera, g, this.cameraDistance);
   }
 
-  /** The default of a look setting that is not a finite number, with one warning per setting. */
-  private badSetting(name: 'refractionContrast' | 'brightness'): number {
-    this.warnOnce(name, `settings.${name} = ${String(this.settings[name])} is not a finite number; drawing with ${DEFAULT_SETTINGS[name]}`);
-    return DEFAULT_SETTINGS[name];
-  }
-
-  /** 'none' for a debug view that is not one, with one warning. */
-  private badDebugView(): DebugView {
-    this.warnOnce('debugView', `settings.debugView = ${JSON.stringify(String(this.settings.debugView))} is not one of none, drops, trail, mist; showing the final image`);
-    return 'none';
-  }
-
   /** 'lenses' for a dropPass that is not a DropPass, with one warning. */
   private badDropPass(): DropPass {
-    this.warnOnce('dropPass', `dropPass = ${JSON.stringify(String(this.dropPass))} is not one of ${DROP_PASSES.join(', ')}; drawing 'lenses'`);
+    if (!this.dropPassWarned) {
+      this.dropPassWarned = true;
+      console.warn(`windshield-rain: dropPass = ${JSON.stringify(String(this.dropPass))} is not one of ${DROP_PASSES.join(', ')}; drawing 'lenses'`);
+    }
     return 'lenses';
-  }
-
-  /** Says `message` the first time `key` goes wrong (the frame loop asks every frame). */
-  private warnOnce(key: string, message: string): void {
-    if (this.warnedSettings.has(key)) return;
-    this.warnedSettings.add(key);
-    console.warn(`windshield-rain: ${message}`);
   }
 
   /**
@@ -262,13 +225,14 @@ export class WindshieldRenderer {
 
   /**
    * Draws one frame into the renderer's current target (normally the canvas) after `dt` seconds:
-   * advances the background, accumulates the trail map, and composites. Renderer state (target,
+   * accumulates the trail map and composites over the background's current picture. Renderer state (target,
    * clear colour, autoClear) is as before afterwards.
    */
   render(dt: number): void {
     const renderer = this.renderer;
     const sim = this.sim;
     const s = this.settings;
+    this.look.check();
     this.state.save(renderer);
     const output = renderer.getRenderTarget();
     renderer.autoClear = false;
@@ -277,14 +241,13 @@ export class WindshieldRenderer {
     this.fitToDrawingBuffer();
     this.drops.update(sim.pool, renderer);
     this.wiper.update(sim.wiper);
-    const debugView = isDebugView(s.debugView) ? s.debugView : this.badDebugView();
+    const debugView = s.debugView;
     if (debugView !== 'none') this.wiper.mesh.visible = false;
     const dropPass = DROP_PASSES.includes(this.dropPass) ? this.dropPass : this.badDropPass();
     const viaNormalMap = dropPass === 'normal-map' && debugView === 'none' && this.drops.count > 0;
     this.dropLenses.mesh.visible = debugView === 'none' && !viaNormalMap && this.drops.count > 0;
 
     const source = this.background;
-    if (source) source.update(renderer, dt, sim.params.carSpeed / 3.6);
     const ready = source !== null && source.ready;
     const picture: Texture = ready ? source.texture : this.fallbackBackground;
     const pictureAspect = ready ? source.aspect : 1;
@@ -304,10 +267,7 @@ export class WindshieldRenderer {
     c.setLayers(this.dropNormals.texture, this.trail.displayTexture, this.microDroplets.texture, this.blur.haze.texture, this.dryBackground.texture);
     c.setBackground(picture, pictureAspect, this.camera.aspect);
     c.setBackgroundCamera(this.backgroundCamera);
-    // settings are plain fields anyone may write: a non-finite one is drawn as the default (once said)
-    const contrast = Number.isFinite(s.refractionContrast) ? s.refractionContrast : this.badSetting('refractionContrast');
-    const brightness = Number.isFinite(s.brightness) ? s.brightness : this.badSetting('brightness');
-    c.setRefraction(contrast, brightness);
+    c.setRefraction(s.refractionContrast, s.brightness);
     const trailTexel = Math.max(sim.glass.width / this.trail.width, sim.glass.height / this.trail.height);
     c.setMist(s.mist ? 1 : 0, this.microDroplets.tileSize, this.microDroplets.texelsPerTile, this.frame[METRES_PER_PIXEL], trailTexel);
     c.setSpecular(s.specular ? 1 : 0, this.sunDirection);

@@ -3,6 +3,7 @@
  * presets of PHYSICS.md, and validation. Parameters are in the units a user thinks in (km/h, mm/h,
  * degrees, mm); the simulation converts them to SI once when they change, never per step.
  */
+import { describeValue } from './describe';
 
 export type DropShape = 'hemisphere' | 'cap';
 export const DROP_SHAPES: readonly DropShape[] = ['hemisphere', 'cap'];
@@ -191,34 +192,8 @@ export type GlassPresetName = keyof typeof GLASS_PRESETS;
 
 export type ValidationResult = { ok: true } | { ok: false; message: string };
 
-/**
- * A value as a message shows it: strings quoted (so "12" is not read as 12), a BigInt or Symbol
- * named (JSON.stringify throws on those), objects as short JSON. Never throws.
- */
-export function describeValue(value: unknown): string {
-  switch (typeof value) {
-    case 'string':
-      return JSON.stringify(value.length > 60 ? `${value.slice(0, 57)}…` : value);
-    case 'bigint':
-      return `${value.toString()}n (a BigInt)`;
-    case 'symbol':
-      return `${value.toString()} (a Symbol)`;
-    case 'function':
-      return 'a function';
-    case 'object': {
-      if (value === null) return 'null';
-      try {
-        const text = JSON.stringify(value);
-        if (text === undefined) return 'an object';
-        return text.length > 60 ? `${text.slice(0, 57)}…` : text;
-      } catch {
-        return 'an object';
-      }
-    }
-    default:
-      return String(value); // number, boolean, undefined
-  }
-}
+/** The one way every layer shows a bad value (./describe). */
+export { describeValue };
 
 /** Checks one value against its spec (not cross-parameter rules). */
 export function validateParam(name: string, value: unknown): ValidationResult {

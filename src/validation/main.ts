@@ -6,6 +6,7 @@
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import './validation.css';
+import { GLASS_LABELS } from '../widget/params';
 import { CAPILLARY_LENGTH, GLASS_PRESETS, hemisphereVolume, toMicroliters, type GlassPresetName } from '../sim';
 import {
   accelerationForSize,
@@ -48,14 +49,6 @@ const GLASS_COLORS: Record<GlassPresetName, string> = {
   fas: '#f9c74f',
   ods: '#f8961e',
   superhydrophobic: '#f94f6d',
-};
-/** Short names for legends (GLASS_PRESETS' labels are long). */
-const GLASS_SHORT: Record<GlassPresetName, string> = {
-  untreated: 'untreated glass',
-  silicone: 'silicone',
-  fas: 'FAS',
-  ods: 'ODS (experiment)',
-  superhydrophobic: 'superhydrophobic',
 };
 const ZONE_FILL: Record<ZoneBand['zone'], string> = {
   slide: 'rgba(56, 139, 253, 0.16)',
@@ -262,10 +255,10 @@ function createCriticalAngleChart(target: HTMLElement, width: number): uPlot {
   const value = (_u: uPlot, a: number | null): string => (a == null ? '—' : `${a.toFixed(1)}°`);
   // hemispheres first, then caps: the legend reads as two rows
   for (const c of CRITICAL.curves) {
-    series.push({ label: `${GLASS_SHORT[c.preset]} — hemisphere`, stroke: GLASS_COLORS[c.preset], width: 2, points: { show: false }, value });
+    series.push({ label: `${GLASS_LABELS[c.preset].legend} — hemisphere`, stroke: GLASS_COLORS[c.preset], width: 2, points: { show: false }, value });
   }
   for (const c of CRITICAL.curves) {
-    series.push({ label: `${GLASS_SHORT[c.preset]} — cap`, stroke: GLASS_COLORS[c.preset], width: 1.5, dash: [5, 4], points: { show: false }, value });
+    series.push({ label: `${GLASS_LABELS[c.preset].legend} — cap`, stroke: GLASS_COLORS[c.preset], width: 1.5, dash: [5, 4], points: { show: false }, value });
   }
   const data: uPlot.AlignedData = [CRITICAL.volumes, ...CRITICAL.curves.map((c) => c.hemisphere), ...CRITICAL.curves.map((c) => c.cap)];
   return new uPlot(
@@ -547,7 +540,7 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
       `At 45°, the hemisphere model sheds drops above: ${CRITICAL.curves
         .map((c) => {
           const i = c.hemisphere.findIndex((a) => a < WINDSHIELD_TILT);
-          return `${GLASS_SHORT[c.preset]} ${i < 0 ? '> 100' : CRITICAL.volumes[i].toPrecision(2)} µL`;
+          return `${GLASS_LABELS[c.preset].legend} ${i < 0 ? '> 100' : CRITICAL.volumes[i].toPrecision(2)} µL`;
         })
         .join(' · ')}.`,
     ),

@@ -3,11 +3,11 @@
  * returns (also what <windshield-rain>.controller and the demo's window.windshield are).
  */
 import type { BackgroundSpec } from '../background';
-import type { WindshieldSettings } from '../render';
+import { isLookName, type WindshieldSettings } from '../render';
 import type { SetResult, SimParams, Simulation } from '../sim';
 import type { WebGLRenderer } from 'three';
-import { show } from './describe';
-import { LOOK_SETTINGS, WindshieldPlayer, type PlayerOptions, type PlayerStats } from './player';
+import { describeValue } from '../sim/describe';
+import { WindshieldPlayer, type PlayerOptions, type PlayerStats } from './player';
 import { SCENE_PRESETS, baseSceneParams, type ScenePresetName } from './presets';
 
 export { backgroundFromUrl } from './backgroundUrl';
@@ -22,7 +22,7 @@ const isPreset = (name: unknown): name is ScenePresetName =>
   typeof name === 'string' && Object.prototype.hasOwnProperty.call(SCENE_PRESETS, name);
 
 function unknownPreset(name: unknown): string {
-  return `preset: ${show(name)} is not one of ${Object.keys(SCENE_PRESETS).join(', ')}`;
+  return `preset: ${describeValue(name)} is not one of ${Object.keys(SCENE_PRESETS).join(', ')}`;
 }
 
 /** The parameters of a scene preset: the base scene plus the preset's changes (the base scene for an unknown name). */
@@ -84,7 +84,7 @@ export class WindshieldController {
     if (Object.prototype.hasOwnProperty.call(record, 'glass')) results.glass = this.player.set('glass', record.glass);
     for (const name of Object.keys(record)) {
       if (name === 'glass') continue;
-      if ((LOOK_SETTINGS as readonly string[]).includes(name)) results[name] = this.player.set(name, record[name]);
+      if (isLookName(name)) results[name] = this.player.set(name, record[name]);
       else simulation[name] = record[name];
     }
     return { ...results, ...this.player.applyParams(simulation) };
@@ -178,7 +178,7 @@ export class WindshieldController {
  */
 export function createWindshield(target: HTMLElement, options: WindshieldOptions = {}): WindshieldController {
   if (typeof HTMLElement === 'undefined' || !(target instanceof HTMLElement)) {
-    throw new TypeError(`createWindshield: the target must be an HTML element (a canvas, or a box to fill), not ${show(target)}`);
+    throw new TypeError(`createWindshield: the target must be an HTML element (a canvas, or a box to fill), not ${describeValue(target)}`);
   }
   if (typeof options !== 'object' || options === null) options = {};
   let canvas: HTMLCanvasElement;

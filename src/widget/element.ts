@@ -14,7 +14,8 @@
  */
 import { PARAM_SPECS, GLASS_PRESETS, validateParam, type GlassPresetName, type ParamName, type SetResult, type WiperMode } from '../sim';
 import { WindshieldController, backgroundFromUrl } from './controller';
-import { parseDecimal } from './describe';
+import { LOOK_SPECS, type LookName } from '../render/settings';
+import { describeValue, parseDecimal } from '../sim/describe';
 import { bindGui, type GuiBinding } from './gui';
 import { glassPresetOf } from './params';
 import { WindshieldPlayer, type PlayerStats } from './player';
@@ -28,7 +29,8 @@ type AttributeKind =
   | { kind: 'param'; param: ParamName }
   | { kind: 'glass' }
   | { kind: 'src' }
-  | { kind: 'flag'; fallback: boolean };
+  | { kind: 'flag'; fallback: boolean }
+  | { kind: 'look'; look: LookName };
 
 /** Observed attributes and what each drives. Property names are the camelCase of the attribute. */
 const ATTRIBUTES: Readonly<Record<string, AttributeKind>> = {
@@ -44,7 +46,7 @@ const ATTRIBUTES: Readonly<Record<string, AttributeKind>> = {
   'paused': { kind: 'flag', fallback: false },
   'gui': { kind: 'flag', fallback: false },
   'split': { kind: 'flag', fallback: false },
-  'mist': { kind: 'flag', fallback: true },
+  'mist': { kind: 'look', look: 'mist' },
 };
 
 const ELEMENT_DEFAULTS = baseSceneParams();
@@ -183,8 +185,13 @@ export class WindshieldRainElement extends ElementBase {
         const on = this.parseFlag(name, value, spec.fallback);
         if (name === 'paused') this.player.paused = on;
         else if (name === 'split') this.player.setSplit(on);
-        else if (name === 'mist') this.player.set('mist', on);
         else this.showGui(on);
+        break;
+      }
+      case 'look': {
+        const look = LOOK_SPECS[spec.look];
+        // a flag attribute ('', the name, true, false); other kinds as their text
+        this.player.set(spec.look, look.kind === 'flag' ? this.parseFlag(name, value, look.default) : (value ?? look.default));
         break;
       }
     }
@@ -340,7 +347,7 @@ export class WindshieldRainElement extends ElementBase {
   }
 
   private warnAttribute(name: string, value: string, problem: string, fallback: string): void {
-    console.warn(`<${WINDSHIELD_TAG}> ${name}=${JSON.stringify(value)}: ${problem}; using the default ${fallback}.`);
+    console.warn(`<${WINDSHIELD_TAG}> ${name}=${describeValue(value)}: ${problem}; using the default ${fallback}.`);
   }
 
   private applyParam(name: string, param: ParamName, value: string | null): void {

@@ -5,9 +5,10 @@
  */
 import GUI, { type Controller } from 'lil-gui';
 import { GLASS_PRESETS, PARAM_SPECS, WIPER_MODES, type GlassPresetName, type NumberSpec, type ParamName } from '../sim';
-import { parseDecimal, show } from './describe';
+import { LOOK_NAMES, LOOK_SPECS, type LookName, type LookSpec } from '../render/settings';
+import { describeValue, parseDecimal } from '../sim/describe';
 import { GLASS_LABELS, glassPresetOf } from './params';
-import { DEBUG_VIEWS, LOOK_RANGES, type WindshieldPlayer } from './player';
+import type { WindshieldPlayer } from './player';
 
 /** Slider ranges narrower than the validation ranges, where the full range would make a slider useless. */
 const SLIDER_RANGES: Partial<Record<ParamName, [number, number, number]>> = {
@@ -46,6 +47,9 @@ const LABELS: Partial<Record<ParamName, string>> = {
   seed: 'seed',
 };
 
+/** The look settings the compact (widget) panel shows. */
+const ESSENTIAL_LOOK: readonly LookName[] = LOOK_NAMES.filter((name) => (LOOK_SPECS[name] as LookSpec).essential === true);
+
 const WIPER_LABELS: Record<string, string> = { off: 'off', intermittent: 'intermittent', low: 'low speed', high: 'high speed' };
 
 export interface GuiBinding {
@@ -78,7 +82,7 @@ export function bindGui(player: WindshieldPlayer, options: GuiOptions): GuiBindi
   model.glass = glassPresetOf(player.params) ?? 'custom';
   model.split = player.split;
   model.paused = player.paused;
-  for (const name of ['refractionContrast', 'brightness', 'mist', 'specular', 'debugView'] as const) model[name] = player.settings[name];
+  for (const name of LOOK_NAMES) model[name] = player.settings[name];
 
   const track = (name: string, controller: Controller, read: () => unknown, write: (value: unknown) => boolean): Controller => {
     model[name] = read();
@@ -132,7 +136,7 @@ export function bindGui(player: WindshieldPlayer, options: GuiOptions): GuiBindi
       if (Number.isNaN(typed)) {
         restore();
         const label = (controller as unknown as { _name?: unknown })._name;
-        player.report(`${typeof label === 'string' ? label : name}: ${show(text)} is not a number; keeping ${state.before}`);
+        player.report(`${typeof label === 'string' ? label : name}: ${describeValue(text)} is not a number; keeping ${state.before}`);
       } else if (typed !== read()) {
         restore();
         write(typed);
@@ -179,7 +183,7 @@ export function bindGui(player: WindshieldPlayer, options: GuiOptions): GuiBindi
   // glass: a preset, or custom angles
   const glassOptions: Record<string, string> = {};
   for (const name of Object.keys(GLASS_PRESETS) as GlassPresetName[]) {
-    glassOptions[`${GLASS_LABELS[name]} (${GLASS_PRESETS[name].advancingAngle}°/${GLASS_PRESETS[name].recedingAngle}°)`] = name;
+    glassOptions[`${GLASS_LABELS[name].name} (${GLASS_PRESETS[name].advancingAngle}°/${GLASS_PRESETS[name].recedingAngle}°)`] = name;
   }
   glassOptions['custom angles'] = 'custom';
   const glassPreset = folder('glass').add(model, 'glass', glassOptions).name('coating');
@@ -208,25 +212,19 @@ export function bindGui(player: WindshieldPlayer, options: GuiOptions): GuiBindi
     param('air', 'airflowFactor');
   }
 
-  // look
+  // look: every setting of LOOK_SPECS in the full panel, the essentials in the compact one
   const s = player.settings;
-  const look = (name: 'refractionContrast' | 'brightness' | 'mist' | 'specular' | 'debugView', label: string, title: string): void => {
-    let controller: Controller;
-    if (name === 'debugView') controller = folder('look').add(model, name, DEBUG_VIEWS as string[]);
-    else if (name === 'mist' || name === 'specular') controller = folder('look').add(model, name);
-    else controller = folder('look').add(model, name, LOOK_RANGES[name][0], LOOK_RANGES[name][1], 0.01);
-    controller.name(label);
-    controller.domElement.title = title;
+  for (const name of full ? LOOK_NAMES : ESSENTIAL_LOOK) {
+    const spec: LookSpec = LOOK_SPECS[name];
+    const controller =
+      spec.kind === 'choice'
+        ? folder('look').add(model, name, [...spec.options])
+        : spec.kind === 'flag'
+          ? folder('look').add(model, name)
+          : folder('look').add(model, name, spec.min, spec.max, 0.01);
+    controller.name(spec.label);
+    controller.domElement.title = spec.description;
     track(name, controller, () => s[name], (value) => player.set(name, value).ok);
-  };
-  if (full) {
-    look('refractionContrast', 'refraction contrast', 'contrast of the picture refracted by the drops (1 = as is)');
-    look('brightness', 'refraction brightness', 'brightness of the picture refracted by the drops (lenses gather light)');
-  }
-  look('mist', 'mist (micro-droplets)', 'draw the micro-droplet layer and the trails drops leave in it');
-  if (full) {
-    look('specular', 'sun glint', 'the highlight the drops focus');
-    look('debugView', 'debug view', 'show one layer: drop normals, trail map or mist');
   }
 
   // simulation

@@ -1,7 +1,8 @@
 /** The embeddable windshield: <windshield-rain>, createWindshield() and the player they share. */
 export { WindshieldRainElement, defineWindshieldElement, WINDSHIELD_TAG } from './element';
 export { createWindshield, WindshieldController, backgroundFromUrl, presetParams, type WindshieldOptions } from './controller';
-export { WindshieldPlayer, LOOK_SETTINGS, DEBUG_VIEWS, type PlayerOptions, type PlayerStats, type LookSetting } from './player';
+export { WindshieldPlayer, type PlayerOptions, type PlayerStats } from './player';
+export { LOOK_SPECS, LOOK_NAMES, DEBUG_VIEWS, DROP_PASSES, validateLook, type LookName, type LookSpec } from '../render/settings';
 export { SCENE_PRESETS, baseSceneParams, type ScenePreset, type ScenePresetName } from './presets';
 export { glassParams, glassPresetOf, glassLabel, GLASS_LABELS } from './params';
 export { bindGui, type GuiBinding, type GuiOptions } from './gui';

@@ -1,9 +1,11 @@
 /**
- * Parameter helpers shared by the demo and the widget: the glass presets as parameter sets and
- * their names. (Several values at once: Simulation.setParams, which checks the cross rules on the
- * batch as a whole.)
+ * Parameter helpers shared by the demo, the widget and the validation page: the glass presets as
+ * parameter sets, their names, and what to say about a name that is not a setting. (Several
+ * values at once: Simulation.setParams, which checks the cross rules on the batch as a whole.)
  */
-import { GLASS_PRESETS, type GlassPresetName, type SimParams } from '../sim';
+import { LOOK_NAMES } from '../render/settings';
+import { GLASS_PRESETS, PARAM_NAMES, type GlassPresetName, type SimParams } from '../sim';
+import { describeValue } from '../sim/describe';
 
 /** The glass parameters a preset sets. Hydrophilic (untreated) glass needs the spherical-cap shape. */
 export function glassParams(name: GlassPresetName): Pick<SimParams, 'advancingAngle' | 'recedingAngle' | 'dropShape'> {
@@ -29,15 +31,27 @@ export function glassPresetOf(params: Readonly<SimParams>): GlassPresetName | nu
 export function glassLabel(params: Readonly<SimParams>): string {
   const preset = glassPresetOf(params);
   const angles = `θa ${params.advancingAngle}° / θr ${params.recedingAngle}°`;
-  return preset === null ? `custom glass · ${angles}` : `${GLASS_LABELS[preset]} · ${angles}`;
+  return preset === null ? `custom glass · ${angles}` : `${GLASS_LABELS[preset].name} · ${angles}`;
 }
 
-/** Short user-facing names of the presets (GUI option labels). */
-export const GLASS_LABELS: Readonly<Record<GlassPresetName, string>> = {
-  untreated: 'untreated glass',
-  silicone: 'silicone repellent',
-  fas: 'FAS coating',
-  ods: 'ODS monolayer',
-  superhydrophobic: 'superhydrophobic',
+/**
+ * User-facing names of the glass presets (GLASS_PRESETS' own labels are the long, descriptive
+ * ones): `name` for the GUI's options and the split view's labels, `legend` for plot legends.
+ */
+export const GLASS_LABELS: Readonly<Record<GlassPresetName, { readonly name: string; readonly legend: string }>> = {
+  untreated: { name: 'untreated glass', legend: 'untreated glass' },
+  silicone: { name: 'silicone repellent', legend: 'silicone' },
+  fas: { name: 'FAS coating', legend: 'FAS' },
+  ods: { name: 'ODS monolayer', legend: 'ODS (experiment)' },
+  superhydrophobic: { name: 'superhydrophobic', legend: 'superhydrophobic' },
 };
+
+/** What to say about `name`, which is neither a parameter, a look setting nor `glass`: the name meant when only the case differs. */
+export function unknownSetting(name: string): string {
+  const lower = name.toLowerCase();
+  const meant = [...PARAM_NAMES, ...LOOK_NAMES, 'glass'].find((known) => known.toLowerCase() === lower);
+  return meant !== undefined
+    ? `${describeValue(name)}: unknown setting (did you mean "${meant}"?)`
+    : `${describeValue(name)} is not a setting: use a parameter name (rainRate, carSpeed, crosswind, wiperMode, …), glass, or ${LOOK_NAMES.join(', ')}`;
+}
 

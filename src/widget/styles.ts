@@ -2,8 +2,8 @@
  * Stylesheets of <windshield-rain>, as text for constructable stylesheets (adoptedStyleSheets:
  * allowed under a strict style-src CSP, unlike <style> text).
  */
-// lil-gui's own stylesheet (its package exports no CSS path, hence the file path)
-import lilGuiCss from '../../node_modules/lil-gui/dist/lil-gui.min.css?inline';
+// lil-gui's own stylesheet, a copy of the installed package's (see the file's header)
+import lilGuiCss from './lil-gui.min.css?inline';
 
 export const GUI_CSS: string = lilGuiCss;
 

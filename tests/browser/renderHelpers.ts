@@ -49,7 +49,6 @@ export interface TestSim extends WindshieldSim {
   readonly pool: DropPool;
   readonly wiper: TestWiper;
   readonly mist: { coverageRate: number };
-  readonly params: { carSpeed: number };
 }
 
 /** The paper's glass (45°, 1 m × 0.5 m, 5 m radius) with an empty pool. */
@@ -59,7 +58,6 @@ export function createTestSim(capacity = 256): TestSim {
     glass: { tilt: Math.PI / 4, width: 1, height: 0.5, curvatureRadius: 5 },
     wiper: new TestWiper(),
     mist: { coverageRate: 0 },
-    params: { carSpeed: 0 },
   };
 }
 

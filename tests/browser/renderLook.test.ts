@@ -44,61 +44,66 @@ describe('the look (screenshots)', () => {
       mist.dispose();
       destroyTestRenderer(renderer);
     });
-    return { renderer, sim, view };
+    // the background is the test's: it advances it before each frame, as the player does
+    const frame = (dt: number): void => {
+      background.update(renderer, dt, sim.params.carSpeed / 3.6);
+      view.render(dt);
+    };
+    return { renderer, sim, view, frame };
   }
 
   it('drops at rest', async () => {
     const errors = vi.spyOn(console, 'error');
-    const { renderer, sim, view } = await setup({ carSpeed: 0 });
+    const { renderer, sim, view, frame } = await setup({ carSpeed: 0 });
     const big = 0.0016; // a 3 mm drop in the middle, for the macro shot
     sim.addDrop({ u: 0, v: 0.25, volume: (2 / 3) * Math.PI * big ** 3 });
     scatterDrops(sim, 600);
     for (let i = 0; i < 3; i++) {
       sim.update(1 / 30);
-      view.render(1 / 30);
+      frame(1 / 30);
     }
     await shoot(renderer, 'drops-at-rest');
     view.fov = 14; // close-up on the middle of the glass
-    view.render(1 / 30);
+    frame(1 / 30);
     await shoot(renderer, 'drops-at-rest-closeup');
     view.fov = 1.6; // a few drops, magnified
-    view.render(1 / 30);
+    frame(1 / 30);
     await shoot(renderer, 'drops-at-rest-macro');
     view.settings.debugView = 'drops';
-    view.render(1 / 30);
+    frame(1 / 30);
     await shoot(renderer, 'debug-drops-macro');
     expect(errors).not.toHaveBeenCalled();
   });
 
   it('drops blown up the glass at speed', async () => {
-    const { renderer, sim, view } = await setup({ carSpeed: 110, rainRate: 0 });
+    const { renderer, sim, view, frame } = await setup({ carSpeed: 110, rainRate: 0 });
     scatterDrops(sim, 600, 11);
     for (let i = 0; i < 5; i++) {
       sim.update(1 / 30);
-      view.render(1 / 30);
+      frame(1 / 30);
     }
     await shoot(renderer, 'drops-at-speed');
     view.settings.debugView = 'trail';
-    view.render(0);
+    frame(0);
     await shoot(renderer, 'debug-trail-at-speed');
     view.settings.debugView = 'none';
     view.fov = 20;
-    view.render(0);
+    frame(0);
     await shoot(renderer, 'drops-at-speed-closeup');
   });
 
   it('after a wiper stroke', async () => {
-    const { renderer, sim, view } = await setup({ carSpeed: 30, rainRate: 8, wiperMode: 'high' });
+    const { renderer, sim, view, frame } = await setup({ carSpeed: 30, rainRate: 8, wiperMode: 'high' });
     scatterDrops(sim, 800, 5);
     for (let i = 0; i < 16; i++) {
       sim.update(1 / 30);
-      view.render(1 / 30);
+      frame(1 / 30);
     }
     sim.set('wiperMode', 'off');
     await shoot(renderer, 'wiper-mid-stroke');
     for (let i = 0; i < 20; i++) {
       sim.update(1 / 30);
-      view.render(1 / 30);
+      frame(1 / 30);
     }
     await shoot(renderer, 'after-wiper-stroke');
   });

@@ -152,7 +152,7 @@ describe('render modules: create, draw, dispose', () => {
       view.settings.debugView = debugView;
       view.render(1 / 30);
     }
-    expect(background.updates).toBe(4);
+    expect(background.updates).toBe(0); // the renderer samples the background; its owner advances it
     view.dispose();
     background.dispose();
     mist.dispose();

@@ -88,6 +88,7 @@ describe('SceneSource and TextureSource', () => {
     expect(source.ready).toBe(false);
     const view = windshield();
     view.setBackground(source);
+    source.update(renderer, 1 / 60, 0); // the source's owner advances it; the renderer only samples it
     view.render(1 / 60);
     expect(source.ready).toBe(true);
 
@@ -100,6 +101,7 @@ describe('SceneSource and TextureSource', () => {
     // the user's world changes: the next frame shows it without anything else being told
     left.color.setRGB(0, 0, 1);
     right.color.setRGB(1, 0, 0);
+    source.update(renderer, 1 / 60, 0);
     view.render(1 / 60);
     pixels = readCanvas(renderer);
     const l2 = pixel(pixels, 0.4, 0.5);

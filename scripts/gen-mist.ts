@@ -8,9 +8,9 @@
  */
 import { writeFileSync } from 'node:fs';
 import { deflateSync } from 'node:zlib';
-import { bakeMist } from '../mist/bake';
-import { DEFAULT_MIST_PARAMS, generateMist, mistStatistics } from '../mist/generate';
-import { encodePng } from '../mist/png';
+import { bakeMist } from '../src/mist/bake';
+import { DEFAULT_MIST_PARAMS, generateMist, mistStatistics } from '../src/mist/generate';
+import { encodePng } from '../src/mist/png';
 
 function option(name: string, fallback: string): string {
   const at = process.argv.indexOf(`--${name}`);

@@ -3,7 +3,7 @@
 //   npm run screenshot [-- --seconds 12 --query "rainRate=12&carSpeed=90"]
 import { mkdirSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { openSite } from '../../tests/e2e/harness';
+import { openSite } from '../tests/e2e/harness';
 
 const argv = process.argv.slice(2);
 const option = (name: string, fallback: string): string => {
@@ -12,7 +12,7 @@ const option = (name: string, fallback: string): string => {
 };
 const seconds = Number(option('seconds', '14'));
 const query = option('query', '');
-const out = resolve(import.meta.dirname, '../../public/screenshot.png');
+const out = resolve(import.meta.dirname, '../public/screenshot.png');
 
 const site = await openSite();
 try {

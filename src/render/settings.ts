@@ -1,0 +1,212 @@
+/**
+ * The look: what a user sets about how the windshield is drawn (as PARAM_SPECS is what they set
+ * about the rain). One table, LOOK_SPECS, gives each setting's default, range, unit and meaning;
+ * validateLook() judges a value against it. The renderer's guard, the player, the GUI, the URL
+ * state and the element all read them; no other file lists the look settings by name.
+ */
+import { describeValue, notANumber } from '../sim/describe';
+
+/** The eye's distance from the glass centre along its inward normal, m: the paper's 50 cm. */
+export const EYE_DISTANCE = 0.5;
+
+/** What the debug view shows instead of the final image: the drops' normal map, the trail map, the mist. */
+export const DEBUG_VIEWS = ['none', 'drops', 'trail', 'mist'] as const;
+export type DebugView = (typeof DEBUG_VIEWS)[number];
+
+/**
+ * How the renderer draws drops.
+ * 'lenses': each drop's quad works out its water surface and refracts the background in place,
+ * over the glass (only the drops' pixels pay; the cheap choice in software rendering).
+ * 'normal-map': all drops are first drawn into a screen-size normal map (normal, thickness,
+ * coverage), which the glass pass refracts through for every pixel (paper §4.4's pipeline; drop
+ * edges blend in linear light; one full-screen half-float target more).
+ */
+export const DROP_PASSES = ['lenses', 'normal-map'] as const;
+export type DropPass = (typeof DROP_PASSES)[number];
+
+/** The look, bound directly by a GUI; see LOOK_SPECS. */
+export interface WindshieldSettings {
+  /** Contrast of the image refracted by the drops (1 = as is), paper §4.3. */
+  refractionContrast: number;
+  /** Brightness of the image refracted by the drops (1 = as is; > 1: lenses gather light). */
+  brightness: number;
+  /** Draw the micro-droplet (mist) layer. */
+  mist: boolean;
+  /** Draw the sun glint the drops focus. */
+  specular: boolean;
+  /** Show a layer instead of the final image. */
+  debugView: DebugView;
+}
+
+export type LookName = keyof WindshieldSettings;
+
+interface LookSpecBase {
+  /** Short label (GUI). */
+  readonly label: string;
+  /** One sentence: what it changes (GUI tooltip, README). */
+  readonly description: string;
+  /** Shown in the compact panel of the element too, not only in the demo's full one. */
+  readonly essential?: boolean;
+}
+export interface LookNumberSpec extends LookSpecBase {
+  readonly kind: 'number';
+  readonly default: number;
+  readonly min: number;
+  readonly max: number;
+  /** '' for a plain factor. */
+  readonly unit: string;
+}
+export interface LookFlagSpec extends LookSpecBase {
+  readonly kind: 'flag';
+  readonly default: boolean;
+}
+export interface LookChoiceSpec extends LookSpecBase {
+  readonly kind: 'choice';
+  readonly default: string;
+  readonly options: readonly string[];
+}
+export type LookSpec = LookNumberSpec | LookFlagSpec | LookChoiceSpec;
+
+export const LOOK_SPECS = {
+  refractionContrast: {
+    kind: 'number',
+    default: 1.25,
+    min: 0,
+    max: 3,
+    unit: '',
+    label: 'refraction contrast',
+    description: 'contrast of the picture refracted by the drops (1 = as is), paper §4.3',
+  },
+  brightness: {
+    kind: 'number',
+    default: 1.3,
+    min: 0,
+    max: 3,
+    unit: '',
+    label: 'refraction brightness',
+    description: 'brightness of the picture refracted by the drops (1 = as is; above 1 the lenses gather light)',
+  },
+  mist: {
+    kind: 'flag',
+    default: true,
+    label: 'mist (micro-droplets)',
+    description: 'draw the micro-droplet layer and the trails drops leave in it',
+    essential: true,
+  },
+  specular: { kind: 'flag', default: true, label: 'sun glint', description: 'the highlight the drops focus' },
+  debugView: {
+    kind: 'choice',
+    default: 'none',
+    options: DEBUG_VIEWS,
+    label: 'debug view',
+    description: 'show one layer instead of the final image: drop normals, trail map or mist',
+  },
+} as const satisfies { readonly [K in LookName]: LookSpec };
+
+/** The look settings' names, in the order of LOOK_SPECS. */
+export const LOOK_NAMES = Object.keys(LOOK_SPECS) as readonly LookName[];
+
+/** True for the name of a look setting. */
+export function isLookName(name: unknown): name is LookName {
+  return typeof name === 'string' && Object.prototype.hasOwnProperty.call(LOOK_SPECS, name);
+}
+
+/** A fresh look holding every default. */
+export function defaultWindshieldSettings(): WindshieldSettings {
+  const look: Record<string, unknown> = {};
+  for (const name of LOOK_NAMES) look[name] = LOOK_SPECS[name].default;
+  return look as unknown as WindshieldSettings;
+}
+
+export type LookResult = { ok: true } | { ok: false; message: string };
+
+/** Checks one look setting's value against LOOK_SPECS. */
+export function validateLook(name: string, value: unknown): LookResult {
+  if (!isLookName(name)) return { ok: false, message: `${describeValue(name)} is not a look setting (${LOOK_NAMES.join(', ')})` };
+  const spec: LookSpec = LOOK_SPECS[name];
+  switch (spec.kind) {
+    case 'flag':
+      return typeof value === 'boolean' ? { ok: true } : { ok: false, message: `${name}: ${describeValue(value)} is not true or false` };
+    case 'choice':
+      return typeof value === 'string' && spec.options.includes(value)
+        ? { ok: true }
+        : { ok: false, message: `${name}: ${describeValue(value)} is not one of ${spec.options.join(', ')}` };
+    case 'number':
+      if (typeof value !== 'number') return { ok: false, message: `${name}: ${notANumber(value)}` };
+      if (!Number.isFinite(value)) return { ok: false, message: `${name}: ${value} is not a finite number` };
+      if (value < spec.min || value > spec.max) return { ok: false, message: `${name}: ${value} is outside [${spec.min}, ${spec.max}]` };
+      return { ok: true };
+  }
+}
+
+/**
+ * A look that code may write field by field (a GUI bound to `settings`, a script) and that is
+ * judged once per change: check() compares each field with the last value known good (no
+ * allocation while nothing changed) and puts a bad one back, with one message. Renderers sharing
+ * one look (the split view's halves) check it alike; the first puts a bad field back, the second
+ * finds nothing changed.
+ */
+export class Look {
+  /** The look in force; write fields directly, or through set(). */
+  readonly settings: WindshieldSettings;
+  private readonly good: WindshieldSettings;
+
+  /** `initial` may hold bad values: each is reported and its default kept. */
+  constructor(
+    initial: Partial<WindshieldSettings> | null | undefined,
+    private readonly report: (message: string) => void,
+  ) {
+    this.settings = defaultWindshieldSettings();
+    this.good = defaultWindshieldSettings();
+    if (initial === undefined) return;
+    if (typeof initial !== 'object' || initial === null) {
+      report(`settings: ${describeValue(initial)} is not an object of look settings; using the defaults`);
+      return;
+    }
+    let names: string[];
+    try {
+      names = Object.keys(initial);
+    } catch {
+      report('settings: the object could not be read; using the defaults');
+      return;
+    }
+    for (const name of names) {
+      if (!isLookName(name)) {
+        report(`settings: unknown look setting ${describeValue(name)} (use ${LOOK_NAMES.join(', ')})`);
+        continue;
+      }
+      let value: unknown;
+      try {
+        value = (initial as Record<string, unknown>)[name];
+      } catch {
+        report(`settings: ${name} could not be read; keeping ${describeValue(this.settings[name])}`);
+        continue;
+      }
+      const result = this.set(name, value);
+      if (!result.ok) report(result.message);
+    }
+  }
+
+  /** Sets one look setting if LOOK_SPECS allows it; the message of a refusal names the value kept. */
+  set(name: LookName, value: unknown): LookResult {
+    const result = validateLook(name, value);
+    if (!result.ok) return { ok: false, message: `${result.message}; keeping ${describeValue(this.settings[name])}` };
+    (this.settings as unknown as Record<string, unknown>)[name] = value;
+    (this.good as unknown as Record<string, unknown>)[name] = value;
+    return result;
+  }
+
+  /** Judges every field changed since the last check; a bad one goes back to its last good value. */
+  check(): void {
+    const s = this.settings as unknown as Record<string, unknown>;
+    const good = this.good as unknown as Record<string, unknown>;
+    for (let i = 0; i < LOOK_NAMES.length; i++) {
+      const name = LOOK_NAMES[i];
+      if (s[name] === good[name]) continue;
+      const value = s[name];
+      s[name] = good[name];
+      const result = this.set(name, value);
+      if (!result.ok) this.report(result.message);
+    }
+  }
+}

@@ -1,0 +1,113 @@
+/**
+ * What a player shows behind the glass: the background asked for (kept while no canvas is
+ * attached), the source showing it (a FallbackSwitch: the road stands in for a failed video or
+ * picture), and its clock. The backdrop is the source's one owner: it advances it once per frame,
+ * however many renderers sample its texture (both halves of the split view).
+ */
+import type { WebGLRenderer } from 'three';
+import { RoadSceneSource, createBackground, type BackgroundSpec, type FallbackSwitch } from '../background';
+import { backgroundSpecProblem } from '../background/fallback';
+import { backgroundFromUrl } from './backgroundUrl';
+
+export interface RoadSize {
+  width: number;
+  height: number;
+  samples: number;
+}
+
+export class Backdrop {
+  private spec: BackgroundSpec;
+  private source: FallbackSwitch | null = null;
+  private lastTexture: unknown = null;
+  private lastReady = false;
+
+  /** `spec`: the background asked for at start (checked like show()'s). */
+  constructor(
+    spec: unknown,
+    private readonly say: (message: string) => void,
+  ) {
+    this.spec = spec === undefined ? { kind: 'road' } : this.check(spec);
+  }
+
+  /** What was asked to be shown (the road may stand in for it after a failure). */
+  get request(): BackgroundSpec {
+    return this.spec;
+  }
+
+  /** The source shown, null while no canvas is attached. */
+  get current(): FallbackSwitch | null {
+    return this.source;
+  }
+
+  /** True when the picture only changes as time moves (the road); a video, webcam or canvas may change any frame. */
+  get still(): boolean {
+    return this.source === null || this.source.current instanceof RoadSceneSource;
+  }
+
+  /** Shows `spec` (a string is read as by backgroundFromUrl); a malformed one is reported and the road shown. */
+  show(spec: unknown, road: RoadSize, paused: boolean): void {
+    this.spec = this.check(spec);
+    if (this.source === null) return;
+    this.source.show(this.spec);
+    this.fitRoad(road);
+    this.syncVideo(paused);
+  }
+
+  /** Creates the source on `renderer`'s canvas (attach). `onError`: a failure, after the road has replaced it. */
+  attach(road: RoadSize, onError: (message: string) => void): void {
+    this.source?.dispose();
+    this.source = createBackground(this.spec, { onError, road });
+  }
+
+  /** Frees the source (the request is kept for the next attach). */
+  release(): void {
+    this.source?.dispose();
+    this.source = null;
+    this.lastTexture = null;
+    this.lastReady = false;
+  }
+
+  /** Advances the source by `dt` seconds at the car's `speed`, m/s: once per frame. */
+  update(renderer: WebGLRenderer, dt: number, speed: number): void {
+    this.source?.update(renderer, dt, speed);
+  }
+
+  /** True when the texture to sample or its readiness changed since the last call. */
+  changed(): boolean {
+    const source = this.source;
+    if (source === null || (source.texture === this.lastTexture && source.ready === this.lastReady)) return false;
+    this.lastTexture = source.texture;
+    this.lastReady = source.ready;
+    return true;
+  }
+
+  /** Sizes the road scene's target (when the road is shown). */
+  fitRoad(road: RoadSize): void {
+    const current = this.source?.current;
+    if (current instanceof RoadSceneSource) current.setSize(road.width, road.height);
+  }
+
+  /** After a context loss: the road is drawn again. */
+  invalidate(): void {
+    const current = this.source?.current;
+    if (current instanceof RoadSceneSource) current.invalidate();
+  }
+
+  /** A video behind the glass pauses with the simulation. */
+  syncVideo(paused: boolean): void {
+    const current = this.source?.current as { video?: unknown } | undefined;
+    const video = current?.video;
+    if (!(video instanceof HTMLVideoElement)) return;
+    if (paused) video.pause();
+    else if (video.paused) void video.play().catch(() => {});
+  }
+
+  /** `spec` if it can be tried; else the road scene, with a message. */
+  private check(spec: unknown): BackgroundSpec {
+    const request = typeof spec === 'string' ? backgroundFromUrl(spec) : spec;
+    const problem = backgroundSpecProblem(request);
+    if (problem === null) return request as BackgroundSpec;
+    this.say(`${problem} Showing the road scene instead.`);
+    return { kind: 'road' };
+  }
+}

@@ -1,0 +1,99 @@
+/**
+ * The windshield renderers of one player on one WebGL renderer: the glass in force, and in the
+ * split view the untreated twin on the left half (scissored). Both sample one background and
+ * share one look; the field of view is fitted to the glass and the canvas.
+ */
+import { Vector2, type WebGLRenderer } from 'three';
+import { EYE_DISTANCE, WindshieldRenderer, type BackgroundSource, type DropPass, type Look } from '../render';
+import type { Simulation } from '../sim';
+
+export interface ViewOptions {
+  look: Look;
+  dropPass: DropPass;
+  /** The micro-droplet map's address (null: none; undefined: the renderer's default). */
+  microDropletUrl: string | null | undefined;
+  /** Vertical field of view, degrees, or 'fit' (see PlayerOptions.fov). */
+  fov: number | 'fit';
+}
+
+const drawingSize = new Vector2();
+
+export class SplitViews {
+  private main: WindshieldRenderer;
+  private untreated: WindshieldRenderer | null = null;
+  private width = 1;
+  private height = 1;
+
+  constructor(
+    private readonly renderer: WebGLRenderer,
+    private readonly glass: Simulation,
+    private readonly twin: Simulation,
+    private readonly options: ViewOptions,
+    split: boolean,
+    background: BackgroundSource | null,
+    width: number,
+    height: number,
+  ) {
+    this.main = this.view(glass, background);
+    if (split) this.untreated = this.view(twin, background);
+    this.setSize(width, height);
+  }
+
+  /** Sizes both renderers' targets, CSS pixels. */
+  setSize(width: number, height: number): void {
+    this.width = width;
+    this.height = height;
+    this.main.setSize(width, height);
+    this.untreated?.setSize(width, height);
+    this.fitFov();
+  }
+
+  /** Draws the glass (both halves in the split view) after `dt` simulated seconds. */
+  render(dt: number): void {
+    const untreated = this.untreated;
+    if (untreated === null) {
+      this.main.render(dt);
+      return;
+    }
+    const renderer = this.renderer;
+    renderer.getSize(drawingSize);
+    const half = Math.round(drawingSize.x / 2);
+    renderer.setScissorTest(true);
+    renderer.setScissor(0, 0, half, drawingSize.y);
+    untreated.render(dt);
+    renderer.setScissor(half, 0, drawingSize.x - half, drawingSize.y);
+    this.main.render(dt);
+    renderer.setScissorTest(false);
+  }
+
+  dispose(): void {
+    this.main.dispose();
+    this.untreated?.dispose();
+  }
+
+  private view(sim: Simulation, background: BackgroundSource | null): WindshieldRenderer {
+    const url = this.options.microDropletUrl;
+    const view = new WindshieldRenderer(this.renderer, sim, {
+      look: this.options.look,
+      microDroplets: url === undefined ? {} : { url },
+      dropPass: this.options.dropPass,
+    });
+    view.setBackground(background);
+    return view;
+  }
+
+  private fitFov(): void {
+    const fov = this.options.fov;
+    let degrees = typeof fov === 'number' ? fov : 0;
+    if (fov === 'fit') {
+      // leave 10 % of the glass beyond each edge of the view, across and up the slope
+      const aspect = this.width / Math.max(this.height, 1);
+      const g = this.glass.glass;
+      const up = (0.9 * 0.5 * g.height) / EYE_DISTANCE;
+      const across = (0.9 * 0.5 * g.width) / EYE_DISTANCE;
+      degrees = (2 * Math.atan(Math.min(up, across / aspect)) * 180) / Math.PI;
+    }
+    if (this.main.fov !== degrees) this.main.fov = degrees;
+    if (this.untreated !== null && this.untreated.fov !== degrees) this.untreated.fov = degrees;
+  }
+}
