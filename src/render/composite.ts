@@ -13,14 +13,14 @@ import {
   type PerspectiveCamera,
   type Texture,
 } from 'three';
-import { GLASS_GLSL, type GlassUniforms } from './glassUniforms';
+import type { GlassUniforms } from './glassUniforms';
 import type { DebugView } from './settings';
-import lensChunk from './lens.glsl?raw';
+import { chunkAlone, resolveIncludes } from './shaderIncludes';
 import vertexShader from './composite.vert?raw';
 import fragmentShader from './composite.frag?raw';
 
 /** GLSL of the water lens, frit and sRGB encode (lens.glsl); after GLASS_GLSL, in fragment shaders. */
-export const LENS_GLSL = lensChunk;
+export const LENS_GLSL = chunkAlone('lens.glsl');
 
 /** composite.frag's DEBUG_VIEW value of each debug view (the views themselves: settings.ts). */
 const DEBUG_VIEW_CODES: Record<DebugView, number> = { none: 0, drops: 1, trail: 2, mist: 3 };
@@ -132,8 +132,8 @@ export class GlassComposite {
         name: frit ? 'GlassCompositeBorder' : 'GlassComposite',
         glslVersion: GLSL3,
         defines: { FRIT: frit, DEBUG_VIEW: 0, MIST_RESOLVED: 0, MIST_FROM_TRAIL: 0, DROP_MAP: 0 },
-        vertexShader: GLASS_GLSL + vertexShader,
-        fragmentShader: GLASS_GLSL + LENS_GLSL + fragmentShader,
+        vertexShader: resolveIncludes(vertexShader, 'composite.vert'),
+        fragmentShader: resolveIncludes(fragmentShader, 'composite.frag'),
         uniforms: { ...this.uniforms, ...this.lensUniforms },
         side: DoubleSide,
         blending: NoBlending,
