@@ -15,7 +15,9 @@ export {
   type BackgroundChoice,
 } from './widget/controller';
 export { WindshieldRainElement, defineWindshieldElement, WINDSHIELD_TAG } from './widget/element';
-export { LOOK_SETTINGS, DEBUG_VIEWS, type WindshieldPlayer, type PlayerOptions, type PlayerStats, type LookSetting } from './widget/player';
+export { type WindshieldPlayer, type PlayerOptions, type PlayerStats } from './widget/player';
+export { LOOK_SPECS, LOOK_NAMES, DEBUG_VIEWS, DROP_PASSES, type LookName, type LookSpec } from './render/settings';
+export type { Recording, RecordingStatus, RecordOptions, RecordFormat, RecordCodec, RecordMethod } from './widget/recorder';
 export { SCENE_PRESETS, type ScenePreset, type ScenePresetName } from './widget/presets';
 export {
   WindshieldRenderer,
