@@ -24,7 +24,7 @@ const LAYERS: ReadonlyArray<readonly [layer: string, folders: readonly string[]]
   ['render', ['render']],
   ['background', ['background']],
   ['widget', ['widget']],
-  ['app', ['demo', 'validation', 'examples', 'record', 'pages', '.']],
+  ['app', ['demo', 'validation', 'examples', 'record', 'pages', 'entries', '.']],
 ];
 /** Layers that must run without a DOM or three.js (in Node as in a browser). */
 const PURE = new Set(['sim', 'mist']);
