@@ -11,6 +11,7 @@ export { Wiper, WIPER_CYCLE_SECONDS } from './wiper';
 export {
   Simulation,
   createSimulation,
+  MAX_DROP_SPEED,
   type WaterBudget,
   type MistRate,
   type DropState,

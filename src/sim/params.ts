@@ -223,7 +223,7 @@ export function describeValue(value: unknown): string {
 /** Checks one value against its spec (not cross-parameter rules). */
 export function validateParam(name: string, value: unknown): ValidationResult {
   if (!Object.prototype.hasOwnProperty.call(PARAM_SPECS, name)) {
-    return { ok: false, message: `unknown parameter "${name}"` };
+    return { ok: false, message: `unknown parameter ${describeValue(name)}` }; // quoted, and clipped like any long text
   }
   const spec = PARAM_SPECS[name as ParamName] as ParamSpec;
   if (spec.kind === 'choice') {

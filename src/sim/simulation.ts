@@ -40,10 +40,16 @@ export interface WaterBudget {
   /** Rain impacts below the mist diameter, fed to the micro-droplet layer. */
   mistCount: number;
   mistVolume: number;
+  /**
+   * Impacts beyond the work budget's count per step (SimulationOptions.impactsPerStep), folded
+   * into the deposits of the impacts drawn: their water and mist are in the counts and volumes
+   * above, in larger deposits.
+   */
+  lumpedCount: number;
   /** Particle impacts lost because the pool was full. */
   overflowCount: number;
   overflowVolume: number;
-  /** Drops that left the glass (over an edge, or pushed off by the wiper). */
+  /** Drops that left the glass (over an edge, pushed off by the wiper, or removed with a non-finite state). */
   removedCount: number;
   removedVolume: number;
   /** Of those, drops the wiper pushed off. */
@@ -94,11 +100,39 @@ export interface AddDropOptions {
 }
 
 export interface SimulationOptions {
-  /** Pool capacity, drops (default 16384). */
+  /** Pool capacity, drops (default 16384, at most 2²⁴). */
   capacity?: number;
   /** Receives every warning (rejected parameter, bad input); default console.warn. */
   onWarning?: (message: string) => void;
+  /**
+   * Work budget: most rain impacts drawn one by one per step (default 2048). A step with more
+   * spreads them over this many deposits of the same water, each standing for several impacts.
+   */
+  impactsPerStep?: number;
+  /**
+   * Work budget: most drop updates (drops on the glass, plus impacts, summed over the steps) one
+   * update() may do (default 150 000). Once reached, update() stops stepping and drops the rest of
+   * the frame's time, like over maxSubsteps. At least one step is always taken.
+   */
+  workPerUpdate?: number;
+  /**
+   * Work budget: most neighbour tests (grid cells visited and drops tested) the merge stage makes
+   * per step (default 500 000). Beyond it the stage stops for the step; drops still touching merge
+   * in the next one.
+   */
+  pairTestsPerStep?: number;
 }
+
+const DEFAULTS = { capacity: 16384, impactsPerStep: 2048, workPerUpdate: 150_000, pairTestsPerStep: 500_000 } as const;
+/** Neighbour tests per drop update in update()'s work count (a test costs about an eighth of a moving drop's update). */
+const PAIR_TESTS_PER_UNIT = 8;
+/** Largest pool the options accept: 2²⁴ drops (19 arrays: about 1.7 GB). */
+const MAX_CAPACITY = 1 << 24;
+/**
+ * Fastest drop addDrop() accepts, m/s: above the fastest air the parameters allow (400 km/h ×
+ * airflowFactor 2 up the glass and 200 km/h across, 229 m/s), which is what drives a drop.
+ */
+export const MAX_DROP_SPEED = 250;
 
 export type SetResult = ValidationResult;
 
@@ -109,7 +143,7 @@ export class Simulation {
   readonly glass: GlassShape = { tilt: 0, width: 1, height: 0.5, curvatureRadius: 0 };
   readonly budget: WaterBudget = {
     addedCount: 0, addedVolume: 0, rainedCount: 0, rainedVolume: 0, mistCount: 0, mistVolume: 0,
-    overflowCount: 0, overflowVolume: 0, removedCount: 0, removedVolume: 0, wipedOffCount: 0,
+    lumpedCount: 0, overflowCount: 0, overflowVolume: 0, removedCount: 0, removedVolume: 0, wipedOffCount: 0,
     mergedCount: 0, mergedVolume: 0, onGlassCount: 0, onGlassVolume: 0,
   };
   readonly mist: MistRate = { coverageRate: 0, volumeRate: 0, impactRate: 0 };
@@ -126,10 +160,25 @@ export class Simulation {
   }
 
   private readonly current: SimParams;
+  /** What `params` returns: a frozen object of getters over `current`. */
+  private readonly view: Readonly<SimParams>;
+  private readonly maxImpacts: number;
+  private readonly workBudget: number;
+  private readonly maxPairTests: number;
+  private warnedPairs = false;
+  /** Neighbour tests the merge stage made since the start (the work update() counts). */
+  private pairTests = 0;
+  /** Warnings given once: the impact lumping, the update work budget. */
+  private warnedLumping = false;
+  private warnedWork = false;
+  /** Simulated time update() dropped over its work budget, s. */
+  private droppedTime = 0;
   private readonly rng!: Random;
   private readonly grid: DropGrid;
   private readonly dragTable = new DragTable();
   private readonly impacts = new ImpactSampler();
+  /** Impacts drawn one by one since the start (the work update() counts). */
+  private impactsDrawn = 0;
   /** A batch of the step's impact diameters, mm. */
   private readonly impactDiameters = new Float64Array(256);
   private readonly dead: Uint8Array;
@@ -157,22 +206,42 @@ export class Simulation {
   private receding = 0;
   private staticAngle = 0;
 
-  constructor(params: Partial<SimParams> = {}, options: SimulationOptions = {}) {
-    this.warn = options.onWarning ?? ((m) => console.warn(`[windshield sim] ${m}`));
-    const capacity = options.capacity ?? 16384;
-    this.pool = new DropPool(capacity);
-    this.grid = new DropGrid(capacity);
-    this.dead = new Uint8Array(capacity);
+  constructor(params: Partial<SimParams> | null = {}, options: SimulationOptions | null = {}) {
+    const opts = readOptions(options);
+    this.warn = opts.warn;
+    this.maxImpacts = opts.impactsPerStep;
+    this.workBudget = opts.workPerUpdate;
+    this.maxPairTests = opts.pairTestsPerStep;
+    for (const message of opts.problems) this.warn(message);
+    this.pool = new DropPool(opts.capacity);
+    this.grid = new DropGrid(opts.capacity);
+    this.dead = new Uint8Array(opts.capacity);
     this.current = defaultParams();
-    this.applyBatch(params);
+    const view = {} as Record<string, unknown>;
+    const current = this.current as unknown as Record<string, unknown>;
+    for (const name of Object.keys(current)) Object.defineProperty(view, name, { get: () => current[name], enumerable: true });
+    this.view = Object.freeze(view) as unknown as Readonly<SimParams>;
+    if (params !== undefined && params !== null && typeof params !== 'object') {
+      this.warn(`createSimulation: the parameters must be an object, got ${describeValue(params)}; using the defaults`);
+    } else if (params) {
+      this.applyBatch(params);
+    }
     this.rng = new Random(this.current.seed);
     this.derive();
     this.wiper.reset();
   }
 
-  /** The parameters in force (read-only; change them with set()). */
+  /**
+   * The parameters in force: a live, frozen view (each property a getter, none writable; an
+   * assignment throws in strict code and changes nothing). Change them with set() or setParams().
+   */
   get params(): Readonly<SimParams> {
-    return this.current;
+    return this.view;
+  }
+
+  /** Simulated seconds update() dropped because a frame reached the work budget (SimulationOptions.workPerUpdate). */
+  get droppedSeconds(): number {
+    return this.droppedTime;
   }
 
   /**
@@ -183,6 +252,11 @@ export class Simulation {
   set<K extends ParamName>(name: K, value: SimParams[K]): SetResult;
   set(name: string, value: unknown): SetResult;
   set(name: string, value: unknown): SetResult {
+    if (typeof name !== 'string') {
+      const r = { ok: false as const, message: `set: a parameter name is a string, got ${describeValue(name)}` };
+      this.warn(r.message);
+      return r;
+    }
     const batch: Record<string, unknown> = {};
     Object.defineProperty(batch, name, { value, enumerable: true, configurable: true, writable: true });
     return this.applyBatch(batch)[name];
@@ -206,12 +280,29 @@ export class Simulation {
 
   private applyBatch(values: Partial<SimParams> | Record<string, unknown>): Record<string, SetResult> {
     const out: Record<string, SetResult> = {};
+    if (values === null || typeof values !== 'object') {
+      this.warn(`setParams: expected an object of parameters, got ${describeValue(values)}; nothing changed`);
+      return out;
+    }
+    let names: string[];
+    try {
+      names = Object.keys(values);
+    } catch (error) {
+      this.warn(`setParams: the parameters could not be read (${errorText(error)}); nothing changed`);
+      return out;
+    }
     const candidate = { ...this.current } as unknown as Record<string, unknown>;
     const accepted: string[] = [];
-    for (const name of Object.keys(values)) {
-      const value = (values as Record<string, unknown>)[name];
-      const r = validateParam(name, value);
-      out[name] = r;
+    for (const name of names) {
+      let value: unknown;
+      let r: SetResult;
+      try {
+        value = (values as Record<string, unknown>)[name];
+        r = validateParam(name, value);
+      } catch (error) {
+        r = { ok: false, message: `${describeValue(name)} could not be read (${errorText(error)})` };
+      }
+      Object.defineProperty(out, name, { value: r, enumerable: true, configurable: true, writable: true });
       if (!r.ok) {
         this.warn(this.keeping(r.message, name));
         continue;
@@ -302,15 +393,29 @@ export class Simulation {
 
   /**
    * Adds a drop; returns its id, or −1 (with a warning) when the input is invalid or the pool is
-   * full. Volumes in m³, positions in m, velocities in m/s.
+   * full. Volumes in m³, positions in m, velocities in m/s; a velocity faster than MAX_DROP_SPEED
+   * is scaled down to it (with a warning).
    */
   addDrop(options: AddDropOptions): number {
-    const { u, v, volume } = options;
-    const vu = options.velocityU ?? 0;
-    const vv = options.velocityV ?? 0;
-    if (![u, v, volume, vu, vv].every(Number.isFinite) || !(volume > 0)) {
-      this.warn(`addDrop: u, v, volume and velocity must be finite and volume > 0 (got u=${u}, v=${v}, volume=${volume}, velocity=(${vu}, ${vv}))`);
+    let u: unknown, v: unknown, volume: unknown, velocityU: unknown, velocityV: unknown;
+    try {
+      if (options === null || typeof options !== 'object') throw new TypeError(`expected { u, v, volume }, got ${describeValue(options)}`);
+      ({ u, v, volume, velocityU, velocityV } = options);
+    } catch (error) {
+      this.warn(`addDrop: ${errorText(error)}; no drop added`);
       return -1;
+    }
+    let vu = velocityU ?? 0;
+    let vv = velocityV ?? 0;
+    if (!isFiniteNumber(u) || !isFiniteNumber(v) || !isFiniteNumber(volume) || !isFiniteNumber(vu) || !isFiniteNumber(vv) || !(volume > 0)) {
+      this.warn(`addDrop: u, v, volume and velocity must be finite numbers and volume > 0 (got u=${describeValue(u)}, v=${describeValue(v)}, volume=${describeValue(volume)}, velocity=(${describeValue(vu)}, ${describeValue(vv)}))`);
+      return -1;
+    }
+    const speed = Math.hypot(vu, vv);
+    if (speed > MAX_DROP_SPEED) {
+      this.warn(`addDrop: velocity (${vu}, ${vv}) m/s is faster than ${MAX_DROP_SPEED} m/s; scaled down to that speed`);
+      vu *= MAX_DROP_SPEED / speed;
+      vv *= MAX_DROP_SPEED / speed;
     }
     const g = this.glass;
     if (u < -0.5 * g.width || u > 0.5 * g.width || v < 0 || v > g.height) {
@@ -361,6 +466,7 @@ export class Simulation {
     this.accumulator = 0;
     this.largestRadius = 0;
     this.maxSweep = 0;
+    this.droppedTime = 0;
     this.rng.reseed(this.current.seed);
     this.wiper.reset();
   }
@@ -373,16 +479,29 @@ export class Simulation {
   update(frameSeconds: number): number {
     const p = this.current;
     let delta = frameSeconds;
-    if (!Number.isFinite(delta) || delta < 0) {
-      this.warn(`update: frame delta ${frameSeconds} is not a finite non-negative number; using 0`);
+    if (typeof delta !== 'number' || !Number.isFinite(delta) || delta < 0) {
+      this.warn(`update: frame delta ${describeValue(frameSeconds)} is not a finite non-negative number; using 0`);
       delta = 0;
     }
     if (delta > p.maxFrameDelta) delta = p.maxFrameDelta;
     this.accumulator += delta * p.timeScale;
     const threshold = this.dt * (1 - 1e-9); // absorbs round-off so equal totals give equal steps
     let n = 0;
+    let work = 0;
     while (this.accumulator >= threshold && n < p.maxSubsteps) {
+      if (n > 0 && work >= this.workBudget) {
+        this.droppedTime += this.accumulator;
+        if (!this.warnedWork) {
+          this.warnedWork = true;
+          this.warn(`update: a frame reached the work budget of ${this.workBudget} drop updates after ${n} steps; the rest of its time (${this.accumulator.toFixed(4)} s) was dropped, so the simulation runs slower than real time while this lasts (reported once; see droppedSeconds)`);
+        }
+        this.accumulator = 0;
+        break;
+      }
+      const impactsBefore = this.impactsDrawn;
+      const pairsBefore = this.pairTests;
       this.step();
+      work += this.pool.count + (this.impactsDrawn - impactsBefore) + Math.floor((this.pairTests - pairsBefore) / PAIR_TESTS_PER_UNIT);
       this.accumulator -= this.dt;
       n++;
     }
@@ -558,7 +677,15 @@ export class Simulation {
     const cellSize = grid.cellSize;
     const originU = grid.originU;
     const originV = grid.originV;
+    const maxPairs = this.maxPairTests;
+    let pairs = 0;
     for (let i = 0; i < n; i++) {
+      if (pairs >= maxPairs) {
+        // the drops not searched stay active, so that they search next step instead of settling
+        for (let k = i; k < n; k++) if (settled[k] === 2) settled[k] = 0;
+        this.pairBudgetReached(pairs);
+        break;
+      }
       if (dead[i]) continue;
       const r = radius[i];
       const active = settled[i] !== 1;
@@ -584,6 +711,7 @@ export class Simulation {
         for (let cx = cx0; cx <= cx1; cx++) {
           const c = cy * cols + cx;
           const end = cellStart[c + 1];
+          pairs += 1 + end - cellStart[c]; // a cell visited and the drops in it
           for (let s = cellStart[c]; s < end; s++) {
             const j = sorted[s];
             if (j === i || dead[j]) continue;
@@ -592,6 +720,13 @@ export class Simulation {
         }
       }
     }
+    this.pairTests += pairs;
+  }
+
+  private pairBudgetReached(pairs: number): void {
+    if (this.warnedPairs) return;
+    this.warnedPairs = true;
+    this.warn(`merge: ${pairs} neighbour tests in one step reached the work budget of ${this.maxPairTests}; the rest of the step's merging waits for the next step (reported once)`);
   }
 
   /**
@@ -657,19 +792,34 @@ export class Simulation {
   private spawn(): void {
     const p = this.current;
     if (!(p.rainRate > 0) || !(this.impactRatePerArea > 0)) return;
-    const g = this.glass;
     const rng = this.rng;
-    const count = this.impacts.count(rng);
+    const n = this.impacts.count(rng);
+    // the work budget: at most maxImpacts draws; beyond that each draw stands for ⌊n/m⌋ or
+    // ⌈n/m⌉ impacts (the first n mod m of them), deposited as one of that many times the water
+    const m = n > this.maxImpacts ? this.maxImpacts : n;
+    const each = m > 0 ? Math.floor(n / m) : 0;
+    const extra = n - each * m;
+    if (n > m) {
+      this.budget.lumpedCount += n - m;
+      if (!this.warnedLumping) {
+        this.warnedLumping = true;
+        this.warn(`rain: ${n} impacts in one step exceed the work budget of ${this.maxImpacts}; they land as ${this.maxImpacts} deposits of the same water and mist, ${each} to ${each + 1} impacts each (reported once; counted in budget.lumpedCount)`);
+      }
+    }
+    this.impactsDrawn += m;
     const diameters = this.impactDiameters;
-    for (let done = 0; done < count; done += diameters.length) {
-      const batch = Math.min(diameters.length, count - done);
+    for (let done = 0; done < m; done += diameters.length) {
+      const batch = Math.min(diameters.length, m - done);
       this.impacts.fill(rng, diameters, batch);
-      this.deposit(batch);
+      this.deposit(batch, done, each, extra);
     }
   }
 
-  /** Rain impacts of the diameters in impactDiameters[0 … count−1] land at random points. */
-  private deposit(count: number): void {
+  /**
+   * Rain impacts of the diameters in impactDiameters[0 … count−1] land at random points. Draw
+   * `first + k` of the step stands for `each` impacts, one more for the first `extra` of the step.
+   */
+  private deposit(count: number, first: number, each: number, extra: number): void {
     const p = this.current;
     const g = this.glass;
     const rng = this.rng;
@@ -679,18 +829,19 @@ export class Simulation {
     for (let k = 0; k < count; k++) {
       const d = diameters[k];
       if (!(d > 0)) continue;
+      const impacts = first + k < extra ? each + 1 : each;
       const dm = d * 1e-3;
-      const vol = (Math.PI / 6) * dm * dm * dm;
+      const vol = impacts * (Math.PI / 6) * dm * dm * dm;
       const u = impactAcross(g, rng.next());
       const v = rng.next() * g.height;
       if (d < p.mistDiameter) {
-        b.mistCount++;
+        b.mistCount += impacts;
         b.mistVolume += vol;
         continue;
       }
       const i = pool.claim();
       if (i < 0) {
-        b.overflowCount++;
+        b.overflowCount += impacts;
         b.overflowVolume += vol;
         continue;
       }
@@ -700,7 +851,7 @@ export class Simulation {
       this.dead[i] = 0;
       this.refreshDrop(i);
       if (pool.radius[i] > this.largestRadius) this.largestRadius = pool.radius[i];
-      b.rainedCount++;
+      b.rainedCount += impacts;
       b.rainedVolume += vol;
     }
   }
@@ -735,7 +886,7 @@ export class Simulation {
       const finite = Number.isFinite(u + v + velU[i] + velV[i] + volume[i]);
       if (!finite || u < -halfW || u > halfW || v < 0 || v > h) {
         b.removedCount++;
-        b.removedVolume += finite ? volume[i] : 0;
+        b.removedVolume += Number.isFinite(volume[i]) ? volume[i] : 0;
         if (wiped[i]) b.wipedOffCount++;
         if (!finite) this.warn(`drop ${pool.id[i]} had a non-finite state and was removed`);
         dead[i] = dead[pool.count - 1];
@@ -753,8 +904,70 @@ export class Simulation {
   }
 }
 
-/** Creates a simulation. Unknown or invalid parameters are reported and their defaults kept. */
-export function createSimulation(params: Partial<SimParams> = {}, options: SimulationOptions = {}): Simulation {
+/** Creates a simulation. Unknown or invalid parameters and options are reported and their defaults kept. Never throws. */
+export function createSimulation(params: Partial<SimParams> | null = {}, options: SimulationOptions | null = {}): Simulation {
   return new Simulation(params, options);
+}
+
+function isFiniteNumber(x: unknown): x is number {
+  return typeof x === 'number' && Number.isFinite(x);
+}
+
+function errorText(error: unknown): string {
+  try {
+    return error instanceof Error ? error.message : describeValue(error);
+  } catch {
+    return 'unknown error';
+  }
+}
+
+/** The options with defaults for what is missing or bad, a warning function that never throws, and the problems found. */
+function readOptions(options: unknown): { capacity: number; impactsPerStep: number; workPerUpdate: number; pairTestsPerStep: number; warn: (message: string) => void; problems: string[] } {
+  const problems: string[] = [];
+  const consoleWarn = (m: string): void => console.warn(`[windshield sim] ${m}`);
+  let handler: unknown;
+  const read = (name: keyof SimulationOptions): unknown => {
+    try {
+      return (options as Record<string, unknown>)[name];
+    } catch (error) {
+      problems.push(`createSimulation: option ${name} could not be read (${errorText(error)}); using the default`);
+      return undefined;
+    }
+  };
+  const count = (name: 'capacity' | 'impactsPerStep' | 'workPerUpdate' | 'pairTestsPerStep', max: number): number => {
+    const value = read(name);
+    if (value === undefined) return DEFAULTS[name];
+    if (typeof value === 'number' && Number.isInteger(value) && value >= 1 && value <= max) return value;
+    problems.push(`createSimulation: option ${name} must be an integer in [1, ${max}], got ${describeValue(value)}; using ${DEFAULTS[name]}`);
+    return DEFAULTS[name];
+  };
+  if (options !== undefined && options !== null && typeof options !== 'object') {
+    problems.push(`createSimulation: the options must be an object, got ${describeValue(options)}; using the defaults`);
+    options = undefined;
+  }
+  if (options) handler = read('onWarning');
+  if (handler !== undefined && typeof handler !== 'function') {
+    problems.push(`createSimulation: onWarning must be a function, got ${describeValue(handler)}; warnings go to the console`);
+    handler = undefined;
+  }
+  const user = handler as ((message: string) => void) | undefined;
+  const warn = user
+    ? (message: string): void => {
+        try {
+          user(message);
+        } catch (error) {
+          consoleWarn(`onWarning threw (${errorText(error)}) on: ${message}`);
+        }
+      }
+    : consoleWarn;
+  const out = options
+    ? {
+        capacity: count('capacity', MAX_CAPACITY),
+        impactsPerStep: count('impactsPerStep', 1 << 20),
+        workPerUpdate: count('workPerUpdate', 1 << 30),
+        pairTestsPerStep: count('pairTestsPerStep', 1 << 30),
+      }
+    : { ...DEFAULTS };
+  return { ...out, warn, problems };
 }
 
