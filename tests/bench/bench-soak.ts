@@ -1,0 +1,95 @@
+/**
+ * Soak benchmark: `npm run bench:soak [-- --minutes 60 --rain 100 --speed 100 --wiper low --hz 60]`.
+ * Simulates an hour (by default) of heavy rain on the default glass with the wiper running, at 60
+ * fixed steps a second by default (a game's step, coarser than the default 240: the harsher test
+ * of stability, and an hour in a few minutes; `--hz 240` for the default step), and
+ * prints one JSON line per five simulated minutes: the most drops on the glass (the pool bound is
+ * the capacity), the worst relative water-budget error seen, the count of non-finite drop values,
+ * wall ms per step (mean and 99th percentile) and the heap in use. Then one line for the hostile
+ * link of the work budget (5 × 5 m vertical glass, 400 km/h, 500 mm/h, 1/30 s steps, 1 s frames):
+ * steps and wall ms per update(). Checks run every simulated second. Takes a few minutes.
+ */
+import { createSimulation, type SimParams } from '../../src/sim';
+
+const argv = process.argv.slice(2);
+const option = (name: string, fallback: string): string => {
+  const i = argv.indexOf(`--${name}`);
+  return i >= 0 && argv[i + 1] ? argv[i + 1] : fallback;
+};
+const minutes = Number(option('minutes', '60'));
+const params: Partial<SimParams> = {
+  rainRate: Number(option('rain', '100')),
+  carSpeed: Number(option('speed', '100')),
+  crosswind: 10,
+  wiperMode: option('wiper', 'low') as SimParams['wiperMode'],
+  seed: 7,
+  timeStep: 1 / Number(option('hz', '60')),
+};
+const warnings: string[] = [];
+const sim = createSimulation(params, { onWarning: (m) => warnings.push(m) });
+const stepsPerSecond = Math.round(1 / sim.params.timeStep);
+const window = 300; // simulated seconds per line
+const stepTimes = new Float64Array(window * stepsPerSecond);
+
+let worstError = 0;
+let nonFinite = 0;
+const started = performance.now();
+for (let w = 0; w < (minutes * 60) / window; w++) {
+  let maxDrops = 0;
+  let k = 0;
+  for (let second = 0; second < window; second++) {
+    for (let s = 0; s < stepsPerSecond; s++) {
+      const t0 = performance.now();
+      sim.step();
+      stepTimes[k++] = performance.now() - t0;
+    }
+    const p = sim.pool;
+    if (p.count > maxDrops) maxDrops = p.count;
+    for (let i = 0; i < p.count; i++) {
+      if (!Number.isFinite(p.posU[i] + p.posV[i] + p.velU[i] + p.velV[i] + p.volume[i] + p.radius[i] + p.stretch[i])) nonFinite++;
+    }
+    const b = sim.budget;
+    const inflow = b.addedVolume + b.rainedVolume;
+    if (inflow > 0) worstError = Math.max(worstError, Math.abs(inflow - (b.onGlassVolume + b.removedVolume)) / inflow);
+  }
+  const sorted = Array.from(stepTimes.subarray(0, k)).sort((a, b) => a - b);
+  const mean = sorted.reduce((s, x) => s + x, 0) / k;
+  console.log(
+    JSON.stringify({
+      simulatedMinutes: ((w + 1) * window) / 60,
+      maxDrops,
+      capacity: sim.pool.capacity,
+      worstBudgetError: +worstError.toExponential(2),
+      nonFiniteValues: nonFinite,
+      msPerStep: +mean.toFixed(4),
+      p99msPerStep: +sorted[Math.floor(k * 0.99)].toFixed(4),
+      heapMB: +(process.memoryUsage().heapUsed / 2 ** 20).toFixed(1),
+      wallSeconds: +((performance.now() - started) / 1000).toFixed(1),
+    }),
+  );
+}
+console.log(JSON.stringify({ warnings: warnings.length, first: warnings.slice(0, 3) }));
+
+// the work budget against the link that froze the tab (each step had ~570,000 impacts)
+const hostile = createSimulation(
+  { glassWidth: 5, glassHeight: 5, tilt: 90, carSpeed: 400, rainRate: 500, timeStep: 1 / 30, maxFrameDelta: 1, seed: 2 },
+  { onWarning: () => {} },
+);
+const frames: number[] = [];
+let steps = 0;
+for (let f = 0; f < 20; f++) {
+  const t0 = performance.now();
+  steps += hostile.update(1);
+  frames.push(performance.now() - t0);
+}
+frames.sort((a, b) => a - b);
+console.log(
+  JSON.stringify({
+    case: 'hostile link, 20 frames of 1 s',
+    stepsPerFrame: steps / 20,
+    medianMsPerUpdate: +frames[10].toFixed(1),
+    maxMsPerUpdate: +frames[19].toFixed(1),
+    droppedSeconds: +hostile.droppedSeconds.toFixed(2),
+    lumpedImpacts: hostile.budget.lumpedCount,
+  }),
+);
