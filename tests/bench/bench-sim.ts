@@ -1,8 +1,10 @@
 /**
  * Simulation benchmark: `npm run bench:sim`. For 1k, 10k and 100k active drops with merging and
- * wind on, prints one JSON line per case: drops on the glass, how many of them moved, wall ms per
+ * wind on, and for three driving regimes grown from a dry glass (parked in drizzle, city,
+ * highway), prints one JSON line per case: drops on the glass, how many of them moved, wall ms per
  * step (median of many steps), ns per drop, and bytes allocated per step (V8 sampling heap
  * profiler, collected garbage included, 32-byte sampling interval).
+ * BENCH_TYPICAL_ONLY=1: the typical cases only; BENCH_REGIMES_ONLY=1: the regimes only.
  */
 import { Session } from 'node:inspector';
 import { createSimulation, type Simulation } from '../../src/sim';
@@ -64,16 +66,32 @@ function post(method: string, params: object = {}): Promise<any> {
 }
 await post('HeapProfiler.enable');
 
-async function bench(target: number, scenario: 'typical' | 'allMoving'): Promise<void> {
+/**
+ * The regimes, each grown from a dry glass for `grow` simulated seconds (so the drop population is
+ * the one the scene makes, not a fill): parked in drizzle (no wind, 2 mm/h, wiper off: drops pile
+ * up and few move), city (50 km/h, 10 mm/h, a 10 km/h crosswind, intermittent wiper), highway (110
+ * km/h, 30 mm/h, 20 km/h crosswind, low wiper: most drops climb and the blade sweeps).
+ */
+const REGIMES: Record<string, { params: Parameters<typeof createSimulation>[0]; grow: number }> = {
+  'parked drizzle': { params: { carSpeed: 0, rainRate: 2, wiperMode: 'off', seed: 3 }, grow: 300 },
+  city: { params: { carSpeed: 50, crosswind: 10, rainRate: 10, wiperMode: 'intermittent', seed: 3 }, grow: 60 },
+  highway: { params: { carSpeed: 110, crosswind: 20, rainRate: 30, wiperMode: 'low', seed: 3 }, grow: 60 },
+};
+
+async function bench(target: number, scenario: 'typical' | 'allMoving' | keyof typeof REGIMES): Promise<void> {
   const typical = scenario === 'typical';
-  const sim = createSimulation(
-    { carSpeed: typical ? 50 : 110, crosswind: typical ? 10 : 0, rainRate: typical ? 10 : 0, seed: 1, glassHeight: typical ? 0.5 : 2, glassWidth: typical ? 1 : 0.25 },
-    { capacity: Math.ceil(target * 1.2), onWarning: () => {} },
-  );
-  if (typical) fill(sim, target);
+  const regime = REGIMES[scenario];
+  const sim = regime
+    ? createSimulation(regime.params, { onWarning: () => {} })
+    : createSimulation(
+        { carSpeed: typical ? 50 : 110, crosswind: typical ? 10 : 0, rainRate: typical ? 10 : 0, seed: 1, glassHeight: typical ? 0.5 : 2, glassWidth: typical ? 1 : 0.25 },
+        { capacity: Math.ceil(target * 1.2), onWarning: () => {} },
+      );
+  if (regime) for (let k = 0, n = Math.round(regime.grow / sim.params.timeStep); k < n; k++) sim.step();
+  else if (typical) fill(sim, target);
   else fill(sim, target, 8e-4, 8e-4);
   for (let k = 0; k < 20; k++) sim.step();
-  const samples = typical ? (target >= 100_000 ? 200 : 600) : 60;
+  const samples = regime ? 600 : typical ? (target >= 100_000 ? 200 : 600) : 60;
   const times = new Float64Array(samples);
   let drops = 0;
   let moving = 0;
@@ -86,10 +104,10 @@ async function bench(target: number, scenario: 'typical' | 'allMoving'): Promise
   }
   // allocation: V8's sampling heap profiler over a run of steps, counting objects the GC has
   // already collected too (short-lived garbage is what a heap-size delta misses)
-  const allocSteps = typical ? (target >= 100_000 ? 100 : 1000) : 10;
+  const allocSteps = regime ? 1000 : typical ? (target >= 100_000 ? 100 : 1000) : 10;
   // steady state: first let the optimising compiler settle (its deoptimise/re-optimise rounds run
   // loops in the interpreter, which boxes every number)
-  if (typical) for (let k = 0, n = target >= 100_000 ? 1500 : 6000; k < n; k++) sim.step();
+  if (typical || regime) for (let k = 0, n = target >= 100_000 ? 1500 : 6000; k < n; k++) sim.step();
   // Starting the profiler makes V8 throw away optimised code, and the interpreter boxes every
   // number until the code is optimised again: profile a first run of steps and discard it, then
   // measure a second one.
@@ -106,7 +124,7 @@ async function bench(target: number, scenario: 'typical' | 'allMoving'): Promise
   const meanDrops = drops / samples;
   console.log(
     JSON.stringify({
-      case: `${target / 1000}k ${scenario}`,
+      case: regime ? scenario : `${target / 1000}k ${scenario}`,
       drops: Math.round(meanDrops),
       movingDrops: Math.round(moving / samples),
       msPerStep: +median.toFixed(3),
@@ -118,6 +136,9 @@ async function bench(target: number, scenario: 'typical' | 'allMoving'): Promise
   );
 }
 
-for (const n of [1_000, 10_000, 100_000]) await bench(n, 'typical');
-if (!process.env.BENCH_TYPICAL_ONLY) for (const n of [1_000, 10_000, 100_000]) await bench(n, 'allMoving');
+if (!process.env.BENCH_REGIMES_ONLY) {
+  for (const n of [1_000, 10_000, 100_000]) await bench(n, 'typical');
+  if (!process.env.BENCH_TYPICAL_ONLY) for (const n of [1_000, 10_000, 100_000]) await bench(n, 'allMoving');
+}
+if (!process.env.BENCH_TYPICAL_ONLY) for (const name of Object.keys(REGIMES)) await bench(0, name);
 session.disconnect();
