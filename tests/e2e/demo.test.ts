@@ -4,12 +4,16 @@
 // glass, a broken video falls back to the road, and the embed page runs under its CSP.
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
 import type { Page } from 'playwright-core';
 import { e2eOutDir, openPage, openSite, type Site } from './harness';
 
 const root = resolve(import.meta.dirname, '../..');
 let site: Site;
+
+// each test opens a page of software WebGL: room for a loaded machine (a fast one takes seconds)
+vi.setConfig({ testTimeout: 240_000 });
+const POLL = { timeout: 30_000 };
 
 beforeAll(async () => {
   site = await openSite();
@@ -106,8 +110,8 @@ describe('the demo', () => {
       await field('receding θr (°)').fill('60');
       await field('receding θr (°)').press('Enter');
       expect(await page.evaluate(() => window.windshield.params.recedingAngle)).toBe(8);
-      await expect.poll(() => field('receding θr (°)').inputValue()).toBe('8');
-      await expect.poll(() => page.locator('.toast').allTextContents()).toEqual(expect.arrayContaining([expect.stringContaining('must not exceed')]));
+      await expect.poll(() => field('receding θr (°)').inputValue(), POLL).toBe('8');
+      await expect.poll(() => page.locator('.toast').allTextContents(), POLL).toEqual(expect.arrayContaining([expect.stringContaining('must not exceed')]));
 
       // the link (written after a short pause) holds only what differs from the base scene
       await page.waitForFunction(() => location.search.includes('rainRate=25'), undefined, { timeout: 10_000 });
@@ -183,7 +187,7 @@ describe('the demo', () => {
         expect(warnings.some((w) => w.includes(key)), key).toBe(true);
       }
       // the toasts say it as text
-      await expect.poll(() => garbage.locator('.toast').count()).toBeGreaterThan(0);
+      await expect.poll(() => garbage.locator('.toast').count(), POLL).toBeGreaterThan(0);
       expect(await garbage.locator('#injected, #injectedBg, .toast script, .toast img').count()).toBe(0);
       expect(await garbage.evaluate(() => (window as unknown as { __injected?: number }).__injected)).toBeUndefined();
       expect(dialogs).toBe(0);
@@ -205,8 +209,8 @@ describe('the demo', () => {
       await field.fill('heavy');
       await field.press('Enter');
       expect(await page.evaluate(() => window.windshield.params.rainRate)).toBe(8);
-      await expect.poll(() => field.inputValue()).toBe('8');
-      await expect.poll(() => page.locator('.toast').allTextContents()).toEqual(
+      await expect.poll(() => field.inputValue(), POLL).toBe('8');
+      await expect.poll(() => page.locator('.toast').allTextContents(), POLL).toEqual(
         expect.arrayContaining([expect.stringMatching(/rain rate \(mm\/h\): "heavy" is not a number; keeping 8/)]),
       );
       // beyond the slider (0–150) but within the simulation's range (0–500): taken as typed
@@ -223,7 +227,7 @@ describe('the demo', () => {
     const { page, errors } = await openPage(site, 'index.html?split=1&carSpeed=110&rainRate=12');
     try {
       await framesAbove(page, 0);
-      await expect.poll(() => page.locator('#labels').isVisible()).toBe(true);
+      await expect.poll(() => page.locator('#labels').isVisible(), POLL).toBe(true);
       expect(await page.locator('#label-left').textContent()).toContain('untreated');
       expect(await page.locator('#label-right').textContent()).toContain('FAS');
       // deterministic: both glasses restarted and stepped the same 4 s, whatever the frame rate
@@ -334,7 +338,7 @@ describe('the embed page', () => {
       const play = page.locator('#town').getByRole('button', { name: 'Play the rain animation' });
       await play.click();
       expect(await page.evaluate(() => document.querySelector<HTMLElementTagNameMap['windshield-rain']>('#town')!.paused)).toBe(false);
-      await expect.poll(() => play.isVisible()).toBe(false);
+      await expect.poll(() => play.isVisible(), POLL).toBe(false);
     } finally {
       await page.close();
     }

@@ -8,6 +8,9 @@ const root = resolve(import.meta.dirname, '../..');
 /** Where the end-to-end build goes: not dist/, so a test run leaves `npm run build`'s output alone. */
 export const e2eOutDir = resolve(root, 'node_modules/.cache/e2e-dist');
 
+/** How long a page may take to load or to answer a wait, ms. */
+export const PAGE_TIMEOUT_MS = 90_000;
+
 export interface Site {
   browser: Browser;
   base: string;
@@ -30,6 +33,15 @@ export async function openSite(options: { skipBuild?: boolean } = {}): Promise<S
     executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
     args: ['--no-sandbox', '--disable-background-networking', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--autoplay-policy=no-user-gesture-required'],
   });
+  // on a loaded 2-core machine software WebGL can hold a page's main thread for tens of seconds:
+  // waits and navigations get room beyond playwright's 30 s default
+  const newPage = browser.newPage.bind(browser);
+  browser.newPage = async (...args: Parameters<Browser['newPage']>) => {
+    const page = await newPage(...args);
+    page.setDefaultTimeout(PAGE_TIMEOUT_MS);
+    page.setDefaultNavigationTimeout(PAGE_TIMEOUT_MS);
+    return page;
+  };
   return {
     browser,
     base,
