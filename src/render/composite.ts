@@ -14,8 +14,8 @@ import {
   type Texture,
 } from 'three';
 import type { GlassUniforms } from './glassUniforms';
-import { chunkAlone, resolveIncludes } from './shaderIncludes';
 import type { DebugView } from './settings';
+import { chunkAlone, resolveIncludes } from './shaderIncludes';
 import vertexShader from './composite.vert?raw';
 import fragmentShader from './composite.frag?raw';
 

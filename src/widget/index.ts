@@ -6,3 +6,4 @@ export { LOOK_SPECS, LOOK_NAMES, DEBUG_VIEWS, DROP_PASSES, validateLook, type Lo
 export { SCENE_PRESETS, baseSceneParams, type ScenePreset, type ScenePresetName } from './presets';
 export { glassParams, glassPresetOf, glassLabel, GLASS_LABELS } from './params';
 export { bindGui, type GuiBinding, type GuiOptions } from './gui';
+export { CanvasRecorder, recordingSupport, downloadBlob, type Recording, type RecordingStatus, type RecordOptions, type RecordFormat, type RecordCodec, type RecordMethod } from './recorder';

@@ -125,7 +125,7 @@ describe('the look (screenshots)', () => {
     await shoot(renderer, 'drops-at-speed');
     const wet = readCanvas(renderer);
     view.settings.debugView = 'trail';
-    frame(0);
+    view.render(0);
     await shoot(renderer, 'debug-trail-at-speed');
     view.settings.debugView = 'drops';
     view.render(0);
@@ -144,7 +144,7 @@ describe('the look (screenshots)', () => {
     expect(inside).toBeGreaterThan(5 * outside);
     scatterDrops(sim, 600, 11);
     view.fov = 20;
-    frame(0);
+    view.render(0);
     await shoot(renderer, 'drops-at-speed-closeup');
     expect(errors).not.toHaveBeenCalled();
   });
