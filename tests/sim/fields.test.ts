@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { AirflowModel } from '../../src/sim/airflow';
 import { ContactField, FIELD_NODES, FIELD_SPACING } from '../../src/sim/contactField';
 import { GUST_MODES, GustField } from '../../src/sim/turbulence';
+import { WetnessField } from '../../src/sim/wetness';
 import { ImpactLog, MUNDO_THRESHOLD, splashFraction, splashNumber, splashSpeed } from '../../src/sim/splash';
 
 const DEG = Math.PI / 180;
@@ -250,5 +251,36 @@ describe('splashing (Mundo et al. 1995)', () => {
     expect(Array.from(log.u)).toEqual([4, 5, 2, 3]);
     log.clear();
     expect(log.claim()).toBe(0);
+  });
+});
+
+describe('wetness field', () => {
+  it('decays as exp(−t/τ) after wetting, and a contact line on a linear ramp feels its gradient', () => {
+    const w = new WetnessField();
+    w.configure(true, 1, 0.5, 30, 0.2);
+    expect(w.cols).toBe(500);
+    expect(w.rows).toBe(250);
+    w.setTime(2);
+    w.wet(0.1, 0.2, 0.003);
+    expect(w.wetnessAt(0.1, 0.2)).toBe(1);
+    expect(w.wetnessAt(0.1, 0.206)).toBe(0); // beyond the radius
+    for (const t of [5, 32, 92]) {
+      w.setTime(2 + t);
+      expect(w.wetnessAt(0.1, 0.2)).toBeCloseTo(Math.exp(-t / 30), 12);
+    }
+    expect(w.retentionFactor(1)).toBeCloseTo(0.2, 15);
+    expect(w.retentionFactor(0)).toBe(1);
+    // a ramp of wetness along u: w = exp(−(t − t_w)/τ) with t_w rising by τ·0.01 per cell
+    const r = new WetnessField();
+    r.configure(true, 1, 0.5, 30, 0.2);
+    r.setTime(0);
+    for (let i = 0; i < r.cols; i++) for (let j = 0; j < r.rows; j++) r.wetTime[j * r.cols + i] = -30 * (1 - 0.001 * i);
+    const u = 0.0011;
+    const v = 0.2;
+    r.sample(u, v, 0.004);
+    const grad = (r.wetnessAt(u + 0.01, v) - r.wetnessAt(u - 0.01, v)) / 0.02;
+    expect(r.result[1]).toBeGreaterThan(0.75 * grad);
+    expect(r.result[1]).toBeLessThan(1.25 * grad);
+    expect(Math.abs(r.result[2])).toBeLessThan(1e-9);
   });
 });
