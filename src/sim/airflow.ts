@@ -26,6 +26,9 @@
 /** Samples of s(v) over [0, H] (linear interpolation: the hot loop does no pow()). */
 export const AIRFLOW_SAMPLES = 256;
 
+const scratchU = new Float64Array(1);
+const scratchV = new Float64Array(1);
+
 export class AirflowModel {
   /** s(v) at v = H k / AIRFLOW_SAMPLES, k = 0 … AIRFLOW_SAMPLES (s in units of the free stream). */
   private readonly profile = new Float64Array(AIRFLOW_SAMPLES + 1);
@@ -79,18 +82,25 @@ export class AirflowModel {
 
   /** The local air velocity over the glass at (u, v) (m) into `result` (m/s). */
   airAt(u: number, v: number): void {
+    scratchU[0] = u;
+    scratchV[0] = v;
+    this.airFor(scratchU, scratchV, 0);
+  }
+
+  /** airAt() for the drop at (posU[i], posV[i]): arrays and an index, so no float crosses the call. */
+  airFor(posU: Float64Array, posV: Float64Array, i: number): void {
     const c = this.config;
+    const u = posU[i];
+    const v = posV[i];
     const out = this.result;
     if (c[6] !== 1) {
       out[0] = c[1];
       out[1] = c[0];
       return;
     }
-    let x = v * c[4];
-    if (x < 0) x = 0;
-    else if (x > AIRFLOW_SAMPLES) x = AIRFLOW_SAMPLES;
-    let k = x | 0;
-    if (k > AIRFLOW_SAMPLES - 1) k = AIRFLOW_SAMPLES - 1;
+    // Math.min/max, not a branch assigning an integer: a float variable merged with a small integer can be boxed
+    const x = Math.min(Math.max(v * c[4], 0), AIRFLOW_SAMPLES);
+    const k = Math.min(x | 0, AIRFLOW_SAMPLES - 1);
     const p = this.profile;
     const along = c[0] * (p[k] + (x - k) * (p[k + 1] - p[k]));
     out[1] = along;

@@ -35,6 +35,8 @@ export const FIELD_SPACING = 0.25;
 
 const N = FIELD_NODES;
 const MASK = N - 1;
+const scratchU = new Float64Array(1);
+const scratchV = new Float64Array(1);
 
 export class ContactField {
   /** Unit Gaussian fields ξ_a, ξ_r on the tile (zero mean, unit variance exactly). */
@@ -66,6 +68,11 @@ export class ContactField {
   /** Amplitude σ (standard deviation of each angle), rad. */
   get amplitude(): number {
     return this.config[0];
+  }
+
+  /** Turns the field off (amplitude 0) without discarding its noise. */
+  disable(): void {
+    this.config[0] = 0;
   }
 
   /**
@@ -120,59 +127,80 @@ export class ContactField {
   }
 
   /**
+   * Inputs of hysteresisFor(): [0] dirU, [1] dirV (the unit direction of motion or drive), [2] the
+   * contact radius R_c (m). Typed-array slots, so no float crosses the call.
+   */
+  readonly input = new Float64Array(3);
+
+  /**
    * Reads the field for a drop at (u, v) (m) whose contact line reaches `reach` (m, its contact
    * radius) along the unit direction (dirU, dirV): the advancing angle at the front point, the
    * receding angle at the rear point, the gradient at the centre. Writes `result`.
    */
   contactAt(u: number, v: number, dirU: number, dirV: number, reach: number): void {
+    scratchU[0] = u;
+    scratchV[0] = v;
+    this.input[0] = dirU;
+    this.input[1] = dirV;
+    this.input[2] = reach;
+    this.hysteresisFor(scratchU, scratchV, 0);
+    this.gradientFor(scratchU, scratchV, 0);
+  }
+
+  /** result[0] = cos θ_r(rear) − cos θ_a(front) (≥ 0) for the drop at (posU[i], posV[i]) and `input`. */
+  hysteresisFor(posU: Float64Array, posV: Float64Array, i: number): void {
     const inv = this.config[2];
-    const out = this.result;
+    const d = this.input;
+    const reachU = d[2] * d[0];
+    const reachV = d[2] * d[1];
     // front point: cos θ_a
-    let x = (u + reach * dirU) * inv;
-    let y = (v + reach * dirV) * inv;
+    let x = (posU[i] + reachU) * inv;
+    let y = (posV[i] + reachV) * inv;
     let fx = Math.floor(x);
     let fy = Math.floor(y);
-    let i = fx & MASK;
-    let j = fy & MASK;
+    let c0 = fx & MASK;
     let tx = x - fx;
     let ty = y - fy;
-    let i1 = (i + 1) & MASK;
-    let j0 = j * N;
-    let j1 = ((j + 1) & MASK) * N;
+    let c1 = (c0 + 1) & MASK;
+    let j0 = (fy & MASK) * N;
+    let j1 = ((fy + 1) & MASK) * N;
     let a = this.cosA;
-    const front = (1 - ty) * (a[j0 + i] + tx * (a[j0 + i1] - a[j0 + i])) + ty * (a[j1 + i] + tx * (a[j1 + i1] - a[j1 + i]));
+    const front = (1 - ty) * (a[j0 + c0] + tx * (a[j0 + c1] - a[j0 + c0])) + ty * (a[j1 + c0] + tx * (a[j1 + c1] - a[j1 + c0]));
     // rear point: cos θ_r
-    x = (u - reach * dirU) * inv;
-    y = (v - reach * dirV) * inv;
+    x = (posU[i] - reachU) * inv;
+    y = (posV[i] - reachV) * inv;
     fx = Math.floor(x);
     fy = Math.floor(y);
-    i = fx & MASK;
-    j = fy & MASK;
+    c0 = fx & MASK;
     tx = x - fx;
     ty = y - fy;
-    i1 = (i + 1) & MASK;
-    j0 = j * N;
-    j1 = ((j + 1) & MASK) * N;
+    c1 = (c0 + 1) & MASK;
+    j0 = (fy & MASK) * N;
+    j1 = ((fy + 1) & MASK) * N;
     a = this.cosR;
-    const rear = (1 - ty) * (a[j0 + i] + tx * (a[j0 + i1] - a[j0 + i])) + ty * (a[j1 + i] + tx * (a[j1 + i1] - a[j1 + i]));
-    out[0] = rear - front;
+    const out = this.result;
+    out[0] = (1 - ty) * (a[j0 + c0] + tx * (a[j0 + c1] - a[j0 + c0])) + ty * (a[j1 + c0] + tx * (a[j1 + c1] - a[j1 + c0])) - front;
     if (!(out[0] > 0)) out[0] = 0;
-    // centre: ∇cos θ_s
-    x = u * inv;
-    y = v * inv;
-    fx = Math.floor(x);
-    fy = Math.floor(y);
-    i = fx & MASK;
-    j = fy & MASK;
-    tx = x - fx;
-    ty = y - fy;
-    i1 = (i + 1) & MASK;
-    j0 = j * N;
-    j1 = ((j + 1) & MASK) * N;
-    a = this.gradU;
-    out[1] = (1 - ty) * (a[j0 + i] + tx * (a[j0 + i1] - a[j0 + i])) + ty * (a[j1 + i] + tx * (a[j1 + i1] - a[j1 + i]));
+  }
+
+  /** result[1], result[2] = ∇cos θ_s (1/m) at (posU[i], posV[i]). */
+  gradientFor(posU: Float64Array, posV: Float64Array, i: number): void {
+    const inv = this.config[2];
+    const x = posU[i] * inv;
+    const y = posV[i] * inv;
+    const fx = Math.floor(x);
+    const fy = Math.floor(y);
+    const c0 = fx & MASK;
+    const tx = x - fx;
+    const ty = y - fy;
+    const c1 = (c0 + 1) & MASK;
+    const j0 = (fy & MASK) * N;
+    const j1 = ((fy + 1) & MASK) * N;
+    const out = this.result;
+    let a = this.gradU;
+    out[1] = (1 - ty) * (a[j0 + c0] + tx * (a[j0 + c1] - a[j0 + c0])) + ty * (a[j1 + c0] + tx * (a[j1 + c1] - a[j1 + c0]));
     a = this.gradV;
-    out[2] = (1 - ty) * (a[j0 + i] + tx * (a[j0 + i1] - a[j0 + i])) + ty * (a[j1 + i] + tx * (a[j1 + i1] - a[j1 + i]));
+    out[2] = (1 - ty) * (a[j0 + c0] + tx * (a[j0 + c1] - a[j0 + c0])) + ty * (a[j1 + c0] + tx * (a[j1 + c1] - a[j1 + c0]));
   }
 
   /** The angles θ_a(x), θ_r(x) (rad) at (u, v), bilinearly interpolated: for tests and plots. */

@@ -8,6 +8,12 @@ export type DropShape = 'hemisphere' | 'cap';
 export const DROP_SHAPES: readonly DropShape[] = ['hemisphere', 'cap'];
 
 export type WiperMode = 'off' | 'intermittent' | 'low' | 'high';
+
+/** A mechanism beyond the paper: 'off' reproduces the paper's model exactly. */
+export type Switch = 'off' | 'on';
+export const SWITCHES: readonly Switch[] = ['off', 'on'];
+export type AirflowModelName = 'uniform' | 'windshield';
+export const AIRFLOW_MODELS: readonly AirflowModelName[] = ['uniform', 'windshield'];
 export const WIPER_MODES: readonly WiperMode[] = ['off', 'intermittent', 'low', 'high'];
 
 export interface SimParams {
@@ -44,6 +50,20 @@ export interface SimParams {
   retentionCoefficient: number;
   /** c_roll of the rolling resistance F = c_roll μ_w |v| R, dimensionless. */
   rollingCoefficient: number;
+  /** Standard deviation of θ_a and θ_r over the glass (contactField.ts), degrees; 0 = uniform. */
+  contactAngleSpread: number;
+  /** Correlation length of the contact-angle field, mm. */
+  contactCorrelationLength: number;
+  /** Moving drops wet glass whose receding angle is below wetRecedingLimit (wetness.ts). */
+  wetTrails: Switch;
+  /** Receding angle below which a moving drop leaves a wet film, degrees. */
+  wetRecedingLimit: number;
+  /** Drying time τ of the wet film, s. */
+  wetDryingTime: number;
+  /** Retention on fully wet glass over that on dry glass. */
+  wetRetention: number;
+  /** Drops leave the glass when the normal force would turn negative. */
+  detachment: Switch;
 
   /** Car speed, km/h; the air flows up the glass (hood → roof) at this speed × airflowFactor. */
   carSpeed: number;
@@ -55,6 +75,16 @@ export interface SimParams {
   boundaryLayerHeight: number;
   /** Boundary-layer profile exponent n in V' = V (y/δ)^n (paper: 1/2; turbulent: 1/7). */
   boundaryLayerExponent: number;
+  /** 'uniform' (the paper) or 'windshield': stagnation at the cowl, speed-up to the roof, spill to the pillars (airflow.ts). */
+  airflowModel: AirflowModelName;
+  /** Windshield airflow: speed at the top edge over the free stream. */
+  roofSpeedup: number;
+  /** Windshield airflow: sideways over upward air speed at the side edges. */
+  pillarSpill: number;
+  /** Gusts: standard deviation of each air-velocity component over the free-stream speed (turbulence.ts). */
+  turbulenceIntensity: number;
+  /** Gusts: length scale L, m. */
+  turbulenceLength: number;
 
   /** Rain rate, mm/h (0 = dry). */
   rainRate: number;
@@ -64,6 +94,10 @@ export interface SimParams {
   dropDiameterMax: number;
   /** Impacts below this diameter feed the micro-droplet (mist) layer instead of particles, mm. */
   mistDiameter: number;
+  /** Impacts above the splashing threshold put part of their volume into the mist (splash.ts). */
+  splash: Switch;
+  /** Splashing threshold K_c of K = We^½ Re^¼ (Mundo et al. 1995: 57.7). */
+  splashThreshold: number;
 
   /** Wiper mode. */
   wiperMode: WiperMode;
@@ -140,17 +174,31 @@ export const PARAM_SPECS: { readonly [K in ParamName]: SimParams[K] extends numb
   dropShape: { kind: 'choice', default: 'hemisphere', options: DROP_SHAPES, unit: '', group: 'glass', description: 'drop shape: hemisphere (paper) or spherical cap at the static angle (θ_a+θ_r)/2' },
   retentionCoefficient: n('glass', Math.PI / 4, 0, 2, '', 'k in F_ret = k γ 2R (cos θ_r − cos θ_a)'),
   rollingCoefficient: n('glass', 100, 0, 10000, '', 'c_roll in F_vis = c_roll μ_w v R (v the drop speed, R its height)'),
+  contactAngleSpread: n('glass', 0, 0, 20, '°', 'std of θ_a and θ_r over the glass (0 = uniform, the paper; about 3° on a real coating)'),
+  contactCorrelationLength: n('glass', 5, 0.5, 100, 'mm', 'correlation length of the contact-angle field (coating patches, about a drop size)'),
+  wetTrails: { kind: 'choice', default: 'off', options: SWITCHES, unit: '', group: 'glass', description: 'moving drops leave a wet film on hydrophilic glass that later drops follow' },
+  wetRecedingLimit: n('glass', 30, 0, 180, '°', 'a moving drop leaves a film where θ_r is below this (untreated glass 5–20°, coatings ≥ 70°)'),
+  wetDryingTime: n('glass', 30, 0.1, 3600, 's', 'drying time τ of the film: wetness exp(−t/τ)'),
+  wetRetention: n('glass', 0.2, 0, 1, '', 'retention on fully wet glass / on dry glass'),
+  detachment: { kind: 'choice', default: 'off', options: SWITCHES, unit: '', group: 'glass', description: 'drops leave the glass when the normal force would turn negative' },
 
   carSpeed: n('air', 0, 0, 400, 'km/h', 'car speed; air flows up the glass'),
   crosswind: n('air', 0, -200, 200, 'km/h', 'crosswind across the glass (+ = to the right)'),
   airflowFactor: n('air', 1, 0, 2, '', 'air speed over the glass / car speed'),
   boundaryLayerHeight: n('air', 2.5, 0.01, 100, 'mm', 'boundary-layer height δ'),
   boundaryLayerExponent: n('air', 0.5, 0, 2, '', 'profile exponent n in V′ = V (y/δ)^n'),
+  airflowModel: { kind: 'choice', default: 'uniform', options: AIRFLOW_MODELS, unit: '', group: 'air', description: 'air over the glass: uniform (paper) or windshield (stagnation at the cowl, speed-up to the roof, spill to the pillars)' },
+  roofSpeedup: n('air', 1.2, 0.1, 3, '', 'windshield airflow: speed at the top edge / free stream'),
+  pillarSpill: n('air', 0.3, 0, 2, '', 'windshield airflow: sideways / upward air speed at the side edges'),
+  turbulenceIntensity: n('air', 0, 0, 1, '', 'gusts: std of each air-velocity component / free stream (0 = steady; on-road 0.02–0.1)'),
+  turbulenceLength: n('air', 2, 0.2, 100, 'm', 'gusts: length scale L (on-road 1–10 m)'),
 
   rainRate: n('rain', 0, 0, 500, 'mm/h', 'rain rate (Marshall–Palmer)'),
   dropDiameterMin: n('rain', 0.1, 0.01, 10, 'mm', 'smallest raindrop diameter sampled'),
   dropDiameterMax: n('rain', 6, 0.02, 10, 'mm', 'largest raindrop diameter sampled'),
   mistDiameter: n('rain', 1, 0, 10, 'mm', 'impacts below this diameter go to the micro-droplet layer'),
+  splash: { kind: 'choice', default: 'off', options: SWITCHES, unit: '', group: 'rain', description: 'impacts above the splashing threshold put 20–80 % of their volume into the mist' },
+  splashThreshold: n('rain', 57.7, 1, 10000, '', 'splashing threshold K_c of K = We^½ Re^¼ (Mundo et al. 1995)'),
 
   wiperMode: { kind: 'choice', default: 'off', options: WIPER_MODES, unit: '', group: 'wiper', description: 'wiper mode' },
   wiperInterval: n('wiper', 4, 0, 60, 's', 'pause between strokes in intermittent mode'),
@@ -188,6 +236,21 @@ export const GLASS_PRESETS = {
   superhydrophobic: { label: 'superhydrophobic coating', advancingAngle: 155, recedingAngle: 148 },
 } as const satisfies Record<string, GlassPreset>;
 export type GlassPresetName = keyof typeof GLASS_PRESETS;
+
+/**
+ * The mechanisms beyond the paper at typical values for a coated windshield on the road: a
+ * contact-angle spread of 3° (coatings vary by a few degrees over a glass), the windshield
+ * airflow, 5 % gusts (on-road turbulence), splashing, wet trails (on untreated glass) and
+ * detachment. `createSimulation({ ...REAL_GLASS })` opts in; the defaults stay the paper's model.
+ */
+export const REAL_GLASS: Readonly<Partial<SimParams>> = {
+  contactAngleSpread: 3,
+  airflowModel: 'windshield',
+  turbulenceIntensity: 0.05,
+  splash: 'on',
+  wetTrails: 'on',
+  detachment: 'on',
+};
 
 export type ValidationResult = { ok: true } | { ok: false; message: string };
 

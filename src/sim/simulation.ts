@@ -7,7 +7,9 @@
  * A fixed step is a list of stages: wiper kinematics → forces + integrate → wiper push → hash →
  * merge → spawn rain → cull. Pure TypeScript: no DOM, no three.js, no allocation per step.
  */
+import { AirflowModel } from './airflow';
 import { AIR_DENSITY, AIR_VISCOSITY, GRAVITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
+import { ContactField } from './contactField';
 import { CAP_ANGLE, CAP_CONTACT, CAP_FOOTPRINT, CAP_FRONTAL, CAP_HEIGHT, CAP_VOLUME, capGeometrySlots, DragTable } from './forces';
 import { meanBendCosine, type GlassShape } from './glass';
 import { DropGrid, GRID_CELL, GRID_HEIGHT, GRID_MIN_CELL, GRID_U0, GRID_V0, GRID_WIDTH } from './grid';
@@ -15,7 +17,10 @@ import { defaultParams, describeValue, validateParam, validateParams, type Param
 import { DropPool } from './pool';
 import { impactIntegral, mpLambda, normalClosingSpeed } from './rain';
 import { Random } from './random';
+import { ImpactLog, SPLASH_FRACTION_SPAN, SPLASH_MIN_FRACTION, SPLASH_SPREAD, splashNumber } from './splash';
+import { GustField } from './turbulence';
 import { DEG, kmh } from './units';
+import { WetnessField } from './wetness';
 import { WIPER_ANGLE, WIPER_PREVIOUS_ANGLE, Wiper } from './wiper';
 
 // Slots of Simulation.scalars
@@ -39,9 +44,12 @@ export interface WaterBudget {
   /** Rain impacts that became drops. */
   rainedCount: number;
   rainedVolume: number;
-  /** Rain impacts below the mist diameter, fed to the micro-droplet layer. */
+  /** Rain impacts below the mist diameter, fed to the micro-droplet layer (splash mist included). */
   mistCount: number;
   mistVolume: number;
+  /** Impacts that splashed (`splash: 'on'`), and the volume they put into the mist (part of mistVolume). */
+  splashCount: number;
+  splashVolume: number;
   /** Particle impacts lost because the pool was full. */
   overflowCount: number;
   overflowVolume: number;
@@ -50,6 +58,9 @@ export interface WaterBudget {
   removedVolume: number;
   /** Of those, drops the wiper pushed off. */
   wipedOffCount: number;
+  /** Of those, drops that left the glass because the normal force turned negative (`detachment: 'on'`). */
+  detachedCount: number;
+  detachedVolume: number;
   /** Merges, and the volume of the smaller drops absorbed into larger ones. */
   mergedCount: number;
   mergedVolume: number;
@@ -69,6 +80,11 @@ export interface MistRate {
   volumeRate: number;
   /** Micro-droplet impacts per unit area and time, m⁻² s⁻¹. */
   impactRate: number;
+  /**
+   * Of the volume rate, what splashing particle impacts add (0 with `splash: 'off'`), m/s: it lands
+   * round the impacts, which `Simulation.impacts` lists.
+   */
+  splashVolumeRate: number;
 }
 
 /** One drop as a plain object (the pool arrays are the fast path). */
@@ -111,10 +127,21 @@ export class Simulation {
   readonly glass: GlassShape = { tilt: 0, width: 1, height: 0.5, curvatureRadius: 0 };
   readonly budget: WaterBudget = {
     addedCount: 0, addedVolume: 0, rainedCount: 0, rainedVolume: 0, mistCount: 0, mistVolume: 0,
-    overflowCount: 0, overflowVolume: 0, removedCount: 0, removedVolume: 0, wipedOffCount: 0,
-    mergedCount: 0, mergedVolume: 0, onGlassCount: 0, onGlassVolume: 0,
+    splashCount: 0, splashVolume: 0, overflowCount: 0, overflowVolume: 0, removedCount: 0,
+    removedVolume: 0, wipedOffCount: 0, detachedCount: 0, detachedVolume: 0, mergedCount: 0,
+    mergedVolume: 0, onGlassCount: 0, onGlassVolume: 0,
   };
-  readonly mist: MistRate = { coverageRate: 0, volumeRate: 0, impactRate: 0 };
+  readonly mist: MistRate = { coverageRate: 0, volumeRate: 0, impactRate: 0, splashVolumeRate: 0 };
+  /** Heterogeneous glass: the contact-angle field (read while `contactAngleSpread` > 0). */
+  readonly contactField = new ContactField();
+  /** The air over the glass (`airflowModel`). */
+  readonly airflow = new AirflowModel();
+  /** Gusts (`turbulenceIntensity` > 0). */
+  readonly gusts = new GustField();
+  /** Wet trails (`wetTrails`): the renderer draws `wetness.wetnessAt()`; only the simulation writes it. */
+  readonly wetness = new WetnessField();
+  /** Recent splashes and where their mist landed (`splash: 'on'`), for the renderer's mist layer. */
+  readonly impacts = new ImpactLog(1024);
   /** Fixed steps taken. */
   steps = 0;
   /**
@@ -134,6 +161,8 @@ export class Simulation {
 
   private readonly current: SimParams;
   private readonly rng!: Random;
+  /** Splash fractions: a stream of its own, so switching splashing leaves the rain's draws alone. */
+  private readonly splashRng!: Random;
   private readonly grid: DropGrid;
   private readonly dragTable = new DragTable();
   private readonly dead: Uint8Array;
@@ -156,6 +185,15 @@ export class Simulation {
   private lambda = 1;
   /** sin(W / 2R_c) of the bent glass (0 when flat): rain lands across it with density ∝ cos(u/R_c). */
   private impactSinHalf = 0;
+  /**
+   * The mechanisms beyond the paper, from derive(): [0] 1/Δcos (0 when Δcos is 0), [1] contact
+   * radius over footprint radius, [2] 1 − cos θ_s, [3] 1 when moving drops write the wetness,
+   * [4] 1 − f_wet, [5] airflow model on, [6] gusts on, [7] contact field on, [8] wetness on (1 or 0),
+   * [9] the largest gust |δ|, m/s.
+   */
+  private readonly extra = new Float64Array(10);
+  /** integrate()'s per-drop air velocity and extra force, in slots (see `scalars`). */
+  private readonly dropScratch = new Float64Array(4);
 
   constructor(params: Partial<SimParams> = {}, options: SimulationOptions = {}) {
     this.warn = options.onWarning ?? ((m) => console.warn(`[windshield sim] ${m}`));
@@ -166,6 +204,7 @@ export class Simulation {
     this.current = defaultParams();
     this.applyBatch(params);
     this.rng = new Random(this.current.seed);
+    this.splashRng = new Random((this.current.seed ^ 0x68e31da4) >>> 0);
     this.derive();
     this.wiper.reset();
   }
@@ -188,7 +227,7 @@ export class Simulation {
       this.warn(this.keeping(r.message, name));
       return r;
     }
-    if (name === 'seed') this.rng.reseed(this.current.seed);
+    if (name === 'seed') this.reseedStreams();
     this.derive();
     return r;
   }
@@ -234,10 +273,15 @@ export class Simulation {
     const reseed = accepted.includes('seed') && candidate.seed !== this.current.seed;
     Object.assign(this.current, candidate);
     if (this.rng) {
-      if (reseed) this.rng.reseed(this.current.seed);
+      if (reseed) this.reseedStreams();
       this.derive();
     }
     return out;
+  }
+
+  private reseedStreams(): void {
+    this.rng.reseed(this.current.seed);
+    this.splashRng.reseed((this.current.seed ^ 0x68e31da4) >>> 0);
   }
 
   private trySet(target: SimParams, name: string, value: unknown): ValidationResult {
@@ -285,9 +329,44 @@ export class Simulation {
     this.mist.impactRate = bend * impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop);
     this.mist.volumeRate = bend * impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop, (d) => (Math.PI / 6) * (d * 1e-3) ** 3);
     this.mist.coverageRate = bend * impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop, (d) => Math.PI * ((d * 1e-3) / r3) ** 2);
+    // splashing particle impacts put a mean (0.2 + 0.6 / 2) of their volume into the mist
+    const splashMean = SPLASH_MIN_FRACTION + 0.5 * SPLASH_FRACTION_SPAN;
+    this.mist.splashVolumeRate = p.splash === 'on' && p.dropDiameterMax > p.mistDiameter
+      ? bend * impactIntegral(p.rainRate, u, g.tilt, Math.max(p.mistDiameter, p.dropDiameterMin), p.dropDiameterMax,
+        (d) => (splashNumber(d * 1e-3, normalClosingSpeed(d, u, g.tilt)) > p.splashThreshold ? splashMean * (Math.PI / 6) * (d * 1e-3) ** 3 : 0))
+      : 0;
+    this.deriveMechanisms();
     this.wiper.stepSeconds = p.timeStep;
     this.wiper.configure(p.wiperMode, p.wiperPivotU, p.wiperPivotV, p.wiperInnerRadius, p.wiperLength, p.wiperParkAngle * DEG, p.wiperSweep * DEG, p.wiperInterval);
     for (let i = 0; i < this.pool.count; i++) this.refreshDrop(i);
+  }
+
+  /** Configures the mechanisms beyond the paper (each off reproduces the paper's model exactly). */
+  private deriveMechanisms(): void {
+    const p = this.current;
+    const g = this.glass;
+    const x = this.extra;
+    const ta = p.advancingAngle * DEG;
+    const tr = p.recedingAngle * DEG;
+    const ts = 0.5 * (ta + tr);
+    x[0] = this.hysteresis[0] > 0 ? 1 / this.hysteresis[0] : 0;
+    // the cap's footprint is its sphere's radius ρ beyond 90°, its contact radius ρ sin θ
+    x[1] = p.dropShape === 'cap' && ts > 0.5 * Math.PI ? Math.sin(ts) : 1;
+    x[2] = 1 - Math.cos(ts);
+    x[3] = p.wetTrails === 'on' && p.recedingAngle < p.wetRecedingLimit ? 1 : 0;
+    x[4] = 1 - p.wetRetention;
+    if (p.contactAngleSpread > 0) this.contactField.configure(p.seed, p.contactAngleSpread * DEG, p.contactCorrelationLength * 1e-3, ta, tr);
+    else this.contactField.disable();
+    const up = kmh(p.carSpeed) * p.airflowFactor;
+    this.airflow.configure(p.airflowModel === 'windshield', up, kmh(p.crosswind), g.tilt, g.width, g.height, p.roofSpeedup, p.pillarSpill);
+    this.gusts.configure(p.seed, p.turbulenceIntensity, p.turbulenceLength, kmh(p.crosswind), up, g.width, g.height);
+    this.wetness.configure(p.wetTrails === 'on', g.width, g.height, p.wetDryingTime, p.wetRetention);
+    // read once per step from slots: a getter called once a step may run unoptimised, boxing its floats
+    x[5] = this.airflow.enabled ? 1 : 0;
+    x[6] = this.gusts.enabled ? 1 : 0;
+    x[7] = this.contactField.enabled ? 1 : 0;
+    x[8] = this.wetness.enabled ? 1 : 0;
+    x[9] = Math.SQRT2 * this.gusts.bound;
   }
 
   /** Caches drop i's radius, mass and force coefficients from its volume (and unsettles it). */
@@ -387,8 +466,10 @@ export class Simulation {
     this.scalars[MAX_RADIUS] = 0;
     this.scalars[MAX_SWEEP] = 0;
     this.carried = 0;
-    this.rng.reseed(this.current.seed);
+    this.reseedStreams();
     this.wiper.reset();
+    this.wetness.clear();
+    this.impacts.clear();
   }
 
   /**
@@ -423,9 +504,9 @@ export class Simulation {
       const dt = this.dt;
       // (the stages read the step from this.dt: a float argument would be boxed on every call)
       this.wiper.step(); // wiper kinematics
+      this.dead.fill(0, 0, this.pool.count); // nothing has merged away or left yet this step
       this.integrate(); // forces → semi-implicit integration on the surface
       this.wipe(); // the blade pushes the drops it meets
-      this.dead.fill(0, 0, this.pool.count); // nothing has merged away yet this step
       if (this.pool.count > 1) {
         this.hash(); // counting-sort grid of drop centres
         this.merge(); // coalescence of touching drops
@@ -458,6 +539,27 @@ export class Simulation {
     const reScale = (2 * AIR_DENSITY) / AIR_VISCOSITY;
     const cdTable = this.dragTable.values;
     const cdLast = DragTable.SIZE - 2;
+    // the mechanisms beyond the paper; each off leaves the paper's arithmetic untouched
+    const x = this.extra;
+    const flow = this.airflow;
+    const flowOn = x[5] === 1;
+    const gust = this.gusts;
+    const gustOn = x[6] === 1;
+    if (gustOn) {
+      gust.now[0] = this.scalars[TIME];
+      gust.step();
+    }
+    // a pinned drop settles only if no gust can depin it: |δ| ≤ √2 × the bound of each component
+    const gustReach = x[9];
+    const field = this.contactField;
+    const fieldOn = x[7] === 1;
+    const wet = this.wetness;
+    const wetOn = x[8] === 1;
+    const wetWrites = x[3] === 1;
+    if (wetOn) wet.input[0] = this.scalars[TIME];
+    const detach = this.current.detachment === 'on' && rc > 0;
+    const air = this.dropScratch; // [0, 1] the air at the drop, [2, 3] the extra force on it
+    const pull = SURFACE_TENSION * Math.PI; // γ π: the gradient force per (R_c² ∇cos θ)
     let maxR = 0;
     let sumR = 0;
     let maxSweep2 = 0;
@@ -465,14 +567,37 @@ export class Simulation {
       const r = radius[i];
       if (r > maxR) maxR = r;
       sumR += r;
-      if (settled[i] !== 0 || wiped[i] === 1) continue; // still pinned as last checked / the blade moves it
+      // still pinned as last checked (1, 2) / the blade moves it; 3 is pinned where a gust may still
+      // depin it: its forces are checked every step, but it has not moved, so it need not search
+      if (settled[i] === 1 || settled[i] === 2 || wiped[i] === 1) continue;
       const m = mass[i];
       const gu = rc > 0 ? gCosTilt * Math.sin(posU[i] / rc) : 0; // towards the lower sides of the bulge
       let vu = velU[i];
       let vv = velV[i];
+      air[0] = airU;
+      air[1] = airV;
+      air[2] = 0;
+      air[3] = 0;
+      if (flowOn) {
+        flow.airFor(posU, posV, i);
+        air[0] = flow.result[0];
+        air[1] = flow.result[1];
+      }
+      if (gustOn) {
+        gust.gustFor(posU, posV, i);
+        air[0] += gust.result[0];
+        air[1] += gust.result[1];
+      }
+      const contact = r * x[1];
+      if (fieldOn) {
+        // the wettability gradient pulls towards more wettable glass: γ π R_c² ∇cos θ_s
+        field.gradientFor(posU, posV, i);
+        air[2] = pull * contact * contact * field.result[1];
+        air[3] = pull * contact * contact * field.result[2];
+      }
       // air velocity relative to the drop; eq. 4 scales it inside the boundary layer
-      const relU = airU - vu;
-      const relV = airV - vv;
+      const relU = air[0] - vu;
+      const relV = air[1] - vv;
       const rel = Math.sqrt(relU * relU + relV * relV);
       const re = reScale * rel * windFactor[i] * height[i]; // Re = ρ_a V' 2h / μ_a
       // C_D(Re) from the table, inlined (a call returning a double would allocate a heap number)
@@ -480,43 +605,74 @@ export class Simulation {
       if (re < 0.1) {
         cd = re > 1e-12 ? 24 / re + 0.52 * re : 2.4e13; // Stokes regime of Morrison's curve
       } else {
-        let x = (Math.log10(re) + 1) * 128; // (log10 Re − MIN_LOG) × PER_DECADE
-        if (x >= cdLast) x = cdLast;
-        const k = x | 0;
-        cd = cdTable[k] + (x - k) * (cdTable[k + 1] - cdTable[k]);
+        let lx = (Math.log10(re) + 1) * 128; // (log10 Re − MIN_LOG) × PER_DECADE
+        if (lx >= cdLast) lx = cdLast;
+        const k = lx | 0;
+        cd = cdTable[k] + (lx - k) * (cdTable[k + 1] - cdTable[k]);
       }
       const kDrag = rel > 0 ? dragFactor[i] * cd * rel : 0; // kg/s: D = kDrag (V_air − v)
       // driving force on the drop as it moves now, N
-      const fu = m * gu + kDrag * relU;
-      const fv = m * gv + kDrag * relV;
-      const fRet = retention[i];
+      let fu = m * gu + kDrag * relU + air[2];
+      let fv = m * gv + kDrag * relV + air[3];
       let dirU: number;
       let dirV: number;
       const speed = Math.sqrt(vu * vu + vv * vv);
-      if (speed === 0 || pinned[i] === 1) {
+      const atRest = speed === 0 || pinned[i] === 1;
+      if (atRest) {
+        const f = Math.sqrt(fu * fu + fv * fv);
+        dirU = f > 0 ? fu / f : 0;
+        dirV = f > 0 ? fv / f : 1;
+      } else {
+        dirU = vu / speed;
+        dirV = vv / speed;
+      }
+      if (wetOn) {
+        // wet glass ahead pulls the drop onto it, γ (1 − cos θ_s) ∫ w n̂ dl, and lowers its retention
+        wet.input[1] = contact;
+        wet.input[2] = dirU;
+        wet.input[3] = dirV;
+        wet.sampleFor(posU, posV, i);
+        fu += SURFACE_TENSION * x[2] * wet.result[1];
+        fv += SURFACE_TENSION * x[2] * wet.result[2];
+        air[2] += SURFACE_TENSION * x[2] * wet.result[1];
+        air[3] += SURFACE_TENSION * x[2] * wet.result[2];
+      }
+      let fRet = retention[i];
+      if (fieldOn) {
+        // the advancing angle where the line advances, the receding one where it recedes
+        field.input[0] = dirU;
+        field.input[1] = dirV;
+        field.input[2] = contact;
+        field.hysteresisFor(posU, posV, i);
+        fRet = retention[i] * field.result[0] * x[0];
+      }
+      if (wetOn) fRet *= 1 - wet.result[0] * x[4]; // 1 − w (1 − f_wet) (wetness.ts retentionFactor)
+      if (atRest) {
         // hysteresis pins the drop until gravity + drag exceed the retention force (N)
         const f = Math.sqrt(fu * fu + fv * fv);
         if (f <= fRet) {
           velU[i] = 0;
           velV[i] = 0;
           pinned[i] = 1;
-          settled[i] = 2; // held this step; settles at the end of it, after its neighbour search
+          // held this step; settles at the end of it, after its neighbour search, unless a gust
+          // could still depin it (C_D V² grows with V: the drag at V + δ is at most kDrag (V+δ)²/V)
+          settled[i] = 2;
+          if (gustOn) {
+            const still = Math.sqrt((fu - kDrag * relU) * (fu - kDrag * relU) + (fv - kDrag * relV) * (fv - kDrag * relV));
+            if (!(rel > 0) || still + (kDrag * (rel + gustReach) * (rel + gustReach)) / rel > fRet) settled[i] = 3;
+          }
           continue;
         }
-        dirU = fu / f;
-        dirV = fv / f;
         vu = 0;
         vv = 0;
         pinned[i] = 0;
-      } else {
-        dirU = vu / speed;
-        dirV = vv / speed;
+        settled[i] = 0;
       }
-      // v' = (v + dt/m (m g + kDrag V_air − F_ret dir)) / (1 + dt/m (kDrag + c μ R))
+      // v' = (v + dt/m (m g + kDrag V_air + F_extra − F_ret dir)) / (1 + dt/m (kDrag + c μ R))
       const invM = dt / m;
       const denom = 1 + invM * (kDrag + rolling[i]);
-      const nu = (vu + invM * (m * gu + kDrag * airU - fRet * dirU)) / denom;
-      const nv = (vv + invM * (m * gv + kDrag * airV - fRet * dirV)) / denom;
+      const nu = (vu + invM * (m * gu + kDrag * air[0] + air[2] - fRet * dirU)) / denom;
+      const nv = (vv + invM * (m * gv + kDrag * air[1] + air[3] - fRet * dirV)) / denom;
       if (nu * dirU + nv * dirV <= 0) {
         // retention stopped the drop within the step: it is pinned until the drive beats it again
         velU[i] = 0;
@@ -524,10 +680,24 @@ export class Simulation {
         pinned[i] = 1;
         continue;
       }
+      if (detach && nu * nu > gCosTilt * Math.cos(posU[i] / rc) * rc) {
+        // N = m (g cos φ cos α − u̇²/R_c) < 0: the drop flies off the convex glass
+        const b = this.budget;
+        b.removedCount++;
+        b.removedVolume += pool.volume[i];
+        b.detachedCount++;
+        b.detachedVolume += pool.volume[i];
+        this.dead[i] = 1;
+        continue;
+      }
       velU[i] = nu;
       velV[i] = nv;
       posU[i] += nu * dt;
       posV[i] += nv * dt;
+      if (wetWrites) {
+        wet.input[1] = contact;
+        wet.wetFor(posU, posV, i);
+      }
       const sweep2 = nu * nu + nv * nv;
       if (sweep2 > maxSweep2) maxSweep2 = sweep2;
     }
@@ -642,7 +812,7 @@ export class Simulation {
     for (let i = 0; i < n; i++) {
       if (dead[i]) continue;
       const r = radius[i];
-      const active = settled[i] !== 1;
+      const active = settled[i] !== 1 && settled[i] !== 3; // 3: pinned, unmoved, forces rechecked (integrate)
       if (!active && r <= small) continue;
       const sweep = Math.sqrt(velU[i] * velU[i] + velV[i] * velV[i]) * dt;
       // small neighbours are within r + small of the segment; a large drop also waits for any
@@ -799,6 +969,8 @@ export class Simulation {
     const dMin = p.dropDiameterMin;
     const rc = g.curvatureRadius;
     const sinHalf = this.impactSinHalf;
+    const splashOn = p.splash === 'on';
+    const splashThreshold = p.splashThreshold;
     for (let k = 0; k < count; k++) {
       let d = NaN;
       for (let tries = 0; tries < 1000 && vMax > 0; tries++) {
@@ -825,20 +997,45 @@ export class Simulation {
         b.mistVolume += vol;
         continue;
       }
+      // the particle's volume in a slot: splashing takes part of it (a branch-reassigned float would box)
+      const kept = this.dropScratch;
+      kept[0] = vol;
+      if (splashOn) {
+        // K = We^½ Re^¼ at the normal closing speed, cos φ of it on the bent glass (splash.ts, inlined)
+        let xs = (d - dMin) * vnScale;
+        if (xs > vnLast) xs = vnLast;
+        const js = Math.min(xs | 0, vnLast - 1);
+        const vNormal = (vn[js] + (xs - js) * (vn[js + 1] - vn[js])) * (rc > 0 ? Math.cos(u / rc) : 1);
+        const kSplash = vNormal > 0 ? Math.sqrt((WATER_DENSITY * dm * vNormal * vNormal) / SURFACE_TENSION) * Math.pow((WATER_DENSITY * dm * vNormal) / WATER_VISCOSITY, 0.25) : 0;
+        if (kSplash > splashThreshold) {
+          const mistPart = vol * (SPLASH_MIN_FRACTION + SPLASH_FRACTION_SPAN * (this.splashRng.nextInt32() >>> 0) * INV_2_32);
+          kept[0] = vol - mistPart;
+          b.splashCount++;
+          b.splashVolume += mistPart;
+          b.mistVolume += mistPart;
+          const log = this.impacts;
+          const slot = log.claim();
+          log.u[slot] = u;
+          log.v[slot] = v;
+          log.volume[slot] = mistPart;
+          log.radius[slot] = SPLASH_SPREAD * dm;
+          log.time[slot] = this.scalars[TIME];
+        }
+      }
       const i = pool.claim();
       if (i < 0) {
         b.overflowCount++;
-        b.overflowVolume += vol;
+        b.overflowVolume += kept[0];
         continue;
       }
       pool.posU[i] = u;
       pool.posV[i] = v;
-      pool.volume[i] = vol;
+      pool.volume[i] = kept[0];
       this.dead[i] = 0;
       this.refreshDrop(i);
       if (pool.radius[i] > this.scalars[MAX_RADIUS]) this.scalars[MAX_RADIUS] = pool.radius[i];
       b.rainedCount++;
-      b.rainedVolume += vol;
+      b.rainedVolume += kept[0];
     }
   }
 
@@ -862,7 +1059,7 @@ export class Simulation {
         continue;
       }
       age[i] += dt;
-      if (settled[i] === 1) {
+      if (settled[i] === 1 || settled[i] === 3) {
         // has not moved since it was last checked: on the glass, at rest, finite
         onGlass += volume[i];
         continue;

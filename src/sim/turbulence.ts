@@ -35,6 +35,9 @@ export const GUST_MAX_NODES = 33;
 const M = GUST_MODES;
 const NMAX = GUST_MAX_NODES;
 
+const scratchU = new Float64Array(1);
+const scratchV = new Float64Array(1);
+
 export class GustField {
   /** Per wave and component (u: 0 … M−1, v: M … 2M−1): k across, k up (1/m), ω (1/s), phase (rad). */
   private readonly kU = new Float64Array(2 * M);
@@ -112,9 +115,19 @@ export class GustField {
     }
   }
 
-  /** Evaluates the lattice at time t (s); called once per step before gustAt(). */
+  /** The time (s) advance() evaluates at, set by the caller (a slot: no float crosses the call). */
+  readonly now = new Float64Array(1);
+
+  /** Evaluates the lattice at time t (s) (tests and plots; the simulation sets `now` and calls step()). */
   advance(t: number): void {
+    this.now[0] = t;
+    this.step();
+  }
+
+  /** Evaluates the lattice at `now[0]`; once per simulation step, before gustFor(). */
+  step(): void {
     const c = this.config;
+    const t = this.now[0];
     if (c[10] === t) return;
     c[10] = t;
     const amp = c[1];
@@ -138,19 +151,21 @@ export class GustField {
 
   /** The fluctuation at (u, v) (m) at the time of the last advance(), into `result` (m/s). */
   gustAt(u: number, v: number): void {
+    scratchU[0] = u;
+    scratchV[0] = v;
+    this.gustFor(scratchU, scratchV, 0);
+  }
+
+  /** gustAt() for the drop at (posU[i], posV[i]). */
+  gustFor(posU: Float64Array, posV: Float64Array, drop: number): void {
     const c = this.config;
-    let x = (u - c[2]) * c[3];
-    let y = v * c[4];
     const xMax = c[5] - 1;
     const yMax = c[6] - 1;
-    if (x < 0) x = 0;
-    else if (x > xMax) x = xMax;
-    if (y < 0) y = 0;
-    else if (y > yMax) y = yMax;
-    let i = x | 0;
-    let j = y | 0;
-    if (i > xMax - 1) i = xMax - 1;
-    if (j > yMax - 1) j = yMax - 1;
+    // Math.min/max, not branches assigning integers: a float variable merged with a small integer can be boxed
+    const x = Math.min(Math.max((posU[drop] - c[2]) * c[3], 0), xMax);
+    const y = Math.min(Math.max(posV[drop] * c[4], 0), yMax);
+    const i = Math.min(x | 0, xMax - 1);
+    const j = Math.min(y | 0, yMax - 1);
     const tx = x - i;
     const ty = y - j;
     const k = j * NMAX + i;

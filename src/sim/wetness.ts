@@ -16,9 +16,12 @@
  *
  * Effect. On a pre-wetted path the hysteresis nearly vanishes: the retention is scaled by
  * 1 − w (1 − f_wet), f_wet = `wetRetention` (0.2 default). And the wetness is a wettability gradient:
- * with cos θ_eff = cos θ_s + w (1 − cos θ_s) the contact line feels γ (1 − cos θ_s) ∮ w n̂ dl
- * (= γ π R_c² (1 − cos θ_s) ∇w for a linear field, as in contactField.ts) towards the wet path;
- * that pull, and the lower retention on the path, make later drops follow it: rivulets.
+ * with cos θ_eff = cos θ_s + w (1 − cos θ_s) the advancing half of the contact line feels
+ * γ (1 − cos θ_s) ∫ w n̂ dl (the unbalanced Young force of the wet glass it meets, as in
+ * contactField.ts), pulling the drop onto the wet path; that pull, and the lower retention there
+ * (w read over the front half, where the advancing line meets the film), make later drops follow
+ * it: rivulets. The line is read just beyond the contact radius, on the glass it is about to
+ * wet, where a drop's own film cannot be; a drop does not follow its own trail.
  *
  * Approximations: the film's own water is not counted (it is micrometres thick: < 0.1 % of the
  * drop's volume per centimetre of path), the wetness is binary when written, and cells are
@@ -30,15 +33,18 @@ export const WETNESS_CELL = 0.002;
 /** Most cells (the cell grows beyond WETNESS_CELL on glass larger than about 2 m²). */
 export const WETNESS_MAX_CELLS = 512 * 1024;
 
+const scratchU = new Float64Array(1);
+const scratchV = new Float64Array(1);
+
 export class WetnessField {
   /** Columns and rows of the grid. */
   cols = 1;
   rows = 1;
   /** Time each cell was last wetted, s (−∞: never). Renderers read it with `wetnessAt`. */
   readonly wetTime = new Float64Array(WETNESS_MAX_CELLS);
-  /** [cell m, 1/cell 1/m, u0 m, τ s, f_wet, on 0|1, now s]. */
-  private readonly config = new Float64Array(7);
-  /** Output of sample(): [0] w at the centre, [1] ∂w/∂u, [2] ∂w/∂v (1/m). */
+  /** [cell m, 1/cell 1/m, u0 m, τ s, f_wet, on 0|1]. */
+  private readonly config = new Float64Array(6);
+  /** Output of sample(): [0] mean wetness ahead, [1], [2] ∫ w n̂ dl over the front half (m). */
   readonly result = new Float64Array(3);
 
   constructor() {
@@ -77,22 +83,42 @@ export class WetnessField {
     c[5] = on ? 1 : 0;
   }
 
+  /** Clears the field (only the cells written since the last clear: a fresh field costs nothing). */
   clear(): void {
+    if (!this.written) return;
     this.wetTime.fill(-Infinity);
+    this.written = false;
   }
+
+  /** Whether anything was wetted since the last clear. */
+  private written = true;
+
+  /**
+   * [0] the time reads and writes happen at, s; [1] the contact radius of wetFor()/sampleFor(), m;
+   * [2], [3] the unit direction of sampleFor().
+   */
+  readonly input = new Float64Array(4);
 
   /** Sets the current time (s): reads and writes happen at it. */
   setTime(t: number): void {
-    this.config[6] = t;
+    this.input[0] = t;
   }
 
   /** Wets every cell whose centre lies within `radius` (m) of (u, v). */
   wet(u: number, v: number, radius: number): void {
+    scratchU[0] = u;
+    scratchV[0] = v;
+    this.input[1] = radius;
+    this.wetFor(scratchU, scratchV, 0);
+  }
+
+  /** wet() for the drop at (posU[i], posV[i]) with the radius in input[1]. */
+  wetFor(posU: Float64Array, posV: Float64Array, i: number): void {
     const c = this.config;
     const inv = c[1];
-    const x = (u - c[2]) * inv - 0.5;
-    const y = v * inv - 0.5;
-    const r = radius * inv;
+    const x = (posU[i] - c[2]) * inv - 0.5;
+    const y = posV[i] * inv - 0.5;
+    const r = this.input[1] * inv;
     let x0 = Math.ceil(x - r);
     let x1 = Math.floor(x + r);
     let y0 = Math.ceil(y - r);
@@ -102,7 +128,8 @@ export class WetnessField {
     if (x1 > this.cols - 1) x1 = this.cols - 1;
     if (y1 > this.rows - 1) y1 = this.rows - 1;
     const r2 = r * r;
-    const now = c[6];
+    const now = this.input[0];
+    this.written = true;
     for (let j = y0; j <= y1; j++) {
       const dy = j - y;
       for (let i = x0; i <= x1; i++) {
@@ -115,7 +142,7 @@ export class WetnessField {
   /** Wetness of cell (i, j) now, in [0, 1] (0 off the grid). */
   cellWetness(i: number, j: number): number {
     if (i < 0 || j < 0 || i >= this.cols || j >= this.rows) return 0;
-    return Math.exp((this.wetTime[j * this.cols + i] - this.config[6]) / this.config[3]);
+    return Math.exp((this.wetTime[j * this.cols + i] - this.input[0]) / this.config[3]);
   }
 
   /** Wetness at (u, v) now: that of the cell it is in. */
@@ -130,33 +157,65 @@ export class WetnessField {
   }
 
   /**
-   * The wetness a drop at (u, v) with contact radius R (m) feels, into `result`: [0] the mean of w
-   * over its contact line, [1], [2] the line integral ∮ w n̂ dl / (π R²) (1/m; equal to ∇w for a
-   * linear field), so the pull is γ (1 − cos θ_s) π R² × that. Eight points round the line.
+   * The wet glass just ahead of a drop at (u, v) with contact radius R (m) moving (or driven)
+   * along the unit direction (dirU, dirV), into `result`: [0] the mean wetness over the front half
+   * of its contact line, [1], [2] ∫ w n̂ dl over that half (m), so that the pull on the drop is
+   * γ (1 − cos θ_s) × that. The line is read FRONT_REACH cells beyond R, where the drop's own film
+   * (cells whose centres lie within R of where it has been) never is: a drop does not follow itself.
    */
-  sample(u: number, v: number, radius: number): void {
+  sample(u: number, v: number, radius: number, dirU: number, dirV: number): void {
+    scratchU[0] = u;
+    scratchV[0] = v;
+    this.input[1] = radius;
+    this.input[2] = dirU;
+    this.input[3] = dirV;
+    this.sampleFor(scratchU, scratchV, 0);
+  }
+
+  /** sample() for the drop at (posU[i], posV[i]) with radius and direction in input[1 … 3]. */
+  sampleFor(posU: Float64Array, posV: Float64Array, i: number): void {
     const c = this.config;
     const out = this.result;
+    const d = this.input;
+    const reach = d[1] + FRONT_REACH * c[0];
+    const du = d[2];
+    const dv = d[3];
     out[0] = 0;
     out[1] = 0;
     out[2] = 0;
-    for (let k = 0; k < 8; k++) {
-      const w = this.cellWetness(Math.floor((u + radius * RING_COS[k] - c[2]) * c[1]), Math.floor((v + radius * RING_SIN[k]) * c[1]));
+    const inv = c[1];
+    const u0 = c[2];
+    const decay = 1 / c[3];
+    const now = d[0];
+    const cols = this.cols;
+    const rows = this.rows;
+    const times = this.wetTime;
+    for (let k = 0; k < 5; k++) {
+      // n̂ at −90°, −45°, 0°, 45°, 90° from the direction; the cell's wetness inlined (cellWetness)
+      const nu = du * RING_COS[k] - dv * RING_SIN[k];
+      const nv = du * RING_SIN[k] + dv * RING_COS[k];
+      const ci = Math.floor((posU[i] + reach * nu - u0) * inv);
+      const cj = Math.floor((posV[i] + reach * nv) * inv);
+      if (ci < 0 || cj < 0 || ci >= cols || cj >= rows) continue;
+      const w = RING_WEIGHT[k] * Math.exp((times[cj * cols + ci] - now) * decay);
       out[0] += w;
-      out[1] += w * RING_COS[k];
-      out[2] += w * RING_SIN[k];
+      out[1] += w * nu;
+      out[2] += w * nv;
     }
-    out[0] *= 0.125;
-    // ∮ w n̂ dl ≈ Σ w_k n̂_k (2πR / 8); divided by πR²: Σ w_k n̂_k / (4R)
-    const scale = 0.25 / radius;
-    out[1] *= scale;
-    out[2] *= scale;
+    // trapezoid weights over the half circle (π R long, 4 intervals); the mean divides by their sum 4
+    out[0] *= 0.25;
+    const dl = 0.25 * Math.PI * d[1];
+    out[1] *= dl;
+    out[2] *= dl;
   }
 }
 
-const RING_COS = new Float64Array(8);
-const RING_SIN = new Float64Array(8);
-for (let k = 0; k < 8; k++) {
-  RING_COS[k] = Math.cos((k * Math.PI) / 4);
-  RING_SIN[k] = Math.sin((k * Math.PI) / 4);
+/** How far beyond the contact radius the front half is read, in cells. */
+export const FRONT_REACH = 1.5;
+const RING_COS = new Float64Array(5);
+const RING_SIN = new Float64Array(5);
+const RING_WEIGHT = new Float64Array([0.5, 1, 1, 1, 0.5]);
+for (let k = 0; k < 5; k++) {
+  RING_COS[k] = Math.cos(((k - 2) * Math.PI) / 4);
+  RING_SIN[k] = Math.sin(((k - 2) * Math.PI) / 4);
 }

@@ -270,17 +270,30 @@ describe('wetness field', () => {
     }
     expect(w.retentionFactor(1)).toBeCloseTo(0.2, 15);
     expect(w.retentionFactor(0)).toBe(1);
-    // a ramp of wetness along u: w = exp(−(t − t_w)/τ) with t_w rising by τ·0.01 per cell
+    // fully wet glass ahead: mean 1 and a forward pull of ∫ n̂ dl over the front half = 2R (the
+    // 5-point trapezoid gives (1 + √2) π R / 4 = 1.896 R); dry glass: nothing
     const r = new WetnessField();
     r.configure(true, 1, 0.5, 30, 0.2);
-    r.setTime(0);
-    for (let i = 0; i < r.cols; i++) for (let j = 0; j < r.rows; j++) r.wetTime[j * r.cols + i] = -30 * (1 - 0.001 * i);
-    const u = 0.0011;
-    const v = 0.2;
-    r.sample(u, v, 0.004);
-    const grad = (r.wetnessAt(u + 0.01, v) - r.wetnessAt(u - 0.01, v)) / 0.02;
-    expect(r.result[1]).toBeGreaterThan(0.75 * grad);
-    expect(r.result[1]).toBeLessThan(1.25 * grad);
-    expect(Math.abs(r.result[2])).toBeLessThan(1e-9);
+    r.setTime(1);
+    r.wetTime.fill(1);
+    const R = 0.004;
+    r.sample(0.1, 0.2, R, 0, 1);
+    expect(r.result[0]).toBeCloseTo(1, 12);
+    expect(r.result[1]).toBeCloseTo(0, 12);
+    expect(r.result[2]).toBeCloseTo(((1 + Math.SQRT2) * Math.PI * R) / 4, 12);
+    // a wet strip to the right only: the pull points right
+    const strip = new WetnessField();
+    strip.configure(true, 1, 0.5, 30, 0.2);
+    strip.setTime(1);
+    for (let v = 0.1; v < 0.3; v += 0.001) strip.wet(0.105, v, 0.004);
+    strip.sample(0.1 - 0.002 - R, 0.2, R, 0, 1);
+    expect(strip.result[1]).toBeGreaterThan(0);
+    expect(strip.result[0]).toBeGreaterThan(0);
+    // a drop's own footprint is never read: wet round the centre within R, nothing ahead
+    strip.clear();
+    expect(strip.wetnessAt(0.105, 0.2)).toBe(0);
+    strip.wet(0.1, 0.2, R);
+    strip.sample(0.1, 0.2, R, 0, 1);
+    expect(Array.from(strip.result)).toEqual([0, 0, 0]);
   });
 });
