@@ -1,7 +1,7 @@
 /**
  * A seeded run of the paper's model through every stage (rain, wind, crosswind, wiper, bent glass,
  * merging; hydrophobic and untreated glass), digested to one FNV-1a hash of the drops' state and
- * the water budget. tests/fixtures/paper-state.json holds the digest the simulation gave before the
+ * the water budget. tests/fixtures/paper-state.json holds the digest the simulation (main at 87b1fbb) gave before the
  * mechanisms beyond the paper were hooked into its step (`npx tsx tests/sim/paperRun.ts <src/sim>`
  * prints it for the simulation in that folder); with every mechanism off the step must reproduce it.
  */
