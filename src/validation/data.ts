@@ -5,6 +5,11 @@
  * histograms against Marshall–Palmer with their χ² statistics.
  */
 import {
+  AirflowModel,
+  createSimulation,
+  criticalVolume,
+  splashNumber,
+  toMicroliters,
   accelerationCurve,
   capGeometry,
   criticalAngle,
@@ -474,4 +479,116 @@ export function histogramPlotData(histograms: readonly SizeHistogram[], finePoin
   );
   const curves = histograms.map((h) => x.map((v) => h.pdf(v)));
   return { x, steps, curves };
+}
+
+// ---------------------------------------------------------------------------------------------
+// Beyond the paper: the mechanisms of issue 11 against their anchors
+
+/** Splashing: the share of particle volume that goes to the mist vs car speed. */
+export interface SplashSeries {
+  /** Car speeds, km/h. */
+  speeds: number[];
+  /** From the formulas: mean fraction 0.5 × (volume share of particle impacts with K > K_c). */
+  predicted: number[];
+  /** Measured in the simulation: budget.splashVolume / (splashVolume + rainedVolume). */
+  simulated: number[];
+  /** The smallest particle diameter that splashes at each speed, mm (NaN: none). */
+  threshold: number[];
+}
+
+/**
+ * The particle/mist split of splashing impacts against Mundo's threshold K = We^½ Re^¼ > K_c, for
+ * rain `rainRate` (mm/h) on the paper's 45° glass, simulated for `seconds` at each speed.
+ */
+export function splashSeries(threshold: number, rainRate = 20, speeds: readonly number[] = [0, 25, 50, 75, 100, 125, 150], seconds = 1): SplashSeries {
+  const tilt = WINDSHIELD_TILT * DEG;
+  const dMist = PARAM_SPECS.mistDiameter.default;
+  const dMax = PARAM_SPECS.dropDiameterMax.default;
+  const volume = (d: number): number => (Math.PI / 6) * (d * 1e-3) ** 3;
+  const splashes = (d: number, u: number): boolean => splashNumber(d * 1e-3, normalClosingSpeed(d, u, tilt)) > threshold;
+  const out: SplashSeries = { speeds: [...speeds], predicted: [], simulated: [], threshold: [] };
+  for (const speed of speeds) {
+    const u = kmh(speed);
+    const all = impactIntegral(rainRate, u, tilt, dMist, dMax, volume, 2000);
+    const split = impactIntegral(rainRate, u, tilt, dMist, dMax, (d) => (splashes(d, u) ? volume(d) : 0), 2000);
+    out.predicted.push((0.5 * split) / all);
+    const ds = linspace(dMist, dMax, 2001);
+    const first = ds.find((d) => splashes(d, u));
+    out.threshold.push(first ?? NaN);
+    const sim = createSimulation({ rainRate, carSpeed: speed, curvatureRadius: 0, splash: 'on', splashThreshold: threshold, seed: 5 }, { capacity: 30000, onWarning: () => {} });
+    const steps = Math.round(seconds / sim.params.timeStep);
+    for (let k = 0; k < steps; k++) sim.step();
+    const b = sim.budget;
+    out.simulated.push(b.splashVolume / (b.splashVolume + b.rainedVolume + b.overflowVolume));
+  }
+  return out;
+}
+
+/** Heterogeneous glass: critical volumes over positions against the field's statistics. */
+export interface CriticalVolumeSpread {
+  /** Bin edges, µL. */
+  edges: number[];
+  /** Simulated critical volumes at each position, µL. */
+  simulated: number[];
+  /** Probability density per bin of the simulated volumes, 1/µL. */
+  density: number[];
+  /** The density V_c0 (Δcos/Δcos0)^(3/2) predicts with Δcos from independent N(0, σ) angle shifts, 1/µL. */
+  predicted: number[];
+  /** Uniform glass's critical volume, µL. */
+  uniform: number;
+}
+
+/**
+ * The smallest volume that slides from rest at each of `side`² positions 4ℓ apart on glass tilted
+ * 45° (ODS angles, spread σ degrees), by bisection on one simulation step, binned against the
+ * prediction from the field's statistics.
+ */
+export function criticalVolumeSpread(sigma = 3, side = 12, bins = 24): CriticalVolumeSpread {
+  const sim = createSimulation({ tilt: WINDSHIELD_TILT, curvatureRadius: 0, advancingAngle: 105, recedingAngle: 90, contactAngleSpread: sigma, contactCorrelationLength: 5 }, { capacity: 2, onWarning: () => {} });
+  const simulated: number[] = [];
+  for (let a = 0; a < side; a++) {
+    for (let b = 0; b < side; b++) {
+      let lo = 0.2;
+      let hi = 60;
+      for (let k = 0; k < 20; k++) {
+        const mid = Math.sqrt(lo * hi);
+        sim.reset();
+        sim.addDrop({ u: -0.13 + 0.02 * a, v: 0.05 + 0.02 * b, volume: microliters(mid) });
+        sim.step();
+        if (sim.pool.pinned[0] === 0) hi = mid;
+        else lo = mid;
+      }
+      simulated.push(Math.sqrt(lo * hi));
+    }
+  }
+  const tilt = WINDSHIELD_TILT * DEG;
+  const uniform = toMicroliters(criticalVolume(tilt, 105 * DEG, 90 * DEG, Math.PI / 4, GRAVITY));
+  const d0 = Math.cos(90 * DEG) - Math.cos(105 * DEG);
+  const rng = new Random(7);
+  const gauss = (): number => Math.sqrt(-2 * Math.log(rng.nextOpen())) * Math.cos(2 * Math.PI * rng.next());
+  const top = 3 * uniform;
+  const edges = linspace(0, top, bins + 1);
+  const width = top / bins;
+  const binned = (values: number[]): number[] => {
+    const counts = new Array<number>(bins).fill(0);
+    for (const v of values) if (v < top) counts[Math.floor(v / width)]++;
+    return counts.map((c) => c / (values.length * width));
+  };
+  const samples: number[] = [];
+  for (let k = 0; k < 100_000; k++) {
+    const d = Math.cos((90 + sigma * gauss()) * DEG) - Math.cos((105 + sigma * gauss()) * DEG);
+    samples.push(uniform * Math.max(d / d0, 0) ** 1.5);
+  }
+  return { edges, simulated, density: binned(simulated), predicted: binned(samples), uniform };
+}
+
+/** The windshield airflow's speed profile up the glass, s(v) = A (v/H)^m, for several tilts. */
+export function airflowProfiles(tilts: readonly number[] = [30, 45, 60], roofSpeedup = PARAM_SPECS.roofSpeedup.default, samples = 101): { heights: number[]; profiles: { tilt: number; exponent: number; speed: number[]; freeStreamHeight: number }[] } {
+  const heights = linspace(0, 1, samples);
+  const profiles = tilts.map((tilt) => {
+    const model = new AirflowModel();
+    model.configure(true, 1, 0, tilt * DEG, 1, 1, roofSpeedup, PARAM_SPECS.pillarSpill.default);
+    return { tilt, exponent: model.exponent, speed: heights.map((v) => model.speedFactor(v)), freeStreamHeight: model.freeStreamHeight };
+  });
+  return { heights, profiles };
 }

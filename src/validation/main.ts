@@ -8,6 +8,11 @@ import 'uplot/dist/uPlot.min.css';
 import './validation.css';
 import { CAPILLARY_LENGTH, GLASS_PRESETS, hemisphereVolume, toMicroliters, type GlassPresetName } from '../sim';
 import {
+  airflowProfiles,
+  criticalVolumeSpread,
+  splashSeries,
+  type CriticalVolumeSpread,
+  type SplashSeries,
   accelerationForSize,
   airSizeHistogram,
   assembleAcceleration,
@@ -29,7 +34,9 @@ import {
 export interface ValidationPage {
   /** Resolves when every chart shows data for the current settings. */
   readonly ready: Promise<void>;
-  readonly charts: { acceleration: uPlot; criticalAngle: uPlot; sizes: uPlot };
+  readonly charts: { acceleration: uPlot; criticalAngle: uPlot; sizes: uPlot; splash: uPlot; criticalVolumes: uPlot; airflow: uPlot };
+  /** Resolves when the charts of the mechanisms beyond the paper (computed after the others) show data. */
+  readonly beyond: Promise<void>;
   readonly settings: Readonly<ValidationSettings>;
   /** Changes settings and recomputes the charts they affect; resolves when they are drawn. */
   update(changes: Partial<ValidationSettings>): Promise<void>;
@@ -361,6 +368,119 @@ function rangeControl(label: string, min: number, max: number, step: number, val
   return { input, output, row, set };
 }
 
+// ---------------------------------------------------------------------------------------------
+// Charts 4–6: the mechanisms beyond the paper
+
+const SPLASH_THRESHOLDS = [57.7, 1000] as const;
+const SPLASH_COLORS = ['#ffa657', '#79c0ff'];
+
+function splashData(series: readonly SplashSeries[] | null): uPlot.AlignedData {
+  const speeds = series?.[0].speeds ?? [0, 150];
+  const empty = speeds.map(() => null);
+  const cols = series ? series.flatMap((s) => [s.predicted.map((x) => 100 * x), s.simulated.map((x) => 100 * x)]) : SPLASH_THRESHOLDS.flatMap(() => [empty, empty]);
+  return [speeds, ...cols] as uPlot.AlignedData;
+}
+
+function createSplashChart(target: HTMLElement, width: number): uPlot {
+  const series: uPlot.Series[] = [{ label: 'car speed (km/h)' }];
+  const value = (_u: uPlot, v: number | null): string => (v == null ? '—' : `${v.toFixed(1)} %`);
+  SPLASH_THRESHOLDS.forEach((k, i) => {
+    series.push({ label: `K_c = ${k}: from the formulas`, stroke: SPLASH_COLORS[i], width: 2, points: { show: false }, value });
+    series.push({ label: `K_c = ${k}: simulated`, stroke: SPLASH_COLORS[i], width: 0, paths: () => null, points: { show: true, size: 9, fill: SPLASH_COLORS[i] }, value });
+  });
+  return new uPlot(
+    {
+      width,
+      height: 320,
+      scales: { x: { time: false }, y: { range: [0, 60] } },
+      axes: [axis('car speed (km/h)'), axis('particle volume into the mist (%)', { size: 60 })],
+      series,
+      legend: { live: true },
+      cursor: { drag: { x: false, y: false } },
+    },
+    splashData(null),
+    target,
+  );
+}
+
+function spreadData(h: CriticalVolumeSpread | null): uPlot.AlignedData {
+  if (!h) return [[0, 1], [null, null], [null, null]];
+  return [h.edges, [...h.density, null], [...h.predicted, null]] as uPlot.AlignedData;
+}
+
+function createSpreadChart(target: HTMLElement, width: number, current: () => CriticalVolumeSpread | null): uPlot {
+  const stepped = uPlot.paths.stepped?.({ align: 1 });
+  const refPlugin: uPlot.Plugin = {
+    hooks: {
+      draw: (u) => {
+        const h = current();
+        if (!h) return;
+        const px = verticalLine(u, h.uniform, 'rgba(240, 246, 252, 0.7)', [6, 5]);
+        canvasText(u, `uniform glass: ${h.uniform.toFixed(1)} µL`, px + 6 * dpr(), u.bbox.top + 6 * dpr(), 'rgba(240, 246, 252, 0.8)', 'left', FONT);
+      },
+    },
+  };
+  const value = (_u: uPlot, v: number | null): string => (v == null ? '—' : v.toFixed(3));
+  return new uPlot(
+    {
+      width,
+      height: 320,
+      plugins: [refPlugin],
+      scales: { x: { time: false }, y: { range: (_u, _min, max) => [0, Math.max(0.05, max * 1.1)] } },
+      axes: [axis('critical volume at a position (µL)'), axis('probability density (1/µL)', { size: 60 })],
+      series: [
+        { label: 'V_c (µL)' },
+        { label: 'simulated, 144 positions', stroke: '#ffa657', fill: 'rgba(255, 166, 87, 0.25)', width: 1.5, paths: stepped, points: { show: false }, value },
+        { label: 'from the field’s statistics', stroke: '#79c0ff', width: 2, paths: stepped, points: { show: false }, value },
+      ],
+      legend: { live: true },
+      cursor: { drag: { x: false, y: false } },
+    },
+    spreadData(null),
+    target,
+  );
+}
+
+function createAirflowChart(target: HTMLElement, width: number): uPlot {
+  const { heights, profiles } = airflowProfiles();
+  const colors = ['#8ecae6', '#ffd166', '#ef6f6c'];
+  const value = (_u: uPlot, v: number | null): string => (v == null ? '—' : v.toFixed(2));
+  const refPlugin: uPlot.Plugin = {
+    hooks: {
+      draw: (u) => {
+        const { ctx, bbox } = u;
+        const y = Math.round(u.valToPos(1, 'y', true)) + 0.5;
+        ctx.save();
+        ctx.strokeStyle = 'rgba(240, 246, 252, 0.5)';
+        ctx.setLineDash([6 * dpr(), 5 * dpr()]);
+        ctx.beginPath();
+        ctx.moveTo(bbox.left, y);
+        ctx.lineTo(bbox.left + bbox.width, y);
+        ctx.stroke();
+        ctx.restore();
+        canvasText(u, 'free stream: fig. 4 holds here', bbox.left + 8 * dpr(), y - 18 * dpr(), MUTED, 'left', FONT);
+      },
+    },
+  };
+  return new uPlot(
+    {
+      width,
+      height: 320,
+      plugins: [refPlugin],
+      scales: { x: { time: false, range: [0, 1] }, y: { range: [0, 1.3] } },
+      axes: [axis('height up the glass v/H (cowl 0, roof 1)'), axis('air speed / free stream', { size: 60 })],
+      series: [
+        { label: 'v/H', value: (_u, v) => (v == null ? '—' : v.toFixed(2)) },
+        ...profiles.map((p, i) => ({ label: `tilt ${p.tilt}°: (v/H)^${p.exponent.toFixed(2)}, v* = ${p.freeStreamHeight.toFixed(2)} H`, stroke: colors[i], width: 2, points: { show: false }, value })),
+      ],
+      legend: { live: true },
+      cursor: { drag: { x: false, y: false } },
+    },
+    [heights, ...profiles.map((p) => p.speed)] as uPlot.AlignedData,
+    target,
+  );
+}
+
 /** A chart card: title, explanation and controls, then the figure (chart, caption, results). */
 function section(
   title: string,
@@ -520,6 +640,55 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
     rainControls],
   );
   page.append(sizes.root);
+
+  // charts 4–6: beyond the paper
+  const splash = section(
+    '4 · Impacts splash (Mundo, Sommerfeld & Tropea 1995)',
+    [el(
+      'p',
+      '',
+      'An impact splashes when ',
+      code('K = We^½ Re^¼ > K_c'),
+      ', ',
+      code('We = ρ D v_n² / γ'),
+      ', ',
+      code('Re = ρ D v_n / μ'),
+      ' at the normal closing speed; a splash sends 20–80 % of the drop (Bai et al. 2002, mean 50 %) into the micro-droplet layer. Lines: the share of particle volume that goes to the mist from the Marshall–Palmer impact flux, ',
+      code('½ ∫_{K>K_c} N v_n V dD / ∫ N v_n V dD'),
+      '; dots: the simulation (20 mm/h, 1 s per speed, splash: on). Mundo’s K_c = 57.7 splashes every particle even parked; a smoother glass (K_c = 1000 here) only at speed.',
+    )],
+  );
+  page.append(splash.root);
+  const spread = section(
+    '5 · Heterogeneous glass: where drops of one size depin',
+    [el(
+      'p',
+      '',
+      'The contact angles vary over the glass, ',
+      code('θ(x) = θ + σ ξ(x)'),
+      ' with ξ a seeded Gaussian field of correlation length ℓ = 5 mm (σ = 3° here, ODS glass at 45°). A drop depins where ',
+      code('k γ 2R (cos θr(rear) − cos θa(front))'),
+      ' falls below its weight along the glass (plus the wettability gradient’s pull). Orange: the critical volume found by the simulation at 144 positions 20 mm apart; blue: ',
+      code('V_c0 (Δcos/Δcos0)^(3/2)'),
+      ' with the angle shifts drawn from the field’s statistics.',
+    )],
+  );
+  page.append(spread.root);
+  const flow = section(
+    '6 · Airflow over the windshield',
+    [el(
+      'p',
+      '',
+      'The air nearly stagnates at the cowl and speeds up towards the roof: potential flow into the corner of angle π − α between hood and glass gives ',
+      code('s(v) = A (v/H)^m'),
+      ', ',
+      code('m = π/(π − α) − 1'),
+      ', with A = 1.2 at the top edge; across, the flow spills to the A-pillars by ',
+      code('V_u = V_v · 0.3 · 2u/W'),
+      '. Fig. 4’s experiment holds where s = 1.',
+    )],
+  );
+  page.append(flow.root);
   container.append(page);
 
   // charts
@@ -527,6 +696,10 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
   let accelSeries: AccelerationSeries | null = null;
   const accelChart = createAccelerationChart(accel.chart, widthOf(accel.chart), () => accelSeries);
   const critChart = createCriticalAngleChart(crit.chart, widthOf(crit.chart));
+  const splashChart = createSplashChart(splash.chart, widthOf(splash.chart));
+  let spreadSeries: CriticalVolumeSpread | null = null;
+  const spreadChart = createSpreadChart(spread.chart, widthOf(spread.chart), () => spreadSeries);
+  const airflowChart = createAirflowChart(flow.chart, widthOf(flow.chart));
   const computeSizes = (): { air: SizeHistogram; impact: SizeHistogram } => ({
     air: airSizeHistogram(settings.rainRate),
     impact: impactSizeHistogram(settings.rainRate, settings.carSpeed),
@@ -575,6 +748,25 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
 
   let pending: Promise<void> = computeAcceleration();
   const ready = pending;
+  // the mechanisms' charts after the paper's, one simulation batch per macrotask
+  let destroyed = false;
+  const beyond = ready.then(async () => {
+    const results: SplashSeries[] = [];
+    for (const k of SPLASH_THRESHOLDS) {
+      await new Promise((resolve) => setTimeout(resolve, 0));
+      if (destroyed) return;
+      results.push(splashSeries(k));
+    }
+    splashChart.setData(splashData(results));
+    splash.notes.replaceChildren(el('p', 'stat', `Smallest splashing particle at 0 / 50 / 100 km/h: ${SPLASH_THRESHOLDS.map((k, i) => `K_c = ${k}: ${[0, 2, 4].map((j) => (Number.isFinite(results[i].threshold[j]) ? `${results[i].threshold[j].toFixed(2)} mm` : 'none')).join(' / ')}`).join(' · ')}.`));
+    await new Promise((resolve) => setTimeout(resolve, 0));
+    if (destroyed) return;
+    spreadSeries = criticalVolumeSpread();
+    spreadChart.setData(spreadData(spreadSeries));
+    const mean = spreadSeries.simulated.reduce((a, b) => a + b, 0) / spreadSeries.simulated.length;
+    const sd = Math.sqrt(spreadSeries.simulated.reduce((a, b) => a + (b - mean) ** 2, 0) / (spreadSeries.simulated.length - 1));
+    spread.notes.replaceChildren(el('p', 'stat', `Simulated critical volumes: mean ${mean.toFixed(1)} µL, standard deviation ${sd.toFixed(1)} µL (uniform glass: ${spreadSeries.uniform.toFixed(1)} µL).`));
+  });
 
   const update = (changes: Partial<ValidationSettings>): Promise<void> => {
     const before = { ...settings };
@@ -614,6 +806,9 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
     [accelChart, accel.chart],
     [critChart, crit.chart],
     [sizesChart, sizes.chart],
+    [splashChart, splash.chart],
+    [spreadChart, spread.chart],
+    [airflowChart, flow.chart],
   ];
   const observer = typeof ResizeObserver === 'function'
     ? new ResizeObserver(() => {
@@ -627,11 +822,13 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
 
   return {
     ready,
-    charts: { acceleration: accelChart, criticalAngle: critChart, sizes: sizesChart },
+    charts: { acceleration: accelChart, criticalAngle: critChart, sizes: sizesChart, splash: splashChart, criticalVolumes: spreadChart, airflow: airflowChart },
+    beyond,
     settings,
     update,
     destroy: () => {
       generation++;
+      destroyed = true;
       clearTimeout(timer);
       observer?.disconnect();
       for (const [chart] of charts) chart.destroy();
