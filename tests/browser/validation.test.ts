@@ -15,6 +15,7 @@ beforeAll(async () => {
   document.body.append(container);
   view = mountValidationPage(container);
   await view.ready;
+  await view.beyond;
 });
 
 afterAll(() => {
@@ -59,9 +60,9 @@ async function pictureStats(base64: string): Promise<{ deviation: number; ink: n
 }
 
 describe('the validation page', () => {
-  it('renders three uPlot charts with non-empty canvases', () => {
+  it('renders six uPlot charts with non-empty canvases', () => {
     const charts = container.querySelectorAll('.uplot');
-    expect(charts).toHaveLength(3);
+    expect(charts).toHaveLength(6);
     for (const chart of charts) {
       const canvas = chart.querySelector('canvas');
       expect(canvas).not.toBeNull();
@@ -92,6 +93,15 @@ describe('the validation page', () => {
     expect(view.charts.acceleration.series).toHaveLength(5);
     expect(view.charts.criticalAngle.series).toHaveLength(11);
     expect(view.charts.sizes.series).toHaveLength(5);
+    // the mechanisms beyond the paper: each against its anchor, with the simulation's numbers
+    expect(legendText(container.querySelectorAll('.uplot')[3])).toContain('K_c = 57.7: simulated');
+    expect(view.charts.splash.series).toHaveLength(5);
+    expect(view.charts.splash.data[2].every((x) => typeof x === 'number')).toBe(true);
+    expect(view.charts.criticalVolumes.series).toHaveLength(3);
+    expect(view.charts.airflow.series).toHaveLength(4);
+    const stats = [...container.querySelectorAll('.stat')].map((p) => p.textContent ?? '');
+    expect(stats.some((t) => /Simulated critical volumes: mean \d+\.\d µL/.test(t))).toBe(true);
+    expect(stats.some((t) => t.startsWith('Smallest splashing particle'))).toBe(true);
   });
 
   it('shows the simulated zone boundaries and the χ² results as text, and links back to the demo', () => {
@@ -111,12 +121,12 @@ describe('the validation page', () => {
     expect(after).not.toEqual(before);
     expect(container.querySelector('table.boundaries')?.textContent).toContain('m/s');
 
-    const statBefore = container.querySelector('.card:last-of-type .stat')?.textContent;
+    const statBefore = container.querySelector('section.card:nth-of-type(3) .stat')?.textContent;
     const rain = [...container.querySelectorAll<HTMLLabelElement>('label.control')].find((l) => l.textContent?.includes('rain rate'))!;
     const slider = rain.querySelector('input')!;
     slider.value = '50';
     slider.dispatchEvent(new Event('input', { bubbles: true }));
-    await expect.poll(() => container.querySelector('.card:last-of-type .stat')?.textContent).not.toBe(statBefore);
+    await expect.poll(() => container.querySelector('section.card:nth-of-type(3) .stat')?.textContent).not.toBe(statBefore);
     expect(view.settings.rainRate).toBe(50);
     expect(rain.querySelector('output')?.textContent).toBe('50 mm/h');
 
