@@ -96,7 +96,7 @@ describe('the validation page', () => {
     // the mechanisms beyond the paper: each against its anchor, with the simulation's numbers
     expect(legendText(container.querySelectorAll('.uplot')[3])).toContain('K_c = 57.7: simulated');
     expect(view.charts.splash.series).toHaveLength(5);
-    expect(view.charts.splash.data[2].every((x) => typeof x === 'number')).toBe(true);
+    expect(Array.from(view.charts.splash.data[2] as ArrayLike<number | null>).every((x) => typeof x === 'number')).toBe(true);
     expect(view.charts.criticalVolumes.series).toHaveLength(3);
     expect(view.charts.airflow.series).toHaveLength(4);
     const stats = [...container.querySelectorAll('.stat')].map((p) => p.textContent ?? '');
