@@ -40,16 +40,15 @@ export class WetnessField {
   /** Columns and rows of the grid. */
   cols = 1;
   rows = 1;
-  /** Time each cell was last wetted, s (−∞: never). Renderers read it with `wetnessAt`. */
-  readonly wetTime = new Float64Array(WETNESS_MAX_CELLS);
+  /**
+   * Time each cell was last wetted, s (−∞: never), row by row. Allocated when the field is first
+   * switched on (a simulation without wet trails carries none). Renderers read it with `wetnessAt`.
+   */
+  wetTime = new Float64Array(0);
   /** [cell m, 1/cell 1/m, u0 m, τ s, f_wet, on 0|1]. */
   private readonly config = new Float64Array(6);
   /** Output of sample(): [0] mean wetness ahead, [1], [2] ∫ w n̂ dl over the front half (m). */
   readonly result = new Float64Array(3);
-
-  constructor() {
-    this.wetTime.fill(-Infinity);
-  }
 
   get enabled(): boolean {
     return this.config[5] === 1;
@@ -72,6 +71,10 @@ export class WetnessField {
     while (Math.ceil(width / cell) * Math.ceil(height / cell) > WETNESS_MAX_CELLS) cell *= 1.25;
     const cols = Math.ceil(width / cell);
     const rows = Math.ceil(height / cell);
+    if (on && this.wetTime.length < cols * rows) {
+      this.wetTime = new Float64Array(cols * rows).fill(-Infinity);
+      this.written = false;
+    }
     if (cols !== this.cols || rows !== this.rows || c[0] !== cell) this.clear();
     this.cols = cols;
     this.rows = rows;
@@ -141,7 +144,7 @@ export class WetnessField {
 
   /** Wetness of cell (i, j) now, in [0, 1] (0 off the grid). */
   cellWetness(i: number, j: number): number {
-    if (i < 0 || j < 0 || i >= this.cols || j >= this.rows) return 0;
+    if (i < 0 || j < 0 || i >= this.cols || j >= this.rows || this.wetTime.length === 0) return 0;
     return Math.exp((this.wetTime[j * this.cols + i] - this.input[0]) / this.config[3]);
   }
 

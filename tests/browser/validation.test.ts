@@ -15,7 +15,6 @@ beforeAll(async () => {
   document.body.append(container);
   view = mountValidationPage(container);
   await view.ready;
-  await view.beyond;
 });
 
 afterAll(() => {
@@ -80,7 +79,7 @@ describe('the validation page', () => {
     }
   });
 
-  it('the legends name every series', () => {
+  it('the legends name every series', { timeout: 120_000 }, async () => {
     const [accel, crit, sizes] = [...container.querySelectorAll('.uplot')];
     for (const v of ['10 µL', '20 µL', '30 µL', '40 µL']) expect(legendText(accel)).toContain(v);
     for (const name of ['untreated glass', 'silicone', 'FAS', 'ODS (experiment)', 'superhydrophobic']) {
@@ -94,6 +93,7 @@ describe('the validation page', () => {
     expect(view.charts.criticalAngle.series).toHaveLength(11);
     expect(view.charts.sizes.series).toHaveLength(5);
     // the mechanisms beyond the paper: each against its anchor, with the simulation's numbers
+    await view.beyond;
     expect(legendText(container.querySelectorAll('.uplot')[3])).toContain('K_c = 57.7: simulated');
     expect(view.charts.splash.series).toHaveLength(5);
     expect(Array.from(view.charts.splash.data[2] as ArrayLike<number | null>).every((x) => typeof x === 'number')).toBe(true);
