@@ -11,6 +11,9 @@ import { glassParams } from '../widget/params';
 import { SCENE_PRESETS, baseSceneParams, type ScenePresetName } from '../widget/presets';
 import type { BackgroundSpec } from '../background';
 
+/** Messages a link's unreadable entries get at most; the rest are counted in one more. */
+export const MAX_LINK_WARNINGS = 20;
+
 export interface SceneState {
   params: Partial<SimParams>;
   look: Partial<WindshieldSettings>;
@@ -25,7 +28,16 @@ export interface SceneState {
  * (values are only parsed here: the player checks their ranges and reports what it rejects).
  * Numbers are plain decimals (no hex, no Infinity); keywords are read in any case.
  */
-export function readSceneState(search: string, warn: (message: string) => void): SceneState {
+export function readSceneState(search: string, report: (message: string) => void): SceneState {
+  // a link of thousands of bad entries gets a screenful of messages, then one count
+  let said = 0;
+  let unsaid = 0;
+  const warn = (message: string): void => {
+    if (said < MAX_LINK_WARNINGS) {
+      said++;
+      report(message);
+    } else unsaid++;
+  };
   const query = new URLSearchParams(search);
   const state: SceneState = { params: {}, look: {} };
   const params = state.params as Record<string, unknown>;
@@ -70,6 +82,7 @@ export function readSceneState(search: string, warn: (message: string) => void):
       warn(`Link: unknown setting ${quoted(key)}; ignored.`);
     }
   }
+  if (unsaid > 0) report(`Link: ${unsaid} more unreadable ${unsaid === 1 ? 'entry' : 'entries'} ignored.`);
   // a glass preset fills in the angles and shape the link does not give itself
   if (glass !== null) state.params = { ...glass, ...state.params };
   return state;

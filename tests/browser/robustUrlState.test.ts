@@ -1,7 +1,7 @@
 // The demo's link reader fed garbage: every bad value is reported once and left out, nothing is
 // taken that the player would have to guess at, and a written link reads back to the same scene.
 import { describe, expect, it } from 'vitest';
-import { readSceneState, writeSceneState } from '../../src/demo/urlState';
+import { MAX_LINK_WARNINGS, readSceneState, writeSceneState } from '../../src/demo/urlState';
 import { defaultWindshieldSettings } from '../../src/render';
 import { baseSceneParams } from '../../src/widget/presets';
 
@@ -63,5 +63,21 @@ describe('writeSceneState', () => {
     expect(state.background).toBe(url);
     // files cannot travel in a link
     expect(writeSceneState(params, look, false, { kind: 'video', url: 'blob:x', file: new Blob() })).not.toContain('bg=');
+  });
+});
+
+describe('readSceneState, hostile links', () => {
+  it('a link of 20,000 bad keys gets a screenful of messages and one count, not 20,000', () => {
+    const search = '?' + Array.from({ length: 20_000 }, (_, i) => `bogus${i}=1`).join('&');
+    const { warnings } = read(search);
+    expect(warnings).toHaveLength(MAX_LINK_WARNINGS + 1);
+    expect(warnings.at(-1)).toBe(`Link: ${20_000 - MAX_LINK_WARNINGS} more unreadable entries ignored.`);
+  });
+
+  it('a million digits in a number are refused at once (the number reader is linear and capped)', () => {
+    const { state, warnings } = read(`?rainRate=${'1'.repeat(1_000_000)}x&carSpeed=${'9'.repeat(65)}`);
+    expect(state.params).toEqual({});
+    expect(warnings).toHaveLength(2);
+    for (const warning of warnings) expect(warning.length).toBeLessThan(200);
   });
 });
