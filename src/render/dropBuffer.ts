@@ -71,17 +71,21 @@ export class DropBuffer {
   update(pool: DropPool, renderer?: WebGLRenderer): void {
     const n = Math.min(pool.count, this.capacity);
     const d = this.data;
-    const { posU, posV, radius, stretch, velU, velV, speed, pinned } = pool;
+    const { posU, posV, radius, height, stretch, velU, velV, speed, pinned, wiped } = pool;
     let fastest = 0;
     for (let i = 0, k = 0; i < n; i++, k += 8) {
       d[k] = posU[i];
       d[k + 1] = posV[i];
       d[k + 2] = radius[i];
-      d[k + 3] = stretch[i];
+      // a drop the blade carries moves at the blade's speed, pressed to it, not drawn out by it
+      d[k + 3] = wiped[i] === 1 ? 1 : stretch[i];
       d[k + 4] = velU[i];
       d[k + 5] = velV[i];
       d[k + 6] = speed[i];
-      d[k + 7] = pinned[i];
+      // the cap's height over its contact radius (a pool filled without heights: hemispheres),
+      // negative while pinned (dropData.glsl)
+      const eta = height[i] > 0 && radius[i] > 0 ? Math.min(height[i] / radius[i], 1) : 1;
+      d[k + 7] = pinned[i] === 1 ? -eta : eta;
       if (speed[i] > fastest) fastest = speed[i];
     }
     this.scalars[0] = fastest;

@@ -1,9 +1,11 @@
 // The live drops, pulled by the vertex shader from a float texture: vertex 4i + c is corner c of
 // drop i's quad (one indexed draw call for every drop, no per-instance work in the driver).
-uniform highp sampler2D uDropData; // 2 texels per drop: (u m, v m, radius m, stretch ≥ 1), (vel u m/s, vel v m/s, speed m/s, pinned 0/1)
+// 2 texels per drop: (u m, v m, contact radius m, stretch ≥ 1), (vel u m/s, vel v m/s, speed m/s,
+// ±η: the cap's height over its contact radius, 0 < η ≤ 1, negative while the drop is pinned)
+uniform highp sampler2D uDropData;
 
 vec4 aDrop;   // (u m, v m, radius m, stretch s ≥ 1)
-vec4 aMotion; // (velocity u m/s, velocity v m/s, speed m/s, pinned)
+vec4 aMotion; // (velocity u m/s, velocity v m/s, speed m/s, ±η)
 vec2 corner;  // this vertex's quad corner in {−1, 1}²
 
 void fetchDrop() {

@@ -6,8 +6,10 @@
 out vec2 vLocal;          // fragment in the drop frame, m: x along the motion, y across
 out vec3 vAxes;           // (front semi-axis, rear semi-axis, half-width), m
 out float vHeight;        // apex height, m
+out float vEta;           // cap height over contact radius
 out vec2 vAxis;           // unit motion direction in (u, v)
 out float vCoverageScale; // < 1 for sub-pixel drops drawn a pixel wide
+out float vPixels;        // half-width on screen, px
 out vec3 vView;           // from the eye to the fragment, world, m (not unit)
 out vec2 vSurf;           // surface coordinates, m
 out vec3 vNormal;         // outward glass normal
@@ -20,8 +22,10 @@ void main() {
   vLocal = q.local;
   vAxes = q.axes;
   vHeight = q.height;
+  vEta = q.eta;
   vAxis = q.axis;
   vCoverageScale = q.coverageScale;
+  vPixels = q.pixels;
   vView = world - cameraPosition;
   vSurf = q.surf;
   vNormal = glassNormal(q.surf.x);

@@ -8,13 +8,14 @@ precision highp float;
 in vec2 vLocal;
 in vec3 vAxes;
 in float vHeight;
+in float vEta;
 in vec2 vAxis;
 in float vCoverageScale;
 
 out vec4 fragColor;
 
 void main() {
-  vec4 surface = dropSurface(vLocal, vAxes, vHeight, vAxis, vCoverageScale);
+  vec4 surface = dropSurface(vLocal, vAxes, vHeight, vEta, vAxis, vCoverageScale);
   if (surface.a <= 0.0) discard;
   fragColor = vec4(surface.xy, surface.z * 1000.0, surface.a);
   gl_FragDepth = dropDepth(surface.z);

@@ -5,6 +5,7 @@
 out vec2 vLocal;          // fragment in the drop frame, m: x along the motion, y across
 out vec3 vAxes;           // (front semi-axis, rear semi-axis, half-width), m
 out float vHeight;        // apex height, m
+out float vEta;           // cap height over contact radius
 out vec2 vAxis;           // unit motion direction in (u, v)
 out float vCoverageScale; // < 1 for sub-pixel drops drawn a pixel wide
 
@@ -15,6 +16,7 @@ void main() {
   vLocal = q.local;
   vAxes = q.axes;
   vHeight = q.height;
+  vEta = q.eta;
   vAxis = q.axis;
   vCoverageScale = q.coverageScale;
 }

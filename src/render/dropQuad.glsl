@@ -1,7 +1,9 @@
 // Where a drop's quad goes (call fetchDrop() first), shared by the drop normal map (dropNormal.vert)
-// and the lenses drawn over the glass (dropLens.vert), so both cover exactly the same pixels. Drop shape: a hemisphere of radius R (paper §3.1) stretched
-// along its motion into a teardrop of the same volume: semi-axes R·(1 + 0.4(s−1)) ahead and
-// R·(1 + 1.6(s−1)) behind (total length 2Rs), half-width R/√s and apex height R/√s.
+// and the lenses drawn over the glass (dropLens.vert), so both cover exactly the same pixels. Drop
+// shape: a spherical cap of contact radius R and height ηR (a hemisphere, η = 1, on treated glass,
+// paper §3.1; flatter on untreated glass) stretched along its motion into a teardrop of the same
+// volume: semi-axes R·(1 + 0.4(s−1)) ahead and R·(1 + 1.6(s−1)) behind (total length 2Rs),
+// half-width R/√s and apex height ηR/√s.
 
 #include "glass.glsl"
 #include "dropData.glsl"
@@ -13,8 +15,10 @@ struct DropQuad {
   vec2 local;         // this corner in the drop frame, m: x along the motion, y across
   vec3 axes;          // (front semi-axis, rear semi-axis, half-width), m
   float height;       // apex height, m
+  float eta;          // cap height over contact radius (1: a hemisphere)
   vec2 axis;          // unit motion direction in (u, v)
   float coverageScale; // < 1 for sub-pixel drops drawn a pixel wide
+  float pixels;        // the drop's half-width on screen, px (before the sub-pixel growth)
 };
 
 DropQuad dropQuad() {
@@ -24,16 +28,19 @@ DropQuad dropQuad() {
   vec2 e = aMotion.z > 1e-4 ? aMotion.xy / aMotion.z : vec2(0.0, 1.0);
   vec2 p = vec2(-e.y, e.x);
   vec3 axes = radius * vec3(1.0 + 0.4 * (s - 1.0), 1.0 + 1.6 * (s - 1.0), inversesqrt(s));
-  float height = radius * inversesqrt(s);
+  float eta = clamp(abs(aMotion.w), 0.05, 1.0);
+  float height = eta * radius * inversesqrt(s);
 
   vec3 centre = glassPoint(aDrop.xy);
   float pixel = distance(centre, cameraPosition) * uPixelAngle; // metres per pixel at the drop
   // A drop narrower than a pixel is drawn a pixel wide, its coverage scaled down by the area ratio,
   // so small drops fade instead of flickering.
+  q.pixels = axes.z / pixel;
   float grow = max(1.0, 0.6 * pixel / axes.z);
   q.axes = axes * grow;
   q.height = height * grow;
   q.coverageScale = 1.0 / (grow * grow);
+  q.eta = eta;
 
   // the antialiased fringe reaches half a pixel past the contact line
   float margin = 0.75 * pixel;

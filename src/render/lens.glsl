@@ -12,7 +12,11 @@ uniform vec2 uFrit;             // black ceramic border: (solid width, dotted fa
 
 const float WATER_IOR = 1.333;
 const float F0_WATER = 0.0204; // ((1.333 − 1) / (1.333 + 1))²
-const vec3 INTERIOR = vec3(0.012, 0.011, 0.010); // the dark car interior a rim reflects
+const vec3 INTERIOR = vec3(0.012, 0.011, 0.010); // the black frit band and the car around the glass
+// What a ray reflected back into the car finds: the dark dashboard below, the grey headliner above
+// (fabric lit by the side windows), linear.
+const vec3 DASHBOARD = vec3(0.010, 0.009, 0.008);
+const vec3 HEADLINER = vec3(0.16, 0.155, 0.145);
 const vec3 SUN = vec3(9.0, 8.4, 7.4);
 
 // Picture UV of a world direction: the background is the environment at infinity, laid out as
@@ -41,6 +45,21 @@ vec3 graded(vec3 c) {
   return uRefraction.y * max(mid + (c - mid) * uRefraction.x, 0.0);
 }
 
+// The car's interior along a direction from the glass into the car (world, y up).
+vec3 interior(vec3 direction) {
+  return mix(DASHBOARD, HEADLINER, smoothstep(-0.15, 0.45, direction.y));
+}
+
+// x^32 by squaring: the soft lobe of the glint, the bright sky around the sun, that a drop whose
+// directions do not reach the sun's disc still catches.
+float pow32(float x) {
+  float x2 = x * x;
+  float x4 = x2 * x2;
+  float x8 = x4 * x4;
+  float x16 = x8 * x8;
+  return x16 * x16;
+}
+
 // x^896 (512 + 256 + 128) by squaring: a narrow glint lobe without pow()'s exp2(log2()).
 float pow896(float x) {
   float x2 = x * x;
@@ -58,13 +77,15 @@ float pow896(float x) {
 // normal N. The glass slab has parallel faces, so air → glass → water is one Snell step at the
 // flat interface; then water → air leaves through the curved surface. Near the rim the ray meets
 // that surface at grazing incidence: Fresnel reflection rises to total internal reflection, which
-// sends the ray back into the car, so the rim shows the dark interior.
+// sends the ray back into the car, so the rim shows the interior: the dashboard where the ray goes
+// down, the lighter headliner where it goes up.
 vec3 throughWater(vec3 V, vec3 N, vec3 n, out float transmittance) {
   vec3 inWater = refract(V, -N, 1.0 / WATER_IOR);
   vec3 outside = refract(inWater, -n, WATER_IOR);
-  // the faint reflection of the scene off the inside of the curved surface: blurred anyway, so the
-  // haze (8 bits) stands in for a second mipmapped sRGB fetch
-  vec3 reflected = INTERIOR + 0.06 * hazeColor(backgroundUv(reflect(reflect(inWater, n), N)));
+  vec3 back = reflect(inWater, n); // off the inside of the curved surface, back into the car
+  // plus the faint reflection of the scene off the inside of the curved surface: blurred anyway,
+  // so the haze (8 bits) stands in for a second mipmapped sRGB fetch
+  vec3 reflected = interior(back) + 0.06 * hazeColor(backgroundUv(reflect(back, N)));
   if (dot(outside, outside) < 1e-6) {
     transmittance = 0.0;
     return reflected;
@@ -73,8 +94,10 @@ vec3 throughWater(vec3 V, vec3 N, vec3 n, out float transmittance) {
   float fresnel = F0_WATER + (1.0 - F0_WATER) * c * c * c * c * c;
   transmittance = 1.0 - fresnel;
   vec3 color = transmittance * graded(background(outside)) + fresnel * reflected;
-  // The sun focused through the lens: a small bright glint where the drop looks straight at it.
-  float glint = pow896(max(dot(outside, uSunDirection), 0.0));
+  // The sun focused through the lens: a small bright glint where the drop looks straight at it,
+  // in a soft lobe of the bright sky around it.
+  float toSun = max(dot(outside, uSunDirection), 0.0);
+  float glint = pow896(toSun) + 0.02 * pow32(toSun);
   return color + uSpecular * transmittance * glint * SUN;
 }
 

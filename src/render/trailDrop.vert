@@ -16,7 +16,7 @@ out float vHalfWidth;
 void main() {
   fetchDrop();
   float speed = aMotion.z;
-  if (speed < uMinSpeed || aMotion.w > 0.5) {
+  if (speed < uMinSpeed || aMotion.w < 0.0) { // slow or pinned
     gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume: nothing is drawn
     return;
   }

@@ -1,5 +1,6 @@
 // The wiper, built about its pivot in the glass plane and placed on the glass.
-// position = (radial fraction 0…1, lateral offset m, part: 0 arm, 1 blade frame, 2 rubber).
+// position = (radial fraction 0…1, lateral offset −1…1, part: 0 arm, 1 blade frame, 2 rubber). The
+// strips are drawn wider than the parts by EDGE, so that their edges can be antialiased (wiper.frag).
 #include "glass.glsl"
 
 uniform vec4 uWiper;      // (pivot u m, pivot v m, inner radius m, outer radius m)
@@ -11,6 +12,7 @@ flat out int vPart;
 
 const vec3 HALF_WIDTH = vec3(0.006, 0.0065, 0.0035); // arm, frame, rubber, m
 const vec3 LIFT = vec3(0.022, 0.009, 0.002);         // distance out from the glass, m
+const float EDGE = 1.6; // strip half-width over the part's
 
 void main() {
   int part = int(position.z + 0.5);
@@ -23,10 +25,10 @@ void main() {
   vec2 along = vec2(cos(uWiperAngle), sin(uWiperAngle));
   vec2 across = vec2(-along.y, along.x);
   float halfWidth = HALF_WIDTH[part];
-  vec2 s = uWiper.xy + r * along + position.y * halfWidth * across;
+  vec2 s = uWiper.xy + r * along + EDGE * position.y * halfWidth * across;
   vec3 world = glassPoint(s) + LIFT[part] * glassNormal(s.x);
   gl_Position = projectionMatrix * viewMatrix * vec4(world, 1.0);
   vSurf = s;
-  vAcross = position.y;
+  vAcross = EDGE * position.y;
   vPart = part;
 }

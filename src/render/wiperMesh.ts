@@ -1,4 +1,4 @@
-import { BufferGeometry, DoubleSide, Float32BufferAttribute, GLSL3, Mesh, NoBlending, ShaderMaterial, Vector4 } from 'three';
+import { BufferGeometry, CustomBlending, DoubleSide, Float32BufferAttribute, GLSL3, Mesh, OneFactor, OneMinusSrcAlphaFactor, ShaderMaterial, SrcAlphaFactor, Vector4 } from 'three';
 import type { GlassUniforms } from './glassUniforms';
 import { resolveIncludes } from './shaderIncludes';
 import type { WiperView } from './types';
@@ -49,7 +49,13 @@ export class WiperMesh {
         uFritSolid: fritSolid,
       },
       side: DoubleSide,
-      blending: NoBlending,
+      // over the glass by the edge coverage (sRGB values blended: the 1-pixel fringe only); three
+      // turns NormalBlending off on opaque materials, so the factors are given here
+      blending: CustomBlending,
+      blendSrc: SrcAlphaFactor,
+      blendDst: OneMinusSrcAlphaFactor,
+      blendSrcAlpha: OneFactor,
+      blendDstAlpha: OneMinusSrcAlphaFactor,
       depthTest: false,
       depthWrite: false,
     });

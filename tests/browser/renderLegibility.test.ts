@@ -1,0 +1,303 @@
+// The drops read as water at any size (issue: the first impression): measured in the rendered image.
+import { afterEach, beforeEach, describe, expect, it } from 'vitest';
+import { page } from 'vitest/browser';
+import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, Vector3, type WebGLRenderer } from 'three';
+import { WindshieldRenderer } from '../../src/render';
+import { defaultParams } from '../../src/sim/params';
+import { capGeometry, type CapGeometry } from '../../src/sim/forces';
+import { addDrop, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas, TextureBackground, type TestSim } from './renderHelpers';
+
+const W = 320;
+const H = 180;
+
+/** A bright overcast picture: sRGB 190–230 from the bottom up, faint texture so the lens has something to show. */
+function brightPicture(width = 128, height = 72): DataTexture {
+  const data = new Uint8Array(width * height * 4);
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const k = 4 * (y * width + x);
+      const v = 190 + 40 * (y / (height - 1)) + 8 * (((x >> 2) + (y >> 2)) & 1);
+      data[k] = data[k + 1] = data[k + 2] = Math.round(v);
+      data[k + 3] = 255;
+    }
+  }
+  const texture = new DataTexture(data, width, height, RGBAFormat, UnsignedByteType);
+  texture.colorSpace = SRGBColorSpace;
+  texture.needsUpdate = true;
+  return texture;
+}
+
+/** Vertical red and blue stripes, `period` texels each: to count how a lens scales the picture (the car's interior is grey). */
+function stripes(width = 4096, height = 8, period = 4): DataTexture {
+  const data = new Uint8Array(width * height * 4);
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const k = 4 * (y * width + x);
+      const red = Math.floor(x / period) % 2 === 0;
+      data[k] = red ? 210 : 50;
+      data[k + 1] = 60;
+      data[k + 2] = red ? 50 : 210;
+      data[k + 3] = 255;
+    }
+  }
+  const texture = new DataTexture(data, width, height, RGBAFormat, UnsignedByteType);
+  texture.colorSpace = SRGBColorSpace;
+  texture.needsUpdate = true;
+  return texture;
+}
+
+const luma = (p: Uint8Array, k: number): number => 0.2126 * p[4 * k] + 0.7152 * p[4 * k + 1] + 0.0722 * p[4 * k + 2];
+
+/** Pixels the 'drops' debug view shows covered (coverage × colour; black elsewhere, ~26 around the glass). */
+function dropMask(view: WindshieldRenderer, renderer: WebGLRenderer): Uint8Array {
+  view.settings.debugView = 'drops';
+  view.render(0);
+  const pixels = readCanvas(renderer);
+  view.settings.debugView = 'none';
+  const mask = new Uint8Array(W * H);
+  for (let k = 0; k < mask.length; k++) mask[k] = Math.max(pixels[4 * k], pixels[4 * k + 1], pixels[4 * k + 2]) > 60 ? 1 : 0;
+  return mask;
+}
+
+/** The covered pixels' count and second moments: the long axis over the short one. */
+function shapeOf(mask: Uint8Array): { n: number; aspect: number; length: number } {
+  let n = 0;
+  let sx = 0;
+  let sy = 0;
+  for (let k = 0; k < mask.length; k++) if (mask[k]) (n++, (sx += k % W), (sy += Math.floor(k / W)));
+  const cx = sx / n;
+  const cy = sy / n;
+  let xx = 0;
+  let yy = 0;
+  let xy = 0;
+  for (let k = 0; k < mask.length; k++) {
+    if (!mask[k]) continue;
+    const dx = (k % W) - cx;
+    const dy = Math.floor(k / W) - cy;
+    xx += dx * dx;
+    yy += dy * dy;
+    xy += dx * dy;
+  }
+  const mean = (xx + yy) / (2 * n);
+  const spread = Math.sqrt(((xx - yy) / (2 * n)) ** 2 + (xy / n) ** 2);
+  return { n, aspect: Math.sqrt((mean + spread) / Math.max(mean - spread, 1e-9)), length: 4 * Math.sqrt(mean + spread) };
+}
+
+/** Screen position (px, origin bottom left) of surface point (u, v) for the test glass (as src/sim/glass.ts). */
+function onScreen(view: WindshieldRenderer, sim: TestSim, u: number, v: number): { x: number; y: number } {
+  const g = sim.glass;
+  const phi = u / g.curvatureRadius;
+  const back = g.curvatureRadius * (1 - Math.cos(phi));
+  const p = new Vector3(g.curvatureRadius * Math.sin(phi), v * Math.sin(g.tilt) - back * Math.cos(g.tilt), v * Math.cos(g.tilt) + back * Math.sin(g.tilt));
+  p.project(view.camera);
+  return { x: (p.x * 0.5 + 0.5) * W, y: (p.y * 0.5 + 0.5) * H };
+}
+
+describe('legible drops', () => {
+  let renderer: WebGLRenderer;
+  let sim: TestSim;
+  let view: WindshieldRenderer;
+  let background: TextureBackground;
+
+  beforeEach(() => {
+    renderer = createTestRenderer(W, H);
+    sim = createTestSim(512);
+    view = new WindshieldRenderer(renderer, sim, { microDroplets: { url: null }, trail: { resolution: 256 } });
+    view.settings.mist = false;
+    background = new TextureBackground(brightPicture(), 16 / 9);
+    view.setBackground(background);
+  });
+  afterEach(() => {
+    view.dispose();
+    background.dispose();
+    destroyTestRenderer(renderer);
+  });
+
+  it('drops are brighter than the glass around them over a bright background (paper §4.3)', async () => {
+    // at the sizes drops have in a full view (≤ ~3 px across): a lens gathers light from a wider
+    // cone than the glass beside it. (A lens many pixels wide shows its dark rim of total internal
+    // reflection, and can average darker.)
+    for (const [fov, radius] of [
+      [75, 0.0008], // the paper's view
+      [30, 0.0012],
+    ] as const) {
+      sim.pool.clear();
+      view.fov = fov;
+      for (let i = 0; i < 60; i++) addDrop(sim.pool, -0.12 + 0.04 * (i % 7) + 0.01 * Math.sin(i), 0.19 + 0.018 * Math.floor(i / 7), radius);
+      view.render(1 / 30);
+      const picture = readCanvas(renderer);
+      await page.screenshot({ element: renderer.domElement, path: `../../test-results/screenshots/legible-bright-${fov}.png` });
+      const mask = dropMask(view, renderer);
+      // the glass around the drops: pixels within 3 px of a drop but outside every drop
+      let inside = 0;
+      let insideCount = 0;
+      let around = 0;
+      let aroundCount = 0;
+      for (let y = 3; y < H - 3; y++) {
+        for (let x = 3; x < W - 3; x++) {
+          const k = y * W + x;
+          if (mask[k]) {
+            inside += luma(picture, k);
+            insideCount++;
+            continue;
+          }
+          let near = false;
+          for (let dy = -3; dy <= 3 && !near; dy++) for (let dx = -3; dx <= 3 && !near; dx++) near = mask[k + dy * W + dx] === 1;
+          if (near) {
+            around += luma(picture, k);
+            aroundCount++;
+          }
+        }
+      }
+      expect(insideCount, `fov ${fov}`).toBeGreaterThan(20);
+      expect(inside / insideCount, `fov ${fov}`).toBeGreaterThan(around / aroundCount);
+    }
+  });
+
+  it('a drop a few pixels wide is a soft bright point, not a dark ring', () => {
+    view.fov = 12; // a 1.6 mm drop is ~2.6 px across, as the median drop is at 1280×720 in the paper's view
+    const at = (i: number): [number, number] => [-0.08 + 0.04 * (i % 5), 0.225 + 0.015 * Math.floor(i / 5)];
+    for (let i = 0; i < 20; i++) addDrop(sim.pool, ...at(i), 0.0008);
+    view.render(1 / 30);
+    const wet = readCanvas(renderer);
+    sim.pool.clear();
+    view.render(1 / 30);
+    const dry = readCanvas(renderer);
+    // per drop: its darkest pixel within 2 px of its centre against the dry glass there, and its brightest
+    let darkest = 0;
+    let brightest = 0;
+    for (let i = 0; i < 20; i++) {
+      const { x, y } = onScreen(view, sim, ...at(i));
+      let low = Infinity;
+      let high = -Infinity;
+      for (let dy = -2; dy <= 2; dy++) {
+        for (let dx = -2; dx <= 2; dx++) {
+          const k = (Math.round(y) + dy) * W + Math.round(x) + dx;
+          const change = (luma(wet, k) - luma(dry, k)) / luma(dry, k);
+          low = Math.min(low, change);
+          high = Math.max(high, change);
+        }
+      }
+      darkest = Math.min(darkest, low);
+      brightest += high / 20;
+    }
+    // a ring of total internal reflection takes a pixel well towards the interior's black
+    expect(darkest).toBeGreaterThan(-0.15);
+    expect(brightest).toBeGreaterThan(0.03); // a bright point
+  });
+
+  it('elongation grows with speed in the rendered image', () => {
+    view.fov = 12;
+    const { stretchPerSpeed, maxStretch } = defaultParams();
+    const aspects: number[] = [];
+    for (const speed of [0, 0.6, 1.5]) {
+      sim.pool.clear();
+      addDrop(sim.pool, 0, 0.25, 0.0015, 0, speed, Math.min(1 + stretchPerSpeed * speed, maxStretch));
+      const mask = dropMask(view, renderer);
+      const { n, aspect } = shapeOf(mask);
+      aspects.push(aspect);
+      expect(n).toBeGreaterThan(30);
+    }
+    expect(aspects[0]).toBeLessThan(1.35); // at rest: round (the glass's slope foreshortens a little)
+    expect(aspects[1]).toBeGreaterThan(aspects[0] * 1.2);
+    expect(aspects[2]).toBeGreaterThan(aspects[1] * 1.2);
+  });
+
+  it('a flat cap on untreated glass: a smaller rim and a weaker lens than a hemisphere of its volume', () => {
+    view.fov = 3; // one 8 µL drop, ~30 px across
+    view.setBackground(new TextureBackground(stripes(), 16 / 9));
+    background.dispose();
+    const volume = 8e-9;
+    const hemisphere = Math.cbrt((3 * volume) / (2 * Math.PI));
+    const { advancingAngle, recedingAngle } = { advancingAngle: 40, recedingAngle: 8 }; // PARAM presets: untreated glass
+    const cap: CapGeometry = capGeometry(volume, (((advancingAngle + recedingAngle) / 2) * Math.PI) / 180, { contactRadius: 0, footprintRadius: 0, height: 0, frontalArea: 0 });
+    const measure = (radius: number, height: number): { rim: number; power: number } => {
+      sim.pool.clear();
+      const i = addDrop(sim.pool, 0, 0.25, radius);
+      sim.pool.height[i] = height;
+      view.render(1 / 30);
+      const wet = readCanvas(renderer);
+      const mask = dropMask(view, renderer);
+      sim.pool.clear();
+      view.render(1 / 30);
+      const dry = readCanvas(renderer);
+      // rim: drop pixels that show the car's grey interior (total internal reflection), not the
+      // coloured stripes outside
+      let covered = 0;
+      let dark = 0;
+      for (let k = 0; k < mask.length; k++) {
+        if (!mask[k]) continue;
+        covered++;
+        const chroma = Math.max(wet[4 * k], wet[4 * k + 1], wet[4 * k + 2]) - Math.min(wet[4 * k], wet[4 * k + 1], wet[4 * k + 2]);
+        if (chroma < 40) dark++;
+      }
+      // lens power |1 − m|: stripe edges per pixel along the drop's middle row, inside its central
+      // half, against the same row of the dry glass (m < 0 for an inverted image: a strong lens)
+      const { x, y } = onScreen(view, sim, 0, 0.25);
+      const row = Math.round(y);
+      const half = Math.round(0.5 * Math.sqrt(covered / Math.PI));
+      const edges = (p: Uint8Array): number => {
+        let n = 0;
+        for (let px = Math.round(x) - half; px < Math.round(x) + half; px++) {
+          const k = 4 * (row * W + px);
+          if (p[k] > p[k + 2] !== p[k + 4] > p[k + 6]) n++;
+        }
+        return n;
+      };
+      const m = edges(dry) / Math.max(edges(wet), 0.5); // fewer edges: magnified
+        return { rim: dark / covered, power: Math.abs(1 - m) };
+    };
+    const round = measure(hemisphere, hemisphere);
+    const flat = measure(cap.footprintRadius, cap.height);
+    expect(round.rim).toBeGreaterThan(0.1); // the hemisphere's ring of total internal reflection
+    expect(flat.rim).toBeLessThan(0.5 * round.rim);
+    expect(flat.power).toBeLessThan(round.power);
+  });
+
+  it('the wiper blade and arm have antialiased edges (blended pixels, not one step)', () => {
+    sim.wiper.angle = Math.PI / 3; // across the middle of the glass
+    view.render(1 / 30);
+    const withWiper = readCanvas(renderer);
+    const outer = sim.wiper.outerRadius;
+    sim.wiper.outerRadius = sim.wiper.innerRadius; // no blade drawn
+    view.render(1 / 30);
+    const without = readCanvas(renderer);
+    sim.wiper.outerRadius = outer;
+    // the wiper's footprint, and its edge: footprint pixels beside a pixel it leaves untouched
+    const changed = new Uint8Array(W * H);
+    let darkest = 255;
+    for (let k = 0; k < changed.length; k++) {
+      if (Math.abs(luma(withWiper, k) - luma(without, k)) > 4) {
+        changed[k] = 1;
+        darkest = Math.min(darkest, luma(withWiper, k));
+      }
+    }
+    let edge = 0;
+    let blended = 0;
+    for (let y = 1; y < H - 1; y++) {
+      for (let x = 1; x < W - 1; x++) {
+        const k = y * W + x;
+        if (!changed[k] || (changed[k - 1] && changed[k + 1] && changed[k - W] && changed[k + W])) continue;
+        edge++;
+        // how far from the glass towards the blade's own dark colour
+        const t = (luma(without, k) - luma(withWiper, k)) / Math.max(luma(without, k) - darkest, 1);
+        if (t < 0.7) blended++;
+      }
+    }
+    expect(edge).toBeGreaterThan(100);
+    expect(blended / edge).toBeGreaterThan(0.3);
+  });
+
+  it('a drop the wiper carries is drawn no longer than a still drop of its size', () => {
+    view.fov = 12;
+    const { maxStretch } = defaultParams();
+    addDrop(sim.pool, 0, 0.25, 0.0015);
+    const still = shapeOf(dropMask(view, renderer));
+    sim.pool.clear();
+    const i = addDrop(sim.pool, 0, 0.25, 0.0015, 0.8, 0.6, maxStretch); // at the blade's speed: stretch at its cap
+    sim.pool.wiped[i] = 1;
+    const carried = shapeOf(dropMask(view, renderer));
+    expect(still.n).toBeGreaterThan(30);
+    expect(carried.length).toBeLessThan(1.1 * still.length);
+  });
+});
