@@ -26,7 +26,7 @@ import {
 import type { BackgroundSource } from '../background/types';
 import { WindshieldRenderer, defaultMicroDropletUrl, MicroDropletMap, type WindshieldSim, type WiperView } from '../render';
 import { DropPool, createSimulation, surfaceFrame, surfacePoint, type Simulation, type Vec3 } from '../sim';
-import { defaultBitrate, type RecordCodec, type RecordFormat } from './recorder';
+import { defaultBitrate, type RecordCodec, type RecordFormat } from '../widget/recorder';
 import { resolveScene, type OfflineScene, type ResolvedScene } from './scene';
 
 export interface OfflineRenderOptions {
