@@ -1,9 +1,9 @@
 import type { Texture, WebGLRenderer } from 'three';
 import { CanvasSource, ImageSource } from './imageSource';
-import type { ErrorHandler, LoadableSource } from './loadStatus';
+import { LOADABLE_PROTOCOLS, type ErrorHandler, type LoadableSource } from './loadStatus';
 import { RoadSceneSource, type RoadSceneOptions } from './roadScene';
 import type { BackgroundSource } from '../render/types';
-import { errorText } from '../sim/describe';
+import { describeValue, errorText } from '../sim/describe';
 import { VideoSource, WebcamSource } from './videoSource';
 
 /** The kinds of background a user can pick. */
@@ -38,6 +38,9 @@ export interface CreateBackgroundOptions {
  */
 export class FallbackSwitch implements BackgroundSource {
   private source: BackgroundSource;
+  // built once, on first need, and kept while another source is shown: switching back (or
+  // falling back) to the road is then instant instead of a rebuild of its geometry and textures
+  private road: RoadSceneSource | null = null;
   private failure: string | null = null;
   // bumped on every change of source, so a late failure of a replaced source is ignored
   private generation = 0;
@@ -80,7 +83,7 @@ export class FallbackSwitch implements BackgroundSource {
   /** Replaces the current source by a new one (the old one is disposed). */
   show(spec: BackgroundSpec): void {
     if (this.disposed) return;
-    this.source.dispose();
+    this.retire(this.source);
     this.failure = null;
     this.source = this.build(spec);
   }
@@ -106,7 +109,25 @@ export class FallbackSwitch implements BackgroundSource {
     if (this.disposed) return;
     this.disposed = true;
     this.generation++;
-    this.source.dispose();
+    if (this.source !== this.road) this.source.dispose();
+    this.road?.dispose();
+    this.road = null;
+  }
+
+  /** After a WebGL context loss: the road scene (shown or kept) is drawn again on its next update. */
+  invalidate(): void {
+    this.road?.invalidate();
+  }
+
+  /** The road scene, built on first use and kept. */
+  private roadScene(): RoadSceneSource {
+    this.road ??= new RoadSceneSource(this.options.road);
+    return this.road;
+  }
+
+  /** Frees a source no longer shown (the road is kept for next time). */
+  private retire(source: BackgroundSource): void {
+    if (source !== this.road) source.dispose();
   }
 
   private build(spec: BackgroundSpec): BackgroundSource {
@@ -118,13 +139,14 @@ export class FallbackSwitch implements BackgroundSource {
     const problem = backgroundSpecProblem(spec);
     if (problem !== null) {
       onError(problem);
-      return new RoadSceneSource(this.options.road);
+      return this.roadScene();
     }
+    if (spec.kind === 'road') return this.roadScene();
     try {
       return createSource(spec, { ...this.options, onError });
     } catch (error) {
       onError(`The background could not be created: ${errorText(error)}.`);
-      return new RoadSceneSource(this.options.road);
+      return this.roadScene();
     }
   }
 
@@ -132,8 +154,8 @@ export class FallbackSwitch implements BackgroundSource {
     if (this.disposed || generation !== this.generation) return;
     this.generation++;
     if (!(this.source instanceof RoadSceneSource)) {
-      this.source.dispose();
-      this.source = new RoadSceneSource(this.options.road);
+      this.retire(this.source);
+      this.source = this.roadScene();
     }
     this.failure = message;
     this.options.onError?.(`${message} Showing the road scene instead.`);
@@ -196,13 +218,25 @@ export function backgroundSpecProblem(spec: unknown): string | null {
       }
       if (url === undefined || (typeof url === 'string' && url.trim() === '')) return `No ${kind} file or address was given.`;
       if (typeof url !== 'string') return `The ${kind} address is not text (got a ${typeof url}).`;
-      return null;
+      return addressProblem(kind, url);
     case 'canvas':
       if (canvas === undefined) return 'No canvas was given.';
       return isCanvas(canvas) ? null : 'The canvas given is not a canvas element or OffscreenCanvas.';
     default:
       return null;
   }
+}
+
+/** What is wrong with `url` as the address of a picture or video, null if it can be tried. */
+function addressProblem(kind: string, url: string): string | null {
+  let protocol: string;
+  try {
+    protocol = new URL(url.trim(), typeof document === 'undefined' ? 'http://localhost/' : document.baseURI).protocol;
+  } catch {
+    return `The ${kind} address ${describeValue(url)} is not a valid address.`;
+  }
+  if (LOADABLE_PROTOCOLS.includes(protocol)) return null;
+  return `The ${kind} address ${describeValue(url)} is not one a ${kind} can load from (${protocol} addresses cannot hold one; use http:, https:, data: or a file).`;
 }
 
 function isCanvas(value: unknown): boolean {

@@ -9,7 +9,20 @@ export interface ImageSourceOptions {
   onError?: ErrorHandler;
   /** How long to wait for the image, ms. Default 15 000. */
   timeout?: number;
+  /**
+   * Largest width or height uploaded, px: a bigger picture is scaled down first (off the main
+   * thread where the browser can: createImageBitmap with a resize), since the glass shows it at
+   * most at the canvas's resolution. Default MAX_PICTURE_SIZE.
+   */
+  maxSize?: number;
 }
+
+/**
+ * Largest side of a picture as uploaded, px: a 4K canvas at the fitted view's 1.5× zoom still
+ * shows at most about this many of a cover-fitted picture's pixels, and every WebGL2 device takes
+ * textures this large.
+ */
+export const MAX_PICTURE_SIZE = 4096;
 
 /**
  * A still picture as the background: a URL (crossOrigin 'anonymous'), a File/Blob (through an
@@ -28,9 +41,12 @@ export class ImageSource implements LoadableSource {
   private width = 0;
   private height = 0;
   private disposed = false;
+  private readonly maxSize: number;
 
   constructor(input: string | Blob | HTMLImageElement | ImageBitmap, options: ImageSourceOptions = {}) {
     this.status = new LoadStatus(options.onError);
+    const maxSize = options.maxSize;
+    this.maxSize = typeof maxSize === 'number' && maxSize >= 1 && maxSize <= MAX_PICTURE_SIZE ? Math.floor(maxSize) : MAX_PICTURE_SIZE;
     this.texture.colorSpace = SRGBColorSpace;
     const timeoutMs = validTimeout(options.timeout, 15_000);
     this.timer = setTimeout(() => {
@@ -109,7 +125,8 @@ export class ImageSource implements LoadableSource {
         return;
       }
       this.revokeUrl();
-      this.show(image, image.naturalWidth, image.naturalHeight);
+      if (Math.max(image.naturalWidth, image.naturalHeight) > this.maxSize) void this.adoptScaled(image, image.naturalWidth, image.naturalHeight);
+      else this.show(image, image.naturalWidth, image.naturalHeight);
     };
     const failed = (): void => {
       if (this.disposed) return;
@@ -132,6 +149,7 @@ export class ImageSource implements LoadableSource {
       this.fail('The picture is empty (it may have been closed).');
       return;
     }
+    if (Math.max(bitmap.width, bitmap.height) > this.maxSize) return this.adoptScaled(bitmap, bitmap.width, bitmap.height);
     try {
       const flipped = await createImageBitmap(bitmap, { imageOrientation: 'flipY' });
       if (this.disposed) {
@@ -144,6 +162,47 @@ export class ImageSource implements LoadableSource {
     } catch {
       this.fail('The picture could not be copied (it may have been closed).');
     }
+  }
+
+  /**
+   * A picture larger than maxSize, scaled down to fit it (and flipped, as WebGL ignores flipY for
+   * bitmaps) before upload: decoding and scaling run off the main thread where the browser can;
+   * where createImageBitmap cannot resize, a canvas does it.
+   */
+  private async adoptScaled(picture: HTMLImageElement | ImageBitmap, width: number, height: number): Promise<void> {
+    const scale = this.maxSize / Math.max(width, height);
+    const w = Math.max(1, Math.round(width * scale));
+    const h = Math.max(1, Math.round(height * scale));
+    let scaled: ImageBitmap | null = null;
+    try {
+      scaled = await createImageBitmap(picture, { resizeWidth: w, resizeHeight: h, resizeQuality: 'high', imageOrientation: 'flipY' });
+      if (scaled.width !== w || scaled.height !== h) {
+        scaled.close();
+        scaled = null;
+      }
+    } catch {
+      scaled = null;
+    }
+    if (scaled === null) {
+      try {
+        const canvas = new OffscreenCanvas(w, h);
+        const context = canvas.getContext('2d')!;
+        context.translate(0, h);
+        context.scale(1, -1);
+        context.drawImage(picture, 0, 0, w, h);
+        scaled = canvas.transferToImageBitmap();
+      } catch {
+        this.fail(`Image ${this.name} (${width} × ${height} px) is too large to scale down to ${this.maxSize} px here.`);
+        return;
+      }
+    }
+    if (this.disposed) {
+      scaled.close();
+      return;
+    }
+    this.ownedBitmap = scaled;
+    this.texture.flipY = false;
+    this.show(scaled, scaled.width, scaled.height);
   }
 
   private show(image: HTMLImageElement | ImageBitmap, width: number, height: number): void {

@@ -59,6 +59,9 @@ export class LoadStatus {
   }
 }
 
+/** The address schemes a picture or video can come from (javascript:, about: and the like cannot). */
+export const LOADABLE_PROTOCOLS: readonly string[] = ['http:', 'https:', 'blob:', 'data:', 'file:'];
+
 /** A short name for a URL or file, for messages: the last path segment, decoded, ≤ 60 chars. */
 export function displayName(input: string | Blob): string {
   if (typeof input !== 'string') {
@@ -89,11 +92,13 @@ export async function diagnoseUrl(url: string, kind: string, timeoutMs = 4000): 
   if (url.startsWith('data:') || url.startsWith('blob:')) {
     return `${Kind} ${name} is not in a format this browser can decode.`;
   }
+  let protocol: string;
   try {
-    new URL(url, document.baseURI);
+    protocol = new URL(url, document.baseURI).protocol;
   } catch {
     return `${Kind} ${name} could not be loaded: it is not a valid address.`;
   }
+  if (!LOADABLE_PROTOCOLS.includes(protocol)) return `${Kind} ${name} could not be loaded: ${protocol} addresses cannot hold a ${kind}.`;
   const controller = new AbortController();
   const timer = setTimeout(() => controller.abort(), timeoutMs);
   try {
@@ -106,7 +111,7 @@ export async function diagnoseUrl(url: string, kind: string, timeoutMs = 4000): 
     }
     const type = response.headers.get('content-type') ?? '';
     if (type.includes('text/html')) {
-      return `${Kind} ${name} could not be loaded: the address returned a web page, not a ${kind} (wrong path?).`;
+      return `${Kind} ${name} could not be loaded: the address returned a web page, not ${/^[aeiou]/.test(kind) ? 'an' : 'a'} ${kind} (wrong path?).`;
     }
     const format = type === '' ? '' : ` (${type.split(';')[0]})`;
     return `${Kind} ${name} is not in a format this browser can decode${format}.`;

@@ -47,7 +47,10 @@ abstract class VideoElementSource implements LoadableSource {
   private firstFrameTimer: ReturnType<typeof setTimeout> | undefined;
   // stall detection, in update(): seconds spent playing without currentTime moving
   private lastTime = -1;
-  private stalledFor = 0;
+  // performance.now() when the video last moved on (or stopped playing): a stall is timed in real
+  // seconds, whatever the simulation's time scale
+  private movedAt = -1;
+  private checkedAt = -1;
   private lastWidth = 0;
   private lastHeight = 0;
   private readonly onMediaEvent = (event: Event): void => this.handleMediaEvent(event);
@@ -91,7 +94,7 @@ abstract class VideoElementSource implements LoadableSource {
    * Checks for a stall (playing, yet no new frame for `timeout`) and a change of picture size.
    * The texture itself is refreshed by three.js whenever the video presents a frame.
    */
-  update(_renderer: WebGLRenderer, dt: number, _speed = 0): void {
+  update(_renderer: WebGLRenderer, _dt: number, _speed = 0): void {
     if (this.disposed || !this.status.ready) return;
     const video = this.video;
     if (video.videoWidth !== this.lastWidth || video.videoHeight !== this.lastHeight) {
@@ -100,13 +103,16 @@ abstract class VideoElementSource implements LoadableSource {
       this.texture.needsUpdate = true;
     }
     const playing = !video.paused && !video.ended && !video.seeking;
-    if (!playing || video.currentTime !== this.lastTime) {
+    const now = performance.now();
+    // a gap between updates (the loop was stopped) is not a stall: nobody was watching
+    const watched = now - this.checkedAt < 1000;
+    this.checkedAt = now;
+    if (!playing || video.currentTime !== this.lastTime || !watched) {
       this.lastTime = video.currentTime;
-      this.stalledFor = 0;
+      this.movedAt = now;
       return;
     }
-    if (dt > 0 && Number.isFinite(dt)) this.stalledFor += dt;
-    if (this.stalledFor * 1000 > this.timeoutMs) {
+    if (now - this.movedAt > this.timeoutMs) {
       this.fail(`${this.describe()} stalled: no new frame for ${Math.round(this.timeoutMs / 1000)} s.`);
     }
   }

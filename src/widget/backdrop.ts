@@ -89,8 +89,7 @@ export class Backdrop {
 
   /** After a context loss: the road is drawn again. */
   invalidate(): void {
-    const current = this.source?.current;
-    if (current instanceof RoadSceneSource) current.invalidate();
+    this.source?.invalidate();
   }
 
   /** A video behind the glass pauses with the simulation. */
@@ -104,10 +103,29 @@ export class Backdrop {
 
   /** `spec` if it can be tried; else the road scene, with a message. */
   private check(spec: unknown): BackgroundSpec {
-    const request = typeof spec === 'string' ? backgroundFromUrl(spec) : spec;
-    const problem = backgroundSpecProblem(request);
+    const request = typeof spec === 'string' ? backgroundFromUrl(spec) : plainSpec(spec);
+    const problem = request === null ? 'The background spec could not be read.' : backgroundSpecProblem(request);
     if (problem === null) return request as BackgroundSpec;
     this.say(`${problem} Showing the road scene instead.`);
     return { kind: 'road' };
+  }
+}
+
+/**
+ * The fields of a spec copied into a plain object, each read once: a getter cannot answer one
+ * thing to the check and another to the source, and one that throws (or a Proxy's trap) makes the
+ * spec unreadable (null) instead of throwing. Anything that is not an object is returned as is.
+ */
+function plainSpec(spec: unknown): unknown {
+  if (typeof spec !== 'object' || spec === null) return spec;
+  try {
+    const { kind, url, file, canvas } = spec as Record<string, unknown>;
+    const copy: Record<string, unknown> = { kind };
+    if (url !== undefined) copy.url = url;
+    if (file !== undefined) copy.file = file;
+    if (canvas !== undefined) copy.canvas = canvas;
+    return copy;
+  } catch {
+    return null;
   }
 }
