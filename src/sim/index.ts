@@ -5,12 +5,18 @@ export * from './params';
 export * from './glass';
 export * from './forces';
 export * from './rain';
+export * from './contactField';
+export * from './airflow';
+export * from './turbulence';
+export * from './splash';
+export * from './wetness';
 export { Random } from './random';
 export { DropPool } from './pool';
 export { Wiper, WIPER_CYCLE_SECONDS } from './wiper';
 export {
   Simulation,
   createSimulation,
+  MAX_DROP_SPEED,
   type WaterBudget,
   type MistRate,
   type DropState,

@@ -18,15 +18,20 @@
  * tier that does not inline) and is kept to few such calls. `npm run bench:sim` reports the bytes
  * allocated per step.
  */
-import { AIR_DENSITY, GRAVITY } from './constants';
+import { AirflowModel } from './airflow';
+import { AIR_DENSITY, GRAVITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
+import { ContactField } from './contactField';
 import { boundaryLayerFactor, capGeometry, dropMass, DragTable, frontalArea, hemisphereRadius, retentionForce, reynolds, rollingResistance, type CapGeometry } from './forces';
 import { impactAcross, meanBendCosine, type GlassShape } from './glass';
 import { DropGrid } from './grid';
 import { defaultParams, describeValue, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
 import { DropPool } from './pool';
-import { ImpactSampler, impactIntegral, mpLambda } from './rain';
+import { ImpactSampler, impactIntegral, mpLambda, normalClosingSpeed } from './rain';
 import { Random } from './random';
+import { ImpactLog, SPLASH_FRACTION_SPAN, SPLASH_MIN_FRACTION, SPLASH_SPREAD, splashNumber } from './splash';
+import { GustField } from './turbulence';
 import { DEG, kmh } from './units';
+import { WetnessField } from './wetness';
 import { Wiper } from './wiper';
 
 /** Water bookkeeping, volumes in m³. added + rained = on glass + removed, always. */
@@ -37,17 +42,29 @@ export interface WaterBudget {
   /** Rain impacts that became drops. */
   rainedCount: number;
   rainedVolume: number;
-  /** Rain impacts below the mist diameter, fed to the micro-droplet layer. */
+  /** Rain impacts below the mist diameter, fed to the micro-droplet layer (splash mist included in the volume). */
   mistCount: number;
   mistVolume: number;
+  /**
+   * Impacts beyond the work budget's count per step (SimulationOptions.impactsPerStep), folded
+   * into the deposits of the impacts drawn: their water and mist are in the counts and volumes
+   * above, in larger deposits.
+   */
+  lumpedCount: number;
+  /** Impacts that splashed (`splash: 'on'`), and the volume they put into the mist (part of mistVolume). */
+  splashCount: number;
+  splashVolume: number;
   /** Particle impacts lost because the pool was full. */
   overflowCount: number;
   overflowVolume: number;
-  /** Drops that left the glass (over an edge, or pushed off by the wiper). */
+  /** Drops that left the glass (over an edge, pushed off by the wiper, or removed with a non-finite state). */
   removedCount: number;
   removedVolume: number;
   /** Of those, drops the wiper pushed off. */
   wipedOffCount: number;
+  /** Of those, drops that left the glass because the normal force turned negative (`detachment: 'on'`). */
+  detachedCount: number;
+  detachedVolume: number;
   /** Merges, and the volume of the smaller drops absorbed into larger ones. */
   mergedCount: number;
   mergedVolume: number;
@@ -67,6 +84,11 @@ export interface MistRate {
   volumeRate: number;
   /** Micro-droplet impacts per unit area and time, m⁻² s⁻¹. */
   impactRate: number;
+  /**
+   * What splashing particle impacts add to the deposited water (0 with `splash: 'off'`), m/s; it
+   * lands round the impacts, which `Simulation.splashes` lists.
+   */
+  splashVolumeRate: number;
 }
 
 /** One drop as a plain object (the pool arrays are the fast path). */
@@ -94,11 +116,39 @@ export interface AddDropOptions {
 }
 
 export interface SimulationOptions {
-  /** Pool capacity, drops (default 16384). */
+  /** Pool capacity, drops (default 16384, at most 2²⁴). */
   capacity?: number;
   /** Receives every warning (rejected parameter, bad input); default console.warn. */
   onWarning?: (message: string) => void;
+  /**
+   * Work budget: most rain impacts drawn one by one per step (default 2048). A step with more
+   * spreads them over this many deposits of the same water, each standing for several impacts.
+   */
+  impactsPerStep?: number;
+  /**
+   * Work budget: most drop updates (drops on the glass, plus impacts, summed over the steps) one
+   * update() may do (default 150 000). Once reached, update() stops stepping and drops the rest of
+   * the frame's time, like over maxSubsteps. At least one step is always taken.
+   */
+  workPerUpdate?: number;
+  /**
+   * Work budget: most neighbour tests (grid cells visited and drops tested) the merge stage makes
+   * per step (default 500 000). Beyond it the stage stops for the step; drops still touching merge
+   * in the next one.
+   */
+  pairTestsPerStep?: number;
 }
+
+const DEFAULTS = { capacity: 16384, impactsPerStep: 2048, workPerUpdate: 150_000, pairTestsPerStep: 500_000 } as const;
+/** Neighbour tests per drop update in update()'s work count (a test costs about an eighth of a moving drop's update). */
+const PAIR_TESTS_PER_UNIT = 8;
+/** Largest pool the options accept: 2²⁴ drops (19 arrays: about 1.7 GB). */
+const MAX_CAPACITY = 1 << 24;
+/**
+ * Fastest drop addDrop() accepts, m/s: above the fastest air the parameters allow (400 km/h ×
+ * airflowFactor 2 up the glass and 200 km/h across, 229 m/s), which is what drives a drop.
+ */
+export const MAX_DROP_SPEED = 250;
 
 export type SetResult = ValidationResult;
 
@@ -109,10 +159,21 @@ export class Simulation {
   readonly glass: GlassShape = { tilt: 0, width: 1, height: 0.5, curvatureRadius: 0 };
   readonly budget: WaterBudget = {
     addedCount: 0, addedVolume: 0, rainedCount: 0, rainedVolume: 0, mistCount: 0, mistVolume: 0,
-    overflowCount: 0, overflowVolume: 0, removedCount: 0, removedVolume: 0, wipedOffCount: 0,
-    mergedCount: 0, mergedVolume: 0, onGlassCount: 0, onGlassVolume: 0,
+    lumpedCount: 0, splashCount: 0, splashVolume: 0, overflowCount: 0, overflowVolume: 0, removedCount: 0,
+    removedVolume: 0, wipedOffCount: 0, detachedCount: 0, detachedVolume: 0, mergedCount: 0,
+    mergedVolume: 0, onGlassCount: 0, onGlassVolume: 0,
   };
-  readonly mist: MistRate = { coverageRate: 0, volumeRate: 0, impactRate: 0 };
+  readonly mist: MistRate = { coverageRate: 0, volumeRate: 0, impactRate: 0, splashVolumeRate: 0 };
+  /** Heterogeneous glass: the contact-angle field (read while `contactAngleSpread` > 0). */
+  readonly contactField = new ContactField();
+  /** The air over the glass (`airflowModel`). */
+  readonly airflow = new AirflowModel();
+  /** Gusts (`turbulenceIntensity` > 0). */
+  readonly gusts = new GustField();
+  /** Wet trails (`wetTrails`): the renderer draws `wetness.wetnessAt()`; only the simulation writes it. */
+  readonly wetness = new WetnessField();
+  /** Recent splashes and where their mist landed (`splash: 'on'`), for the renderer's mist layer. */
+  readonly splashes = new ImpactLog(1024);
   /** Fixed steps taken. */
   steps = 0;
 
@@ -126,10 +187,27 @@ export class Simulation {
   }
 
   private readonly current: SimParams;
+  /** What `params` returns: a frozen object of getters over `current`. */
+  private readonly view: Readonly<SimParams>;
+  private readonly maxImpacts: number;
+  private readonly workBudget: number;
+  private readonly maxPairTests: number;
+  private warnedPairs = false;
+  /** Neighbour tests the merge stage made since the start (the work update() counts). */
+  private pairTests = 0;
+  /** Warnings given once: the impact lumping, the update work budget. */
+  private warnedLumping = false;
+  private warnedWork = false;
+  /** Simulated time update() dropped over its work budget, s. */
+  private droppedTime = 0;
   private readonly rng!: Random;
+  /** Splash fractions: a stream of its own, so switching splashing leaves the rain's draws alone. */
+  private readonly splashRng!: Random;
   private readonly grid: DropGrid;
   private readonly dragTable = new DragTable();
   private readonly impacts = new ImpactSampler();
+  /** Impacts drawn one by one since the start (the work update() counts). */
+  private impactsDrawn = 0;
   /** A batch of the step's impact diameters, mm. */
   private readonly impactDiameters = new Float64Array(256);
   private readonly dead: Uint8Array;
@@ -156,23 +234,56 @@ export class Simulation {
   private advancing = 0;
   private receding = 0;
   private staticAngle = 0;
+  /**
+   * The mechanisms beyond the paper, from deriveMechanisms(): [0] 1/Δcos (0 when Δcos is 0),
+   * [1] contact radius over footprint radius, [2] 1 − cos θ_s, [3] 1 when moving drops write the
+   * wetness, [4] 1 − f_wet, [5] airflow model on, [6] gusts on, [7] contact field on, [8] wetness on
+   * (1 or 0), [9] the largest gust |δ|, m/s, [10] splashing on, [11] K_c, [12] detachment on.
+   * Slots read once a step: a getter called once a step may run unoptimised, boxing its floats.
+   */
+  private readonly extra = new Float64Array(13);
+  /** integrate()'s per-drop air velocity and extra force, deposit()'s particle volume. */
+  private readonly dropScratch = new Float64Array(4);
+  /** v_n at SPLASH_SAMPLES + 1 diameters over [mistDiameter, Dmax] (from deriveMechanisms()), m/s; [last + 1] the scale. */
+  private readonly splashSpeeds = new Float64Array(SPLASH_SAMPLES + 3);
 
-  constructor(params: Partial<SimParams> = {}, options: SimulationOptions = {}) {
-    this.warn = options.onWarning ?? ((m) => console.warn(`[windshield sim] ${m}`));
-    const capacity = options.capacity ?? 16384;
-    this.pool = new DropPool(capacity);
-    this.grid = new DropGrid(capacity);
-    this.dead = new Uint8Array(capacity);
+  constructor(params: Partial<SimParams> | null = {}, options: SimulationOptions | null = {}) {
+    const opts = readOptions(options);
+    this.warn = opts.warn;
+    this.maxImpacts = opts.impactsPerStep;
+    this.workBudget = opts.workPerUpdate;
+    this.maxPairTests = opts.pairTestsPerStep;
+    for (const message of opts.problems) this.warn(message);
+    this.pool = new DropPool(opts.capacity);
+    this.grid = new DropGrid(opts.capacity);
+    this.dead = new Uint8Array(opts.capacity);
     this.current = defaultParams();
-    this.applyBatch(params);
+    const view = {} as Record<string, unknown>;
+    const current = this.current as unknown as Record<string, unknown>;
+    for (const name of Object.keys(current)) Object.defineProperty(view, name, { get: () => current[name], enumerable: true });
+    this.view = Object.freeze(view) as unknown as Readonly<SimParams>;
+    if (params !== undefined && params !== null && typeof params !== 'object') {
+      this.warn(`createSimulation: the parameters must be an object, got ${describeValue(params)}; using the defaults`);
+    } else if (params) {
+      this.applyBatch(params);
+    }
     this.rng = new Random(this.current.seed);
+    this.splashRng = new Random(splashSeed(this.current.seed));
     this.derive();
     this.wiper.reset();
   }
 
-  /** The parameters in force (read-only; change them with set()). */
+  /**
+   * The parameters in force: a live, frozen view (each property a getter, none writable; an
+   * assignment throws in strict code and changes nothing). Change them with set() or setParams().
+   */
   get params(): Readonly<SimParams> {
-    return this.current;
+    return this.view;
+  }
+
+  /** Simulated seconds update() dropped because a frame reached the work budget (SimulationOptions.workPerUpdate). */
+  get droppedSeconds(): number {
+    return this.droppedTime;
   }
 
   /**
@@ -187,6 +298,11 @@ export class Simulation {
    */
   set<N extends string>(name: string extends N ? N : never, value: unknown): SetResult;
   set(name: string, value: unknown): SetResult {
+    if (typeof name !== 'string') {
+      const r = { ok: false as const, message: `set: a parameter name is a string, got ${describeValue(name)}` };
+      this.warn(r.message);
+      return r;
+    }
     const batch: Record<string, unknown> = {};
     Object.defineProperty(batch, name, { value, enumerable: true, configurable: true, writable: true });
     return this.applyBatch(batch)[name];
@@ -213,12 +329,29 @@ export class Simulation {
 
   private applyBatch(values: Partial<SimParams> | Record<string, unknown>): Record<string, SetResult> {
     const out: Record<string, SetResult> = {};
+    if (values === null || typeof values !== 'object') {
+      this.warn(`setParams: expected an object of parameters, got ${describeValue(values)}; nothing changed`);
+      return out;
+    }
+    let names: string[];
+    try {
+      names = Object.keys(values);
+    } catch (error) {
+      this.warn(`setParams: the parameters could not be read (${errorText(error)}); nothing changed`);
+      return out;
+    }
     const candidate = { ...this.current } as unknown as Record<string, unknown>;
     const accepted: string[] = [];
-    for (const name of Object.keys(values)) {
-      const value = (values as Record<string, unknown>)[name];
-      const r = validateParam(name, value);
-      out[name] = r;
+    for (const name of names) {
+      let value: unknown;
+      let r: SetResult;
+      try {
+        value = (values as Record<string, unknown>)[name];
+        r = validateParam(name, value);
+      } catch (error) {
+        r = { ok: false, message: `${describeValue(name)} could not be read (${errorText(error)})` };
+      }
+      Object.defineProperty(out, name, { value: r, enumerable: true, configurable: true, writable: true });
       if (!r.ok) {
         this.warn(this.keeping(r.message, name));
         continue;
@@ -238,10 +371,15 @@ export class Simulation {
     const reseed = accepted.includes('seed') && candidate.seed !== this.current.seed;
     Object.assign(this.current, candidate);
     if (this.rng) {
-      if (reseed) this.rng.reseed(this.current.seed);
+      if (reseed) this.reseedStreams();
       this.derive();
     }
     return out;
+  }
+
+  private reseedStreams(): void {
+    this.rng.reseed(this.current.seed);
+    this.splashRng.reseed(splashSeed(this.current.seed));
   }
 
   /** Recomputes SI constants, rain rates and every drop's cached coefficients. */
@@ -272,10 +410,55 @@ export class Simulation {
     this.mist.impactRate = bend * impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop);
     this.mist.volumeRate = bend * impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop, (d) => (Math.PI / 6) * (d * 1e-3) ** 3);
     this.mist.coverageRate = bend * impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, mistTop, (d) => Math.PI * ((d * 1e-3) / r3) ** 2);
+    // splashing particle impacts put a mean 0.2 + 0.6/2 of their volume into the mist
+    const splashMean = SPLASH_MIN_FRACTION + 0.5 * SPLASH_FRACTION_SPAN;
+    this.mist.splashVolumeRate = p.splash === 'on' && p.dropDiameterMax > p.mistDiameter
+      ? bend * impactIntegral(p.rainRate, u, g.tilt, Math.max(p.mistDiameter, p.dropDiameterMin), p.dropDiameterMax,
+        (d) => (splashNumber(d * 1e-3, normalClosingSpeed(d, u, g.tilt)) > p.splashThreshold ? splashMean * (Math.PI / 6) * (d * 1e-3) ** 3 : 0))
+      : 0;
     this.grid.setBounds(-0.5 * g.width, 0, g.width, g.height);
     this.wiper.stepSeconds = p.timeStep;
     this.wiper.configure(p.wiperMode, p.wiperPivotU, p.wiperPivotV, p.wiperInnerRadius, p.wiperLength, p.wiperParkAngle * DEG, p.wiperSweep * DEG, p.wiperInterval);
+    this.deriveMechanisms();
     for (let i = 0; i < this.pool.count; i++) this.refreshDrop(i);
+  }
+
+  /** Configures the mechanisms beyond the paper (each off reproduces the paper's model exactly). */
+  private deriveMechanisms(): void {
+    const p = this.current;
+    const g = this.glass;
+    const x = this.extra;
+    const ta = this.advancing;
+    const tr = this.receding;
+    const ts = this.staticAngle;
+    const hysteresis = Math.cos(tr) - Math.cos(ta);
+    x[0] = hysteresis > 0 ? 1 / hysteresis : 0;
+    // the cap's footprint is its sphere's radius ρ beyond 90°, its contact radius ρ sin θ
+    x[1] = p.dropShape === 'cap' && ts > 0.5 * Math.PI ? Math.sin(ts) : 1;
+    x[2] = 1 - Math.cos(ts);
+    x[3] = p.wetTrails === 'on' && p.recedingAngle < p.wetRecedingLimit ? 1 : 0;
+    x[4] = 1 - p.wetRetention;
+    if (p.contactAngleSpread > 0) this.contactField.configure(p.seed, p.contactAngleSpread * DEG, p.contactCorrelationLength * 1e-3, ta, tr);
+    else this.contactField.disable();
+    const up = kmh(p.carSpeed) * p.airflowFactor;
+    this.airflow.configure(p.airflowModel === 'windshield', up, kmh(p.crosswind), g.tilt, g.width, g.height, p.roofSpeedup, p.pillarSpill);
+    this.gusts.configure(p.seed, p.turbulenceIntensity, p.turbulenceLength, kmh(p.crosswind), up, g.width, g.height);
+    this.wetness.configure(p.wetTrails === 'on', g.width, g.height, p.wetDryingTime, p.wetRetention);
+    x[5] = this.airflow.enabled ? 1 : 0;
+    x[6] = this.gusts.enabled ? 1 : 0;
+    x[7] = this.contactField.enabled ? 1 : 0;
+    x[8] = this.wetness.enabled ? 1 : 0;
+    x[9] = Math.SQRT2 * this.gusts.bound;
+    x[10] = p.splash === 'on' ? 1 : 0;
+    x[11] = p.splashThreshold;
+    x[12] = p.detachment === 'on' && g.curvatureRadius > 0 ? 1 : 0;
+    // K = We^½ Re^¼ grows with D (v_n does): tabulate v_n over the particle sizes
+    const t = this.splashSpeeds;
+    const d0 = Math.max(p.mistDiameter, p.dropDiameterMin);
+    const span = Math.max(p.dropDiameterMax - d0, 1e-9);
+    for (let k = 0; k <= SPLASH_SAMPLES; k++) t[k] = normalClosingSpeed(d0 + (span * k) / SPLASH_SAMPLES, kmh(p.carSpeed), g.tilt);
+    t[SPLASH_SAMPLES + 1] = d0;
+    t[SPLASH_SAMPLES + 2] = SPLASH_SAMPLES / span;
   }
 
   /** Caches drop i's radius, mass and force coefficients from its volume (and unsettles it). */
@@ -309,15 +492,29 @@ export class Simulation {
 
   /**
    * Adds a drop; returns its id, or −1 (with a warning) when the input is invalid or the pool is
-   * full. Volumes in m³, positions in m, velocities in m/s.
+   * full. Volumes in m³, positions in m, velocities in m/s; a velocity faster than MAX_DROP_SPEED
+   * is scaled down to it (with a warning).
    */
   addDrop(options: AddDropOptions): number {
-    const { u, v, volume } = options;
-    const vu = options.velocityU ?? 0;
-    const vv = options.velocityV ?? 0;
-    if (![u, v, volume, vu, vv].every(Number.isFinite) || !(volume > 0)) {
-      this.warn(`addDrop: u, v, volume and velocity must be finite and volume > 0 (got u=${u}, v=${v}, volume=${volume}, velocity=(${vu}, ${vv}))`);
+    let u: unknown, v: unknown, volume: unknown, velocityU: unknown, velocityV: unknown;
+    try {
+      if (options === null || typeof options !== 'object') throw new TypeError(`expected { u, v, volume }, got ${describeValue(options)}`);
+      ({ u, v, volume, velocityU, velocityV } = options);
+    } catch (error) {
+      this.warn(`addDrop: ${errorText(error)}; no drop added`);
       return -1;
+    }
+    let vu = velocityU ?? 0;
+    let vv = velocityV ?? 0;
+    if (!isFiniteNumber(u) || !isFiniteNumber(v) || !isFiniteNumber(volume) || !isFiniteNumber(vu) || !isFiniteNumber(vv) || !(volume > 0)) {
+      this.warn(`addDrop: u, v, volume and velocity must be finite numbers and volume > 0 (got u=${describeValue(u)}, v=${describeValue(v)}, volume=${describeValue(volume)}, velocity=(${describeValue(vu)}, ${describeValue(vv)}))`);
+      return -1;
+    }
+    const speed = Math.hypot(vu, vv);
+    if (speed > MAX_DROP_SPEED) {
+      this.warn(`addDrop: velocity (${vu}, ${vv}) m/s is faster than ${MAX_DROP_SPEED} m/s; scaled down to that speed`);
+      vu *= MAX_DROP_SPEED / speed;
+      vv *= MAX_DROP_SPEED / speed;
     }
     const g = this.glass;
     if (u < -0.5 * g.width || u > 0.5 * g.width || v < 0 || v > g.height) {
@@ -368,8 +565,11 @@ export class Simulation {
     this.accumulator = 0;
     this.largestRadius = 0;
     this.maxSweep = 0;
-    this.rng.reseed(this.current.seed);
+    this.droppedTime = 0;
+    this.reseedStreams();
     this.wiper.reset();
+    this.wetness.clear();
+    this.splashes.clear();
   }
 
   /**
@@ -380,16 +580,29 @@ export class Simulation {
   update(frameSeconds: number): number {
     const p = this.current;
     let delta = frameSeconds;
-    if (!Number.isFinite(delta) || delta < 0) {
-      this.warn(`update: frame delta ${frameSeconds} is not a finite non-negative number; using 0`);
+    if (typeof delta !== 'number' || !Number.isFinite(delta) || delta < 0) {
+      this.warn(`update: frame delta ${describeValue(frameSeconds)} is not a finite non-negative number; using 0`);
       delta = 0;
     }
     if (delta > p.maxFrameDelta) delta = p.maxFrameDelta;
     this.accumulator += delta * p.timeScale;
     const threshold = this.dt * (1 - 1e-9); // absorbs round-off so equal totals give equal steps
     let n = 0;
+    let work = 0;
     while (this.accumulator >= threshold && n < p.maxSubsteps) {
+      if (n > 0 && work >= this.workBudget) {
+        this.droppedTime += this.accumulator;
+        if (!this.warnedWork) {
+          this.warnedWork = true;
+          this.warn(`update: a frame reached the work budget of ${this.workBudget} drop updates after ${n} steps; the rest of its time (${this.accumulator.toFixed(4)} s) was dropped, so the simulation runs slower than real time while this lasts (reported once; see droppedSeconds)`);
+        }
+        this.accumulator = 0;
+        break;
+      }
+      const impactsBefore = this.impactsDrawn;
+      const pairsBefore = this.pairTests;
       this.step();
+      work += this.pool.count + (this.impactsDrawn - impactsBefore) + Math.floor((this.pairTests - pairsBefore) / PAIR_TESTS_PER_UNIT);
       this.accumulator -= this.dt;
       n++;
     }
@@ -409,12 +622,12 @@ export class Simulation {
     let stage = 0;
     try {
       this.wiper.step(); // wiper kinematics
+      this.dead.fill(0, 0, this.pool.count); // nothing has merged away or left yet this step
       stage = 1;
       this.integrate(); // forces → semi-implicit integration on the surface
       stage = 2;
       if (this.wiper.pushing) this.wiper.carry(this.pool); // the blade pushes the drops it meets
       stage = 3;
-      this.dead.fill(0, 0, this.pool.count); // nothing has merged away yet this step
       if (this.pool.count > 1) {
         this.hash(); // counting-sort grid of drop centres
         stage = 4;
@@ -467,53 +680,127 @@ export class Simulation {
     const airU = this.airU;
     const airV = this.airV;
     const drag = this.dragTable;
+    // the mechanisms beyond the paper; each off leaves the paper's arithmetic as it is
+    const x = this.extra;
+    const flow = this.airflow;
+    const flowOn = x[5] === 1;
+    const gust = this.gusts;
+    const gustOn = x[6] === 1;
+    if (gustOn) {
+      gust.now[0] = this.simulatedTime;
+      gust.step();
+    }
+    const gustReach = x[9];
+    const field = this.contactField;
+    const fieldOn = x[7] === 1;
+    const wet = this.wetness;
+    const wetOn = x[8] === 1;
+    const wetWrites = x[3] === 1;
+    if (wetOn) wet.input[0] = this.simulatedTime;
+    const detach = x[12] === 1;
+    const air = this.dropScratch; // [0, 1] the air at the drop, [2, 3] the extra force on it
+    const pull = SURFACE_TENSION * Math.PI; // γ π: the gradient force per R_c² ∇cos θ
     let maxR = 0;
     let maxSweep2 = 0;
     for (let i = 0; i < n; i++) {
       const r = radius[i];
       if (r > maxR) maxR = r;
-      if (settled[i] !== 0 || wiped[i] === 1) continue; // still pinned as last checked / the blade moves it
+      // still pinned as last checked (1, 2) / the blade moves it; 3 is pinned where a gust may still
+      // depin it: its forces are checked every step, but it has not moved, so it need not search
+      if (settled[i] === 1 || settled[i] === 2 || wiped[i] === 1) continue;
       const m = mass[i];
       const gu = rc > 0 ? gCosTilt * Math.sin(posU[i] / rc) : 0; // towards the lower sides of the bulge
       let vu = velU[i];
       let vv = velV[i];
+      air[0] = airU;
+      air[1] = airV;
+      air[2] = 0;
+      air[3] = 0;
+      if (flowOn) {
+        flow.airFor(posU, posV, i);
+        air[0] = flow.result[0];
+        air[1] = flow.result[1];
+      }
+      if (gustOn) {
+        gust.gustFor(posU, posV, i);
+        air[0] += gust.result[0];
+        air[1] += gust.result[1];
+      }
+      const contact = r * x[1];
+      if (fieldOn) {
+        // the wettability gradient pulls towards more wettable glass: γ π R_c² ∇cos θ_s
+        field.gradientFor(posU, posV, i);
+        air[2] = pull * contact * contact * field.result[1];
+        air[3] = pull * contact * contact * field.result[2];
+      }
       // air velocity relative to the drop; eq. 4 scales it inside the boundary layer
-      const relU = airU - vu;
-      const relV = airV - vv;
+      const relU = air[0] - vu;
+      const relV = air[1] - vv;
       const rel = Math.sqrt(relU * relU + relV * relV);
       // D = ½ ρ_a C_D(Re) S V'² along the relative wind, V' = s |V|: linear in V with kDrag, kg/s
       const kDrag = rel > 0 ? dragFactor[i] * drag.lookup(reynolds(rel * windFactor[i], height[i])) * rel : 0;
       // driving force on the drop as it moves now, N
-      const fu = m * gu + kDrag * relU;
-      const fv = m * gv + kDrag * relV;
-      const fRet = retention[i];
+      let fu = m * gu + kDrag * relU + air[2];
+      let fv = m * gv + kDrag * relV + air[3];
       let dirU: number;
       let dirV: number;
       const speed = Math.sqrt(vu * vu + vv * vv);
-      if (speed === 0 || pinned[i] === 1) {
+      const atRest = speed === 0 || pinned[i] === 1;
+      if (atRest) {
+        const f = Math.sqrt(fu * fu + fv * fv);
+        dirU = f > 0 ? fu / f : 0;
+        dirV = f > 0 ? fv / f : 1;
+      } else {
+        dirU = vu / speed;
+        dirV = vv / speed;
+      }
+      if (wetOn) {
+        // wet glass ahead pulls the drop onto it, γ (1 − cos θ_s) ∫ w n̂ dl, and lowers its retention
+        wet.input[1] = contact;
+        wet.input[2] = dirU;
+        wet.input[3] = dirV;
+        wet.sampleFor(posU, posV, i);
+        air[2] += SURFACE_TENSION * x[2] * wet.result[1];
+        air[3] += SURFACE_TENSION * x[2] * wet.result[2];
+        fu += SURFACE_TENSION * x[2] * wet.result[1];
+        fv += SURFACE_TENSION * x[2] * wet.result[2];
+      }
+      let fRet = retention[i];
+      if (fieldOn) {
+        // the advancing angle where the line advances, the receding one where it recedes
+        field.input[0] = dirU;
+        field.input[1] = dirV;
+        field.input[2] = contact;
+        field.hysteresisFor(posU, posV, i);
+        fRet = retention[i] * field.result[0] * x[0];
+      }
+      if (wetOn) fRet *= 1 - wet.result[0] * x[4]; // 1 − w (1 − f_wet) (wetness.ts retentionFactor)
+      if (atRest) {
         // hysteresis pins the drop until gravity + drag exceed the retention force (N)
         const f = Math.sqrt(fu * fu + fv * fv);
         if (f <= fRet) {
           velU[i] = 0;
           velV[i] = 0;
           pinned[i] = 1;
-          settled[i] = 2; // held this step; settles at the end of it, after its neighbour search
+          // held this step; settles at the end of it, after its neighbour search, unless a gust
+          // could still depin it (C_D V² grows with V: the drag at V + δ is at most kDrag (V+δ)²/V)
+          settled[i] = 2;
+          if (gustOn) {
+            const still = Math.sqrt((fu - kDrag * relU) * (fu - kDrag * relU) + (fv - kDrag * relV) * (fv - kDrag * relV));
+            if (!(rel > 0) || still + (kDrag * (rel + gustReach) * (rel + gustReach)) / rel > fRet) settled[i] = 3;
+          }
           continue;
         }
-        dirU = fu / f;
-        dirV = fv / f;
         vu = 0;
         vv = 0;
         pinned[i] = 0;
-      } else {
-        dirU = vu / speed;
-        dirV = vv / speed;
+        settled[i] = 0;
       }
-      // v' = (v + dt/m (m g + kDrag V_air − F_ret dir)) / (1 + dt/m (kDrag + c μ R))
+      // v' = (v + dt/m (m g + kDrag V_air + F_extra − F_ret dir)) / (1 + dt/m (kDrag + c μ R))
       const invM = dt / m;
       const denom = 1 + invM * (kDrag + rolling[i]);
-      const nu = (vu + invM * (m * gu + kDrag * airU - fRet * dirU)) / denom;
-      const nv = (vv + invM * (m * gv + kDrag * airV - fRet * dirV)) / denom;
+      const nu = (vu + invM * (m * gu + kDrag * air[0] + air[2] - fRet * dirU)) / denom;
+      const nv = (vv + invM * (m * gv + kDrag * air[1] + air[3] - fRet * dirV)) / denom;
       if (nu * dirU + nv * dirV <= 0) {
         // retention stopped the drop within the step: it is pinned until the drive beats it again
         velU[i] = 0;
@@ -521,10 +808,24 @@ export class Simulation {
         pinned[i] = 1;
         continue;
       }
+      if (detach && nu * nu > gCosTilt * Math.cos(posU[i] / rc) * rc) {
+        // N = m (g cos φ cos α − u̇²/R_c) < 0 (glass.ts normalForce): the drop flies off the convex glass
+        const b = this.budget;
+        b.removedCount++;
+        b.removedVolume += pool.volume[i];
+        b.detachedCount++;
+        b.detachedVolume += pool.volume[i];
+        this.dead[i] = 1;
+        continue;
+      }
       velU[i] = nu;
       velV[i] = nv;
       posU[i] += nu * dt;
       posV[i] += nv * dt;
+      if (wetWrites) {
+        wet.input[1] = contact;
+        wet.wetFor(posU, posV, i);
+      }
       const sweep2 = nu * nu + nv * nv;
       if (sweep2 > maxSweep2) maxSweep2 = sweep2;
     }
@@ -565,10 +866,18 @@ export class Simulation {
     const cellSize = grid.cellSize;
     const originU = grid.originU;
     const originV = grid.originV;
+    const maxPairs = this.maxPairTests;
+    let pairs = 0;
     for (let i = 0; i < n; i++) {
+      if (pairs >= maxPairs) {
+        // the drops not searched stay active, so that they search next step instead of settling
+        for (let k = i; k < n; k++) if (settled[k] === 2) settled[k] = 0;
+        this.pairBudgetReached(pairs);
+        break;
+      }
       if (dead[i]) continue;
       const r = radius[i];
-      const active = settled[i] !== 1;
+      const active = settled[i] !== 1 && settled[i] !== 3; // 3: pinned and unmoved, forces rechecked
       if (!active && r <= small) continue;
       const sweep = Math.sqrt(velU[i] * velU[i] + velV[i] * velV[i]) * dt;
       // small neighbours are within r + small of the segment; a large drop also waits for any
@@ -591,6 +900,7 @@ export class Simulation {
         for (let cx = cx0; cx <= cx1; cx++) {
           const c = cy * cols + cx;
           const end = cellStart[c + 1];
+          pairs += 1 + end - cellStart[c]; // a cell visited and the drops in it
           for (let s = cellStart[c]; s < end; s++) {
             const j = sorted[s];
             if (j === i || dead[j]) continue;
@@ -599,6 +909,13 @@ export class Simulation {
         }
       }
     }
+    this.pairTests += pairs;
+  }
+
+  private pairBudgetReached(pairs: number): void {
+    if (this.warnedPairs) return;
+    this.warnedPairs = true;
+    this.warn(`merge: ${pairs} neighbour tests in one step reached the work budget of ${this.maxPairTests}; the rest of the step's merging waits for the next step (reported once)`);
   }
 
   /**
@@ -664,51 +981,97 @@ export class Simulation {
   private spawn(): void {
     const p = this.current;
     if (!(p.rainRate > 0) || !(this.impactRatePerArea > 0)) return;
-    const g = this.glass;
     const rng = this.rng;
-    const count = this.impacts.count(rng);
+    const n = this.impacts.count(rng);
+    // the work budget: at most maxImpacts draws; beyond that each draw stands for ⌊n/m⌋ or
+    // ⌈n/m⌉ impacts (the first n mod m of them), deposited as one of that many times the water
+    const m = n > this.maxImpacts ? this.maxImpacts : n;
+    const each = m > 0 ? Math.floor(n / m) : 0;
+    const extra = n - each * m;
+    if (n > m) {
+      this.budget.lumpedCount += n - m;
+      if (!this.warnedLumping) {
+        this.warnedLumping = true;
+        this.warn(`rain: ${n} impacts in one step exceed the work budget of ${this.maxImpacts}; they land as ${this.maxImpacts} deposits of the same water and mist, ${each} to ${each + 1} impacts each (reported once; counted in budget.lumpedCount)`);
+      }
+    }
+    this.impactsDrawn += m;
     const diameters = this.impactDiameters;
-    for (let done = 0; done < count; done += diameters.length) {
-      const batch = Math.min(diameters.length, count - done);
+    for (let done = 0; done < m; done += diameters.length) {
+      const batch = Math.min(diameters.length, m - done);
       this.impacts.fill(rng, diameters, batch);
-      this.deposit(batch);
+      this.deposit(batch, done, each, extra);
     }
   }
 
-  /** Rain impacts of the diameters in impactDiameters[0 … count−1] land at random points. */
-  private deposit(count: number): void {
+  /**
+   * Rain impacts of the diameters in impactDiameters[0 … count−1] land at random points. Draw
+   * `first + k` of the step stands for `each` impacts, one more for the first `extra` of the step.
+   */
+  private deposit(count: number, first: number, each: number, extra: number): void {
     const p = this.current;
     const g = this.glass;
     const rng = this.rng;
     const pool = this.pool;
     const b = this.budget;
     const diameters = this.impactDiameters;
+    const splashOn = this.extra[10] === 1;
+    const splashThreshold = this.extra[11];
+    const vn = this.splashSpeeds;
+    const splashD0 = vn[SPLASH_SAMPLES + 1];
+    const splashScale = vn[SPLASH_SAMPLES + 2];
+    const rc = g.curvatureRadius;
     for (let k = 0; k < count; k++) {
       const d = diameters[k];
       if (!(d > 0)) continue;
+      const impacts = first + k < extra ? each + 1 : each;
       const dm = d * 1e-3;
-      const vol = (Math.PI / 6) * dm * dm * dm;
+      const vol = impacts * (Math.PI / 6) * dm * dm * dm;
       const u = impactAcross(g, rng.next());
       const v = rng.next() * g.height;
       if (d < p.mistDiameter) {
-        b.mistCount++;
+        b.mistCount += impacts;
         b.mistVolume += vol;
         continue;
       }
+      // the particle's volume in a slot: splashing takes part of it
+      const kept = this.dropScratch;
+      kept[0] = vol;
+      if (splashOn) {
+        // K = We^½ Re^¼ at the normal closing speed, cos φ of it on the bent glass (splash.ts, inlined)
+        const xs = Math.min(Math.max((d - splashD0) * splashScale, 0), SPLASH_SAMPLES);
+        const js = Math.min(xs | 0, SPLASH_SAMPLES - 1);
+        const vNormal = (vn[js] + (xs - js) * (vn[js + 1] - vn[js])) * (rc > 0 ? Math.cos(u / rc) : 1);
+        const kSplash = vNormal > 0 ? Math.sqrt((WATER_DENSITY * dm * vNormal * vNormal) / SURFACE_TENSION) * Math.pow((WATER_DENSITY * dm * vNormal) / WATER_VISCOSITY, 0.25) : 0;
+        if (kSplash > splashThreshold) {
+          const mistPart = vol * (SPLASH_MIN_FRACTION + SPLASH_FRACTION_SPAN * this.splashRng.next());
+          kept[0] = vol - mistPart;
+          b.splashCount += impacts;
+          b.splashVolume += mistPart;
+          b.mistVolume += mistPart;
+          const log = this.splashes;
+          const slot = log.claim();
+          log.u[slot] = u;
+          log.v[slot] = v;
+          log.volume[slot] = mistPart;
+          log.radius[slot] = SPLASH_SPREAD * dm;
+          log.time[slot] = this.simulatedTime;
+        }
+      }
       const i = pool.claim();
       if (i < 0) {
-        b.overflowCount++;
-        b.overflowVolume += vol;
+        b.overflowCount += impacts;
+        b.overflowVolume += kept[0];
         continue;
       }
       pool.posU[i] = u;
       pool.posV[i] = v;
-      pool.volume[i] = vol;
+      pool.volume[i] = kept[0];
       this.dead[i] = 0;
       this.refreshDrop(i);
       if (pool.radius[i] > this.largestRadius) this.largestRadius = pool.radius[i];
-      b.rainedCount++;
-      b.rainedVolume += vol;
+      b.rainedCount += impacts;
+      b.rainedVolume += kept[0];
     }
   }
 
@@ -732,7 +1095,7 @@ export class Simulation {
         continue;
       }
       age[i] += dt;
-      if (settled[i] === 1) {
+      if (settled[i] === 1 || settled[i] === 3) {
         // has not moved since it was last checked: on the glass, at rest, finite
         onGlass += volume[i];
         continue;
@@ -742,7 +1105,7 @@ export class Simulation {
       const finite = Number.isFinite(u + v + velU[i] + velV[i] + volume[i]);
       if (!finite || u < -halfW || u > halfW || v < 0 || v > h) {
         b.removedCount++;
-        b.removedVolume += finite ? volume[i] : 0;
+        b.removedVolume += Number.isFinite(volume[i]) ? volume[i] : 0;
         if (wiped[i]) b.wipedOffCount++;
         if (!finite) this.warn(`drop ${pool.id[i]} had a non-finite state and was removed`);
         dead[i] = dead[pool.count - 1];
@@ -760,8 +1123,78 @@ export class Simulation {
   }
 }
 
-/** Creates a simulation. Unknown or invalid parameters are reported and their defaults kept. */
-export function createSimulation(params: Partial<SimParams> = {}, options: SimulationOptions = {}): Simulation {
+/** Intervals of the splash criterion's closing-speed table. */
+const SPLASH_SAMPLES = 256;
+
+/** The splash stream's seed: the rain's seed, decorrelated. */
+function splashSeed(seed: number): number {
+  return (seed ^ 0x68e31da4) >>> 0;
+}
+
+/** Creates a simulation. Unknown or invalid parameters and options are reported and their defaults kept. Never throws. */
+export function createSimulation(params: Partial<SimParams> | null = {}, options: SimulationOptions | null = {}): Simulation {
   return new Simulation(params, options);
+}
+
+function isFiniteNumber(x: unknown): x is number {
+  return typeof x === 'number' && Number.isFinite(x);
+}
+
+function errorText(error: unknown): string {
+  try {
+    return error instanceof Error ? error.message : describeValue(error);
+  } catch {
+    return 'unknown error';
+  }
+}
+
+/** The options with defaults for what is missing or bad, a warning function that never throws, and the problems found. */
+function readOptions(options: unknown): { capacity: number; impactsPerStep: number; workPerUpdate: number; pairTestsPerStep: number; warn: (message: string) => void; problems: string[] } {
+  const problems: string[] = [];
+  const consoleWarn = (m: string): void => console.warn(`[windshield sim] ${m}`);
+  let handler: unknown;
+  const read = (name: keyof SimulationOptions): unknown => {
+    try {
+      return (options as Record<string, unknown>)[name];
+    } catch (error) {
+      problems.push(`createSimulation: option ${name} could not be read (${errorText(error)}); using the default`);
+      return undefined;
+    }
+  };
+  const count = (name: 'capacity' | 'impactsPerStep' | 'workPerUpdate' | 'pairTestsPerStep', max: number): number => {
+    const value = read(name);
+    if (value === undefined) return DEFAULTS[name];
+    if (typeof value === 'number' && Number.isInteger(value) && value >= 1 && value <= max) return value;
+    problems.push(`createSimulation: option ${name} must be an integer in [1, ${max}], got ${describeValue(value)}; using ${DEFAULTS[name]}`);
+    return DEFAULTS[name];
+  };
+  if (options !== undefined && options !== null && typeof options !== 'object') {
+    problems.push(`createSimulation: the options must be an object, got ${describeValue(options)}; using the defaults`);
+    options = undefined;
+  }
+  if (options) handler = read('onWarning');
+  if (handler !== undefined && typeof handler !== 'function') {
+    problems.push(`createSimulation: onWarning must be a function, got ${describeValue(handler)}; warnings go to the console`);
+    handler = undefined;
+  }
+  const user = handler as ((message: string) => void) | undefined;
+  const warn = user
+    ? (message: string): void => {
+        try {
+          user(message);
+        } catch (error) {
+          consoleWarn(`onWarning threw (${errorText(error)}) on: ${message}`);
+        }
+      }
+    : consoleWarn;
+  const out = options
+    ? {
+        capacity: count('capacity', MAX_CAPACITY),
+        impactsPerStep: count('impactsPerStep', 1 << 20),
+        workPerUpdate: count('workPerUpdate', 1 << 30),
+        pairTestsPerStep: count('pairTestsPerStep', 1 << 30),
+      }
+    : { ...DEFAULTS };
+  return { ...out, warn, problems };
 }
 
