@@ -59,8 +59,8 @@ export function encodePng(width: number, height: number, rgba: Uint8Array, defla
   return file;
 }
 
-/** length, type, data, CRC(type + data). */
-function chunk(type: string, data: Uint8Array): Uint8Array {
+/** A PNG chunk: length, type, data, CRC(type + data). */
+export function chunk(type: string, data: Uint8Array): Uint8Array {
   const out = new Uint8Array(12 + data.length);
   const view = new DataView(out.buffer);
   view.setUint32(0, data.length);

@@ -4,22 +4,12 @@
  * canvas encoder only writes 8-bit RGBA): greyscale 8 or 16 bits, or RGB, deflated by the
  * browser's CompressionStream.
  */
-import { crc32 } from '../mist/png';
+import { chunk } from '../mist/png';
 import type { OfflineFrame } from './offline';
 
 async function deflate(data: Uint8Array): Promise<Uint8Array> {
   const stream = new Blob([data as Uint8Array<ArrayBuffer>]).stream().pipeThrough(new CompressionStream('deflate'));
   return new Uint8Array(await new Response(stream).arrayBuffer());
-}
-
-function chunk(type: string, data: Uint8Array): Uint8Array {
-  const out = new Uint8Array(12 + data.length);
-  const view = new DataView(out.buffer);
-  view.setUint32(0, data.length);
-  for (let i = 0; i < 4; i++) out[4 + i] = type.charCodeAt(i);
-  out.set(data, 8);
-  view.setUint32(8 + data.length, crc32(out.subarray(4, 8 + data.length)));
-  return out;
 }
 
 /**

@@ -317,14 +317,7 @@ export class CanvasRecorder {
       this.bytes = blob.size;
       return { blob, mimeType: this.mimeType, fileName: recordingFileName(this.extension), duration, frames: 0, method: 'mediarecorder' };
     } finally {
-      this.held?.close();
-      this.held = null;
-      this.output = null;
-      this.source = null;
-      this.target = null;
-      this.mediaRecorder = null;
-      this.chunks = [];
-      this.state = 'idle';
+      this.reset();
     }
   }
 
@@ -336,14 +329,19 @@ export class CanvasRecorder {
       await this.output?.cancel();
       this.mediaRecorder?.stop();
     } finally {
-      this.held?.close();
-      this.held = null;
-      this.output = null;
-      this.source = null;
-      this.target = null;
-      this.mediaRecorder = null;
-      this.chunks = [];
-      this.state = 'idle';
+      this.reset();
     }
+  }
+
+  /** Back to idle, holding nothing. */
+  private reset(): void {
+    this.held?.close();
+    this.held = null;
+    this.output = null;
+    this.source = null;
+    this.target = null;
+    this.mediaRecorder = null;
+    this.chunks = [];
+    this.state = 'idle';
   }
 }
