@@ -3,8 +3,8 @@ import { resolve } from 'node:path';
 import { defineConfig } from 'vite';
 
 // Builds the renderer benchmark pages (ours: render.html, the competitor: raindrop-fx.html) into a
-// temporary folder (not dist/, which the product build empties); run by tests/bench/bench-render.ts. Base '/' so the renderer finds
-// public/textures/microdroplets.png at /textures/ as the product does.
+// temporary folder (not dist/, which the product build empties); run by tests/bench/bench-render.ts. The renderer finds the
+// micro-droplet map beside its module (import.meta.url), as the package does.
 const here = import.meta.dirname;
 
 export default defineConfig({
