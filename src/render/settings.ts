@@ -36,6 +36,8 @@ export interface WindshieldSettings {
   specular: boolean;
   /** Show a layer instead of the final image. */
   debugView: DebugView;
+  /** Rain refills the cleared mist this many times faster than its own impacts do (sim.mist.coverageRate). */
+  mistRefillGain: number;
 }
 
 export type LookName = keyof WindshieldSettings;
@@ -100,6 +102,15 @@ export const LOOK_SPECS = {
     options: DEBUG_VIEWS,
     label: 'debug view',
     description: 'show one layer instead of the final image: drop normals, trail map or mist',
+  },
+  mistRefillGain: {
+    kind: 'number',
+    default: 30,
+    min: 0,
+    max: 1000,
+    unit: '× rain',
+    label: 'mist refill gain',
+    description: "how many times faster than the rain's small-drop impacts alone cleared glass mists over again (1 = physical: minutes at speed, the haze never shows; 0 = never)",
   },
 } as const satisfies { readonly [K in LookName]: LookSpec };
 

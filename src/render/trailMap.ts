@@ -1,4 +1,5 @@
 import {
+  Color,
   CustomBlending,
   DataTexture,
   GLSL3,
@@ -17,6 +18,7 @@ import {
   type WebGLRenderer,
   UnsignedByteType,
 } from 'three';
+import type { DropPool } from '../sim/pool';
 import type { DropBuffer } from './dropBuffer';
 import type { FullScreenTriangle } from './fullScreenTriangle';
 import type { GlassUniforms } from './glassUniforms';
@@ -80,10 +82,16 @@ export class TrailMap {
   private mistVersion = -1;
   private mistTile = NaN;
   private readonly uDt = { value: 0 };
+  private readonly clearColor = new Color();
   private readonly uTexel = { value: new Vector2() };
   private readonly uWiper = { value: new Vector4() };
   private readonly uSweep = { value: new Vector2() };
   private needsReset = true;
+  /** Density the next reset fills with. */
+  private resetDensity = 1;
+  /** Sum and count of the sampled clearing rates, 1/s (see sampleSweep()). */
+  private sweepSum = 0;
+  private sweepSamples = 0;
   private readonly refillInterval: number;
   private refillTime = 0;
 
@@ -202,23 +210,59 @@ export class TrailMap {
 
   /** Fills the glass with micro-droplets again (density 1) on the next update. */
   reset(): void {
+    this.resetDensity = 1;
     this.needsReset = true;
+  }
+
+  /**
+   * One sample of how fast the moving drops clear the mist: the area their contact lines sweep per
+   * second (Σ 2 r |v| over the drops this map draws a path for), as a share of the glass per second.
+   */
+  sampleSweep(pool: DropPool, glassArea: number): void {
+    let swept = 0;
+    for (let i = 0; i < pool.count; i++) {
+      if (pool.pinned[i] === 1) continue;
+      const speed = Math.hypot(pool.velU[i], pool.velV[i]);
+      if (speed >= this.minSpeed) swept += 2 * pool.radius[i] * speed;
+    }
+    this.sweepSum += swept / Math.max(glassArea, 1e-12);
+    this.sweepSamples++;
+  }
+
+  /**
+   * Fills the map on the next update with the steady density that a refill at `refillRate` (1/s)
+   * keeps against the sampled clearing rate s, drops landing anywhere: ρ = refill / (refill + s),
+   * uniform (the paths of the next updates draw the pattern over it). Without samples it keeps the
+   * map as it is. Returns the density (NaN when nothing was sampled) and forgets the samples.
+   */
+  prime(refillRate: number): number {
+    if (this.sweepSamples === 0) return NaN;
+    const sweep = this.sweepSum / this.sweepSamples;
+    const refill = Math.max(0, refillRate);
+    this.sweepSum = 0;
+    this.sweepSamples = 0;
+    this.resetDensity = refill + sweep > 0 ? refill / (refill + sweep) : 1;
+    this.needsReset = true;
+    return this.resetDensity;
   }
 
   /**
    * One frame: refill by rain at `coverageRate` (1/s) × gain when a refill is due, then clear under
    * the drops that moved in the last `dt` seconds and under the wiper's swept sector. Changes the render target
-   * clear colour and autoClear: the caller saves state.
+   * clear colour and autoClear: the caller saves state. `refillInterval` overrides the option's for
+   * this update (the refill is exact for any interval: it adds up the time since the last one).
    */
-  update(renderer: WebGLRenderer, dt: number, coverageRate: number, gain: number, wiper: WiperView | null, glass: GlassUniforms, mist: TrailMistSource | null = null): void {
+  update(renderer: WebGLRenderer, dt: number, coverageRate: number, gain: number, wiper: WiperView | null, glass: GlassUniforms, mist: TrailMistSource | null = null, refillInterval = this.refillInterval): void {
     renderer.autoClear = false;
     // G holds the map's coverage: redo it when the map, its contents or its tiling change
     const mistTexture = mist?.texture ?? this.dryMist;
     const mistTile = mist?.tileSize ?? 0.1;
     let coverageChanged = mistTexture !== this.mistTexture || mistTexture.version !== this.mistVersion || mistTile !== this.mistTile;
     if (this.needsReset) {
-      renderer.setClearColor(0xffffff, 1);
+      // the target first: three converts the clear colour for the target bound when it is set
       renderer.setRenderTarget(this.read);
+      const d = this.resetDensity;
+      renderer.setClearColor(this.clearColor.setRGB(d, d, d), 1);
       renderer.clear(true, false, false);
       this.needsReset = false;
       coverageChanged = true;
@@ -232,7 +276,7 @@ export class TrailMap {
     this.uTexel.value.set(size.x / this.read.width, size.y / this.read.height);
     const step = Math.max(0, dt);
     this.refillTime += step;
-    const refillDue = this.refillTime >= this.refillInterval && coverageRate > 0;
+    const refillDue = this.refillTime >= refillInterval && coverageRate > 0;
     if (refillDue || coverageChanged) {
       this.uPrevious.value = this.read.texture;
       this.uRefill.value = refillDue ? 1 - Math.exp(-coverageRate * this.refillTime * gain) : 0;

@@ -40,8 +40,6 @@ export interface WindshieldRendererOptions {
   microDroplets?: MicroDropletOptions;
   /** Resolution and thresholds of the Lotus trail map. */
   trail?: TrailMapOptions;
-  /** Multiplies sim.mist.coverageRate when rain refills the trail map. Default 1. */
-  mistRefillGain?: number;
   /** Drops drawn at most; default the pool's capacity. */
   capacity?: number;
   /** How drops are drawn (see {@link DropPass}). Default 'lenses'. */
@@ -83,8 +81,6 @@ export class WindshieldRenderer {
   readonly dropLenses: DropLenses;
   /** Sun direction for the glint, world (unit, towards the sun). */
   readonly sunDirection: Vector3;
-  /** Multiplies sim.mist.coverageRate when rain refills the trail map. */
-  mistRefillGain: number;
   /** How drops are drawn; may be changed between frames (an unknown value draws 'lenses', said once). */
   dropPass: DropPass;
 
@@ -115,7 +111,6 @@ export class WindshieldRenderer {
     this.sim = sim;
     this.look = options.look ?? new Look(options.settings, (message) => console.warn(`windshield-rain: ${message}`));
     this.settings = this.look.settings;
-    this.mistRefillGain = options.mistRefillGain ?? 1;
     this.dropPass = options.dropPass ?? 'lenses';
     this.cameraDistance = options.cameraDistance ?? EYE_DISTANCE;
     this.glass.update(sim.glass);
@@ -261,7 +256,7 @@ export class WindshieldRenderer {
     // out their surface in place)
     this.dropNormals.updatePixelAngle(this.camera);
     if (debugView === 'drops' || viaNormalMap) this.dropNormals.render(renderer, this.camera);
-    this.trail.update(renderer, dt, sim.mist.coverageRate, this.mistRefillGain, sim.wiper, this.glass, this.microDroplets);
+    this.trail.update(renderer, dt, sim.mist.coverageRate, s.mistRefillGain, sim.wiper, this.glass, this.microDroplets);
 
     const c = this.composite;
     c.setLayers(this.dropNormals.texture, this.trail.displayTexture, this.microDroplets.texture, this.blur.haze.texture, this.dryBackground.texture);
@@ -282,6 +277,36 @@ export class WindshieldRenderer {
     renderer.autoClearStencil = false;
     renderer.render(this.scene, this.camera);
     this.state.restore(renderer);
+  }
+
+  /**
+   * Runs the trail map's passes (rain's refill, the moving drops' paths, the wiper's sweep) for the
+   * simulation's state `dt` seconds on, as render(dt) would, without drawing the glass: a caller
+   * that steps the simulation ahead of the first shown frame keeps the mist in step with the drops.
+   * Renderer state is as before afterwards. `refillInterval` (s) spaces the refill passes further
+   * apart than the trail option's when given (fewer full-map passes; the refill adds up the time).
+   */
+  updateTrail(dt: number, refillInterval?: number): void {
+    const renderer = this.renderer;
+    this.look.check();
+    this.state.save(renderer);
+    this.placeCamera();
+    this.drops.update(this.sim.pool, renderer);
+    this.trail.update(renderer, dt, this.sim.mist.coverageRate, this.settings.mistRefillGain, this.sim.wiper, this.glass, this.microDroplets, refillInterval);
+    this.state.restore(renderer);
+  }
+
+  /** Samples how fast the simulation's moving drops clear the mist now (see TrailMap.sampleSweep). */
+  sampleSweep(): void {
+    this.trail.sampleSweep(this.sim.pool, this.sim.glass.width * this.sim.glass.height);
+  }
+
+  /**
+   * Starts the trail map at the steady density of this scene (TrailMap.prime: the rain's refill,
+   * sim.mist.coverageRate × the look's mistRefillGain, against the clearing sampled so far); returns it.
+   */
+  primeTrail(): number {
+    return this.trail.prime(this.sim.mist.coverageRate * this.settings.mistRefillGain);
   }
 
   /**
@@ -328,7 +353,7 @@ export class WindshieldRenderer {
         this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / this.frame[TEXELS_PER_PIXEL]);
       }),
       dropMapDebugOnly: time(() => this.dropNormals.render(renderer, this.camera)),
-      trail: time(() => this.trail.update(renderer, 1 / 60, this.sim.mist.coverageRate, this.mistRefillGain, null, this.glass, this.microDroplets)),
+      trail: time(() => this.trail.update(renderer, 1 / 60, this.sim.mist.coverageRate, this.settings.mistRefillGain, null, this.glass, this.microDroplets)),
       composite: time(() => {
         renderer.setRenderTarget(output);
         renderer.render(this.scene, this.camera);

@@ -26,6 +26,14 @@ export type { PlayerStats } from './frameStats';
 
 /** Most fixed steps one step() or advance() call takes (10 simulated minutes at 1/240 s). */
 const MAX_STEPS_PER_CALL = 240 * 600;
+/** Simulated seconds between trail-map passes while settling (the drops' paths are drawn as straight capsules this long). */
+const SETTLE_FRAME = 1 / 15;
+/** Simulated seconds at the end of settling that run the trail map's passes (several of its memory times in the default scene). */
+const SETTLE_TRAIL = 5;
+/** Simulated seconds between the trail map's refill passes while settling (full-map passes; the drops' paths still every SETTLE_FRAME). */
+const SETTLE_REFILL = 0.5;
+/** Wall-clock milliseconds of settling one animation frame may take before it yields to the page. */
+const SETTLE_SLICE_MS = 40;
 
 /**
  * Runs a windshield on a canvas. Create it, attach() a canvas (creates the WebGL renderer),
@@ -61,6 +69,8 @@ export class WindshieldPlayer {
 
   private lastTime = -1;
   private dirty = true;
+  /** Fixed steps of settling left (see settle()); -1 while a settle is due but not yet begun. */
+  private settleSteps = -1;
   private errorReported = false;
   private width = 1;
   private height = 1;
@@ -80,6 +90,7 @@ export class WindshieldPlayer {
     this.values = new SceneValues(this.glasses, this.look, this.messages);
     if (checked.params !== undefined) this.values.setParams(checked.params);
     this.isPaused = checked.paused;
+    if (checked.settle <= 0) this.settleSteps = 0;
     this.backdrop = new Backdrop(checked.background, say);
     this.gate = new LoopGate(
       (time) => {
@@ -187,9 +198,13 @@ export class WindshieldPlayer {
     this.paused = false;
   }
 
-  /** Advances `count` fixed steps at once (both halves in the split view), paused or not. */
+  /**
+   * Advances `count` fixed steps at once (both halves in the split view), paused or not. A glass
+   * stepped this way before it has settled is taken as the caller's: it is not settled any more.
+   */
   step(count = 1): void {
     const n = this.stepCount('step', count);
+    this.settleSteps = 0;
     this.messages.beginRun();
     try {
       this.glasses.step(n);
@@ -199,10 +214,63 @@ export class WindshieldPlayer {
     this.dirty = true;
   }
 
-  /** Empties both glasses and restarts the rain's random stream. */
+  /** Empties both glasses and restarts the rain's random stream; the next frame shows them settled again. */
   reset(): void {
     this.glasses.reset();
+    this.views?.resetTrail();
+    this.resettle();
     this.dirty = true;
+  }
+
+  /** True until a fresh (or reset) glass has been rained on for the `settle` option's seconds. */
+  get settling(): boolean {
+    return this.settleSteps !== 0;
+  }
+
+  private resettle(): void {
+    this.settleSteps = this.options.settle > 0 ? -1 : 0;
+  }
+
+  /**
+   * Rains on a fresh glass for the `settle` option's simulated seconds before anything of it is
+   * shown, without drawing the glass. The trail map forgets its past within a few seconds (rain
+   * refills it, drops clear it), so only the last SETTLE_TRAIL seconds run its passes (the running
+   * product's own, every SETTLE_FRAME); before them the simulation alone steps, sampling how fast
+   * its moving drops clear the mist over the SETTLE_TRAIL seconds before, and the trail map starts
+   * from the steady density that gives (TrailMap.prime). Stops after `budgetMs` of wall-clock time
+   * (the loop goes on in the next animation frame); returns true once settled. Needs the
+   * renderers: false while detached.
+   */
+  private settle(budgetMs: number): boolean {
+    if (this.settleSteps === 0) return true;
+    const views = this.views;
+    const renderer = this.renderer;
+    if (views === null || renderer === null || renderer.getContext().isContextLost()) return false;
+    const dt = this.sim.params.timeStep;
+    const perFrame = Math.max(1, Math.round(SETTLE_FRAME / dt));
+    const trailSteps = Math.round(SETTLE_TRAIL / dt);
+    if (this.settleSteps < 0) this.settleSteps = Math.min(MAX_STEPS_PER_CALL, Math.max(1, Math.round(this.options.settle / dt)));
+    const t0 = performance.now();
+    this.messages.beginRun();
+    try {
+      while (this.settleSteps > 0) {
+        const rainOnly = this.settleSteps > trailSteps;
+        const n = Math.min(perFrame, rainOnly ? this.settleSteps - trailSteps : this.settleSteps);
+        this.glasses.step(n);
+        this.settleSteps -= n;
+        if (rainOnly) {
+          if (this.settleSteps <= 2 * trailSteps) views.sampleSweep();
+          if (this.settleSteps === trailSteps) views.primeTrail();
+        } else {
+          views.updateTrail(n * dt, SETTLE_REFILL);
+        }
+        if (performance.now() - t0 >= budgetMs) break;
+      }
+    } finally {
+      this.messages.endRun();
+    }
+    this.dirty = true;
+    return this.settleSteps === 0;
   }
 
   get split(): boolean {
@@ -220,6 +288,7 @@ export class WindshieldPlayer {
     }
     if (split === this.split) return;
     this.glasses.setSplit(split);
+    if (split) this.resettle(); // turning it on empties both glasses
     if (this.renderer !== null) this.buildViews();
     this.dirty = true;
     this.changed('split');
@@ -386,6 +455,7 @@ export class WindshieldPlayer {
     }
     const perFrame = Math.max(1, Math.round(frameSeconds / dt));
     let remaining = this.stepCount('advance', Math.round(seconds / dt));
+    this.settle(Infinity);
     while (remaining > 0) {
       const n = Math.min(perFrame, remaining);
       this.step(n);
@@ -403,6 +473,7 @@ export class WindshieldPlayer {
       this.messages.say(`renderNow: ${describeValue(dt)} is not a finite number of seconds ≥ 0; drawing the same instant`);
       dt = 0;
     }
+    this.settle(Infinity);
     this.draw(dt);
   }
 
@@ -426,6 +497,8 @@ export class WindshieldPlayer {
     const dt = this.lastTime < 0 ? 0 : Math.max(0, (time - this.lastTime) / 1000);
     this.lastTime = time;
     this.loopStats.tick(time);
+    // nothing of a fresh glass is shown before it has settled (the canvas keeps what it had)
+    if (!this.settle(SETTLE_SLICE_MS)) return;
 
     let simulated = 0;
     if (!this.isPaused) {

@@ -32,6 +32,11 @@ export interface PlayerOptions {
    * dashboard and roof around a small glass).
    */
   fov?: number | 'fit';
+  /**
+   * Simulated seconds a fresh glass is rained on before its first shown frame, drops and trail map
+   * together, so the first frame shows the scene's steady state. Default 20; 0 starts dry.
+   */
+  settle?: number;
   /** URL of the micro-droplet map (null: none); default the renderer's. */
   microDropletUrl?: string | null;
   /** How the renderer draws drops: 'lenses' (default) or 'normal-map' (see DropPass). */
@@ -51,11 +56,15 @@ export interface CheckedOptions {
   maxPixelRatio: number;
   roadMaxWidth: number;
   fov: number | 'fit';
+  settle: number;
   microDropletUrl: string | null | undefined;
   dropPass: DropPass;
 }
 
 const DEFAULT_CAPACITY = 16384;
+/** Simulated seconds of rain before a fresh glass is first shown (README: "Start-up"). */
+export const DEFAULT_SETTLE = 20;
+const MAX_SETTLE = 600;
 /** Largest pool a player accepts (two of them: the glass and its twin). */
 const MAX_CAPACITY = 1 << 20;
 
@@ -95,6 +104,7 @@ export function checkOptions(options: unknown, say: (message: string) => void): 
     maxPixelRatio: option('maxPixelRatio', read('maxPixelRatio'), 2, (v) => isNumber(v) && v > 0 && v <= 8, 'a number in (0, 8]'),
     roadMaxWidth: option('roadMaxWidth', read('roadMaxWidth'), 1024, (v) => isNumber(v) && v >= 16 && v <= 8192, 'a width in [16, 8192] px'),
     fov: option<number | 'fit'>('fov', read('fov'), 'fit', (v) => v === 'fit' || (isNumber(v) && v >= 1 && v <= 179), "'fit' or degrees in [1, 179]"),
+    settle: option('settle', read('settle'), DEFAULT_SETTLE, (v) => isNumber(v) && v >= 0 && v <= MAX_SETTLE, `simulated seconds in [0, ${MAX_SETTLE}]`),
     dropPass: option<DropPass>('dropPass', read('dropPass'), 'lenses', (v) => (DROP_PASSES as readonly unknown[]).includes(v), DROP_PASSES.map((p) => `'${p}'`).join(' or ')),
     microDropletUrl: option<string | null | undefined>('microDropletUrl', read('microDropletUrl'), undefined, (v) => v === null || typeof v === 'string', 'an address or null'),
     split: option('split', read('split'), false, (v) => typeof v === 'boolean', 'true or false'),

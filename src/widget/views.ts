@@ -66,6 +66,30 @@ export class SplitViews {
     renderer.setScissorTest(false);
   }
 
+  /** Runs both glasses' trail-map passes for `dt` simulated seconds without drawing (see WindshieldRenderer.updateTrail). */
+  updateTrail(dt: number, refillInterval?: number): void {
+    this.main.updateTrail(dt, refillInterval);
+    this.untreated?.updateTrail(dt, refillInterval);
+  }
+
+  /** Samples how fast each glass's moving drops clear its mist (see WindshieldRenderer.sampleSweep). */
+  sampleSweep(): void {
+    this.main.sampleSweep();
+    this.untreated?.sampleSweep();
+  }
+
+  /** Starts both trail maps at their scene's steady density (see WindshieldRenderer.primeTrail). */
+  primeTrail(): void {
+    this.main.primeTrail();
+    this.untreated?.primeTrail();
+  }
+
+  /** Fills both glasses' trail maps with mist again, as on a fresh glass. */
+  resetTrail(): void {
+    this.main.trail.reset();
+    this.untreated?.trail.reset();
+  }
+
   dispose(): void {
     this.main.dispose();
     this.untreated?.dispose();
