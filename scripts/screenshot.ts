@@ -1,8 +1,11 @@
-// Saves public/screenshot.png (1280×720): builds the site, serves it with `vite preview`, opens the
-// demo in headless Chromium, lets the rain build up and takes the picture without the panel.
-//   npm run screenshot [-- --seconds 12 --query "rainRate=12&carSpeed=90"]
-import { mkdirSync } from 'node:fs';
+// The README's screenshots: every scene preset at 1280×720 and 1920×1080, a few seconds into the
+// demo as a visitor opens it (the glass settled before its first frame, see README "Start-up"),
+// without the panel, as JPEG in docs/screenshots/. Builds the site, serves it with `vite preview`
+// and opens the demo in headless Chromium.
+//   npm run screenshot [-- --presets default,highway-heavy-rain --sizes 1280x720 --seconds 3 --quality 80 --png /tmp/shots]
+import { mkdirSync, statSync } from 'node:fs';
 import { resolve } from 'node:path';
+import { SCENE_PRESETS } from '../src/widget/presets';
 import { openSite } from '../tests/e2e/harness';
 
 const argv = process.argv.slice(2);
@@ -10,42 +13,53 @@ const option = (name: string, fallback: string): string => {
   const i = argv.indexOf(`--${name}`);
   return i >= 0 && argv[i + 1] !== undefined ? argv[i + 1] : fallback;
 };
-const seconds = Number(option('seconds', '14'));
-const query = option('query', '');
-const out = resolve(import.meta.dirname, '../public/screenshot.png');
+const presets = option('presets', Object.keys(SCENE_PRESETS).join(',')).split(',');
+const sizes = option('sizes', '1280x720,1920x1080').split(',').map((size) => size.split('x').map(Number) as [number, number]);
+const seconds = Number(option('seconds', '3'));
+const quality = Number(option('quality', '80'));
+/** Also save each picture as PNG in this folder (to look at them with a viewer that reads only PNG). */
+const pngDir = option('png', '');
+const outDir = resolve(import.meta.dirname, '../docs/screenshots');
+mkdirSync(outDir, { recursive: true });
 
 const site = await openSite();
+let total = 0;
 try {
-  const page = await site.browser.newPage({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
-  page.on('console', (message) => {
-    if (message.type() === 'error' || message.type() === 'warning') console.error(`[page] ${message.text()}`);
-  });
-  await page.goto(`${site.base}index.html${query ? `?${query}` : ''}`);
-  await page.waitForFunction(() => window.windshield?.stats().frames > 0, undefined, { timeout: 120_000 });
-  // software WebGL draws a few frames a second: advance the simulation itself to a settled glass,
-  // with the road moving as it would, then let a few real frames draw it
-  await page.evaluate(() => {
-    window.windshield.gui.gui.hide();
-    window.windshield.pause();
-  });
-  for (let t = 0; t < seconds; t++) {
-    await page.evaluate(() => {
-      const w = window.windshield;
-      w.advance(1, 0.1);
-      // wait for the GPU (software WebGL queues draws far behind the script)
-      const gl = w.renderer!.getContext();
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
-    });
+  for (const [width, height] of sizes) {
+    for (const preset of presets) {
+      const page = await site.browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
+      page.on('console', (message) => {
+        if (message.type() === 'error' || message.type() === 'warning') console.error(`[page ${preset}] ${message.text()}`);
+      });
+      await page.goto(`${site.base}index.html?preset=${encodeURIComponent(preset)}`);
+      // the first frame is drawn once the glass has settled (seconds of software WebGL)
+      await page.waitForFunction(() => window.windshield?.stats().frames > 0, undefined, { timeout: 300_000 });
+      await page.evaluate((s) => {
+        const w = window.windshield;
+        w.gui.gui.hide();
+        document.getElementById('stats')?.style.setProperty('visibility', 'hidden');
+        w.pause();
+        // software WebGL draws a few frames a second: advance the simulation itself, frame by frame
+        // at 15 per second, as the running demo would
+        w.advance(s, 1 / 15);
+        w.player.renderNow(0);
+        const gl = w.renderer!.getContext();
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4)); // waits for the GPU
+      }, seconds);
+      const path = resolve(outDir, `${preset}-${width}x${height}.jpg`);
+      await page.screenshot({ path, type: 'jpeg', quality });
+      if (pngDir !== '') {
+        mkdirSync(pngDir, { recursive: true });
+        await page.screenshot({ path: resolve(pngDir, `${preset}-${width}x${height}.png`) });
+      }
+      const stats = await page.evaluate(() => window.windshield.stats());
+      const bytes = statSync(path).size;
+      total += bytes;
+      console.log(`${path}: ${(bytes / 1024).toFixed(0)} KiB, ${stats.drops} drops at ${stats.time.toFixed(1)} s`);
+      await page.close();
+    }
   }
-  await page.evaluate(() => window.windshield.resume());
-  const frames = await page.evaluate(() => window.windshield.stats().frames);
-  await page.waitForFunction((n) => window.windshield.stats().frames > n + 2, frames, { timeout: 120_000 });
-  mkdirSync(resolve(out, '..'), { recursive: true });
-  // the stats readout shows software WebGL's frame rate, which says nothing about the picture
-  await page.evaluate(() => document.getElementById('stats')?.style.setProperty('visibility', 'hidden'));
-  await page.screenshot({ path: out });
-  const stats = await page.evaluate(() => window.windshield.stats());
-  console.log(`saved ${out}: ${stats.drops} drops, ${stats.fps.toFixed(1)} fps`);
 } finally {
   await site.close();
 }
+console.log(`${(total / 1024).toFixed(0)} KiB in all`);

@@ -9,6 +9,7 @@ import { WindshieldController, backgroundFromUrl, presetParams } from '../widget
 import { WindshieldPlayer } from '../widget/player';
 import { SCENE_PRESETS, type ScenePresetName } from '../widget/presets';
 import type { BackgroundSpec } from '../background';
+import { DEMO_FOV } from './camera';
 import { StatsReadout } from './stats';
 import { Toasts } from './toast';
 import { readSceneState, writeSceneState } from './urlState';
@@ -74,6 +75,7 @@ const player = new WindshieldPlayer({
   split: state.split ?? (state.preset !== undefined && 'split' in SCENE_PRESETS[state.preset]),
   background: state.background ? backgroundFromUrl(state.background) : { kind: 'road' },
   roadMaxWidth: 2048,
+  fov: DEMO_FOV,
   onMessage: message,
 });
 // (the player checks every value, the look settings above included, and reports what it rejects)
