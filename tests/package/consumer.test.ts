@@ -125,8 +125,14 @@ async function expectAnimates(page: Page, selector: string): Promise<void> {
     selector,
     { timeout: 2 * MINUTES },
   );
-  const first = await picture();
+  // the first frame comes once the glass has settled (README "Start-up"); until then the canvas is blank
+  let first = await picture();
   expect(first, `${selector} has a canvas`).not.toBeNull();
+  const flat = (picture: number[]): boolean => Math.max(...picture.filter((_, i) => i % 4 === 0)) - Math.min(...picture.filter((_, i) => i % 4 === 0)) <= 8;
+  for (let attempt = 0; attempt < 120 && flat(first!); attempt++) {
+    await page.waitForTimeout(500);
+    first = await picture();
+  }
   let changed = false;
   for (let attempt = 0; attempt < 40 && !changed; attempt++) {
     await page.waitForTimeout(500);
