@@ -37,16 +37,20 @@ const N = FIELD_NODES;
 const MASK = N - 1;
 const scratchU = new Float64Array(1);
 const scratchV = new Float64Array(1);
+const EMPTY = new Float64Array(0);
 
 export class ContactField {
-  /** Unit Gaussian fields ξ_a, ξ_r on the tile (zero mean, unit variance exactly). */
-  readonly xiA = new Float64Array(N * N);
-  readonly xiR = new Float64Array(N * N);
-  /** Baked cos θ_a(x), cos θ_r(x) and ∇cos θ_s (per m) at the nodes. */
-  private readonly cosA = new Float64Array(N * N);
-  private readonly cosR = new Float64Array(N * N);
-  private readonly gradU = new Float64Array(N * N);
-  private readonly gradV = new Float64Array(N * N);
+  /**
+   * Baked cos θ_a(x), cos θ_r(x) and ∇cos θ_s (per m) at the nodes. The six tiles (3 MB) are
+   * allocated by the first configure(), so a simulation that never switches the field on
+   * (`contactAngleSpread` 0, the paper) never holds them; configure() runs in setParams, never in a step.
+   */
+  private cosA = EMPTY;
+  private cosR = EMPTY;
+  private gradU = EMPTY;
+  private gradV = EMPTY;
+  private noiseA = EMPTY;
+  private noiseR = EMPTY;
   /**
    * Output of contactAt(): [0] cos θ_r(rear) − cos θ_a(front) (≥ 0), [1] ∂cos θ_s/∂u and
    * [2] ∂cos θ_s/∂v at the centre, 1/m. A typed array: floats stored here are never boxed.
@@ -54,6 +58,14 @@ export class ContactField {
   readonly result = new Float64Array(3);
   /** [σ rad, ℓ m, 1/spacing 1/m, θ_a rad, θ_r rad, seed] as configured. */
   private readonly config = new Float64Array([NaN, NaN, NaN, NaN, NaN, NaN]);
+
+  /** Unit Gaussian fields ξ_a, ξ_r on the tile (zero mean, unit variance exactly); empty until first configured. */
+  get xiA(): Float64Array {
+    return this.noiseA;
+  }
+  get xiR(): Float64Array {
+    return this.noiseR;
+  }
 
   /** True when the amplitude is above 0 (otherwise the simulation does not read the field). */
   get enabled(): boolean {
@@ -78,12 +90,20 @@ export class ContactField {
   /**
    * Sets the field up: seed, amplitude σ (rad), correlation length ℓ (m) and the glass's mean
    * angles (rad). Regenerates the noise only when the seed changes; rebakes the angles when
-   * anything else does. Allocates nothing.
+   * anything else does. Allocates its tiles on the first call only.
    */
   configure(seed: number, amplitude: number, correlationLength: number, advancing: number, receding: number): void {
     const c = this.config;
+    if (this.cosA.length === 0) {
+      this.noiseA = new Float64Array(N * N);
+      this.noiseR = new Float64Array(N * N);
+      this.cosA = new Float64Array(N * N);
+      this.cosR = new Float64Array(N * N);
+      this.gradU = new Float64Array(N * N);
+      this.gradV = new Float64Array(N * N);
+    }
     if (c[5] !== seed) {
-      generate(seed, this.xiA, this.xiR);
+      generate(seed, this.noiseA, this.noiseR);
       c[5] = seed;
       c[0] = NaN; // force a rebake
     }
@@ -93,7 +113,7 @@ export class ContactField {
     c[2] = 1 / (FIELD_SPACING * correlationLength);
     c[3] = advancing;
     c[4] = receding;
-    const { xiA, xiR, cosA, cosR, gradU, gradV } = this;
+    const { noiseA: xiA, noiseR: xiR, cosA, cosR, gradU, gradV } = this;
     // cos θ_s at the nodes into gradU first, then central differences over 2 spacings
     for (let k = 0; k < N * N; k++) {
       let a = advancing + amplitude * xiA[k];

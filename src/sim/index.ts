@@ -10,6 +10,7 @@ export * from './airflow';
 export * from './turbulence';
 export * from './splash';
 export * from './wetness';
+export * from './pearling';
 export { Random } from './random';
 export { DropPool } from './pool';
 export { Wiper, WIPER_CYCLE_SECONDS } from './wiper';

@@ -65,6 +65,12 @@ export interface SimParams {
   wetRetention: number;
   /** Drops leave the glass when the normal force would turn negative. */
   detachment: Switch;
+  /** Running drops form a corner, then a cusp that sheds pearls, above the critical capillary number (pearling.ts). */
+  pearling: Switch;
+  /** ln(L/λ) of the Cox–Voinov law: drop size over the microscopic slip length; sets Ca_c = g(θ_r) / ln(L/λ). */
+  pearlingLogRatio: number;
+  /** Width of the cusp's tail at high speed over the drop's width, β (pearls about β of the drop's width). */
+  pearlingTailWidth: number;
 
   /** Car speed, km/h; the air flows up the glass (hood → roof) at this speed × airflowFactor. */
   carSpeed: number;
@@ -182,6 +188,9 @@ export const PARAM_SPECS: { readonly [K in ParamName]: SimParams[K] extends numb
   wetDryingTime: n('glass', 30, 0.1, 3600, 's', 'drying time τ of the film: wetness exp(−t/τ)'),
   wetRetention: n('glass', 0.2, 0, 1, '', 'retention on fully wet glass / on dry glass'),
   detachment: { kind: 'choice', default: 'off', options: SWITCHES, unit: '', group: 'glass', description: 'drops leave the glass when the normal force would turn negative' },
+  pearling: { kind: 'choice', default: 'off', options: SWITCHES, unit: '', group: 'glass', description: 'running drops form a rear corner, then a cusp that sheds pearls, above the critical capillary number' },
+  pearlingLogRatio: n('glass', 13.8, 1, 30, '', 'pearling: ln(L/λ) of the Cox–Voinov law (drop size / slip length); Ca_c = g(θ_r) / ln(L/λ)'),
+  pearlingTailWidth: n('glass', 0.1, 0, 1, '', 'pearling: tail width at high speed / drop width, β (pearls about a tenth of the drop)'),
 
   carSpeed: n('air', 0, 0, 400, 'km/h', 'car speed; air flows up the glass'),
   crosswind: n('air', 0, -200, 200, 'km/h', 'crosswind across the glass (+ = to the right)'),
@@ -241,8 +250,8 @@ export type GlassPresetName = keyof typeof GLASS_PRESETS;
 /**
  * The mechanisms beyond the paper at typical values for a coated windshield on the road: a
  * contact-angle spread of 3° (coatings vary by a few degrees over a glass), the windshield
- * airflow, 5 % gusts (on-road turbulence), splashing, wet trails (on untreated glass) and
- * detachment. `createSimulation({ ...REAL_GLASS })` opts in; the defaults stay the paper's model.
+ * airflow, 5 % gusts (on-road turbulence), splashing, wet trails (on untreated glass),
+ * detachment and pearling. `createSimulation({ ...REAL_GLASS })` opts in; the defaults stay the paper's model.
  */
 export const REAL_GLASS: Readonly<Partial<SimParams>> = {
   contactAngleSpread: 3,
@@ -251,6 +260,7 @@ export const REAL_GLASS: Readonly<Partial<SimParams>> = {
   splash: 'on',
   wetTrails: 'on',
   detachment: 'on',
+  pearling: 'on',
 };
 
 export type ValidationResult = { ok: true } | { ok: false; message: string };

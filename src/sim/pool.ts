@@ -41,6 +41,13 @@ export class DropPool {
    * has touched since: it stays pinned, so the step skips its forces and neighbour search.
    */
   readonly settled: Uint8Array;
+  /**
+   * Outline of a running drop (`pearling: 'on'`, pearling.ts): 0 rounded, 1 a corner at the rear,
+   * 2 a cusp shedding pearls; always 0 with pearling off. For rendering.
+   */
+  readonly shape: Uint8Array;
+  /** Water the cusp's tail has drawn since the last pearl, m³ (pearling.ts). */
+  readonly tail: Float64Array;
 
   /** Per-drop constants cached when the volume or the parameters change (not per step). */
   /** Retention force magnitude k γ 2R_c Δcos, N. */
@@ -72,6 +79,8 @@ export class DropPool {
     this.id = new Uint32Array(capacity);
     this.wiped = new Uint8Array(capacity);
     this.settled = new Uint8Array(capacity);
+    this.shape = new Uint8Array(capacity);
+    this.tail = new Float64Array(capacity);
     this.retention = new Float64Array(capacity);
     this.dragFactor = new Float64Array(capacity);
     this.windFactor = new Float64Array(capacity);
@@ -111,6 +120,8 @@ export class DropPool {
     this.age[i] = 0;
     this.wiped[i] = 0;
     this.settled[i] = 0;
+    this.shape[i] = 0;
+    this.tail[i] = 0;
     this.id[i] = this.nextId++;
     if (this.nextId > 0x7fffffff) this.nextId = 1; // stays a small integer
     return i;
@@ -135,6 +146,8 @@ export class DropPool {
     this.id[i] = this.id[last];
     this.wiped[i] = this.wiped[last];
     this.settled[i] = this.settled[last];
+    this.shape[i] = this.shape[last];
+    this.tail[i] = this.tail[last];
     this.retention[i] = this.retention[last];
     this.dragFactor[i] = this.dragFactor[last];
     this.windFactor[i] = this.windFactor[last];

@@ -5,7 +5,7 @@
  * constraint); drops merge on contact, rain arrives with Marshall–Palmer sizes, a wiper sweeps.
  *
  * A fixed step is a list of stages: wiper kinematics → forces + integrate → wiper push → hash →
- * merge → spawn rain → cull. Pure TypeScript: no DOM, no three.js.
+ * merge → pearls → spawn rain → cull. Pure TypeScript: no DOM, no three.js.
  *
  * No allocation per step. A float passed to or returned from a call the compiler does not inline
  * is boxed (a heap allocation) by V8, and so is a 32-bit integer (it is no small integer); at 10⁴
@@ -26,6 +26,7 @@ import { impactAcross, meanBendCosine, type GlassShape } from './glass';
 import { DropGrid } from './grid';
 import { defaultParams, describeValue, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
 import { DropPool } from './pool';
+import { CUSP_FACTOR, criticalCapillaryNumber, MAX_PEARLS_PER_STEP, MIN_PEARL_WIDTH, RAYLEIGH_WAVELENGTH, SHAPE_CORNER, SHAPE_CUSP, SHAPE_ROUNDED } from './pearling';
 import { ImpactSampler, impactIntegral, mpLambda, normalClosingSpeed } from './rain';
 import { Random } from './random';
 import { ImpactLog, SPLASH_FRACTION_SPAN, SPLASH_MIN_FRACTION, SPLASH_SPREAD, splashNumber } from './splash';
@@ -65,6 +66,9 @@ export interface WaterBudget {
   /** Of those, drops that left the glass because the normal force turned negative (`detachment: 'on'`). */
   detachedCount: number;
   detachedVolume: number;
+  /** Pearls running drops shed (`pearling: 'on'`), and the water they took from those drops (still on the glass). */
+  pearlCount: number;
+  pearlVolume: number;
   /** Merges, and the volume of the smaller drops absorbed into larger ones. */
   mergedCount: number;
   mergedVolume: number;
@@ -142,7 +146,7 @@ export interface SimulationOptions {
 const DEFAULTS = { capacity: 16384, impactsPerStep: 2048, workPerUpdate: 150_000, pairTestsPerStep: 500_000 } as const;
 /** Neighbour tests per drop update in update()'s work count (a test costs about an eighth of a moving drop's update). */
 const PAIR_TESTS_PER_UNIT = 8;
-/** Largest pool the options accept: 2²⁴ drops (19 arrays: about 1.7 GB). */
+/** Largest pool the options accept: 2²⁴ drops (21 arrays: about 1.9 GB). */
 const MAX_CAPACITY = 1 << 24;
 /**
  * Fastest drop addDrop() accepts, m/s: above the fastest air the parameters allow (400 km/h ×
@@ -160,7 +164,7 @@ export class Simulation {
   readonly budget: WaterBudget = {
     addedCount: 0, addedVolume: 0, rainedCount: 0, rainedVolume: 0, mistCount: 0, mistVolume: 0,
     lumpedCount: 0, splashCount: 0, splashVolume: 0, overflowCount: 0, overflowVolume: 0, removedCount: 0,
-    removedVolume: 0, wipedOffCount: 0, detachedCount: 0, detachedVolume: 0, mergedCount: 0,
+    removedVolume: 0, wipedOffCount: 0, detachedCount: 0, detachedVolume: 0, pearlCount: 0, pearlVolume: 0, mergedCount: 0,
     mergedVolume: 0, onGlassCount: 0, onGlassVolume: 0,
   };
   readonly mist: MistRate = { coverageRate: 0, volumeRate: 0, impactRate: 0, splashVolumeRate: 0 };
@@ -238,10 +242,12 @@ export class Simulation {
    * The mechanisms beyond the paper, from deriveMechanisms(): [0] 1/Δcos (0 when Δcos is 0),
    * [1] contact radius over footprint radius, [2] 1 − cos θ_s, [3] 1 when moving drops write the
    * wetness, [4] 1 − f_wet, [5] airflow model on, [6] gusts on, [7] contact field on, [8] wetness on
-   * (1 or 0), [9] the largest gust |δ|, m/s, [10] splashing on, [11] K_c, [12] detachment on.
+   * (1 or 0), [9] the largest gust |δ|, m/s, [10] splashing on, [11] K_c, [12] detachment on,
+   * [13] pearling on, [14] the corner's critical speed U_c = Ca_c γ/μ_w, m/s, [15] the tail's
+   * width β (pearling.ts).
    * Slots read once a step: a getter called once a step may run unoptimised, boxing its floats.
    */
-  private readonly extra = new Float64Array(13);
+  private readonly extra = new Float64Array(16);
   /** integrate()'s per-drop air velocity and extra force, deposit()'s particle volume. */
   private readonly dropScratch = new Float64Array(4);
   /** v_n at SPLASH_SAMPLES + 1 diameters over [mistDiameter, Dmax] (from deriveMechanisms()), m/s; [last + 1] the scale. */
@@ -452,6 +458,10 @@ export class Simulation {
     x[10] = p.splash === 'on' ? 1 : 0;
     x[11] = p.splashThreshold;
     x[12] = p.detachment === 'on' && g.curvatureRadius > 0 ? 1 : 0;
+    x[13] = p.pearling === 'on' ? 1 : 0;
+    x[14] = (criticalCapillaryNumber(tr, p.pearlingLogRatio) * SURFACE_TENSION) / WATER_VISCOSITY;
+    x[15] = p.pearlingTailWidth;
+    if (x[13] === 0) this.pool.shape.fill(0);
     // K = We^½ Re^¼ grows with D (v_n does): tabulate v_n over the particle sizes
     const t = this.splashSpeeds;
     const d0 = Math.max(p.mistDiameter, p.dropDiameterMin);
@@ -634,8 +644,10 @@ export class Simulation {
         this.merge(); // coalescence of touching drops
       }
       stage = 5;
-      this.spawn(); // rain impacts
+      if (this.extra[13] === 1) this.shedPearls(); // cusps leave pearls behind
       stage = 6;
+      this.spawn(); // rain impacts
+      stage = 7;
       this.cull(); // remove dead and departed drops, update render fields and the budget
     } catch (error) {
       this.stepFailed(stage, error);
@@ -645,16 +657,16 @@ export class Simulation {
   }
 
   private stepFailed(stage: number, error: unknown): void {
-    const names = ['wiper', 'integrate', 'wiper push', 'neighbour grid', 'merge', 'rain', 'clean-up'];
+    const names = ['wiper', 'integrate', 'wiper push', 'neighbour grid', 'merge', 'pearls', 'rain', 'clean-up'];
     let reason = 'unknown error';
     try {
       reason = error instanceof Error ? error.message : describeValue(error);
     } catch {
       // a hostile error object: keep the generic reason
     }
-    const skipped = stage < 6 ? `the stages after ${names[stage]} were skipped this step, the clean-up ran` : 'the pool was left as the clean-up found it';
+    const skipped = stage < 7 ? `the stages after ${names[stage]} were skipped this step, the clean-up ran` : 'the pool was left as the clean-up found it';
     this.warn(`step ${this.steps} failed in ${names[stage]} (${reason}); the stages before it applied, ${skipped}`);
-    if (stage < 6) {
+    if (stage < 7) {
       try {
         this.cull();
       } catch {
@@ -974,6 +986,64 @@ export class Simulation {
   }
 
   /**
+   * Pearling (pearling.ts): a drop running faster than the cusp's onset U_p = 2 U_c draws a tail of
+   * width w = 2R_c β (1 − U_p/U) that takes its water at Q = (π w²/8) U; each V_p = (π w²/8) 4.51 w
+   * of it (w at least MIN_PEARL_WIDTH) becomes a pearl at rest just behind the drop, clear of it.
+   * Runs after the merge stage, so a pearl first meets its drop's next segment, which leads away.
+   */
+  private shedPearls(): void {
+    const dt = this.dt;
+    const pool = this.pool;
+    const n = pool.count;
+    const { posU, posV, velU, velV, volume, radius, settled, wiped, tail } = pool;
+    const dead = this.dead;
+    const x = this.extra;
+    const onset = CUSP_FACTOR * x[14];
+    const tailScale = 2 * x[1] * x[15]; // 2 β R_c / footprint radius
+    const b = this.budget;
+    for (let i = 0; i < n; i++) {
+      if (settled[i] !== 0 || dead[i] === 1 || wiped[i] === 1) continue;
+      const vu = velU[i];
+      const vv = velV[i];
+      const speed = Math.sqrt(vu * vu + vv * vv);
+      if (!(speed > onset)) continue;
+      const w = radius[i] * tailScale * (1 - onset / speed);
+      tail[i] += ((Math.PI * w * w) / 8) * speed * dt;
+      const wp = w > MIN_PEARL_WIDTH ? w : MIN_PEARL_WIDTH;
+      const vp = ((Math.PI * wp * wp) / 8) * RAYLEIGH_WAVELENGTH * wp;
+      const backU = -vu / speed;
+      const backV = -vv / speed;
+      for (let k = 0; k < MAX_PEARLS_PER_STEP && tail[i] >= vp; k++) {
+        const before = volume[i];
+        // a drop less than twice a pearl keeps its water (and V − (V − V_p) stays exact)
+        if (vp > 0.5 * before) {
+          tail[i] = 0;
+          break;
+        }
+        const j = pool.claim();
+        if (j < 0) {
+          tail[i] = 0; // the pool is full: the water stays in the drop
+          break;
+        }
+        const kept = before - vp;
+        volume[i] = kept;
+        volume[j] = before - kept;
+        tail[i] -= vp;
+        dead[j] = 0;
+        this.refreshDrop(i);
+        this.refreshDrop(j);
+        // the k-th pearl of the step a wavelength further back, each just clear of the drop
+        const gap = (radius[i] + radius[j]) * (1 + 1e-6) + k * RAYLEIGH_WAVELENGTH * wp;
+        posU[j] = posU[i] + backU * gap;
+        posV[j] = posV[i] + backV * gap;
+        b.pearlCount++;
+        b.pearlVolume += volume[j];
+      }
+      if (tail[i] > vp) tail[i] = vp; // beyond the step's most pearls: the rest waits
+    }
+  }
+
+  /**
    * Rain (§3.8): a Poisson number of impacts on the glass this step; sizes follow N(D) v_n(D).
    * Impacts below the mist diameter feed the micro-droplet layer, larger ones become drops at
    * rest at random points: uniform up the slope, ∝ cos(u/R_c) across a bent glass.
@@ -1085,8 +1155,12 @@ export class Simulation {
     const h = g.height;
     const stretchPerSpeed = this.current.stretchPerSpeed;
     const maxStretch = this.current.maxStretch;
-    const { posU, posV, velU, velV, volume, speed, stretch, age, wiped, settled } = pool;
+    const { posU, posV, velU, velV, volume, speed, stretch, age, wiped, settled, shape } = pool;
     const dead = this.dead;
+    // the outline of running drops (pearling.ts): a corner above U_c, a cusp above 2 U_c
+    const outline = this.extra[13] === 1;
+    const cornerSpeed = this.extra[14];
+    const cuspSpeed = CUSP_FACTOR * cornerSpeed;
     let onGlass = 0;
     for (let i = pool.count - 1; i >= 0; i--) {
       if (dead[i] === 1) {
@@ -1116,6 +1190,7 @@ export class Simulation {
       const s = Math.sqrt(velU[i] * velU[i] + velV[i] * velV[i]);
       speed[i] = s;
       stretch[i] = Math.min(1 + stretchPerSpeed * s, maxStretch);
+      if (outline) shape[i] = s >= cuspSpeed ? SHAPE_CUSP : s >= cornerSpeed ? SHAPE_CORNER : SHAPE_ROUNDED;
       onGlass += volume[i];
     }
     b.onGlassCount = pool.count;

@@ -1,5 +1,5 @@
 /**
- * The mechanisms beyond the paper: `npx tsx tests/bench/bench-mechanisms.ts`. Three regimes —
+ * The mechanisms beyond the paper: `npm run bench:mechanisms`. Three regimes —
  * parked in drizzle, city, highway — each with the paper's model and with REAL_GLASS (every
  * mechanism on), over 10k drops of 0.3–0.9 mm on coated glass and on untreated glass (wet trails
  * act there). One JSON line per case: drops, moving drops, median ms per step, bytes allocated per

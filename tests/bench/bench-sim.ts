@@ -7,7 +7,7 @@
  * BENCH_TYPICAL_ONLY=1: the typical cases only; BENCH_REGIMES_ONLY=1: the regimes only.
  */
 import { Session } from 'node:inspector';
-import { createSimulation, type Simulation } from '../../src/sim';
+import { createSimulation, REAL_GLASS, type Simulation } from '../../src/sim';
 
 
 let seed = 12345;
@@ -70,12 +70,15 @@ await post('HeapProfiler.enable');
  * The regimes, each grown from a dry glass for `grow` simulated seconds (so the drop population is
  * the one the scene makes, not a fill): parked in drizzle (no wind, 2 mm/h, wiper off: drops pile
  * up and few move), city (50 km/h, 10 mm/h, a 10 km/h crosswind, intermittent wiper), highway (110
- * km/h, 30 mm/h, 20 km/h crosswind, low wiper: most drops climb and the blade sweeps).
+ * km/h, 30 mm/h, 20 km/h crosswind, low wiper: most drops climb and the blade sweeps), and the
+ * highway with every mechanism beyond the paper on (REAL_GLASS). `npm run bench:mechanisms` runs
+ * each mechanism's regimes over a 10k fill, on coated and on untreated glass.
  */
 const REGIMES: Record<string, { params: Parameters<typeof createSimulation>[0]; grow: number }> = {
   'parked drizzle': { params: { carSpeed: 0, rainRate: 2, wiperMode: 'off', seed: 3 }, grow: 300 },
   city: { params: { carSpeed: 50, crosswind: 10, rainRate: 10, wiperMode: 'intermittent', seed: 3 }, grow: 60 },
   highway: { params: { carSpeed: 110, crosswind: 20, rainRate: 30, wiperMode: 'low', seed: 3 }, grow: 60 },
+  'highway, real glass': { params: { carSpeed: 110, crosswind: 20, rainRate: 30, wiperMode: 'low', seed: 3, ...REAL_GLASS }, grow: 60 },
 };
 
 async function bench(target: number, scenario: 'typical' | 'allMoving' | keyof typeof REGIMES): Promise<void> {

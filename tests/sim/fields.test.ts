@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { AirflowModel } from '../../src/sim/airflow';
+import { createSimulation } from '../../src/sim';
 import { ContactField, FIELD_NODES, FIELD_SPACING } from '../../src/sim/contactField';
 import { GUST_MODES, GustField } from '../../src/sim/turbulence';
 import { WetnessField } from '../../src/sim/wetness';
@@ -33,6 +34,22 @@ describe('contact-angle field', () => {
     let cross = 0;
     for (let k = 0; k < n * n; k++) cross += f.xiA[k] * f.xiR[k];
     expect(Math.abs(cross / (n * n))).toBeLessThan(0.05);
+  });
+
+  it('holds no tiles until switched on: a simulation with the field off allocates none of its 3 MB', () => {
+    const sim = createSimulation({}, { onWarning: () => {} });
+    expect(sim.contactField.xiA.length).toBe(0);
+    sim.setParams({ contactAngleSpread: 0, contactCorrelationLength: 8 });
+    expect(sim.contactField.xiA.length).toBe(0);
+    sim.set('contactAngleSpread', 3);
+    expect(sim.contactField.enabled).toBe(true);
+    expect(sim.contactField.xiA.length).toBe(FIELD_NODES * FIELD_NODES);
+    expect(sim.contactField.xiR.length).toBe(FIELD_NODES * FIELD_NODES);
+    // the same field as one configured directly with the same seed and angles
+    const direct = new ContactField();
+    direct.configure(1, 3 * DEG, 0.008, 105 * DEG, 90 * DEG);
+    expect(Array.from(sim.contactField.xiA.subarray(0, 20))).toEqual(Array.from(direct.xiA.subarray(0, 20)));
+    expect(sim.contactField.anglesAt(0.01, 0.2)).toEqual(direct.anglesAt(0.01, 0.2));
   });
 
   it('angles at the nodes are θ + σ ξ; the tile repeats every 64ℓ; the seed decides the pattern', () => {

@@ -9,18 +9,19 @@ const fixture = JSON.parse(readFileSync(new URL('../fixtures/paper-state.json', 
 
 describe('mechanisms beyond the paper, switched off', () => {
   it('reproduce the state of the paper’s step from before they were hooked in, bit for bit', () => {
-    const off: Partial<SimParams> = { contactAngleSpread: 0, airflowModel: 'uniform', turbulenceIntensity: 0, splash: 'off', wetTrails: 'off', detachment: 'off' };
+    const off: Partial<SimParams> = { contactAngleSpread: 0, airflowModel: 'uniform', turbulenceIntensity: 0, splash: 'off', wetTrails: 'off', detachment: 'off', pearling: 'off' };
     expect(paperDigests(create, off)).toEqual(fixture.digests);
     // their own parameters change nothing while they are off
-    expect(paperDigests(create, { ...off, contactCorrelationLength: 12, roofSpeedup: 2, pillarSpill: 1, turbulenceLength: 0.5, splashThreshold: 5, wetDryingTime: 3, wetRetention: 0, wetRecedingLimit: 90 })).toEqual(fixture.digests);
+    expect(paperDigests(create, { ...off, contactCorrelationLength: 12, roofSpeedup: 2, pillarSpill: 1, turbulenceLength: 0.5, splashThreshold: 5, wetDryingTime: 3, wetRetention: 0, wetRecedingLimit: 90, pearlingLogRatio: 2, pearlingTailWidth: 1 })).toEqual(fixture.digests);
   });
 
   it('switched on, each changes the state', () => {
     const offRun = paperDigests(create, {}, 300);
     for (const [name, value] of Object.entries(REAL_GLASS)) {
       const on = paperDigests(create, { [name]: value }, 300);
-      // wet trails only act on untreated glass (the second run), detachment only at high lateral speed
-      if (name === 'wetTrails') expect(on[1]).not.toEqual(offRun[1]);
+      // wet trails and pearls only act on untreated glass (the second run: coated glass pearls above
+      // 4.4 m/s), detachment only at high lateral speed
+      if (name === 'wetTrails' || name === 'pearling') expect(on[1]).not.toEqual(offRun[1]);
       else if (name !== 'detachment') expect(on[0]).not.toEqual(offRun[0]);
     }
   });
