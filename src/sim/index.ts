@@ -11,6 +11,7 @@ export * from './turbulence';
 export * from './splash';
 export * from './wetness';
 export * from './pearling';
+export * from './spray';
 export { Random } from './random';
 export { DropPool } from './pool';
 export { Wiper, WIPER_CYCLE_SECONDS } from './wiper';

@@ -105,6 +105,12 @@ export interface SimParams {
   splash: Switch;
   /** Splashing threshold K_c of K = We^½ Re^¼ (Mundo et al. 1995: 57.7). */
   splashThreshold: number;
+  /** Distance to the vehicle ahead, m; 0 = no traffic (no spray; spray.ts). */
+  trafficDistance: number;
+  /** Frontal area of the vehicle ahead, m² (car about 2.5, truck about 10). */
+  trafficVehicleArea: number;
+  /** Depth of the water film on the road that the traffic ahead throws up, mm. */
+  roadFilmDepth: number;
 
   /** Wiper mode. */
   wiperMode: WiperMode;
@@ -209,6 +215,9 @@ export const PARAM_SPECS: { readonly [K in ParamName]: SimParams[K] extends numb
   mistDiameter: n('rain', 1, 0, 10, 'mm', 'impacts below this diameter go to the micro-droplet layer'),
   splash: { kind: 'choice', default: 'off', options: SWITCHES, unit: '', group: 'rain', description: 'impacts above the splashing threshold put 20–80 % of their volume into the mist' },
   splashThreshold: n('rain', 57.7, 1, 10000, '', 'splashing threshold K_c of K = We^½ Re^¼ (Mundo et al. 1995)'),
+  trafficDistance: n('rain', 0, 0, 1000, 'm', 'spray: distance to the vehicle ahead (0 = no traffic, no spray)'),
+  trafficVehicleArea: n('rain', 2.5, 0.5, 20, 'm²', 'spray: frontal area of the vehicle ahead (car about 2.5, truck about 10)'),
+  roadFilmDepth: n('rain', 0.5, 0, 5, 'mm', 'spray: depth of the water film on the road'),
 
   wiperMode: { kind: 'choice', default: 'off', options: WIPER_MODES, unit: '', group: 'wiper', description: 'wiper mode' },
   wiperInterval: n('wiper', 4, 0, 60, 's', 'pause between strokes in intermittent mode'),

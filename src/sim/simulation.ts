@@ -30,6 +30,7 @@ import { CUSP_FACTOR, criticalCapillaryNumber, MAX_PEARLS_PER_STEP, MIN_PEARL_WI
 import { ImpactSampler, impactIntegral, mpLambda, normalClosingSpeed } from './rain';
 import { Random } from './random';
 import { ImpactLog, SPLASH_FRACTION_SPAN, SPLASH_MIN_FRACTION, SPLASH_SPREAD, splashNumber } from './splash';
+import { SPRAY_DIAMETER, sprayDeposition } from './spray';
 import { GustField } from './turbulence';
 import { DEG, kmh } from './units';
 import { WetnessField } from './wetness';
@@ -43,7 +44,7 @@ export interface WaterBudget {
   /** Rain impacts that became drops. */
   rainedCount: number;
   rainedVolume: number;
-  /** Rain impacts below the mist diameter, fed to the micro-droplet layer (splash mist included in the volume). */
+  /** Rain impacts below the mist diameter, fed to the micro-droplet layer (splash mist and traffic spray included in the volume). */
   mistCount: number;
   mistVolume: number;
   /**
@@ -52,6 +53,8 @@ export interface WaterBudget {
    * above, in larger deposits.
    */
   lumpedCount: number;
+  /** Spray from the traffic ahead (`trafficDistance` > 0) deposited as micro-droplets (part of mistVolume), m³. */
+  sprayVolume: number;
   /** Impacts that splashed (`splash: 'on'`), and the volume they put into the mist (part of mistVolume). */
   splashCount: number;
   splashVolume: number;
@@ -93,6 +96,11 @@ export interface MistRate {
    * lands round the impacts, which `Simulation.splashes` lists.
    */
   splashVolumeRate: number;
+  /**
+   * What the spray of the traffic ahead deposits (spray.ts; 0 with no traffic), m/s; part of
+   * volumeRate, and its droplets are in impactRate and coverageRate.
+   */
+  sprayVolumeRate: number;
 }
 
 /** One drop as a plain object (the pool arrays are the fast path). */
@@ -163,11 +171,11 @@ export class Simulation {
   readonly glass: GlassShape = { tilt: 0, width: 1, height: 0.5, curvatureRadius: 0 };
   readonly budget: WaterBudget = {
     addedCount: 0, addedVolume: 0, rainedCount: 0, rainedVolume: 0, mistCount: 0, mistVolume: 0,
-    lumpedCount: 0, splashCount: 0, splashVolume: 0, overflowCount: 0, overflowVolume: 0, removedCount: 0,
+    lumpedCount: 0, sprayVolume: 0, splashCount: 0, splashVolume: 0, overflowCount: 0, overflowVolume: 0, removedCount: 0,
     removedVolume: 0, wipedOffCount: 0, detachedCount: 0, detachedVolume: 0, pearlCount: 0, pearlVolume: 0, mergedCount: 0,
     mergedVolume: 0, onGlassCount: 0, onGlassVolume: 0,
   };
-  readonly mist: MistRate = { coverageRate: 0, volumeRate: 0, impactRate: 0, splashVolumeRate: 0 };
+  readonly mist: MistRate = { coverageRate: 0, volumeRate: 0, impactRate: 0, splashVolumeRate: 0, sprayVolumeRate: 0 };
   /** Heterogeneous glass: the contact-angle field (read while `contactAngleSpread` > 0). */
   readonly contactField = new ContactField();
   /** The air over the glass (`airflowModel`). */
@@ -232,6 +240,8 @@ export class Simulation {
   private cosTilt = 1;
   private airU = 0;
   private airV = 0;
+  /** Spray water the glass catches in a step, m³ (spray.ts). */
+  private sprayPerStep = 0;
   /** Impacts per unit glass area and time, averaged over the bent glass, m⁻² s⁻¹. */
   private impactRatePerArea = 0;
   /** [cos θ_r − cos θ_a]'s angles, rad, and the cap's static angle (θ_a + θ_r)/2. */
@@ -422,6 +432,14 @@ export class Simulation {
       ? bend * impactIntegral(p.rainRate, u, g.tilt, Math.max(p.mistDiameter, p.dropDiameterMin), p.dropDiameterMax,
         (d) => (splashNumber(d * 1e-3, normalClosingSpeed(d, u, g.tilt)) > p.splashThreshold ? splashMean * (Math.PI / 6) * (d * 1e-3) ** 3 : 0))
       : 0;
+    // spray from the traffic ahead: micro-droplets of SPRAY_DIAMETER, through the same bent normal
+    const spray = bend * sprayDeposition(p.trafficDistance, p.trafficVehicleArea, p.roadFilmDepth * 1e-3, u, g.tilt);
+    const sprayDrops = spray / ((Math.PI / 6) * SPRAY_DIAMETER ** 3);
+    this.mist.sprayVolumeRate = spray;
+    this.mist.volumeRate += spray;
+    this.mist.impactRate += sprayDrops;
+    this.mist.coverageRate += sprayDrops * Math.PI * (SPRAY_DIAMETER / r3) ** 2;
+    this.sprayPerStep = spray * g.width * g.height * this.dt;
     this.grid.setBounds(-0.5 * g.width, 0, g.width, g.height);
     this.wiper.stepSeconds = p.timeStep;
     this.wiper.configure(p.wiperMode, p.wiperPivotU, p.wiperPivotV, p.wiperInnerRadius, p.wiperLength, p.wiperParkAngle * DEG, p.wiperSweep * DEG, p.wiperInterval);
@@ -1050,6 +1068,11 @@ export class Simulation {
    */
   private spawn(): void {
     const p = this.current;
+    if (this.sprayPerStep > 0) {
+      // the traffic's spray joins the micro-droplet layer at its mean rate (no draw: the rain's stream is left alone)
+      this.budget.sprayVolume += this.sprayPerStep;
+      this.budget.mistVolume += this.sprayPerStep;
+    }
     if (!(p.rainRate > 0) || !(this.impactRatePerArea > 0)) return;
     const rng = this.rng;
     const n = this.impacts.count(rng);

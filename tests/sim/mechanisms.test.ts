@@ -12,7 +12,7 @@ describe('mechanisms beyond the paper, switched off', () => {
     const off: Partial<SimParams> = { contactAngleSpread: 0, airflowModel: 'uniform', turbulenceIntensity: 0, splash: 'off', wetTrails: 'off', detachment: 'off', pearling: 'off' };
     expect(paperDigests(create, off)).toEqual(fixture.digests);
     // their own parameters change nothing while they are off
-    expect(paperDigests(create, { ...off, contactCorrelationLength: 12, roofSpeedup: 2, pillarSpill: 1, turbulenceLength: 0.5, splashThreshold: 5, wetDryingTime: 3, wetRetention: 0, wetRecedingLimit: 90, pearlingLogRatio: 2, pearlingTailWidth: 1 })).toEqual(fixture.digests);
+    expect(paperDigests(create, { ...off, contactCorrelationLength: 12, roofSpeedup: 2, pillarSpill: 1, turbulenceLength: 0.5, splashThreshold: 5, wetDryingTime: 3, wetRetention: 0, wetRecedingLimit: 90, pearlingLogRatio: 2, pearlingTailWidth: 1, trafficVehicleArea: 10, roadFilmDepth: 3 })).toEqual(fixture.digests);
   });
 
   it('switched on, each changes the state', () => {

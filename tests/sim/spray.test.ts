@@ -1,0 +1,49 @@
+import { describe, expect, it } from 'vitest';
+import { createSimulation, meanBendCosine, SPRAY_DIAMETER, sprayDeposition, type SimParams } from '../../src/sim';
+
+const quiet = { onWarning: () => {} };
+const create = (params: Partial<SimParams>) => createSimulation(params, quiet);
+
+describe('spray from the traffic ahead', () => {
+  it('deposits q = η ε h W U sin α exp(−x v_s/(U √A)) / (√A + x)², worked out by hand', () => {
+    // a car (A = 2.5 m², √A = 1.58114 m, W = 0.25 √A = 0.395285 m) 20 m ahead at 30 m/s on a 0.5 mm film, 45° glass:
+    // 0.5 · 0.1 · 5e-4 · 0.395285 · 30 · 0.707107 · exp(−20 · 0.72 / (30 · 1.58114)) / 21.58114²
+    // = 2.09652e-4 · 0.738084 / 465.7456 = 3.32250e-7 m/s (1.196 mm/h)
+    expect(sprayDeposition(20, 2.5, 5e-4, 30, Math.PI / 4) / 3.3225e-7).toBeCloseTo(1, 4);
+    // closer is wetter (4.04× at 10 m), a truck's wake is wetter at a distance (10 m²: 2.02× at 20 m)
+    expect(sprayDeposition(10, 2.5, 5e-4, 30, Math.PI / 4) / sprayDeposition(20, 2.5, 5e-4, 30, Math.PI / 4)).toBeCloseTo(4.0417, 3);
+    expect(sprayDeposition(20, 10, 5e-4, 30, Math.PI / 4) / sprayDeposition(20, 2.5, 5e-4, 30, Math.PI / 4)).toBeCloseTo(2.0209, 3);
+    let last = Infinity;
+    for (const x of [2, 5, 10, 20, 50, 100, 300]) {
+      const q = sprayDeposition(x, 2.5, 5e-4, 30, Math.PI / 4);
+      expect(q).toBeLessThan(last);
+      last = q;
+    }
+    // none without traffic, at rest or on a dry road
+    expect([sprayDeposition(0, 2.5, 5e-4, 30, 1), sprayDeposition(20, 2.5, 5e-4, 0, 1), sprayDeposition(20, 2.5, 0, 30, 1)]).toEqual([0, 0, 0]);
+  });
+
+  it('feeds the micro-droplet layer: sim.mist rates and the budget follow the formula; off with no traffic', () => {
+    const base: Partial<SimParams> = { carSpeed: 108, rainRate: 10, seed: 4 };
+    const dry = create(base);
+    const wet = create({ ...base, trafficDistance: 20 });
+    const q = meanBendCosine(wet.glass) * sprayDeposition(20, 2.5, 5e-4, 30, Math.PI / 4);
+    expect(wet.mist.sprayVolumeRate / q).toBeCloseTo(1, 12);
+    expect(wet.mist.volumeRate - dry.mist.volumeRate).toBeCloseTo(q, 18);
+    const perDrop = (Math.PI / 6) * SPRAY_DIAMETER ** 3;
+    expect((wet.mist.impactRate - dry.mist.impactRate) / (q / perDrop)).toBeCloseTo(1, 9);
+    expect((wet.mist.coverageRate - dry.mist.coverageRate) / ((q / perDrop) * Math.PI * (SPRAY_DIAMETER / Math.cbrt(4)) ** 2)).toBeCloseTo(1, 9);
+    for (let k = 0; k < 480; k++) {
+      dry.step();
+      wet.step();
+    }
+    const expected = q * wet.glass.width * wet.glass.height * 480 * wet.params.timeStep;
+    expect(wet.budget.sprayVolume / expected).toBeCloseTo(1, 12);
+    expect(wet.budget.mistVolume - dry.budget.mistVolume).toBeCloseTo(wet.budget.sprayVolume, 18);
+    // the spray takes no draws from the rain's stream: the drops on the glass are the same
+    expect(Array.from(wet.pool.volume.subarray(0, wet.pool.count))).toEqual(Array.from(dry.pool.volume.subarray(0, dry.pool.count)));
+    expect([dry.mist.sprayVolumeRate, dry.budget.sprayVolume]).toEqual([0, 0]);
+    // parked behind a car: no spray
+    expect(create({ trafficDistance: 5 }).mist.sprayVolumeRate).toBe(0);
+  });
+});
