@@ -1,12 +1,21 @@
 /**
  * The series the validation page plots, as pure functions (no DOM): the simulated drop
  * acceleration vs wind speed of the paper's fig. 4 with its slide / stop / climb zones, the
- * critical sliding angle vs drop volume for each glass preset, and sampled raindrop size
- * histograms against Marshall–Palmer with their χ² statistics.
+ * critical sliding angle vs drop volume for each glass preset, sampled raindrop size histograms
+ * against Marshall–Palmer with their χ² statistics, and each mechanism beyond the paper (splashing,
+ * heterogeneous glass, airflow, gusts, wet trails, detachment, pearling, traffic spray) beside the
+ * formula it is built on.
  */
 import {
   AirflowModel,
   createSimulation,
+  criticalCapillaryNumber,
+  CUSP_FACTOR,
+  GustField,
+  meanBendCosine,
+  SPRAY_DIAMETER,
+  sprayDeposition,
+  WATER_VISCOSITY,
   criticalVolume,
   splashNumber,
   toMicroliters,
@@ -592,3 +601,182 @@ export function airflowProfiles(tilts: readonly number[] = [30, 45, 60], roofSpe
   });
   return { heights, profiles };
 }
+
+/** Gusts: the standard deviation of the fluctuation at a point over time against σ = I |V∞|. */
+export interface GustSeries {
+  intensities: number[];
+  /** σ = I |V∞|, m/s. */
+  predicted: number[];
+  /** Measured over `seconds` at one point, each component (u, v), m/s. */
+  simulatedU: number[];
+  simulatedV: number[];
+  /** |mean| / σ, largest over the intensities > 0 (0 expected). */
+  worstMean: number;
+}
+
+/** GustField sampled at 60 Hz for `seconds` at a point, at car speed `speedKmh` and a 10 km/h crosswind. */
+export function gustSeries(speedKmh = 100, intensities: readonly number[] = [0, 0.02, 0.05, 0.1, 0.15, 0.2], seconds = 120): GustSeries {
+  const up = kmh(speedKmh);
+  const across = kmh(10);
+  const out: GustSeries = { intensities: [...intensities], predicted: [], simulatedU: [], simulatedV: [], worstMean: 0 };
+  const g = new GustField();
+  for (const intensity of intensities) {
+    g.configure(7, intensity, PARAM_SPECS.turbulenceLength.default, across, up, 1, 0.5);
+    const n = Math.round(seconds * 60);
+    const sum = [0, 0];
+    const sq = [0, 0];
+    for (let k = 0; k < n; k++) {
+      g.advance(k / 60);
+      g.gustAt(0.1, 0.2);
+      for (const c of [0, 1]) {
+        sum[c] += g.result[c];
+        sq[c] += g.result[c] ** 2;
+      }
+    }
+    const sd = [0, 1].map((c) => Math.sqrt(Math.max(sq[c] / n - (sum[c] / n) ** 2, 0)));
+    const sigma = intensity * Math.hypot(across, up);
+    out.predicted.push(sigma);
+    out.simulatedU.push(sd[0]);
+    out.simulatedV.push(sd[1]);
+    if (sigma > 0) out.worstMean = Math.max(out.worstMean, ...[0, 1].map((c) => Math.abs(sum[c] / n) / sigma));
+  }
+  return out;
+}
+
+/** Wet trails: the wetness a sliding drop left at a point on its path, against exp(−t/τ). */
+export interface WetnessSeries {
+  /** Seconds since the drop passed. */
+  times: number[];
+  /** exp(−t/τ). */
+  predicted: number[];
+  /** sim.wetness.wetnessAt() at the point. */
+  simulated: number[];
+  dryingTime: number;
+}
+
+/** A 30 µL drop slides down untreated 45° glass (wet trails on); its path's wetness is read every `every` s. */
+export function wetnessSeries(dryingTime = 20, seconds = 60, every = 2): WetnessSeries {
+  const sim = createSimulation({ advancingAngle: 40, recedingAngle: 8, dropShape: 'cap', wetTrails: 'on', wetDryingTime: dryingTime, curvatureRadius: 0 }, { onWarning: () => {} });
+  sim.addDrop({ u: 0, v: 0.45, volume: 30e-9 });
+  const point = { u: 0, v: 0.3 };
+  // step until the drop has passed the point
+  let passed = -1;
+  for (let k = 0; k < 240 * 20 && passed < 0; k++) {
+    sim.step();
+    if (sim.pool.count === 0 || sim.pool.posV[0] < point.v - 0.01) passed = sim.time;
+  }
+  const out: WetnessSeries = { times: [], predicted: [], simulated: [], dryingTime };
+  if (passed < 0) return out;
+  const written = sim.time - Math.log(1 / Math.max(sim.wetness.wetnessAt(point.u, point.v), 1e-300)) * dryingTime; // when the film was laid
+  for (let t = 0; t <= seconds + 1e-9; t += every) {
+    while (sim.time < written + t - 1e-9) sim.step();
+    out.times.push(sim.time - written);
+    out.predicted.push(Math.exp(-(sim.time - written) / dryingTime));
+    out.simulated.push(sim.wetness.wetnessAt(point.u, point.v));
+  }
+  return out;
+}
+
+/** Detachment: the speed across the bend at which simulated drops left the glass, against √(g cos φ cos α R_c). */
+export interface DetachmentSeries {
+  /** Curvature radii, m. */
+  radii: number[];
+  /** √(g cos α R_c) at the centreline, m/s. */
+  centreline: number[];
+  /** √(g cos φ cos α R_c) where each drop left, m/s (null: it reached the edge first). */
+  predicted: (number | null)[];
+  /** Its speed across in the last step on the glass, m/s. */
+  simulated: (number | null)[];
+}
+
+/** 40 µL drops pushed across the 45° glass by a 60 km/h crosswind, detachment on, for each curvature radius. */
+export function detachmentSeries(radii: readonly number[] = [0.33, 0.35, 0.4, 0.45, 0.5, 0.6, 0.7, 0.8]): DetachmentSeries {
+  const cosTilt = Math.cos(PARAM_SPECS.tilt.default * DEG);
+  const out: DetachmentSeries = { radii: [...radii], centreline: [], predicted: [], simulated: [] };
+  for (const rc of radii) {
+    out.centreline.push(Math.sqrt(GRAVITY * cosTilt * rc));
+    const sim = createSimulation({ curvatureRadius: rc, crosswind: 60, carSpeed: 0, detachment: 'on' }, { onWarning: () => {} });
+    sim.addDrop({ u: 0, v: 0.25, volume: 40e-9 });
+    let last = { u: 0, vu: 0 };
+    for (let k = 0; k < 240 * 3 && sim.pool.count > 0; k++) {
+      last = { u: sim.pool.posU[0], vu: sim.pool.velU[0] };
+      sim.step();
+    }
+    const left = sim.budget.detachedCount === 1;
+    out.predicted.push(left ? Math.sqrt(GRAVITY * Math.cos(last.u / rc) * cosTilt * rc) : null);
+    out.simulated.push(left ? Math.abs(last.vu) : null);
+  }
+  return out;
+}
+
+/** Pearling: the water a running drop sheds against its speed over the corner's critical speed. */
+export interface PearlingSeries {
+  /** U / U_c. */
+  ratios: number[];
+  /** Q = (π w²/8) U, w = 2R β (1 − 2U_c/U), from the drop's state each step, µL/s. */
+  predicted: number[];
+  /** budget.pearlVolume over the run, µL/s. */
+  simulated: number[];
+  /** Pearls shed per second. */
+  pearlsPerSecond: number[];
+  /** U_c on this glass, m/s. */
+  cornerSpeed: number;
+}
+
+/**
+ * A 20 µL drop launched at U over frictionless level glass (θ_a = θ_r = 40°, no rolling resistance,
+ * still air, pearling on) for `seconds`: the water it sheds against the tail law.
+ */
+export function pearlingSeries(ratios: readonly number[] = [0.5, 1, 1.5, 2, 2.25, 2.5, 3, 3.5, 4, 5, 6], seconds = 0.2): PearlingSeries {
+  const angle = 40;
+  const beta = PARAM_SPECS.pearlingTailWidth.default;
+  const uc = (criticalCapillaryNumber(angle * DEG, PARAM_SPECS.pearlingLogRatio.default) * SURFACE_TENSION) / WATER_VISCOSITY;
+  const out: PearlingSeries = { ratios: [...ratios], predicted: [], simulated: [], pearlsPerSecond: [], cornerSpeed: uc };
+  for (const ratio of ratios) {
+    const sim = createSimulation({ tilt: 0, curvatureRadius: 0, advancingAngle: angle, recedingAngle: angle, rollingCoefficient: 0, glassWidth: 2, glassHeight: 2, pearling: 'on' }, { onWarning: () => {} });
+    const id = sim.addDrop({ u: 0, v: 0.2, volume: 20e-9, velocityV: ratio * uc });
+    let expected = 0;
+    const steps = Math.round(seconds / sim.params.timeStep);
+    for (let k = 0; k < steps; k++) {
+      sim.step();
+      const i = sim.indexOf(id);
+      const speed = Math.hypot(sim.pool.velU[i], sim.pool.velV[i]);
+      const w = speed > CUSP_FACTOR * uc ? 2 * beta * sim.pool.radius[i] * (1 - (CUSP_FACTOR * uc) / speed) : 0;
+      expected += ((Math.PI * w * w) / 8) * speed * sim.params.timeStep;
+    }
+    out.predicted.push((expected * 1e9) / sim.time);
+    out.simulated.push(((sim.budget.pearlVolume + sim.pool.tail[sim.indexOf(id)]) * 1e9) / sim.time);
+    out.pearlsPerSecond.push(sim.budget.pearlCount / sim.time);
+  }
+  return out;
+}
+
+/** Traffic spray: the water the glass catches against the distance to the vehicle ahead. */
+export interface SprayCurve {
+  label: string;
+  area: number;
+  /** From the formula, mm/h of water on the glass. */
+  predicted: number[];
+  /** budget.sprayVolume over the glass area and time, mm/h. */
+  simulated: number[];
+}
+
+/** A car (2.5 m²) and a truck (10 m²) ahead at 100 km/h on a 0.5 mm film, the default 45° glass. */
+export function spraySeries(distances: readonly number[] = [5, 10, 15, 20, 30, 40, 60, 80, 100], speedKmh = 100): { distances: number[]; curves: SprayCurve[] } {
+  const curves: SprayCurve[] = [];
+  for (const [label, area] of [['car, 2.5 m²', 2.5], ['truck, 10 m²', 10]] as const) {
+    const curve: SprayCurve = { label, area, predicted: [], simulated: [] };
+    for (const x of distances) {
+      const sim = createSimulation({ carSpeed: speedKmh, trafficDistance: x, trafficVehicleArea: area }, { onWarning: () => {} });
+      const q = meanBendCosine(sim.glass) * sprayDeposition(x, area, PARAM_SPECS.roadFilmDepth.default * 1e-3, kmh(speedKmh), PARAM_SPECS.tilt.default * DEG);
+      curve.predicted.push(q * 3.6e6);
+      for (let k = 0; k < 240; k++) sim.step();
+      curve.simulated.push((sim.budget.sprayVolume / (sim.glass.width * sim.glass.height * sim.time)) * 3.6e6);
+    }
+    curves.push(curve);
+  }
+  return { distances: [...distances], curves };
+}
+
+/** Droplets of the spray, mm (for the page's text). */
+export const SPRAY_DROPLET_MM = SPRAY_DIAMETER * 1e3;

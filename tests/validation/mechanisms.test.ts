@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { airflowProfiles, criticalVolumeSpread, splashSeries } from '../../src/validation/data';
+import { airflowProfiles, criticalVolumeSpread, detachmentSeries, gustSeries, pearlingSeries, spraySeries, splashSeries, wetnessSeries } from '../../src/validation/data';
 
 describe('validation data: the mechanisms beyond the paper', () => {
   it('splashing: the simulated mist share follows the threshold’s prediction', () => {
@@ -37,5 +37,64 @@ describe('validation data: the mechanisms beyond the paper', () => {
       expect(p.exponent).toBeCloseTo(Math.PI / (Math.PI - (p.tilt * Math.PI) / 180) - 1, 12);
       expect(heights.length).toBe(p.speed.length);
     }
+  });
+});
+
+describe('validation data: gusts, wet trails, detachment, pearling, spray against their formulas', () => {
+  it('gusts: the standard deviation at a point is I |V∞| (within 3 %), the mean 0', () => {
+    const g = gustSeries(100, [0, 0.05, 0.2], 60);
+    expect([g.simulatedU[0], g.simulatedV[0]]).toEqual([0, 0]);
+    for (let k = 1; k < 3; k++) {
+      expect(g.simulatedU[k] / g.predicted[k]).toBeGreaterThan(0.97);
+      expect(g.simulatedU[k] / g.predicted[k]).toBeLessThan(1.03);
+      expect(g.simulatedV[k] / g.predicted[k]).toBeGreaterThan(0.97);
+      expect(g.simulatedV[k] / g.predicted[k]).toBeLessThan(1.03);
+    }
+    expect(g.worstMean).toBeLessThan(0.1);
+  });
+
+  it('wet trails: the wetness a sliding drop left decays as exp(−t/τ)', () => {
+    const w = wetnessSeries(20, 40, 4);
+    expect(w.times.length).toBe(11);
+    w.times.forEach((t, k) => {
+      expect(w.simulated[k]).toBeCloseTo(Math.exp(-t / 20), 9);
+      expect(w.predicted[k]).toBeCloseTo(Math.exp(-t / 20), 12);
+    });
+    expect(w.simulated.at(-1)).toBeLessThan(0.15);
+  });
+
+  it('detachment: drops leave at the speed across where N = m (g cos φ cos α − u̇²/R_c) reaches 0', () => {
+    const d = detachmentSeries([0.33, 0.4, 0.5, 0.6, 0.8]);
+    const left = d.simulated.filter((x) => x !== null).length;
+    expect(left).toBeGreaterThanOrEqual(4);
+    d.radii.forEach((_, k) => {
+      if (d.simulated[k] === null) return;
+      // the last speed on the glass is within a step's acceleration below the threshold
+      expect(d.simulated[k]! / d.predicted[k]!).toBeGreaterThan(0.97);
+      expect(d.simulated[k]! / d.predicted[k]!).toBeLessThanOrEqual(1);
+    });
+    expect(d.predicted[1]!).toBeGreaterThan(d.predicted[0]!); // a gentler bend holds faster drops
+  });
+
+  it('pearling: no water shed below 2 U_c, then the tail flux (π w²/8) U within 3 %, more with speed', () => {
+    const p = pearlingSeries([1, 1.9, 2.5, 3, 4], 0.1);
+    expect(p.cornerSpeed).toBeCloseTo(0.197, 3);
+    expect([p.simulated[0], p.simulated[1], p.pearlsPerSecond[0], p.pearlsPerSecond[1]]).toEqual([0, 0, 0, 0]);
+    for (let k = 2; k < 5; k++) {
+      expect(p.simulated[k] / p.predicted[k]).toBeGreaterThan(0.97);
+      expect(p.simulated[k] / p.predicted[k]).toBeLessThan(1.03);
+      expect(p.pearlsPerSecond[k]).toBeGreaterThan(p.pearlsPerSecond[k - 1]);
+    }
+  });
+
+  it('spray: what the simulation deposits is the formula, falling with distance, wetter behind a truck', () => {
+    const { distances, curves } = spraySeries([5, 20, 80]);
+    expect(distances).toEqual([5, 20, 80]);
+    for (const c of curves) {
+      c.predicted.forEach((q, k) => expect(c.simulated[k] / q).toBeCloseTo(1, 9));
+      expect(c.predicted[0]).toBeGreaterThan(c.predicted[1]);
+      expect(c.predicted[1]).toBeGreaterThan(c.predicted[2]);
+    }
+    curves[1].predicted.forEach((q, k) => expect(q).toBeGreaterThan(curves[0].predicted[k]));
   });
 });
