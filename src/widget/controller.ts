@@ -8,6 +8,7 @@ import type { GlassPresetName, SetResult, SimParams, Simulation } from '../sim';
 import type { WebGLRenderer } from 'three';
 import { describeValue } from '../sim/describe';
 import { WindshieldPlayer, type PlayerOptions, type PlayerStats } from './player';
+import { PLAYER_OPTION_KEYS, copyOptions, readEntries } from './playerOptions';
 import { SCENE_PRESETS, baseSceneParams, type ScenePresetName } from './presets';
 import type { CanvasRecorder, Recording, RecordingStatus, RecordOptions } from './recorder';
 
@@ -47,19 +48,29 @@ export function presetParams(name: ScenePresetName): SimParams {
 export class WindshieldController {
   /** The player underneath (simulations, renderer, loop). */
   readonly player: WindshieldPlayer;
-  private readonly ownedCanvas: HTMLCanvasElement | null;
+  /**
+   * The parameters in force, read-only: reads are live; an assignment changes nothing and says to
+   * use set() (it never throws, even in strict code).
+   */
+  readonly params: Readonly<SimParams>;
+  private ownedCanvas: HTMLCanvasElement | null;
+  private readonly final: boolean;
   private disposed = false;
+  private readonly saidDisposed = new Set<string>();
   private recorder: CanvasRecorder | null = null;
   private restoreFrameHook: (() => void) | null = null;
 
-  constructor(player: WindshieldPlayer, ownedCanvas: HTMLCanvasElement | null = null) {
+  /**
+   * `ownedCanvas`: a canvas this controller made, removed on dispose. `final`: dispose() is for
+   * good (createWindshield); false for an element's controller, whose element draws again when it
+   * is added to the page again.
+   */
+  constructor(player: WindshieldPlayer, ownedCanvas: HTMLCanvasElement | null = null, final = true) {
     this.player = player;
     this.ownedCanvas = ownedCanvas;
-  }
-
-  /** The parameters in force (read-only: change them with set()). */
-  get params(): Readonly<SimParams> {
-    return this.player.params;
+    this.final = final;
+    this.params = readOnlyParams(player);
+    if (ownedCanvas !== null) player.onCanvasReplaced = (canvas) => (this.ownedCanvas = canvas);
   }
 
   /** The simulation of the glass in force. */
@@ -86,7 +97,18 @@ export class WindshieldController {
   /** A name known only at run time, checked when called; a literal name must be a known one. */
   set<N extends string>(name: string extends N ? N : never, value: unknown): SetResult;
   set(name: string, value: unknown): SetResult {
+    if (this.inert('set')) return { ok: false, message: DISPOSED('set') };
     return this.player.set(name, value);
+  }
+
+  /** After a final dispose(): says once per method that it does nothing, and answers true. */
+  private inert(method: string): boolean {
+    if (!this.disposed || !this.final) return false;
+    if (!this.saidDisposed.has(method)) {
+      this.saidDisposed.add(method);
+      this.player.report(DISPOSED(method));
+    }
+    return true;
   }
 
   /**
@@ -98,15 +120,18 @@ export class WindshieldController {
   /** A batch built at run time (`Record<string, unknown>`); an object literal must use known names. */
   setParams<T extends Record<string, unknown>>(values: T & (string extends keyof T ? unknown : never)): Record<string, SetResult>;
   setParams(values: Partial<WindshieldValues> | Record<string, unknown>): Record<string, SetResult> {
-    if (typeof values !== 'object' || values === null || Array.isArray(values)) return this.player.applyParams(values);
+    if (this.inert('setParams')) return {};
+    // each value read once, without throwing (a getter or a Proxy's trap may)
+    const entries = readEntries(values, 'setParams', 'an object of values such as { rainRate: 20 }', (text) => this.player.report(text));
+    if (entries === null) return {};
     const results: Record<string, SetResult> = {};
     const simulation: Record<string, unknown> = {};
-    const record = values as Record<string, unknown>;
-    if (Object.prototype.hasOwnProperty.call(record, 'glass')) results.glass = this.player.set('glass', record.glass);
-    for (const name of Object.keys(record)) {
+    const glass = entries.find(([name]) => name === 'glass');
+    if (glass !== undefined) results.glass = this.player.set('glass', glass[1]);
+    for (const [name, value] of entries) {
       if (name === 'glass') continue;
-      if (isLookName(name)) results[name] = this.player.set(name, record[name]);
-      else simulation[name] = record[name];
+      if (isLookName(name)) results[name] = this.player.set(name, value);
+      else simulation[name] = value;
     }
     return { ...results, ...this.player.applyParams(simulation) };
   }
@@ -123,16 +148,16 @@ export class WindshieldController {
   }
 
   pause(): void {
-    this.player.pause();
+    if (!this.inert('pause')) this.player.pause();
   }
 
   resume(): void {
-    this.player.resume();
+    if (!this.inert('resume')) this.player.resume();
   }
 
   /** Advances `count` fixed simulation steps now (both halves in the split view). */
   step(count = 1): void {
-    this.player.step(count);
+    if (!this.inert('step')) this.player.step(count);
   }
 
   /**
@@ -140,12 +165,12 @@ export class WindshieldController {
    * whatever the real frame rate (tests, screenshots, capture).
    */
   advance(seconds: number, frameSeconds = 1 / 30): void {
-    this.player.advance(seconds, frameSeconds);
+    if (!this.inert('advance')) this.player.advance(seconds, frameSeconds);
   }
 
   /** Empties the glass and restarts the rain's random stream. */
   reset(): void {
-    this.player.reset();
+    if (!this.inert('reset')) this.player.reset();
   }
 
   /** FPS, drops on the glass, ms in simulation and rendering, and the water budget. */
@@ -156,7 +181,7 @@ export class WindshieldController {
   /** A video, image, webcam or canvas behind the glass (a URL string is guessed by its extension). */
   setBackground(spec: BackgroundChoice | string): void;
   setBackground(spec: BackgroundSpec | string): void {
-    this.player.setBackground(spec);
+    if (!this.inert('setBackground')) this.player.setBackground(spec);
   }
 
   get split(): boolean {
@@ -165,7 +190,7 @@ export class WindshieldController {
 
   /** Untreated glass on the left half, the glass in force on the right (restarts both). */
   setSplit(split: boolean): void {
-    this.player.setSplit(split);
+    if (!this.inert('setSplit')) this.player.setSplit(split);
   }
 
   /**
@@ -176,6 +201,7 @@ export class WindshieldController {
   /** A name known only at run time, checked when called; a literal must be a preset's. */
   preset<N extends string>(name: string extends N ? N : never): SetResult;
   preset(name: string): SetResult {
+    if (this.inert('preset')) return { ok: false, message: DISPOSED('preset') };
     if (!isPreset(name)) {
       const message = unknownPreset(name);
       this.player.report(message);
@@ -195,6 +221,7 @@ export class WindshieldController {
    * record or a recording runs already. The recorder's code loads on the first call.
    */
   async record(options: Omit<RecordOptions, 'capture'> = {}): Promise<void> {
+    if (this.disposed) throw new Error('Recording is not available: this windshield was disposed');
     if (this.recorder?.recording) throw new Error('already recording');
     const canvas = this.player.webgl?.domElement;
     if (!canvas) throw new Error('Recording is not available: no canvas is attached');
@@ -232,15 +259,42 @@ export class WindshieldController {
     return this.recorder?.status ?? { state: 'idle', method: null, elapsed: 0, bytes: 0, frames: 0 };
   }
 
-  /** Stops the loop and the observers, frees the GPU resources and the WebGL context. */
+  /**
+   * Stops the loop and the observers and frees the GPU resources. For good on a controller of
+   * createWindshield (later calls do nothing, each method saying so once); an element's controller
+   * frees them now, and the element draws again if it is added to the page again.
+   */
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
     this.restoreFrameHook?.();
     void this.recorder?.cancel();
-    this.player.dispose();
+    if (this.final) this.player.dispose();
+    else this.player.release();
     this.ownedCanvas?.remove();
   }
+}
+
+const DISPOSED = (method: string): string => `${method}: this windshield was disposed; nothing done.`;
+
+/** A read-only view of the player's parameters in force: reads are live, writes are refused with a message. */
+function readOnlyParams(player: WindshieldPlayer): Readonly<SimParams> {
+  const current = (): Record<string, unknown> => player.params as unknown as Record<string, unknown>;
+  const own = (key: string | symbol): key is string => typeof key === 'string' && Object.prototype.hasOwnProperty.call(current(), key);
+  const refuse = (key: string | symbol): true => {
+    player.report(`params is read-only: use set(${JSON.stringify(String(key).slice(0, 40))}, value) to change a parameter; nothing changed.`);
+    return true; // refused without a TypeError: bad input never throws
+  };
+  return new Proxy({} as SimParams, {
+    get: (_target, key) => (own(key) ? current()[key] : undefined),
+    has: (_target, key) => own(key),
+    ownKeys: () => Object.keys(current()),
+    getOwnPropertyDescriptor: (_target, key) => (own(key) ? { value: current()[key], writable: false, enumerable: true, configurable: true } : undefined),
+    set: (_target, key) => refuse(key),
+    defineProperty: (_target, key) => refuse(key),
+    deleteProperty: (_target, key) => refuse(key),
+    setPrototypeOf: () => true,
+  });
 }
 
 /**
@@ -252,7 +306,10 @@ export function createWindshield(target: HTMLElement, options: WindshieldOptions
   if (typeof HTMLElement === 'undefined' || !(target instanceof HTMLElement)) {
     throw new TypeError(`createWindshield: the target must be an HTML element (a canvas, or a box to fill), not ${describeValue(target)}`);
   }
-  if (typeof options !== 'object' || options === null) options = {};
+  // each option read once, without throwing (a getter or a Proxy's trap may); the player checks them
+  const early: string[] = [];
+  const given = copyOptions(options, (text) => early.push(text), [...PLAYER_OPTION_KEYS, 'preset']);
+  const presetName = given.preset;
   let canvas: HTMLCanvasElement;
   let owned: HTMLCanvasElement | null = null;
   if (target instanceof HTMLCanvasElement) {
@@ -269,17 +326,18 @@ export function createWindshield(target: HTMLElement, options: WindshieldOptions
     target.appendChild(canvas);
     owned = canvas;
   }
-  const badPreset = options.preset !== undefined && !isPreset(options.preset);
-  const preset: ScenePresetName = isPreset(options.preset) ? options.preset : 'default';
-  const extra = options.params;
+  const badPreset = presetName !== undefined && !isPreset(presetName);
+  const preset: ScenePresetName = isPreset(presetName) ? presetName : 'default';
+  const extra = given.params;
   const player = new WindshieldPlayer({
-    ...options,
+    ...given,
     // the preset's values, then the caller's (checked, and reported, by the player)
     params: presetParams(preset),
-    split: options.split ?? 'split' in SCENE_PRESETS[preset],
-  });
-  if (badPreset) player.report(`${unknownPreset(options.preset)}; using the default scene`);
-  if (extra !== undefined) player.applyParams(extra);
+    split: given.split ?? 'split' in SCENE_PRESETS[preset],
+  } as PlayerOptions);
+  for (const text of early) player.report(text);
+  if (badPreset) player.report(`${unknownPreset(presetName)}; using the default scene`);
+  if (extra !== undefined) player.applyParams(extra as Record<string, unknown>);
   player.attach(canvas);
   player.connect();
   return new WindshieldController(player, owned);

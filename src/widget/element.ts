@@ -133,7 +133,8 @@ export class WindshieldRainElement extends ElementBase {
       onMessage: (text) => this.showMessage(text),
     });
     this.player.onChange = () => this.refresh();
-    this.controller = new WindshieldController(this.player);
+    this.player.onCanvasReplaced = (canvas) => (this.canvas = canvas);
+    this.controller = new WindshieldController(this.player, null, false);
   }
 
   // --- lifecycle ----------------------------------------------------------------------------

@@ -26,6 +26,13 @@ export type { PlayerStats } from './frameStats';
 
 /** Most fixed steps one step() or advance() call takes (10 simulated minutes at 1/240 s). */
 const MAX_STEPS_PER_CALL = 240 * 600;
+/** Most frames one advance() call draws; more are merged into longer frames (the steps stay the same). */
+export const MAX_DRAWS_PER_CALL = 120;
+/**
+ * Animation frames a lost context may go without its webglcontextlost event before it is taken
+ * for dead (a canvas whose document went away, such as a removed iframe's) and replaced.
+ */
+const DEAD_CONTEXT_FRAMES = 30;
 
 /**
  * Runs a windshield on a canvas. Create it, attach() a canvas (creates the WebGL renderer),
@@ -43,6 +50,8 @@ export class WindshieldPlayer {
   onFrame: ((player: WindshieldPlayer) => void) | null = null;
   /** Called on any change of a parameter, setting, split or pause state. An exception it throws is logged once. */
   onChange: ((name: string) => void) | null = null;
+  /** Called after the player replaced a canvas whose context died without a webglcontextlost event. */
+  onCanvasReplaced: ((canvas: HTMLCanvasElement) => void) | null = null;
 
   private readonly messages: Messages;
   private readonly options: CheckedOptions;
@@ -53,6 +62,8 @@ export class WindshieldPlayer {
   private readonly gate: LoopGate;
   private callbackReported = false;
   private isPaused: boolean;
+  private disposed = false;
+  private lostFrames = 0;
 
   private canvas: HTMLCanvasElement | null = null;
   private renderer: WebGLRenderer | null = null;
@@ -278,6 +289,10 @@ export class WindshieldPlayer {
 
   /** Creates the WebGL renderer, the windshield renderers and the background on `canvas`. */
   attach(canvas: HTMLCanvasElement): void {
+    if (this.disposed) {
+      this.messages.say('attach: this windshield was disposed; nothing is drawn.');
+      return;
+    }
     if (this.renderer !== null) {
       if (this.canvas === canvas) return;
       this.release();
@@ -353,11 +368,13 @@ export class WindshieldPlayer {
     this.gate.unobserve();
   }
 
-  /** release() and stop for good. */
+  /** release() and stop for good: attach() does nothing afterwards. */
   dispose(): void {
     this.release();
+    this.disposed = true;
     this.onFrame = null;
     this.onChange = null;
+    this.onCanvasReplaced = null;
   }
 
   /** Sizes the drawing buffer and the screen-space targets, CSS pixels (followCanvasSize calls it). */
@@ -384,8 +401,12 @@ export class WindshieldPlayer {
       this.messages.say(`advance: ${describeValue(seconds)} is not a finite number of seconds ≥ 0; nothing done`);
       return;
     }
-    const perFrame = Math.max(1, Math.round(frameSeconds / dt));
+    let perFrame = Math.max(1, Math.round(frameSeconds / dt));
     let remaining = this.stepCount('advance', Math.round(seconds / dt));
+    if (Math.ceil(remaining / perFrame) > MAX_DRAWS_PER_CALL) {
+      perFrame = Math.ceil(remaining / MAX_DRAWS_PER_CALL);
+      this.messages.say(`advance: drawing ${MAX_DRAWS_PER_CALL} frames of ${+(perFrame * dt).toPrecision(3)} s instead of more, shorter ones (at most ${MAX_DRAWS_PER_CALL} a call); the simulation takes every step`);
+    }
     while (remaining > 0) {
       const n = Math.min(perFrame, remaining);
       this.step(n);
@@ -423,6 +444,7 @@ export class WindshieldPlayer {
   // --- loop ---------------------------------------------------------------------------------
 
   private tick(time: number): void {
+    if (this.contextDied()) return;
     const dt = this.lastTime < 0 ? 0 : Math.max(0, (time - this.lastTime) / 1000);
     this.lastTime = time;
     this.loopStats.tick(time);
@@ -470,6 +492,34 @@ export class WindshieldPlayer {
     views.render(dt);
     this.loopStats.drawn(performance.now() - t0);
     this.dirty = false;
+  }
+
+  /**
+   * True while the context is lost without its event: after DEAD_CONTEXT_FRAMES such frames the
+   * canvas is taken for dead (it never gets its context back) and replaced by a fresh one, same
+   * attributes, same place, where everything is rebuilt; the simulation goes on.
+   */
+  private contextDied(): boolean {
+    const renderer = this.renderer;
+    const canvas = this.canvas;
+    if (renderer === null || canvas === null || this.gate.has('context') || !renderer.getContext().isContextLost()) {
+      this.lostFrames = 0;
+      return false;
+    }
+    if (++this.lostFrames < DEAD_CONTEXT_FRAMES) return true;
+    this.lostFrames = 0;
+    const fresh = canvas.cloneNode(false) as HTMLCanvasElement;
+    canvas.replaceWith(fresh);
+    this.release();
+    this.messages.say('The WebGL context was lost for good (the page it was on went away); drawing on a new canvas.');
+    this.attach(fresh);
+    this.connect();
+    try {
+      this.onCanvasReplaced?.(fresh);
+    } catch (error) {
+      this.reportCallback('onCanvasReplaced', error);
+    }
+    return true;
   }
 
   private reportError(error: unknown): void {

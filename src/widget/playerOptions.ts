@@ -69,6 +69,26 @@ export function readOption(options: object, key: string, say: (message: string) 
   }
 }
 
+/** Every option a player takes. */
+export const PLAYER_OPTION_KEYS = [
+  'params', 'settings', 'background', 'split', 'paused', 'capacity', 'maxPixelRatio', 'roadMaxWidth', 'fov', 'microDropletUrl', 'dropPass', 'onMessage',
+] as const satisfies ReadonlyArray<keyof PlayerOptions>;
+
+/**
+ * The options of `options` named in `keys`, each read once into a plain object (a getter cannot
+ * answer one thing now and another later; one that throws is reported and left out). Anything
+ * that is not an object reads as no options.
+ */
+export function copyOptions(options: unknown, say: (message: string) => void, keys: readonly string[] = PLAYER_OPTION_KEYS): Record<string, unknown> {
+  const copy: Record<string, unknown> = {};
+  if (typeof options !== 'object' || options === null) return copy;
+  for (const key of keys) {
+    const value = readOption(options, key, say);
+    if (value !== undefined) copy[key] = value;
+  }
+  return copy;
+}
+
 /** The onMessage option, read before anything that may need to say something. */
 export function messageHandler(options: unknown): unknown {
   if (typeof options !== 'object' || options === null) return undefined;
