@@ -11,7 +11,13 @@ import { CAPILLARY_LENGTH, GLASS_PRESETS, hemisphereVolume, toMicroliters, type 
 import {
   airflowProfiles,
   criticalVolumeSpread,
+  detachmentSeries,
+  gustSeries,
+  pearlingSeries,
+  spraySeries,
   splashSeries,
+  wetnessSeries,
+  SPRAY_DROPLET_MM,
   type CriticalVolumeSpread,
   type SplashSeries,
   accelerationForSize,
@@ -35,7 +41,19 @@ import {
 export interface ValidationPage {
   /** Resolves when every chart shows data for the current settings. */
   readonly ready: Promise<void>;
-  readonly charts: { acceleration: uPlot; criticalAngle: uPlot; sizes: uPlot; splash: uPlot; criticalVolumes: uPlot; airflow: uPlot };
+  readonly charts: {
+    acceleration: uPlot;
+    criticalAngle: uPlot;
+    sizes: uPlot;
+    splash: uPlot;
+    criticalVolumes: uPlot;
+    airflow: uPlot;
+    gusts: uPlot;
+    wetness: uPlot;
+    detachment: uPlot;
+    pearling: uPlot;
+    spray: uPlot;
+  };
   /** Resolves when the charts of the mechanisms beyond the paper (computed after the others) show data. */
   readonly beyond: Promise<void>;
   readonly settings: Readonly<ValidationSettings>;
@@ -474,6 +492,59 @@ function createAirflowChart(target: HTMLElement, width: number): uPlot {
   );
 }
 
+/** One series of a formula chart: a line (the formula) or dots (the simulation). */
+interface FormulaSeries {
+  label: string;
+  color: string;
+  dots?: boolean;
+  /** Dot diameter, px (default 8). */
+  size?: number;
+}
+
+/**
+ * A chart of a mechanism against its formula: lines from the formula, dots from the simulation,
+ * optional dashed vertical markers; data arrive later through setData().
+ */
+function createFormulaChart(
+  target: HTMLElement,
+  width: number,
+  options: { x: string; y: string; series: FormulaSeries[]; xs: number[]; digits?: number; log?: boolean; markers?: { x: number; label: string }[] },
+): uPlot {
+  const digits = options.digits ?? 3;
+  const value = (_u: uPlot, v: number | null): string => (v == null ? '—' : v.toPrecision(digits));
+  const markers: uPlot.Plugin = {
+    hooks: {
+      draw: (u) => {
+        for (const m of options.markers ?? []) {
+          const px = verticalLine(u, m.x, 'rgba(240, 246, 252, 0.6)', [6, 5]);
+          canvasText(u, m.label, px + 6 * dpr(), u.bbox.top + 6 * dpr(), MUTED, 'left', FONT);
+        }
+      },
+    },
+  };
+  return new uPlot(
+    {
+      width,
+      height: 300,
+      plugins: [markers],
+      scales: { x: { time: false }, y: options.log ? { distr: 3 } : { range: (_u, _min, max) => [0, Math.max(max * 1.1, 1e-9)] } },
+      axes: [axis(options.x), axis(options.y, { size: 60 })],
+      series: [
+        { label: options.x },
+        ...options.series.map((s) =>
+          s.dots
+            ? { label: s.label, stroke: s.color, width: 0, paths: () => null, points: { show: true, size: s.size ?? 8, fill: s.color }, value }
+            : { label: s.label, stroke: s.color, width: 2, points: { show: false }, value },
+        ),
+      ],
+      legend: { live: true },
+      cursor: { drag: { x: false, y: false } },
+    },
+    [options.xs, ...options.series.map(() => options.xs.map(() => null))] as uPlot.AlignedData,
+    target,
+  );
+}
+
 /** A chart card: title, explanation and controls, then the figure (chart, caption, results). */
 function section(
   title: string,
@@ -682,6 +753,77 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
     )],
   );
   page.append(flow.root);
+  const gust = section(
+    '7 · Gusts: the fluctuation’s statistics',
+    [el(
+      'p',
+      '',
+      'Each air-velocity component gets a sum of 8 travelling waves, ',
+      code('δ = σ √(2/8) Σ cos(k·x − ωt + φ)'),
+      ', ',
+      code('σ = I |V∞|'),
+      ', with Taylor’s frozen turbulence ',
+      code('ω = |k| |V∞|'),
+      ' (L = 2 m). Line: σ from the parameters at 100 km/h with a 10 km/h crosswind; dots: the standard deviation of each component over two minutes at one point on the glass (GustField, as the simulation reads it).',
+    )],
+  );
+  page.append(gust.root);
+  const wet = section(
+    '8 · Wet trails dry as exp(−t/τ)',
+    [el(
+      'p',
+      '',
+      'On untreated glass (θr below 30°) a moving drop leaves a film on the cells under its contact circle; its wetness is ',
+      code('w = exp(−(t − t_w)/τ)'),
+      ' (here τ = 20 s). Dots: ',
+      code('sim.wetness.wetnessAt()'),
+      ' on the path of a 30 µL drop that slid down untreated 45° glass, every 2 s after it passed; line: the exponential.',
+    )],
+  );
+  page.append(wet.root);
+  const detach = section(
+    '9 · Detachment on the bent glass',
+    [el(
+      'p',
+      '',
+      'A drop leaves the glass where the normal force ',
+      code('N = m (g cos φ cos α − u̇²/R_c)'),
+      ' would turn negative, i.e. at ',
+      code('u̇ = √(g cos φ cos α R_c)'),
+      '. A 60 km/h crosswind pushes 40 µL drops across 45° glass of each curvature radius R_c. Line: the threshold where each drop left; dots: its speed across in its last step on the glass (at most one step’s acceleration below); faint line: the threshold at the centreline (φ = 0). A missing dot: the drop reached the edge first.',
+    )],
+  );
+  page.append(detach.root);
+  const pearl = section(
+    '10 · Running drops shed pearls (Podgorski, Flesselles & Limat 2001)',
+    [el(
+      'p',
+      '',
+      'A running drop is rounded below the corner’s critical speed ',
+      code('U_c = γ g(θr) / (μ ln(L/λ))'),
+      ' (Cox–Voinov), has a rear corner up to 2 U_c and a cusp beyond, whose tail of width ',
+      code('w = 2R β (1 − 2U_c/U)'),
+      ' takes ',
+      code('Q = (π w²/8) U'),
+      ' of water and breaks into pearls of ',
+      code('(π w²/8) · 4.51 w'),
+      '. A 20 µL drop is launched over frictionless level glass (θ = 40°, U_c = 0.20 m/s) for 0.2 s. Line: Q along its path; dots: the water the simulation put into pearls.',
+    )],
+  );
+  page.append(pearl.root);
+  const spray = section(
+    '11 · Spray from the traffic ahead',
+    [el(
+      'p',
+      '',
+      'The vehicle ahead (frontal area A, x ahead) lifts a tenth of the road film its tyres displace; the wake spreads it over ',
+      code('(√A + x)²'),
+      ' and it settles out on the way to us; the glass catches half of what it sweeps: ',
+      code('q = η ε h W U sin α exp(−x v_s/(U √A)) / (√A + x)²'),
+      `, in ${SPRAY_DROPLET_MM} mm droplets for the micro-droplet layer (100 km/h, 0.5 mm film). Lines: q; dots: the simulation’s budget.sprayVolume per glass area and time.`,
+    )],
+  );
+  page.append(spray.root);
   container.append(page);
 
   // charts
@@ -693,6 +835,39 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
   let spreadSeries: CriticalVolumeSpread | null = null;
   const spreadChart = createSpreadChart(spread.chart, widthOf(spread.chart), () => spreadSeries);
   const airflowChart = createAirflowChart(flow.chart, widthOf(flow.chart));
+  const GUST_INTENSITIES = [0, 0.02, 0.05, 0.1, 0.15, 0.2];
+  const gustChart = createFormulaChart(gust.chart, widthOf(gust.chart), {
+    x: 'turbulence intensity I',
+    y: 'standard deviation (m/s)',
+    xs: GUST_INTENSITIES,
+    series: [{ label: 'σ = I |V∞|', color: '#79c0ff' }, { label: 'simulated, across (u)', color: '#ffa657', dots: true, size: 12 }, { label: 'simulated, up (v)', color: '#7ee787', dots: true, size: 6 }],
+  });
+  const wetChart = createFormulaChart(wet.chart, widthOf(wet.chart), {
+    x: 'seconds since the drop passed',
+    y: 'wetness w',
+    xs: [0, 60],
+    series: [{ label: 'exp(−t/τ), τ = 20 s', color: '#79c0ff' }, { label: 'simulated: wetnessAt() on the path', color: '#ffa657', dots: true }],
+  });
+  const detachChart = createFormulaChart(detach.chart, widthOf(detach.chart), {
+    x: 'curvature radius R_c (m)',
+    y: 'speed across the glass (m/s)',
+    xs: [0.3, 0.8],
+    series: [{ label: '√(g cos φ cos α R_c) where it left', color: '#79c0ff' }, { label: '√(g cos α R_c), centreline', color: 'rgba(121, 192, 255, 0.35)' }, { label: 'simulated: last speed on the glass', color: '#ffa657', dots: true }],
+  });
+  const pearlChart = createFormulaChart(pearl.chart, widthOf(pearl.chart), {
+    x: 'launch speed / U_c',
+    y: 'water into pearls (µL/s)',
+    xs: [0, 6],
+    markers: [{ x: 1, label: 'corner' }, { x: 2, label: 'cusp: pearls' }],
+    series: [{ label: 'Q = (π w²/8) U', color: '#79c0ff' }, { label: 'simulated', color: '#ffa657', dots: true }],
+  });
+  const sprayChart = createFormulaChart(spray.chart, widthOf(spray.chart), {
+    x: 'distance to the vehicle ahead (m)',
+    y: 'water on the glass (mm/h)',
+    xs: [5, 100],
+    log: true,
+    series: [{ label: 'car, 2.5 m²: q', color: '#79c0ff' }, { label: 'car: simulated', color: '#79c0ff', dots: true }, { label: 'truck, 10 m²: q', color: '#ffa657' }, { label: 'truck: simulated', color: '#ffa657', dots: true }],
+  });
   const computeSizes = (): { air: SizeHistogram; impact: SizeHistogram } => ({
     air: airSizeHistogram(settings.rainRate),
     impact: impactSizeHistogram(settings.rainRate, settings.carSpeed),
@@ -759,6 +934,33 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
     const mean = spreadSeries.simulated.reduce((a, b) => a + b, 0) / spreadSeries.simulated.length;
     const sd = Math.sqrt(spreadSeries.simulated.reduce((a, b) => a + (b - mean) ** 2, 0) / (spreadSeries.simulated.length - 1));
     spread.notes.replaceChildren(el('p', 'stat', `Simulated critical volumes: mean ${mean.toFixed(1)} µL, standard deviation ${sd.toFixed(1)} µL (uniform glass: ${spreadSeries.uniform.toFixed(1)} µL).`));
+    // gusts, wet trails, detachment, pearling, spray: one per macrotask
+    const next = async (): Promise<boolean> => {
+      await new Promise((resolve) => setTimeout(resolve, 0));
+      return !destroyed;
+    };
+    if (!(await next())) return;
+    const g = gustSeries(100, GUST_INTENSITIES);
+    gustChart.setData([g.intensities, g.predicted, g.simulatedU, g.simulatedV]);
+    gust.notes.replaceChildren(el('p', 'stat', `At I = 0.1: σ = ${g.predicted[3].toFixed(2)} m/s; simulated ${g.simulatedU[3].toFixed(2)} (u) and ${g.simulatedV[3].toFixed(2)} m/s (v); largest |mean| ${(100 * g.worstMean).toFixed(1)} % of σ.`));
+    if (!(await next())) return;
+    const w = wetnessSeries(20, 60, 2);
+    wetChart.setData([w.times, w.predicted, w.simulated]);
+    const worst = w.simulated.reduce((m, x, k) => Math.max(m, Math.abs(x - w.predicted[k])), 0);
+    wet.notes.replaceChildren(el('p', 'stat', `Largest difference from exp(−t/τ) over ${w.times.length} samples: ${worst.toExponential(1)}.`));
+    if (!(await next())) return;
+    const d = detachmentSeries();
+    detachChart.setData([d.radii, d.predicted, d.centreline, d.simulated]);
+    const ratios = d.simulated.flatMap((x, k) => (x === null || d.predicted[k] === null ? [] : [x / d.predicted[k]!]));
+    detach.notes.replaceChildren(el('p', 'stat', `${ratios.length} of ${d.radii.length} drops left the glass, at ${(100 * Math.min(...ratios)).toFixed(1)}–${(100 * Math.max(...ratios)).toFixed(1)} % of the threshold speed a step before.`));
+    if (!(await next())) return;
+    const p = pearlingSeries();
+    pearlChart.setData([p.ratios, p.predicted, p.simulated]);
+    pearl.notes.replaceChildren(el('p', 'stat', `U_c = ${p.cornerSpeed.toFixed(3)} m/s; pearls per second at 2.5 / 4 / 6 U_c: ${[2.5, 4, 6].map((r) => p.pearlsPerSecond[p.ratios.indexOf(r)].toFixed(0)).join(' / ')}; none below 2 U_c.`));
+    if (!(await next())) return;
+    const q = spraySeries();
+    sprayChart.setData([q.distances, q.curves[0].predicted, q.curves[0].simulated, q.curves[1].predicted, q.curves[1].simulated]);
+    spray.notes.replaceChildren(el('p', 'stat', `20 m behind a car: ${q.curves[0].predicted[3].toFixed(2)} mm/h; behind a truck: ${q.curves[1].predicted[3].toFixed(2)} mm/h.`));
   });
 
   const update = (changes: Partial<ValidationSettings>): Promise<void> => {
@@ -802,6 +1004,11 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
     [splashChart, splash.chart],
     [spreadChart, spread.chart],
     [airflowChart, flow.chart],
+    [gustChart, gust.chart],
+    [wetChart, wet.chart],
+    [detachChart, detach.chart],
+    [pearlChart, pearl.chart],
+    [sprayChart, spray.chart],
   ];
   const observer = typeof ResizeObserver === 'function'
     ? new ResizeObserver(() => {
@@ -815,7 +1022,19 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
 
   return {
     ready,
-    charts: { acceleration: accelChart, criticalAngle: critChart, sizes: sizesChart, splash: splashChart, criticalVolumes: spreadChart, airflow: airflowChart },
+    charts: {
+      acceleration: accelChart,
+      criticalAngle: critChart,
+      sizes: sizesChart,
+      splash: splashChart,
+      criticalVolumes: spreadChart,
+      airflow: airflowChart,
+      gusts: gustChart,
+      wetness: wetChart,
+      detachment: detachChart,
+      pearling: pearlChart,
+      spray: sprayChart,
+    },
     beyond,
     settings,
     update,

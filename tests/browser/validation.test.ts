@@ -1,7 +1,8 @@
-// The validation page in Chromium: its three uPlot charts render with their series, the controls
+// The validation page in Chromium: its uPlot charts render with their series, the controls
 // recompute them, and a screenshot (test-results/screenshots/validation.png) shows the look.
 import { afterAll, beforeAll, describe, expect, it, vi, type MockInstance } from 'vitest';
 import { page } from 'vitest/browser';
+import type uPlot from 'uplot';
 import { mountValidationPage, type ValidationPage } from '../../src/validation/main';
 
 let container: HTMLDivElement;
@@ -59,9 +60,9 @@ async function pictureStats(base64: string): Promise<{ deviation: number; ink: n
 }
 
 describe('the validation page', () => {
-  it('renders six uPlot charts with non-empty canvases', () => {
+  it('renders eleven uPlot charts with non-empty canvases', () => {
     const charts = container.querySelectorAll('.uplot');
-    expect(charts).toHaveLength(6);
+    expect(charts).toHaveLength(11);
     for (const chart of charts) {
       const canvas = chart.querySelector('canvas');
       expect(canvas).not.toBeNull();
@@ -102,6 +103,27 @@ describe('the validation page', () => {
     const stats = [...container.querySelectorAll('.stat')].map((p) => p.textContent ?? '');
     expect(stats.some((t) => /Simulated critical volumes: mean \d+\.\d µL/.test(t))).toBe(true);
     expect(stats.some((t) => t.startsWith('Smallest splashing particle'))).toBe(true);
+    // gusts, wet trails, detachment, pearling, spray: the formula's line and the simulation's dots
+    const numbers = (chart: { data: uPlot.AlignedData }, k: number): number[] => Array.from(chart.data[k] as ArrayLike<number | null>).filter((x): x is number => typeof x === 'number');
+    expect(view.charts.gusts.series).toHaveLength(4);
+    expect(numbers(view.charts.gusts, 2)).toHaveLength(6);
+    expect(view.charts.wetness.series).toHaveLength(3);
+    expect(numbers(view.charts.wetness, 2).length).toBeGreaterThan(20);
+    expect(view.charts.detachment.series).toHaveLength(4);
+    expect(numbers(view.charts.detachment, 3).length).toBeGreaterThanOrEqual(5);
+    expect(view.charts.pearling.series).toHaveLength(3);
+    expect(numbers(view.charts.pearling, 2).filter((x) => x > 0).length).toBeGreaterThan(4);
+    expect(view.charts.spray.series).toHaveLength(5);
+    expect(legendText(container.querySelectorAll('.uplot')[10])).toContain('truck: simulated');
+    // the simulated points lie on their formulas (the page says by how much)
+    const g = view.charts.gusts.data;
+    for (let k = 1; k < 6; k++) expect(Math.abs((g[2][k] as number) / (g[1][k] as number) - 1)).toBeLessThan(0.05);
+    const p = view.charts.pearling.data;
+    for (let k = 0; k < p[0].length; k++) expect(Math.abs((p[2][k] as number) - (p[1][k] as number))).toBeLessThanOrEqual(0.03 * (p[1][k] as number) + 1e-9);
+    expect(stats.some((t) => /^\d of \d drops left the glass, at 9\d\.\d–(9\d\.\d|100\.0) % of the threshold speed/.test(t))).toBe(true);
+    expect(stats.some((t) => /^Largest difference from exp\(−t\/τ\) over \d+ samples: \d\.\de[-+]\d+\./.test(t))).toBe(true);
+    expect(stats.some((t) => t.startsWith('U_c = 0.197 m/s; pearls per second'))).toBe(true);
+    expect(stats.some((t) => /^20 m behind a car: 1\.\d\d mm\/h; behind a truck: 2\.\d\d mm\/h\.$/.test(t))).toBe(true);
   });
 
   it('shows the simulated zone boundaries and the χ² results as text, and links back to the demo', () => {
