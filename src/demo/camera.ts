@@ -10,6 +10,9 @@ import { EYE_DISTANCE } from '../render/settings';
 /** Vertical field of view of the demo, degrees. */
 export const DEMO_FOV = 30;
 
+/** Simulated seconds the demo rains on a fresh glass before its first frame (the player's `settle`): its steady state. */
+export const DEMO_SETTLE = 20;
+
 /**
  * Pixels a length on the glass centre covers on a screen `screenHeight` px tall through a camera
  * of vertical field of view `fov` (degrees) `distance` m behind the glass, looking at it square on.

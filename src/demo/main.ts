@@ -9,7 +9,7 @@ import { WindshieldController, backgroundFromUrl, presetParams } from '../widget
 import { WindshieldPlayer } from '../widget/player';
 import { SCENE_PRESETS, type ScenePresetName } from '../widget/presets';
 import type { BackgroundSpec } from '../background';
-import { DEMO_FOV } from './camera';
+import { DEMO_FOV, DEMO_SETTLE } from './camera';
 import { StatsReadout } from './stats';
 import { Toasts } from './toast';
 import { readSceneState, writeSceneState } from './urlState';
@@ -76,6 +76,7 @@ const player = new WindshieldPlayer({
   background: state.background ? backgroundFromUrl(state.background) : { kind: 'road' },
   roadMaxWidth: 2048,
   fov: DEMO_FOV,
+  settle: DEMO_SETTLE,
   onMessage: message,
 });
 // (the player checks every value, the look settings above included, and reports what it rejects)

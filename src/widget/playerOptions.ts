@@ -34,7 +34,9 @@ export interface PlayerOptions {
   fov?: number | 'fit';
   /**
    * Simulated seconds a fresh glass is rained on before its first shown frame, drops and trail map
-   * together, so the first frame shows the scene's steady state. Default 20; 0 starts dry.
+   * together, so the first frame shows the scene's steady state (the demo: 20). Default 0: a dry,
+   * fully misted glass at once (settling costs ~0.5 s of simulation and shows nothing meanwhile,
+   * many seconds in software WebGL).
    */
   settle?: number;
   /** URL of the micro-droplet map (null: none); default the renderer's. */
@@ -62,8 +64,8 @@ export interface CheckedOptions {
 }
 
 const DEFAULT_CAPACITY = 16384;
-/** Simulated seconds of rain before a fresh glass is first shown (README: "Start-up"). */
-export const DEFAULT_SETTLE = 20;
+/** Simulated seconds of rain before a fresh glass is first shown, unless asked (README: "Start-up"). */
+export const DEFAULT_SETTLE = 0;
 const MAX_SETTLE = 600;
 /** Largest pool a player accepts (two of them: the glass and its twin). */
 const MAX_CAPACITY = 1 << 20;
@@ -80,7 +82,7 @@ export function readOption(options: object, key: string, say: (message: string) 
 
 /** Every option a player takes. */
 export const PLAYER_OPTION_KEYS = [
-  'params', 'settings', 'background', 'split', 'paused', 'capacity', 'maxPixelRatio', 'roadMaxWidth', 'fov', 'microDropletUrl', 'dropPass', 'onMessage',
+  'params', 'settings', 'background', 'split', 'paused', 'capacity', 'maxPixelRatio', 'roadMaxWidth', 'fov', 'settle', 'microDropletUrl', 'dropPass', 'onMessage',
 ] as const satisfies ReadonlyArray<keyof PlayerOptions>;
 
 /**

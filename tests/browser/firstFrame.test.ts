@@ -2,6 +2,7 @@
 // into vertical stripes by the first climbing drops), rain refills the mist at its physical rate
 // times the look's gain, and at speed the haze layer shows.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { DEMO_SETTLE } from '../../src/demo/camera';
 import { WindshieldRenderer } from '../../src/render/windshieldRenderer';
 import { Simulation } from '../../src/sim';
 import { presetParams } from '../../src/widget/controller';
@@ -64,7 +65,7 @@ describe('the first seconds of the default scene', () => {
     canvas.style.width = `${W}px`;
     canvas.style.height = `${H}px`;
     document.body.append(canvas);
-    player = new WindshieldPlayer({ params: presetParams('default'), paused: true, settings: { debugView: 'trail' } });
+    player = new WindshieldPlayer({ params: presetParams('default'), settle: DEMO_SETTLE, paused: true, settings: { debugView: 'trail' } });
     player.attach(canvas);
     player.setSize(W, H);
     const t0 = performance.now();
@@ -80,13 +81,13 @@ describe('the first seconds of the default scene', () => {
 
   it('the first shown frame is the steady state: mist at its long-run level, no vertical stripes', () => {
     expect(player.settling).toBe(false);
-    expect(player.sim.time).toBeCloseTo(20, 6); // the default settle, simulated seconds
+    expect(player.sim.time).toBeCloseTo(DEMO_SETTLE, 6); // the demo's settle, simulated seconds
     const first = stripes(readRed(player));
     player.advance(3, 1 / 15);
     const at3 = stripes(readRed(player));
     player.advance(7, 1 / 15);
     const at10 = stripes(readRed(player));
-    console.log(`settle: ${settleMs.toFixed(0)} ms for 20 simulated s; trail mean / stripe ratio: first ${first.mean.toFixed(3)} / ${first.ratio.toFixed(2)}, +3 s ${at3.mean.toFixed(3)} / ${at3.ratio.toFixed(2)}, +10 s ${at10.mean.toFixed(3)} / ${at10.ratio.toFixed(2)}`);
+    console.log(`settle: ${settleMs.toFixed(0)} ms for ${DEMO_SETTLE} simulated s; trail mean / stripe ratio: first ${first.mean.toFixed(3)} / ${first.ratio.toFixed(2)}, +3 s ${at3.mean.toFixed(3)} / ${at3.ratio.toFixed(2)}, +10 s ${at10.mean.toFixed(3)} / ${at10.ratio.toFixed(2)}`);
     // a fresh glass shown as is reads mean 1 (all mist) and, 3 s on, a barcode (ratio ≈ 2.6 at this size)
     for (const frame of [first, at3, at10]) expect(frame.ratio).toBeLessThan(1.8);
     // the first frame's mist is what the running scene keeps: within 0.06 of its level 3 and 10 s on
@@ -130,7 +131,7 @@ describe('the first seconds of the default scene', () => {
     expect(player.settling).toBe(true);
     player.settings.debugView = 'trail';
     player.renderNow(0);
-    expect(player.sim.time).toBeCloseTo(20, 6);
+    expect(player.sim.time).toBeCloseTo(DEMO_SETTLE, 6);
     expect(stripes(readRed(player)).mean).toBeLessThan(0.6);
   });
 });
