@@ -24,6 +24,7 @@ export {
   defaultWindshieldSettings,
   followCanvasSize,
   placeWindshieldCamera,
+  fitFieldOfView,
   type WindshieldSettings,
   type WindshieldRendererOptions,
   type DropPass,

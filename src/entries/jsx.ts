@@ -27,6 +27,8 @@ export interface WindshieldRainAttributes {
   split?: boolean;
   /** `false` hides the micro-droplet layer. */
   mist?: boolean | 'true' | 'false';
+  /** The micro-droplet map's address; empty: the map shipped with the package; `none`: no mist layer. */
+  'micro-droplet-url'?: string;
   id?: string;
   class?: string;
   className?: string;

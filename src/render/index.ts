@@ -31,4 +31,4 @@ export { BackgroundBlur } from './backgroundBlur';
 export { FullScreenTriangle } from './fullScreenTriangle';
 export { GlassUniforms, GLASS_GLSL } from './glassUniforms';
 export { RendererStateGuard } from './renderState';
-export { placeWindshieldCamera, type ViewOptions } from './view';
+export { fitFieldOfView, placeWindshieldCamera, type ViewOptions } from './view';

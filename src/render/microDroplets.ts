@@ -53,31 +53,54 @@ export class MicroDropletMap {
   private readonly fallback: DataTexture;
   private loaded: Texture | null = null;
   private disposed = false;
+  private readonly onError: ((message: string) => void) | undefined;
+  // bumped by every load(): an answer for an address no longer asked for is dropped
+  private request = 0;
 
   constructor(options: MicroDropletOptions = {}) {
     this.tileSize = options.tileSize ?? 0.1;
+    this.onError = options.onError;
     // 'no mist': flat normal, zero thickness, zero coverage
     this.fallback = new DataTexture(new Uint8Array([128, 128, 0, 0]), 1, 1, RGBAFormat, UnsignedByteType);
     this.fallback.wrapS = this.fallback.wrapT = RepeatWrapping;
     this.fallback.needsUpdate = true;
     this.texture = options.texture ?? this.fallback;
-    const url = options.url === undefined ? defaultMicroDropletUrl() : options.url;
-    if (!options.texture && url) {
-      new TextureLoader().load(
-        url,
-        (texture) => {
-          if (this.disposed) {
-            texture.dispose();
-            return;
-          }
-          MicroDropletMap.configure(texture);
-          this.loaded = texture;
-          this.texture = texture;
-        },
-        undefined,
-        () => options.onError?.(`micro-droplet map ${url} did not load; the glass shows no mist`),
-      );
+    if (!options.texture) this.load(options.url);
+  }
+
+  /**
+   * Loads the map from `url` (undefined: the shipped map; null: none, the layer stays dry). The
+   * map in use stays until the new one has arrived; a failure keeps it and calls onError.
+   */
+  load(url: string | null | undefined): void {
+    const address = url === undefined ? defaultMicroDropletUrl() : url;
+    const request = ++this.request;
+    if (!address) {
+      this.use(null);
+      return;
     }
+    new TextureLoader().load(
+      address,
+      (texture) => {
+        if (this.disposed || request !== this.request) {
+          texture.dispose();
+          return;
+        }
+        MicroDropletMap.configure(texture);
+        this.use(texture);
+      },
+      undefined,
+      () => {
+        if (!this.disposed && request === this.request) this.onError?.(`micro-droplet map ${address} did not load; the glass shows no mist`);
+      },
+    );
+  }
+
+  private use(texture: Texture | null): void {
+    const previous = this.loaded;
+    if (this.texture === previous || this.texture === this.fallback) this.texture = texture ?? this.fallback;
+    this.loaded = texture;
+    previous?.dispose();
   }
 
   /** Repeat-wrapped, mipmapped, raw data (no colour space): what the layer needs of its map. */

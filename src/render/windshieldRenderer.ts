@@ -24,7 +24,8 @@ import { RendererStateGuard } from './renderState';
 import { TrailMap, type TrailMapOptions } from './trailMap';
 import { DROP_PASSES, EYE_DISTANCE, Look, type DropPass, type WindshieldSettings } from './settings';
 import type { BackgroundSource, WindshieldSim } from './types';
-import { placeWindshieldCamera } from './view';
+import { describeValue } from '../sim/describe';
+import { fitFieldOfView, placeWindshieldCamera } from './view';
 import { WiperMesh } from './wiperMesh';
 
 export interface WindshieldRendererOptions {
@@ -32,8 +33,11 @@ export interface WindshieldRendererOptions {
   settings?: Partial<WindshieldSettings>;
   /** A look shared with other renderers (the split view's halves); `settings` is then ignored. */
   look?: Look;
-  /** Vertical field of view, degrees. Default 75. */
-  fov?: number;
+  /**
+   * Vertical field of view, degrees in [1, 179], or 'fit' (default): the widest view the glass
+   * still fills ({@link fitFieldOfView}), refitted when the canvas or the glass changes shape.
+   */
+  fov?: number | 'fit';
   /** Eye distance from the glass centre along its inward normal, m. Default EYE_DISTANCE (0.5). */
   cameraDistance?: number;
   /** The micro-droplet map (URL, injected texture, tile size). */
@@ -105,6 +109,7 @@ export class WindshieldRenderer {
   /** This frame's scales (see measure()). */
   private readonly frame = new Float64Array(2);
   private background: BackgroundSource | null = null;
+  private fitView = true;
   private lastTilt = NaN;
   private lastWidth = NaN;
   private lastHeight = NaN;
@@ -121,7 +126,7 @@ export class WindshieldRenderer {
     this.glass.update(sim.glass);
 
     const size = renderer.getDrawingBufferSize(this.drawingBuffer);
-    this.camera = new PerspectiveCamera(options.fov ?? 75, size.x / Math.max(size.y, 1), 0.01, 20);
+    this.camera = new PerspectiveCamera(75, size.x / Math.max(size.y, 1), 0.01, 20);
     this.backgroundCamera = this.camera.clone();
     this.drops = new DropBuffer(options.capacity ?? sim.pool.capacity);
     this.dropNormals = new DropNormalMap(this.drops, this.glass, size.x, size.y);
@@ -143,6 +148,7 @@ export class WindshieldRenderer {
     this.fallbackBackground.colorSpace = SRGBColorSpace;
     this.fallbackBackground.needsUpdate = true;
     this.placeCamera();
+    this.fov = options.fov ?? 'fit';
   }
 
   /**
@@ -170,15 +176,41 @@ export class WindshieldRenderer {
       this.camera.updateProjectionMatrix();
       this.backgroundCamera.aspect = aspect;
       this.backgroundCamera.updateProjectionMatrix();
+      this.refit();
     }
   }
 
-  /** Vertical field of view, degrees. */
+  /** Vertical field of view in force, degrees (the fitted one in 'fit' mode). */
   get fov(): number {
     return this.camera.fov;
   }
 
-  set fov(degrees: number) {
+  /** Degrees in [1, 179], or 'fit'; anything else is reported and the view in force kept. */
+  set fov(value: number | 'fit') {
+    if (value === 'fit') {
+      this.fitView = true;
+      this.refit();
+      return;
+    }
+    if (typeof value !== 'number' || !(value >= 1 && value <= 179)) {
+      console.warn(`windshield-rain: fov ${describeValue(value)} is not 'fit' or degrees in [1, 179]; keeping ${this.fitView ? "'fit'" : this.camera.fov}`);
+      return;
+    }
+    this.fitView = false;
+    this.setCameraFov(value);
+  }
+
+  /** Whether the field of view follows the canvas and the glass ('fit'). */
+  get fitsView(): boolean {
+    return this.fitView;
+  }
+
+  private refit(): void {
+    if (this.fitView) this.setCameraFov(fitFieldOfView(this.sim.glass, this.camera.aspect, this.cameraDistance));
+  }
+
+  private setCameraFov(degrees: number): void {
+    if (degrees === this.camera.fov) return;
     this.camera.fov = degrees;
     this.camera.updateProjectionMatrix();
   }
@@ -193,6 +225,7 @@ export class WindshieldRenderer {
     this.glass.update(g);
     placeWindshieldCamera(this.camera, g, this.cameraDistance);
     placeWindshieldCamera(this.backgroundCamera, g, this.cameraDistance);
+    this.refit();
   }
 
   /** 'lenses' for a dropPass that is not a DropPass, with one warning. */

@@ -159,6 +159,15 @@ export class WindshieldController {
     this.player.setBackground(spec);
   }
 
+  /**
+   * Loads the micro-droplet map from `url` (undefined: the map shipped with the package; null:
+   * none). Relative addresses resolve against the page. A map that does not load is reported once
+   * through onMessage and the glass keeps the map it had.
+   */
+  setMicroDropletUrl(url: string | null | undefined): void {
+    this.player.setMicroDropletUrl(url);
+  }
+
   get split(): boolean {
     return this.player.split;
   }

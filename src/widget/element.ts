@@ -29,6 +29,7 @@ type AttributeKind =
   | { kind: 'param'; param: ParamName }
   | { kind: 'glass' }
   | { kind: 'src' }
+  | { kind: 'map' }
   | { kind: 'flag'; fallback: boolean }
   | { kind: 'look'; look: LookName };
 
@@ -43,6 +44,7 @@ const ATTRIBUTES: Readonly<Record<string, AttributeKind>> = {
   'seed': { kind: 'param', param: 'seed' },
   'glass': { kind: 'glass' },
   'src': { kind: 'src' },
+  'micro-droplet-url': { kind: 'map' },
   'paused': { kind: 'flag', fallback: false },
   'gui': { kind: 'flag', fallback: false },
   'split': { kind: 'flag', fallback: false },
@@ -77,7 +79,30 @@ function describeDefault(param: ParamName): string {
   return spec.unit ? `${String(value)} ${spec.unit}` : JSON.stringify(value);
 }
 
-/** The custom element. Register it with {@link defineWindshieldElement} (importing the library does). */
+/**
+ * The custom element. Register it with {@link defineWindshieldElement} (importing
+ * `windshield-rain/element` or the standalone file does). Attributes are live; a bad value is
+ * reported once and the default kept.
+ *
+ * @tagname windshield-rain
+ * @summary Rain on a car windshield over a video, a picture or the procedural road, in WebGL2.
+ * @attr {number} rain - Rain rate, mm/h (0–500). Default 8.
+ * @attr {number} speed - Car speed, km/h (0–400). Default 60.
+ * @attr {number} crosswind - Crosswind, km/h, + to the right (−200–200). Default 0.
+ * @attr {"off" | "intermittent" | "low" | "high"} wiper - Wiper mode. Default off.
+ * @attr {number} wiper-interval - Pause between intermittent strokes, s (0–60). Default 4.
+ * @attr {number} time-scale - Simulated seconds per real second (0–10). Default 1.
+ * @attr {number} seed - Random seed, integer ≥ 0. Default 1.
+ * @attr {"untreated" | "silicone" | "fas" | "ods" | "superhydrophobic"} glass - Glass preset. Default fas.
+ * @attr {string} src - Video or picture URL behind the glass, or `webcam`; empty: the road scene.
+ * @attr {string} micro-droplet-url - The micro-droplet map's address; empty: the map shipped with the package; `none`: no mist layer.
+ * @attr {boolean} paused - Present: paused.
+ * @attr {boolean} gui - Present: the lil-gui panel.
+ * @attr {boolean} split - Present: untreated glass left, the chosen glass right.
+ * @attr {boolean} mist - `false` hides the micro-droplet layer.
+ * @fires {CustomEvent<{ message: string }>} windshield-message - Something the user should know (a bad value, a background or map that did not load).
+ * @csspart canvas - The WebGL canvas.
+ */
 export class WindshieldRainElement extends ElementBase {
   static get observedAttributes(): string[] {
     return Object.keys(ATTRIBUTES);
@@ -181,6 +206,10 @@ export class WindshieldRainElement extends ElementBase {
       case 'src':
         this.player.setBackground(backgroundFromUrl(value ?? ''));
         break;
+      case 'map':
+        // absent or empty: the map shipped with the package; "none": no mist layer
+        this.player.setMicroDropletUrl(value === null || value.trim() === '' ? undefined : value.trim().toLowerCase() === 'none' ? null : value.trim());
+        break;
       case 'flag': {
         const on = this.parseFlag(name, value, spec.fallback);
         if (name === 'paused') this.player.paused = on;
@@ -269,6 +298,17 @@ export class WindshieldRainElement extends ElementBase {
   }
   set src(value: string) {
     this.reflect('src', value);
+  }
+
+  /**
+   * The micro-droplet map's address (attribute `micro-droplet-url`): empty for the map shipped
+   * with the package, `none` for no mist layer. Relative addresses resolve against the page.
+   */
+  get microDropletUrl(): string {
+    return this.getAttribute('micro-droplet-url') ?? '';
+  }
+  set microDropletUrl(value: string) {
+    this.reflect('micro-droplet-url', value);
   }
 
   /** Paused (attribute `paused`). */

@@ -62,6 +62,8 @@ export class WindshieldPlayer {
   private lastTime = -1;
   private dirty = true;
   private errorReported = false;
+  // a map that does not load is said once (its message names the address), not once per renderer or rebuild
+  private mapFailureSaid = '';
   private width = 1;
   private height = 1;
 
@@ -223,6 +225,21 @@ export class WindshieldPlayer {
     if (this.renderer !== null) this.buildViews();
     this.dirty = true;
     this.changed('split');
+  }
+
+  /**
+   * The micro-droplet map's address (undefined: the map shipped with the package; null: none, the
+   * glass has no mist layer). The map in use stays until the new one has loaded; one that does not
+   * load is reported once through onMessage.
+   */
+  setMicroDropletUrl(url: string | null | undefined): void {
+    if (url !== undefined && url !== null && typeof url !== 'string') {
+      this.messages.say(`microDropletUrl: ${describeValue(url)} is not an address or null; keeping the map in use`);
+      return;
+    }
+    if (url === this.options.microDropletUrl) return;
+    this.options.microDropletUrl = url;
+    this.views?.setMicroDropletUrl(url);
   }
 
   /**
@@ -483,8 +500,20 @@ export class WindshieldPlayer {
 
   private buildViews(): void {
     this.disposeViews();
-    const options = { look: this.look, dropPass: this.options.dropPass, microDropletUrl: this.options.microDropletUrl, fov: this.options.fov };
+    const options = {
+      look: this.look,
+      dropPass: this.options.dropPass,
+      microDropletUrl: this.options.microDropletUrl,
+      fov: this.options.fov,
+      onMapError: (text: string) => this.mapFailed(text),
+    };
     this.views = new SplitViews(this.renderer!, this.sim, this.twin, options, this.split, this.backdrop.current, this.width, this.height);
+  }
+
+  private mapFailed(text: string): void {
+    if (text === this.mapFailureSaid) return;
+    this.mapFailureSaid = text;
+    this.messages.say(text);
   }
 
   private disposeViews(): void {

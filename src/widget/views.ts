@@ -4,7 +4,7 @@
  * share one look; the field of view is fitted to the glass and the canvas.
  */
 import { Vector2, type WebGLRenderer } from 'three';
-import { EYE_DISTANCE, WindshieldRenderer, type BackgroundSource, type DropPass, type Look } from '../render';
+import { WindshieldRenderer, type BackgroundSource, type DropPass, type Look } from '../render';
 import type { Simulation } from '../sim';
 
 export interface ViewOptions {
@@ -14,6 +14,8 @@ export interface ViewOptions {
   microDropletUrl: string | null | undefined;
   /** Vertical field of view, degrees, or 'fit' (see PlayerOptions.fov). */
   fov: number | 'fit';
+  /** Told when the micro-droplet map does not load (each renderer loads its own copy). */
+  onMapError: (message: string) => void;
 }
 
 const drawingSize = new Vector2();
@@ -45,7 +47,6 @@ export class SplitViews {
     this.height = height;
     this.main.setSize(width, height);
     this.untreated?.setSize(width, height);
-    this.fitFov();
   }
 
   /** Draws the glass (both halves in the split view) after `dt` simulated seconds. */
@@ -66,6 +67,13 @@ export class SplitViews {
     renderer.setScissorTest(false);
   }
 
+  /** Loads another micro-droplet map into both renderers (see MicroDropletMap.load). */
+  setMicroDropletUrl(url: string | null | undefined): void {
+    this.options.microDropletUrl = url;
+    this.main.microDroplets.load(url);
+    this.untreated?.microDroplets.load(url);
+  }
+
   dispose(): void {
     this.main.dispose();
     this.untreated?.dispose();
@@ -75,25 +83,11 @@ export class SplitViews {
     const url = this.options.microDropletUrl;
     const view = new WindshieldRenderer(this.renderer, sim, {
       look: this.options.look,
-      microDroplets: url === undefined ? {} : { url },
+      microDroplets: { url, onError: this.options.onMapError },
       dropPass: this.options.dropPass,
+      fov: this.options.fov,
     });
     view.setBackground(background);
     return view;
-  }
-
-  private fitFov(): void {
-    const fov = this.options.fov;
-    let degrees = typeof fov === 'number' ? fov : 0;
-    if (fov === 'fit') {
-      // leave 10 % of the glass beyond each edge of the view, across and up the slope
-      const aspect = this.width / Math.max(this.height, 1);
-      const g = this.glass.glass;
-      const up = (0.9 * 0.5 * g.height) / EYE_DISTANCE;
-      const across = (0.9 * 0.5 * g.width) / EYE_DISTANCE;
-      degrees = (2 * Math.atan(Math.min(up, across / aspect)) * 180) / Math.PI;
-    }
-    if (this.main.fov !== degrees) this.main.fov = degrees;
-    if (this.untreated !== null && this.untreated.fov !== degrees) this.untreated.fov = degrees;
   }
 }

@@ -26,7 +26,7 @@ describe('drop passes: lenses and normal map', () => {
   /** The canvas with no drops and with three drops (one moving, stretched), drawn by `pass`. */
   async function frames(pass: DropPass): Promise<{ dry: Uint8Array; wet: Uint8Array }> {
     const sim = createTestSim(16);
-    const view = new WindshieldRenderer(renderer, sim, { microDroplets: { url: null }, trail: { resolution: 256 }, dropPass: pass, settings: { specular: false } });
+    const view = new WindshieldRenderer(renderer, sim, { fov: 75, microDroplets: { url: null }, trail: { resolution: 256 }, dropPass: pass, settings: { specular: false } });
     view.setBackground(background);
     view.fov = 4; // drops tens of pixels wide
     view.render(1 / 30);
@@ -78,7 +78,7 @@ describe('drop passes: lenses and normal map', () => {
   it('an unknown pass draws lenses, with one warning', () => {
     const sim = createTestSim(8);
     addDrop(sim.pool, 0, 0.25, 0.002);
-    const view = new WindshieldRenderer(renderer, sim, { microDroplets: { url: null }, trail: { resolution: 64 } });
+    const view = new WindshieldRenderer(renderer, sim, { fov: 75, microDroplets: { url: null }, trail: { resolution: 64 } });
     view.setBackground(background);
     const warn = vi.spyOn(console, 'warn').mockImplementation(() => {});
     (view as { dropPass: string }).dropPass = 'hologram';

@@ -53,7 +53,7 @@ describe('renderer behaviour', () => {
   beforeEach(() => {
     renderer = createTestRenderer(W, H);
     sim = createTestSim(64);
-    view = new WindshieldRenderer(renderer, sim, { microDroplets: { url: null }, trail: { resolution: 1024 } });
+    view = new WindshieldRenderer(renderer, sim, { fov: 75, microDroplets: { url: null }, trail: { resolution: 1024 } });
     background = new TextureBackground(createTestPicture(), 16 / 9);
     view.setBackground(background);
   });

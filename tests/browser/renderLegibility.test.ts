@@ -102,7 +102,7 @@ describe('legible drops', () => {
   beforeEach(() => {
     renderer = createTestRenderer(W, H);
     sim = createTestSim(512);
-    view = new WindshieldRenderer(renderer, sim, { microDroplets: { url: null }, trail: { resolution: 256 } });
+    view = new WindshieldRenderer(renderer, sim, { fov: 75, microDroplets: { url: null }, trail: { resolution: 256 } });
     view.settings.mist = false;
     background = new TextureBackground(brightPicture(), 16 / 9);
     view.setBackground(background);

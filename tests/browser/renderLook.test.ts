@@ -73,7 +73,7 @@ describe('the look (screenshots)', () => {
     const renderer = createTestRenderer(WIDTH, HEIGHT);
     const sim = createSimulation(params, { capacity: 4096 });
     const mist = createTestMicroDroplets();
-    const view = new WindshieldRenderer(renderer, sim, { microDroplets: { texture: mist, tileSize: 0.02 } }); // stand-in caps of 60–300 µm
+    const view = new WindshieldRenderer(renderer, sim, { fov: 75, microDroplets: { texture: mist, tileSize: 0.02 } }); // stand-in caps of 60–300 µm
     const background = new RoadSceneSource({ width: 512, height: 256, samples: 0 });
     view.setBackground(background);
     view.setSize(WIDTH, HEIGHT);

@@ -145,7 +145,7 @@ describe('render modules: create, draw, dispose', () => {
   it('WindshieldRenderer with every layer and debug view', () => {
     const before = memory(renderer);
     const mist = createTestMicroDroplets(64, 60);
-    const view = new WindshieldRenderer(renderer, sim, { microDroplets: { texture: mist }, trail: { resolution: 64 } });
+    const view = new WindshieldRenderer(renderer, sim, { fov: 75, microDroplets: { texture: mist }, trail: { resolution: 64 } });
     const background = new TextureBackground(createTestPicture(), 16 / 9);
     view.setBackground(background);
     for (const debugView of ['none', 'drops', 'trail', 'mist'] as const) {
@@ -160,7 +160,7 @@ describe('render modules: create, draw, dispose', () => {
   });
 
   it('restores the renderer state around its passes', () => {
-    const view = new WindshieldRenderer(renderer, sim, { microDroplets: { url: null }, trail: { resolution: 64 } });
+    const view = new WindshieldRenderer(renderer, sim, { fov: 75, microDroplets: { url: null }, trail: { resolution: 64 } });
     renderer.setClearColor(0x336699, 0.5);
     renderer.autoClear = true;
     view.render(1 / 30);
@@ -182,7 +182,7 @@ describe('render modules: create, draw, dispose', () => {
   });
 
   it('draws a non-finite look setting or an unknown debug view as the default, with one warning', () => {
-    const view = new WindshieldRenderer(renderer, sim, { microDroplets: { url: null }, trail: { resolution: 64 } });
+    const view = new WindshieldRenderer(renderer, sim, { fov: 75, microDroplets: { url: null }, trail: { resolution: 64 } });
     for (let i = 0; i < 3; i++) view.render(1 / 30); // the trail under the moving drop settles
     const reference = new Uint8Array(128 * 96 * 4);
     const gl = renderer.getContext();

@@ -75,6 +75,7 @@ describe('SceneSource and TextureSource', () => {
 
   function windshield(): WindshieldRenderer {
     const view = new WindshieldRenderer(renderer, createTestSim(16), {
+      fov: 75,
       microDroplets: { texture: createTestMicroDroplets(64, 50) },
       settings: { mist: false, specular: false },
     });

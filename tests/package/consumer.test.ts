@@ -19,6 +19,8 @@ import { promisify } from 'node:util';
 import { gzipSync } from 'node:zlib';
 import { chromium, type Browser, type Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { WindshieldRainElement } from '../../src/widget/element';
+import { baseSceneParams } from '../../src/widget/presets';
 
 const run = promisify(execFile);
 const root = resolve(import.meta.dirname, '../..');
@@ -273,6 +275,25 @@ describe('the packed package, installed into fresh apps', () => {
     expect(await sh(join(root, 'node_modules/.bin/publint'), ['run', tarball], root)).toContain('All good!');
     expect(await sh(join(root, 'node_modules/.bin/attw'), [tarball, '--format', 'ascii'], root)).toContain('No problems found');
   }, 3 * MINUTES);
+
+  it("the tarball's custom-elements.json declares the tag, every observed attribute with the element's defaults, its event and part", () => {
+    const manifest = JSON.parse(readFileSync(join(work, 'node_modules/windshield-rain/custom-elements.json'), 'utf8')) as {
+      modules: Array<{ declarations?: Array<{ kind: string; tagName?: string; customElement?: boolean; attributes?: Array<{ name: string; description?: string }>; events?: Array<{ name: string }>; cssParts?: Array<{ name: string }> }> }>;
+    };
+    const element = manifest.modules.flatMap((m) => m.declarations ?? []).find((d) => d.customElement);
+    expect(element?.tagName).toBe('windshield-rain');
+    const attributes = element?.attributes ?? [];
+    expect(attributes.map((a) => a.name).sort()).toEqual([...WindshieldRainElement.observedAttributes].sort());
+    // a default the manifest states is the one the element starts with
+    const defaults = baseSceneParams();
+    const param: Record<string, unknown> = { rain: defaults.rainRate, speed: defaults.carSpeed, crosswind: defaults.crosswind, wiper: defaults.wiperMode, 'wiper-interval': defaults.wiperInterval, 'time-scale': defaults.timeScale, seed: defaults.seed };
+    for (const [name, value] of Object.entries(param)) {
+      const stated = /Default ([\w.-]+)\./.exec(attributes.find((a) => a.name === name)?.description ?? '')?.[1];
+      expect(stated, name).toBe(String(value));
+    }
+    expect(element?.events?.map((e) => e.name)).toEqual(['windshield-message']);
+    expect(element?.cssParts?.map((p) => p.name)).toEqual(['canvas']);
+  });
 
   it('the tarball holds only what a user needs, and the sizes stay within budget', async () => {
     const listing = (await sh('tar', ['-tzf', tarball], work)).trim().split('\n').map((f) => f.replace(/^package\//, '')).sort();

@@ -114,7 +114,7 @@ async function run(): Promise<BenchResult | null> {
   const renderer = new WebGLRenderer({ canvas, antialias: false, alpha: false, powerPreference: 'high-performance' });
   const sim = createSimulation({ carSpeed: 40, rainRate: 0 }, { capacity: Math.max(1024, target * 2) });
   // ?dropPass=normal-map draws the drops through the screen-space normal map (default: lenses)
-  const view = new WindshieldRenderer(renderer, sim, { dropPass: query.get('dropPass') === 'normal-map' ? 'normal-map' : 'lenses' });
+  const view = new WindshieldRenderer(renderer, sim, { fov: 75, dropPass: query.get('dropPass') === 'normal-map' ? 'normal-map' : 'lenses' });
   const background =
     backgroundKind === 'road' ? new RoadSceneSource(roadOptions(query)) : backgroundKind === 'picture' ? checkerPicture() : new ImageSource(roadPictureUrl);
   view.setBackground(background);
