@@ -34,8 +34,7 @@ export class DropBuffer {
   /** Drops uploaded by the last update(). */
   count = 0;
   private readonly data: Float32Array;
-  /** [0] = the fastest drop's speed at the last update(), m/s (a typed array: no boxed float per frame). */
-  private readonly scalars = new Float64Array(1);
+  private fastest = 0;
 
   constructor(capacity: number) {
     this.capacity = Math.max(1, capacity);
@@ -59,7 +58,7 @@ export class DropBuffer {
 
   /** The fastest drop's speed at the last update(), m/s (0 with no drops). */
   get maxSpeed(): number {
-    return this.scalars[0];
+    return this.fastest;
   }
 
   /**
@@ -88,7 +87,7 @@ export class DropBuffer {
       d[k + 7] = pinned[i] === 1 ? -eta : eta;
       if (speed[i] > fastest) fastest = speed[i];
     }
-    this.scalars[0] = fastest;
+    this.fastest = fastest;
     this.count = n;
     this.geometry.setDrawRange(0, 6 * n);
     if (n === 0) return;

@@ -15,8 +15,7 @@ export class RendererStateGuard {
   private mipmap = 0;
   private xr = false;
   private readonly clearColor = new Color();
-  /** [0] = the clear alpha (a typed array: no boxed float per frame). */
-  private readonly clearAlpha = new Float64Array(1);
+  private clearAlpha = 1;
   private autoClear = true;
   private autoClearColor = true;
   private autoClearDepth = true;
@@ -28,7 +27,7 @@ export class RendererStateGuard {
     this.mipmap = renderer.getActiveMipmapLevel();
     this.xr = renderer.xr.enabled;
     renderer.getClearColor(this.clearColor);
-    this.clearAlpha[0] = renderer.getClearAlpha();
+    this.clearAlpha = renderer.getClearAlpha();
     this.autoClear = renderer.autoClear;
     this.autoClearColor = renderer.autoClearColor;
     this.autoClearDepth = renderer.autoClearDepth;
@@ -39,7 +38,7 @@ export class RendererStateGuard {
     renderer.setRenderTarget(this.target, this.face, this.mipmap);
     renderer.xr.enabled = this.xr;
     renderer.getClearColor(scratch);
-    if (!scratch.equals(this.clearColor) || renderer.getClearAlpha() !== this.clearAlpha[0]) renderer.setClearColor(this.clearColor, this.clearAlpha[0]);
+    if (!scratch.equals(this.clearColor) || renderer.getClearAlpha() !== this.clearAlpha) renderer.setClearColor(this.clearColor, this.clearAlpha);
     renderer.autoClear = this.autoClear;
     renderer.autoClearColor = this.autoClearColor;
     renderer.autoClearDepth = this.autoClearDepth;

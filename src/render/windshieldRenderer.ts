@@ -54,9 +54,6 @@ export interface WindshieldRendererOptions {
 
 /** Linear colour of what surrounds the glass (roof lining, dashboard). */
 const INTERIOR = new Color(0.012, 0.011, 0.01);
-/** Slots of WindshieldRenderer.frame. */
-const METRES_PER_PIXEL = 0;
-const TEXELS_PER_PIXEL = 1;
 
 /**
  * Draws the simulation as seen from the driver's seat: the paper's camera (75°, 50 cm from a 45°
@@ -106,8 +103,10 @@ export class WindshieldRenderer {
   private readonly cameraDistance: number;
   private readonly look: Look;
   private dropPassWarned = false;
-  /** This frame's scales (see measure()). */
-  private readonly frame = new Float64Array(2);
+  /** The glass a drawing-buffer pixel covers at the glass centre this frame, m. */
+  private metresPerPixel = 0;
+  /** Picture texels per drawing-buffer pixel where dry glass shows the picture, this frame. */
+  private texelsPerPixel = 1;
   private background: BackgroundSource | null = null;
   private fitView = true;
   private lastTilt = NaN;
@@ -238,22 +237,21 @@ export class WindshieldRenderer {
   }
 
   /**
-   * Scales of this frame, into `frame` (a typed array: a float returned from a call is boxed unless
-   * the call is inlined): METRES_PER_PIXEL, the glass a drawing-buffer pixel covers at the glass
-   * centre (the eye looks at it square on), m; TEXELS_PER_PIXEL, picture texels per drawing-buffer
-   * pixel where dry glass shows the picture: its cover-fitted height over the screen's, times the
-   * zoom of the view camera against the picture's camera.
+   * This frame's scales: the glass a drawing-buffer pixel covers at the glass centre (the eye looks
+   * at it square on), and the picture texels per drawing-buffer pixel where dry glass shows the
+   * picture (its cover-fitted height over the screen's, times the zoom of the view camera against
+   * the picture's camera).
    */
   private measure(picture: Texture, pictureAspect: number): void {
     const c = this.camera;
     const screenHeight = Math.max(this.drawingBuffer.y, 1);
-    this.frame[METRES_PER_PIXEL] = (this.cameraDistance * 2 * Math.tan((c.fov * Math.PI) / 360)) / (c.zoom * screenHeight);
+    this.metresPerPixel = (this.cameraDistance * 2 * Math.tan((c.fov * Math.PI) / 360)) / (c.zoom * screenHeight);
     const image = picture.image as { height?: number; videoHeight?: number } | null;
     const pictureHeight = image?.videoHeight || image?.height || 1;
     const ratio = c.aspect / Math.max(pictureAspect, 1e-6);
     const coverScale = Math.min(1, 1 / ratio); // the share of the picture's height on screen
     const zoom = Math.tan((c.fov * Math.PI) / 360) / Math.tan((this.backgroundCamera.fov * Math.PI) / 360);
-    this.frame[TEXELS_PER_PIXEL] = (pictureHeight * coverScale * zoom) / screenHeight;
+    this.texelsPerPixel = (pictureHeight * coverScale * zoom) / screenHeight;
   }
 
   /**
@@ -288,7 +286,7 @@ export class WindshieldRenderer {
     this.blur.update(renderer, picture, pictureAspect);
     this.measure(picture, pictureAspect);
     const image = picture.image as { width?: number; height?: number; videoWidth?: number; videoHeight?: number } | null;
-    this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / this.frame[TEXELS_PER_PIXEL]);
+    this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / this.texelsPerPixel);
 
     // the normal map feeds the 'normal-map' drop pass and the 'drops' debug view (the lenses work
     // out their surface in place)
@@ -302,7 +300,7 @@ export class WindshieldRenderer {
     c.setBackgroundCamera(this.backgroundCamera);
     c.setRefraction(s.refractionContrast, s.brightness);
     const trailTexel = Math.max(sim.glass.width / this.trail.width, sim.glass.height / this.trail.height);
-    c.setMist(s.mist ? 1 : 0, this.microDroplets.tileSize, this.microDroplets.texelsPerTile, this.frame[METRES_PER_PIXEL], trailTexel);
+    c.setMist(s.mist ? 1 : 0, this.microDroplets.tileSize, this.microDroplets.texelsPerTile, this.metresPerPixel, trailTexel);
     c.setSpecular(s.specular ? 1 : 0, this.sunDirection);
     c.setDebugView(debugView);
     c.setDropMap(viaNormalMap);
@@ -358,7 +356,7 @@ export class WindshieldRenderer {
         const image = picture.image as { width?: number; height?: number; videoWidth?: number; videoHeight?: number } | null;
         this.dryBackground.invalidate();
         this.measure(picture, aspect);
-        this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / this.frame[TEXELS_PER_PIXEL]);
+        this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / this.texelsPerPixel);
       }),
       dropMapDebugOnly: time(() => this.dropNormals.render(renderer, this.camera)),
       trail: time(() => this.trail.update(renderer, 1 / 60, this.sim.mist.coverageRate, this.mistRefillGain, null, this.glass, this.microDroplets)),
