@@ -23,17 +23,30 @@ describe('README example: rain over your own three.js world', () => {
     world.add(left, right);
     const camera = new PerspectiveCamera(60, 1, 0.1, 1000);
 
+    // the frames' own clock: each call the example makes to drive the camera on notes the frame's
+    // timestamp (document.timeline, the time its animation loop is given), so the distance is
+    // checked against the frames that ran, whatever the machine's load
+    let lastFrame = NaN;
+    let frames = 0;
+    const translate = camera.translateZ.bind(camera);
+    camera.translateZ = (distance: number) => {
+      lastFrame = Number(document.timeline.currentTime);
+      frames++;
+      return translate(distance);
+    };
+    const before = performance.now();
     const stop = rainOverMyWorld(canvas, world, camera);
-    const t0 = performance.now();
-    await new Promise((resolve) => setTimeout(resolve, 700));
-    const elapsed = (performance.now() - t0) / 1000;
+    const after = performance.now();
+    await expect.poll(() => frames, { timeout: 60_000, interval: 50 }).toBeGreaterThan(3);
     stop();
 
-    // the camera drove on at 80 km/h (frames start and end within the wait; allow a few of them)
+    // the camera drove on at 80 km/h over the frames drawn: from the example's start to its last frame
     const driven = -camera.position.z;
+    const speed = 80 / 3.6;
+    // (the loop's timestamp and document.timeline may differ by a few ms: 20 ms of slack)
+    expect(driven).toBeGreaterThanOrEqual(speed * ((lastFrame - after - 20) / 1000));
+    expect(driven).toBeLessThanOrEqual(speed * ((lastFrame - before + 20) / 1000));
     expect(driven).toBeGreaterThan(0);
-    expect(driven).toBeLessThan((80 / 3.6) * (elapsed + 0.2));
-    expect(driven).toBeGreaterThan((80 / 3.6) * (elapsed - 0.5));
     // the camera's aspect follows the canvas
     expect(camera.aspect).toBeCloseTo(160 / 96, 6);
     // the world stays the user's
