@@ -141,36 +141,37 @@ export function criticalAngle(volume: number, advancing: number, receding: numbe
 }
 
 /**
- * Drag coefficient lookup: C_D·Re tabulated over log10(Re) ∈ [−1, 6], 128 samples per decade,
- * linear interpolation (relative error < 0.1 % against Morrison). C_D·Re tends to 24 as Re → 0
- * (Stokes), so below Re 0.1 the first sample, 24.005, stands for it (error < 0.03 %); above 1e6 the
- * last one. The simulation's integration calls it for every moving drop, in place of three pow()
- * calls. It has one path and one return: a branch that returns early made V8 box the inlined
- * result (16 B per moving drop per step, `npm run bench:sim`).
+ * Drag coefficient lookup over log10(Re) ∈ [−1, 6], 128 samples per decade, linear interpolation
+ * (relative error < 0.1 % against Morrison); below Re 0.1 the Stokes limit that dragCoefficient()
+ * gives there, exactly. The simulation's integration calls it for every moving drop, in place of
+ * three pow() calls. One return: a branch that returned early, or returned +∞, made V8 box the
+ * inlined result (16 B per moving drop per step, `npm run bench:sim`).
  */
 export class DragTable {
   static readonly MIN_LOG = -1;
   static readonly PER_DECADE = 128;
   static readonly SIZE = 7 * 128 + 2;
-  /** C_D·Re at log10(Re) = MIN_LOG + i / PER_DECADE. */
+  /** C_D at log10(Re) = MIN_LOG + i / PER_DECADE. */
   private readonly values = new Float64Array(DragTable.SIZE);
 
   constructor() {
     for (let i = 0; i < DragTable.SIZE; i++) {
-      const re = Math.pow(10, DragTable.MIN_LOG + i / DragTable.PER_DECADE);
-      this.values[i] = dragCoefficient(re) * re;
+      this.values[i] = dragCoefficient(Math.pow(10, DragTable.MIN_LOG + i / DragTable.PER_DECADE));
     }
   }
 
-  /** C_D(Re) for Re > 0 (Re ≤ 0 has no flow: callers give no drag for it). */
+  /** C_D(Re) for Re > 0 (callers give no drag without flow): as dragCoefficient() below Re 0.1, clamped above 1e6. */
   lookup(re: number): number {
-    let x = (Math.log10(re) - DragTable.MIN_LOG) * DragTable.PER_DECADE;
-    if (!(x > 0)) x = 0;
+    const stokes = !(re >= 0.1);
+    let x = stokes ? 0 : (Math.log10(re) - DragTable.MIN_LOG) * DragTable.PER_DECADE;
     const last = DragTable.SIZE - 2;
     if (x >= last) x = last;
     const i = x | 0;
     const f = x - i;
-    return (this.values[i] + f * (this.values[i + 1] - this.values[i])) / re;
+    const table = this.values[i] + f * (this.values[i + 1] - this.values[i]);
+    // dragCoefficient()'s Stokes branch, written out: a call here is not inlined once the loop is
+    // optimised (it is rarely taken then), and its argument and result would be boxed
+    return stokes ? 24 / re + 0.52 * re : table;
   }
 }
 

@@ -42,6 +42,8 @@ describe('sphere drag coefficient (Morrison 2013)', () => {
       const re = 10 ** lg;
       expect(Math.abs(table.lookup(re) / dragCoefficient(re) - 1)).toBeLessThan(0.002);
     }
+    // below Re 0.1 it is the formula's Stokes branch itself, to the bit
+    for (const re of [1e-9, 3.7e-5, 0.002, 0.05, 0.0999]) expect(table.lookup(re)).toBe(dragCoefficient(re));
   });
 });
 
