@@ -142,10 +142,11 @@ export function criticalAngle(volume: number, advancing: number, receding: numbe
 
 /**
  * Drag coefficient lookup over log10(Re) ∈ [−1, 6], 128 samples per decade, linear interpolation
- * (relative error < 0.1 % against Morrison); below Re 0.1 the Stokes limit that dragCoefficient()
- * gives there, exactly. The simulation's integration calls it for every moving drop, in place of
- * three pow() calls. One return: a branch that returned early, or returned +∞, made V8 box the
- * inlined result (16 B per moving drop per step, `npm run bench:sim`).
+ * (relative error < 0.1 % against Morrison); below Re 0.1 the Stokes limit dragCoefficient() uses
+ * there, 24/Re + 0.52 Re, exactly. The simulation's integration calls it for every moving drop, in
+ * place of three pow() calls. Both branches are computed inline and chosen by one conditional
+ * expression: a float returned from a call the optimiser does not inline (dragCoefficient() has
+ * three pow()s) is boxed, 16 B per moving drop per step (`npm run bench:sim`).
  */
 export class DragTable {
   static readonly MIN_LOG = -1;
@@ -160,18 +161,16 @@ export class DragTable {
     }
   }
 
-  /** C_D(Re) for Re > 0 (callers give no drag without flow): as dragCoefficient() below Re 0.1, clamped above 1e6. */
+  /** C_D(Re) for Re > 0 (Re ≤ 0 has no flow: callers give no drag for it); clamped above 1e6. */
   lookup(re: number): number {
-    const stokes = !(re >= 0.1);
-    let x = stokes ? 0 : (Math.log10(re) - DragTable.MIN_LOG) * DragTable.PER_DECADE;
+    let x = (Math.log10(re) - DragTable.MIN_LOG) * DragTable.PER_DECADE;
+    if (!(x > 0)) x = 0;
     const last = DragTable.SIZE - 2;
     if (x >= last) x = last;
     const i = x | 0;
     const f = x - i;
     const table = this.values[i] + f * (this.values[i + 1] - this.values[i]);
-    // dragCoefficient()'s Stokes branch, written out: a call here is not inlined once the loop is
-    // optimised (it is rarely taken then), and its argument and result would be boxed
-    return stokes ? 24 / re + 0.52 * re : table;
+    return re < 0.1 ? 24 / re + 0.52 * re : table;
   }
 }
 

@@ -10,6 +10,8 @@ export * from './airflow';
 export * from './turbulence';
 export * from './splash';
 export * from './wetness';
+export * from './pearling';
+export * from './spray';
 export { Random } from './random';
 export { DropPool } from './pool';
 export { Wiper, WIPER_CYCLE_SECONDS } from './wiper';

@@ -65,6 +65,12 @@ export interface SimParams {
   wetRetention: number;
   /** Drops leave the glass when the normal force would turn negative. */
   detachment: Switch;
+  /** Running drops form a corner, then a cusp that sheds pearls, above the critical capillary number (pearling.ts). */
+  pearling: Switch;
+  /** ln(L/λ) of the Cox–Voinov law: drop size over the microscopic slip length; sets Ca_c = g(θ_r) / ln(L/λ). */
+  pearlingLogRatio: number;
+  /** Width of the cusp's tail at high speed over the drop's width, β (pearls about β of the drop's width). */
+  pearlingTailWidth: number;
 
   /** Car speed, km/h; the air flows up the glass (hood → roof) at this speed × airflowFactor. */
   carSpeed: number;
@@ -99,6 +105,12 @@ export interface SimParams {
   splash: Switch;
   /** Splashing threshold K_c of K = We^½ Re^¼ (Mundo et al. 1995: 57.7). */
   splashThreshold: number;
+  /** Distance to the vehicle ahead, m; 0 = no traffic (no spray; spray.ts). */
+  trafficDistance: number;
+  /** Frontal area of the vehicle ahead, m² (car about 2.5, truck about 10). */
+  trafficVehicleArea: number;
+  /** Depth of the water film on the road that the traffic ahead throws up, mm. */
+  roadFilmDepth: number;
 
   /** Wiper mode. */
   wiperMode: WiperMode;
@@ -182,6 +194,9 @@ export const PARAM_SPECS: { readonly [K in ParamName]: SimParams[K] extends numb
   wetDryingTime: n('glass', 30, 0.1, 3600, 's', 'drying time τ of the film: wetness exp(−t/τ)'),
   wetRetention: n('glass', 0.2, 0, 1, '', 'retention on fully wet glass / on dry glass'),
   detachment: { kind: 'choice', default: 'off', options: SWITCHES, unit: '', group: 'glass', description: 'drops leave the glass when the normal force would turn negative' },
+  pearling: { kind: 'choice', default: 'off', options: SWITCHES, unit: '', group: 'glass', description: 'running drops form a rear corner, then a cusp that sheds pearls, above the critical capillary number' },
+  pearlingLogRatio: n('glass', 13.8, 1, 30, '', 'pearling: ln(L/λ) of the Cox–Voinov law (drop size / slip length); Ca_c = g(θ_r) / ln(L/λ)'),
+  pearlingTailWidth: n('glass', 0.1, 0, 1, '', 'pearling: tail width at high speed / drop width, β (pearls about a tenth of the drop)'),
 
   carSpeed: n('air', 0, 0, 400, 'km/h', 'car speed; air flows up the glass'),
   crosswind: n('air', 0, -200, 200, 'km/h', 'crosswind across the glass (+ = to the right)'),
@@ -200,6 +215,9 @@ export const PARAM_SPECS: { readonly [K in ParamName]: SimParams[K] extends numb
   mistDiameter: n('rain', 1, 0, 10, 'mm', 'impacts below this diameter go to the micro-droplet layer'),
   splash: { kind: 'choice', default: 'off', options: SWITCHES, unit: '', group: 'rain', description: 'impacts above the splashing threshold put 20–80 % of their volume into the mist' },
   splashThreshold: n('rain', 57.7, 1, 10000, '', 'splashing threshold K_c of K = We^½ Re^¼ (Mundo et al. 1995)'),
+  trafficDistance: n('rain', 0, 0, 1000, 'm', 'spray: distance to the vehicle ahead (0 = no traffic, no spray)'),
+  trafficVehicleArea: n('rain', 2.5, 0.5, 20, 'm²', 'spray: frontal area of the vehicle ahead (car about 2.5, truck about 10)'),
+  roadFilmDepth: n('rain', 0.5, 0, 5, 'mm', 'spray: depth of the water film on the road'),
 
   wiperMode: { kind: 'choice', default: 'off', options: WIPER_MODES, unit: '', group: 'wiper', description: 'wiper mode' },
   wiperInterval: n('wiper', 4, 0, 60, 's', 'pause between strokes in intermittent mode'),
@@ -241,8 +259,8 @@ export type GlassPresetName = keyof typeof GLASS_PRESETS;
 /**
  * The mechanisms beyond the paper at typical values for a coated windshield on the road: a
  * contact-angle spread of 3° (coatings vary by a few degrees over a glass), the windshield
- * airflow, 5 % gusts (on-road turbulence), splashing, wet trails (on untreated glass) and
- * detachment. `createSimulation({ ...REAL_GLASS })` opts in; the defaults stay the paper's model.
+ * airflow, 5 % gusts (on-road turbulence), splashing, wet trails (on untreated glass),
+ * detachment and pearling. `createSimulation({ ...REAL_GLASS })` opts in; the defaults stay the paper's model.
  */
 export const REAL_GLASS: Readonly<Partial<SimParams>> = {
   contactAngleSpread: 3,
@@ -251,6 +269,7 @@ export const REAL_GLASS: Readonly<Partial<SimParams>> = {
   splash: 'on',
   wetTrails: 'on',
   detachment: 'on',
+  pearling: 'on',
 };
 
 export type ValidationResult = { ok: true } | { ok: false; message: string };
