@@ -31,7 +31,7 @@ export class DropBuffer {
   /** The uniform of dropData.glsl. */
   readonly uniforms: { uDropData: { value: DataTexture } };
   readonly capacity: number;
-  /** Drops uploaded by the last update(). */
+  /** Drops uploaded by the last update() (those the wiper carries are left out). */
   count = 0;
   private readonly data: Float32Array;
   /** [0] = the fastest drop's speed at the last update(), m/s (a typed array: no boxed float per frame). */
@@ -73,12 +73,14 @@ export class DropBuffer {
     const d = this.data;
     const { posU, posV, radius, height, stretch, velU, velV, speed, pinned, wiped } = pool;
     let fastest = 0;
-    for (let i = 0, k = 0; i < n; i++, k += 8) {
+    let drawn = 0;
+    for (let i = 0, k = 0; i < n; i++) {
+      // a drop the blade carries is part of the bead of water ahead of it (WiperMesh), not a lens
+      if (wiped[i] === 1) continue;
       d[k] = posU[i];
       d[k + 1] = posV[i];
       d[k + 2] = radius[i];
-      // a drop the blade carries moves at the blade's speed, pressed to it, not drawn out by it
-      d[k + 3] = wiped[i] === 1 ? 1 : stretch[i];
+      d[k + 3] = stretch[i];
       d[k + 4] = velU[i];
       d[k + 5] = velV[i];
       d[k + 6] = speed[i];
@@ -87,12 +89,14 @@ export class DropBuffer {
       const eta = height[i] > 0 && radius[i] > 0 ? Math.min(height[i] / radius[i], 1) : 1;
       d[k + 7] = pinned[i] === 1 ? -eta : eta;
       if (speed[i] > fastest) fastest = speed[i];
+      k += 8;
+      drawn++;
     }
     this.scalars[0] = fastest;
-    this.count = n;
-    this.geometry.setDrawRange(0, 6 * n);
-    if (n === 0) return;
-    const rows = Math.ceil((2 * n) / ROW_TEXELS);
+    this.count = drawn;
+    this.geometry.setDrawRange(0, 6 * drawn);
+    if (drawn === 0) return;
+    const rows = Math.ceil((2 * drawn) / ROW_TEXELS);
     // three's record of the texture on the GPU (a new one after a context loss): upload through
     // three until the texture is there and no full upload is pending
     const gpu = renderer ? (renderer.properties.get(this.texture) as { __webglTexture?: WebGLTexture; __version?: number }) : undefined;

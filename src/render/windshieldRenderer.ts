@@ -130,8 +130,8 @@ export class WindshieldRenderer {
     this.blur = new BackgroundBlur(this.quad);
     this.dryBackground = new LinearBackground(this.quad);
     this.composite = new GlassComposite(this.glass);
-    this.wiper = new WiperMesh(this.glass, this.composite.fritSolid);
     this.dropLenses = new DropLenses(this.drops, this.composite.lensUniforms, this.dropNormals.uPixelAngle);
+    this.wiper = new WiperMesh(this.glass, this.composite.fritSolid, this.composite.lensUniforms, this.dropNormals.uPixelAngle);
     // up and ahead of the view direction: the drops show it near their lower edge (inverted)
     this.sunDirection = new Vector3(0, 0.94, -0.34).normalize();
     this.scene.add(this.composite.mesh, this.dropLenses.mesh, this.wiper.mesh);
@@ -240,7 +240,7 @@ export class WindshieldRenderer {
     this.placeCamera();
     this.fitToDrawingBuffer();
     this.drops.update(sim.pool, renderer);
-    this.wiper.update(sim.wiper);
+    this.wiper.update(sim.wiper, sim.pool);
     const debugView = s.debugView;
     if (debugView !== 'none') this.wiper.mesh.visible = false;
     const dropPass = DROP_PASSES.includes(this.dropPass) ? this.dropPass : this.badDropPass();

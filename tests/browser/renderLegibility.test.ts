@@ -288,7 +288,7 @@ describe('legible drops', () => {
     expect(blended / edge).toBeGreaterThan(0.3);
   });
 
-  it('a drop the wiper carries is drawn no longer than a still drop of its size', () => {
+  it('a drop the wiper carries is no skewer: its water is drawn in the bead along the blade, not as a stretched lens', () => {
     view.fov = 12;
     const { maxStretch } = defaultParams();
     addDrop(sim.pool, 0, 0.25, 0.0015);
@@ -298,6 +298,7 @@ describe('legible drops', () => {
     sim.pool.wiped[i] = 1;
     const carried = shapeOf(dropMask(view, renderer));
     expect(still.n).toBeGreaterThan(30);
-    expect(carried.length).toBeLessThan(1.1 * still.length);
+    expect(carried.n).toBe(0); // (tests/browser/renderDetail.test.ts measures the bead)
+    expect(view.wiper.carriedVolume).toBeCloseTo(sim.pool.volume[i], 15);
   });
 });

@@ -109,7 +109,7 @@ describe('render modules: create, draw, dispose', () => {
     const glass = new GlassUniforms();
     glass.update(sim.glass);
     const composite = new GlassComposite(glass);
-    const wiper = new WiperMesh(glass, composite.fritSolid);
+    const wiper = new WiperMesh(glass, composite.fritSolid, composite.lensUniforms, { value: 0.002 });
     const drops = new DropBuffer(64);
     drops.update(sim.pool);
     const lenses = new DropLenses(drops, composite.lensUniforms, { value: 0.002 });
@@ -119,7 +119,7 @@ describe('render modules: create, draw, dispose', () => {
     const c = camera();
     composite.setBackground(flat, 1, c.aspect);
     composite.setBackgroundCamera(c);
-    wiper.update(sim.wiper);
+    wiper.update(sim.wiper, sim.pool);
     const scene = new Scene().add(composite.mesh, lenses.mesh, wiper.mesh);
     renderer.render(scene, c);
     composite.dispose();

@@ -1,0 +1,127 @@
+// The details of the picture (issue: the first impression, part 2): the bead of water ahead of the
+// blade, measured in the rendered image.
+import { afterEach, beforeEach, describe, expect, it } from 'vitest';
+import { page } from 'vitest/browser';
+import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, Vector3, type WebGLRenderer } from 'three';
+import { WindshieldRenderer } from '../../src/render';
+import { addDrop, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas, TextureBackground, type TestSim } from './renderHelpers';
+
+const W = 320;
+const H = 180;
+
+/** A bright picture with a faint checker, sRGB 170–230 from the bottom up. */
+function brightPicture(width = 128, height = 72): DataTexture {
+  const data = new Uint8Array(width * height * 4);
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const k = 4 * (y * width + x);
+      const v = 170 + 60 * (y / (height - 1)) + 10 * (((x >> 2) + (y >> 2)) & 1);
+      data[k] = data[k + 1] = data[k + 2] = Math.round(v);
+      data[k + 3] = 255;
+    }
+  }
+  const texture = new DataTexture(data, width, height, RGBAFormat, UnsignedByteType);
+  texture.colorSpace = SRGBColorSpace;
+  texture.needsUpdate = true;
+  return texture;
+}
+
+const luma = (p: Uint8Array, k: number): number => 0.2126 * p[4 * k] + 0.7152 * p[4 * k + 1] + 0.0722 * p[4 * k + 2];
+
+/** Screen pixel (origin bottom left) of surface point (u, v) on the test glass (as src/sim/glass.ts), or null off screen. */
+function pixelAt(view: WindshieldRenderer, sim: TestSim, u: number, v: number): number | null {
+  const g = sim.glass;
+  const phi = u / g.curvatureRadius;
+  const back = g.curvatureRadius * (1 - Math.cos(phi));
+  const p = new Vector3(g.curvatureRadius * Math.sin(phi), v * Math.sin(g.tilt) - back * Math.cos(g.tilt), v * Math.cos(g.tilt) + back * Math.sin(g.tilt));
+  p.project(view.camera);
+  const x = Math.round((p.x * 0.5 + 0.5) * W - 0.5);
+  const y = Math.round((p.y * 0.5 + 0.5) * H - 0.5);
+  return x >= 2 && x < W - 2 && y >= 2 && y < H - 2 ? y * W + x : null;
+}
+
+describe('picture details', () => {
+  let renderer: WebGLRenderer;
+  let sim: TestSim;
+  let view: WindshieldRenderer;
+  let background: TextureBackground;
+
+  beforeEach(() => {
+    renderer = createTestRenderer(W, H);
+    sim = createTestSim(512);
+    view = new WindshieldRenderer(renderer, sim, { microDroplets: { url: null }, trail: { resolution: 256 } });
+    view.settings.mist = false;
+    background = new TextureBackground(brightPicture(), 16 / 9);
+    view.setBackground(background);
+  });
+  afterEach(() => {
+    view.dispose();
+    background.dispose();
+    destroyTestRenderer(renderer);
+  });
+
+  it('the water the blade carries is a continuous bead along its leading edge that grows with the water collected', async () => {
+    view.fov = 15; // ~0.7 mm of glass a pixel
+    const w = sim.wiper;
+    w.angle = Math.atan2(0.25 - w.pivotV, 0.03); // through the middle of the view
+    const along = [Math.cos(w.angle), Math.sin(w.angle)];
+    const ahead = [-along[1], along[0]]; // towards +angle: the blade moves that way
+    const rubber = 0.0035;
+    /** Carried drops every 3 cm along the blade (as Wiper.carry() leaves them: just ahead of it), `volume` m³ each. */
+    const load = (volume: number): void => {
+      sim.pool.clear();
+      const radius = Math.cbrt((3 * volume) / (2 * Math.PI));
+      for (let r = w.innerRadius + 0.01; r < w.outerRadius; r += 0.03) {
+        const off = 1.05 * (rubber + radius);
+        const i = addDrop(sim.pool, w.pivotU + r * along[0] + off * ahead[0], w.pivotV + r * along[1] + off * ahead[1], radius);
+        sim.pool.volume[i] = volume;
+        sim.pool.wiped[i] = 1;
+      }
+    };
+    load(0);
+    sim.pool.clear();
+    view.render(1 / 30);
+    const dry = readCanvas(renderer);
+    const frames: Uint8Array[] = [];
+    const volumes = [10e-9, 60e-9];
+    for (const volume of volumes) {
+      load(volume);
+      view.render(1 / 30);
+      frames.push(readCanvas(renderer));
+      expect(view.wiper.carriedVolume).toBeCloseTo(volume * sim.pool.count, 15);
+    }
+    await page.screenshot({ element: renderer.domElement, path: '../../test-results/screenshots/detail-ridge.png' });
+    // samples along the leading edge, 0.4 mm ahead of the rubber (inside a bead 0.2 mm wide), every 2 mm of blade on screen
+    const edge: number[] = [];
+    for (let r = w.innerRadius; r <= w.outerRadius; r += 0.002) {
+      const k = pixelAt(view, sim, w.pivotU + r * along[0] + (rubber + 0.0004) * ahead[0], w.pivotV + r * along[1] + (rubber + 0.0004) * ahead[1]);
+      if (k !== null) edge.push(k);
+    }
+    expect(edge.length).toBeGreaterThan(40);
+    const changedArea = (frame: Uint8Array): number => {
+      let n = 0;
+      for (let k = 0; k < W * H; k++) if (Math.abs(luma(frame, k) - luma(dry, k)) > 6) n++;
+      return n;
+    };
+    const fractions = frames.map((frame) => edge.filter((k) => Math.abs(luma(frame, k) - luma(dry, k)) > 6).length / edge.length);
+    const areas = frames.map(changedArea);
+    // a continuous bead: (nearly) every edge sample differs from the glass without it, drops 3 cm apart
+    expect(fractions[0]).toBeGreaterThan(0.9);
+    expect(fractions[1]).toBeGreaterThan(0.9);
+    // 6× the water: a bead √6 ≈ 2.4× as wide (its cross-section holds the volume)
+    expect(areas[1]).toBeGreaterThan(1.6 * areas[0]);
+    // the carried drops are not drawn as lenses of their own
+    view.settings.debugView = 'drops';
+    view.render(0);
+    const mask = readCanvas(renderer);
+    view.settings.debugView = 'none';
+    let covered = 0;
+    for (let k = 0; k < W * H; k++) if (Math.max(mask[4 * k], mask[4 * k + 1], mask[4 * k + 2]) > 60) covered++;
+    expect(covered).toBe(0);
+    // dropped at the stroke's end: released, the drops are lenses again and the bead is gone
+    for (let i = 0; i < sim.pool.count; i++) sim.pool.wiped[i] = 0;
+    view.render(1 / 30);
+    expect(view.wiper.ridge.visible).toBe(false);
+    expect(view.wiper.carriedVolume).toBe(0);
+  });
+});
