@@ -24,7 +24,8 @@ import { RendererStateGuard } from './renderState';
 import { TrailMap, type TrailMapOptions } from './trailMap';
 import { DROP_PASSES, EYE_DISTANCE, Look, type DropPass, type WindshieldSettings } from './settings';
 import type { BackgroundSource, WindshieldSim } from './types';
-import { placeWindshieldCamera } from './view';
+import { describeValue } from '../sim/describe';
+import { fitFieldOfView, placeWindshieldCamera } from './view';
 import { WiperMesh } from './wiperMesh';
 
 export interface WindshieldRendererOptions {
@@ -32,8 +33,11 @@ export interface WindshieldRendererOptions {
   settings?: Partial<WindshieldSettings>;
   /** A look shared with other renderers (the split view's halves); `settings` is then ignored. */
   look?: Look;
-  /** Vertical field of view, degrees. Default 75. */
-  fov?: number;
+  /**
+   * Vertical field of view, degrees in [1, 179], or 'fit' (default): the widest view the glass
+   * still fills ({@link fitFieldOfView}), refitted when the canvas or the glass changes shape.
+   */
+  fov?: number | 'fit';
   /** Eye distance from the glass centre along its inward normal, m. Default EYE_DISTANCE (0.5). */
   cameraDistance?: number;
   /** The micro-droplet map (URL, injected texture, tile size). */
@@ -48,9 +52,6 @@ export interface WindshieldRendererOptions {
 
 /** Linear colour of what surrounds the glass (roof lining, dashboard). */
 const INTERIOR = new Color(0.012, 0.011, 0.01);
-/** Slots of WindshieldRenderer.frame. */
-const METRES_PER_PIXEL = 0;
-const TEXELS_PER_PIXEL = 1;
 
 /**
  * Draws the simulation as seen from the driver's seat: the paper's camera (75°, 50 cm from a 45°
@@ -98,9 +99,12 @@ export class WindshieldRenderer {
   private readonly cameraDistance: number;
   private readonly look: Look;
   private dropPassWarned = false;
-  /** This frame's scales (see measure()). */
-  private readonly frame = new Float64Array(2);
+  /** The glass a drawing-buffer pixel covers at the glass centre this frame, m. */
+  private metresPerPixel = 0;
+  /** Picture texels per drawing-buffer pixel where dry glass shows the picture, this frame. */
+  private texelsPerPixel = 1;
   private background: BackgroundSource | null = null;
+  private fitView = true;
   private lastTilt = NaN;
   private lastWidth = NaN;
   private lastHeight = NaN;
@@ -116,7 +120,7 @@ export class WindshieldRenderer {
     this.glass.update(sim.glass);
 
     const size = renderer.getDrawingBufferSize(this.drawingBuffer);
-    this.camera = new PerspectiveCamera(options.fov ?? 75, size.x / Math.max(size.y, 1), 0.01, 20);
+    this.camera = new PerspectiveCamera(75, size.x / Math.max(size.y, 1), 0.01, 20);
     this.backgroundCamera = this.camera.clone();
     this.drops = new DropBuffer(options.capacity ?? sim.pool.capacity);
     this.dropNormals = new DropNormalMap(this.drops, this.glass, size.x, size.y);
@@ -125,8 +129,8 @@ export class WindshieldRenderer {
     this.blur = new BackgroundBlur(this.quad);
     this.dryBackground = new LinearBackground(this.quad);
     this.composite = new GlassComposite(this.glass);
-    this.wiper = new WiperMesh(this.glass, this.composite.fritSolid);
     this.dropLenses = new DropLenses(this.drops, this.composite.lensUniforms, this.dropNormals.uPixelAngle);
+    this.wiper = new WiperMesh(this.glass, this.composite.fritSolid, this.composite.lensUniforms, this.dropNormals.uPixelAngle);
     // up and ahead of the view direction: the drops show it near their lower edge (inverted)
     this.sunDirection = new Vector3(0, 0.94, -0.34).normalize();
     this.scene.add(this.composite.mesh, this.dropLenses.mesh, this.wiper.mesh);
@@ -138,6 +142,7 @@ export class WindshieldRenderer {
     this.fallbackBackground.colorSpace = SRGBColorSpace;
     this.fallbackBackground.needsUpdate = true;
     this.placeCamera();
+    this.fov = options.fov ?? 'fit';
   }
 
   /**
@@ -165,15 +170,41 @@ export class WindshieldRenderer {
       this.camera.updateProjectionMatrix();
       this.backgroundCamera.aspect = aspect;
       this.backgroundCamera.updateProjectionMatrix();
+      this.refit();
     }
   }
 
-  /** Vertical field of view, degrees. */
+  /** Vertical field of view in force, degrees (the fitted one in 'fit' mode). */
   get fov(): number {
     return this.camera.fov;
   }
 
-  set fov(degrees: number) {
+  /** Degrees in [1, 179], or 'fit'; anything else is reported and the view in force kept. */
+  set fov(value: number | 'fit') {
+    if (value === 'fit') {
+      this.fitView = true;
+      this.refit();
+      return;
+    }
+    if (typeof value !== 'number' || !(value >= 1 && value <= 179)) {
+      console.warn(`windshield-rain: fov ${describeValue(value)} is not 'fit' or degrees in [1, 179]; keeping ${this.fitView ? "'fit'" : this.camera.fov}`);
+      return;
+    }
+    this.fitView = false;
+    this.setCameraFov(value);
+  }
+
+  /** Whether the field of view follows the canvas and the glass ('fit'). */
+  get fitsView(): boolean {
+    return this.fitView;
+  }
+
+  private refit(): void {
+    if (this.fitView) this.setCameraFov(fitFieldOfView(this.sim.glass, this.camera.aspect, this.cameraDistance));
+  }
+
+  private setCameraFov(degrees: number): void {
+    if (degrees === this.camera.fov) return;
     this.camera.fov = degrees;
     this.camera.updateProjectionMatrix();
   }
@@ -188,6 +219,7 @@ export class WindshieldRenderer {
     this.glass.update(g);
     placeWindshieldCamera(this.camera, g, this.cameraDistance);
     placeWindshieldCamera(this.backgroundCamera, g, this.cameraDistance);
+    this.refit();
   }
 
   /** 'lenses' for a dropPass that is not a DropPass, with one warning. */
@@ -200,22 +232,21 @@ export class WindshieldRenderer {
   }
 
   /**
-   * Scales of this frame, into `frame` (a typed array: a float returned from a call is boxed unless
-   * the call is inlined): METRES_PER_PIXEL, the glass a drawing-buffer pixel covers at the glass
-   * centre (the eye looks at it square on), m; TEXELS_PER_PIXEL, picture texels per drawing-buffer
-   * pixel where dry glass shows the picture: its cover-fitted height over the screen's, times the
-   * zoom of the view camera against the picture's camera.
+   * This frame's scales: the glass a drawing-buffer pixel covers at the glass centre (the eye looks
+   * at it square on), and the picture texels per drawing-buffer pixel where dry glass shows the
+   * picture (its cover-fitted height over the screen's, times the zoom of the view camera against
+   * the picture's camera).
    */
   private measure(picture: Texture, pictureAspect: number): void {
     const c = this.camera;
     const screenHeight = Math.max(this.drawingBuffer.y, 1);
-    this.frame[METRES_PER_PIXEL] = (this.cameraDistance * 2 * Math.tan((c.fov * Math.PI) / 360)) / (c.zoom * screenHeight);
+    this.metresPerPixel = (this.cameraDistance * 2 * Math.tan((c.fov * Math.PI) / 360)) / (c.zoom * screenHeight);
     const image = picture.image as { height?: number; videoHeight?: number } | null;
     const pictureHeight = image?.videoHeight || image?.height || 1;
     const ratio = c.aspect / Math.max(pictureAspect, 1e-6);
     const coverScale = Math.min(1, 1 / ratio); // the share of the picture's height on screen
     const zoom = Math.tan((c.fov * Math.PI) / 360) / Math.tan((this.backgroundCamera.fov * Math.PI) / 360);
-    this.frame[TEXELS_PER_PIXEL] = (pictureHeight * coverScale * zoom) / screenHeight;
+    this.texelsPerPixel = (pictureHeight * coverScale * zoom) / screenHeight;
   }
 
   /**
@@ -235,7 +266,7 @@ export class WindshieldRenderer {
     this.placeCamera();
     this.fitToDrawingBuffer();
     this.drops.update(sim.pool, renderer);
-    this.wiper.update(sim.wiper);
+    this.wiper.update(sim.wiper, sim.pool);
     const debugView = s.debugView;
     if (debugView !== 'none') this.wiper.mesh.visible = false;
     const dropPass = DROP_PASSES.includes(this.dropPass) ? this.dropPass : this.badDropPass();
@@ -250,7 +281,7 @@ export class WindshieldRenderer {
     this.blur.update(renderer, picture, pictureAspect);
     this.measure(picture, pictureAspect);
     const image = picture.image as { width?: number; height?: number; videoWidth?: number; videoHeight?: number } | null;
-    this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / this.frame[TEXELS_PER_PIXEL]);
+    this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / this.texelsPerPixel);
 
     // the normal map feeds the 'normal-map' drop pass and the 'drops' debug view (the lenses work
     // out their surface in place)
@@ -264,7 +295,7 @@ export class WindshieldRenderer {
     c.setBackgroundCamera(this.backgroundCamera);
     c.setRefraction(s.refractionContrast, s.brightness);
     const trailTexel = Math.max(sim.glass.width / this.trail.width, sim.glass.height / this.trail.height);
-    c.setMist(s.mist ? 1 : 0, this.microDroplets.tileSize, this.microDroplets.texelsPerTile, this.frame[METRES_PER_PIXEL], trailTexel);
+    c.setMist(s.mist ? 1 : 0, this.microDroplets.tileSize, this.microDroplets.texelsPerTile, this.metresPerPixel, trailTexel);
     c.setSpecular(s.specular ? 1 : 0, this.sunDirection);
     c.setDebugView(debugView);
     c.setDropMap(viaNormalMap);
@@ -350,7 +381,7 @@ export class WindshieldRenderer {
         const image = picture.image as { width?: number; height?: number; videoWidth?: number; videoHeight?: number } | null;
         this.dryBackground.invalidate();
         this.measure(picture, aspect);
-        this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / this.frame[TEXELS_PER_PIXEL]);
+        this.dryBackground.update(renderer, picture, image?.videoWidth || image?.width || 1, image?.videoHeight || image?.height || 1, 1 / this.texelsPerPixel);
       }),
       dropMapDebugOnly: time(() => this.dropNormals.render(renderer, this.camera)),
       trail: time(() => this.trail.update(renderer, 1 / 60, this.sim.mist.coverageRate, this.settings.mistRefillGain, null, this.glass, this.microDroplets)),
