@@ -1,5 +1,8 @@
 import { defineConfig } from 'vitest/config';
 import { playwright } from '@vitest/browser-playwright';
+import { createServer } from 'node:http';
+import { readFile } from 'node:fs/promises';
+import { resolve } from 'node:path';
 
 // Two projects: the pure simulation runs in Node; GPU code runs in real Chromium
 // (Debian's build renders WebGL2 in software through SwiftShader).
@@ -37,9 +40,35 @@ export default defineConfig({
               },
             }),
             instances: [{ browser: 'chromium' }],
+            // a server on another origin that sends no CORS header (the CORS-refused video test)
+            commands: { serveWithoutCors: () => serveWithoutCors() },
           },
         },
       },
     ],
   },
 });
+
+let fixtureServer: Promise<string> | null = null;
+
+/**
+ * tests/fixtures served from another origin (127.0.0.1, a port of its own) with no CORS header,
+ * as a server that does not allow cross-origin use would; the address of the folder. The server
+ * lives as long as the run.
+ */
+function serveWithoutCors(): Promise<string> {
+  const fixtures = resolve(import.meta.dirname, 'tests/fixtures');
+  fixtureServer ??= new Promise((done) => {
+    const server = createServer((request, response) => {
+      const name = (request.url ?? '/').split('?')[0].replace(/^\/+/, '');
+      if (!/^[\w.-]+$/.test(name)) return void response.writeHead(404).end();
+      readFile(resolve(fixtures, name)).then(
+        (body) => response.writeHead(200, { 'content-type': name.endsWith('.mp4') ? 'video/mp4' : 'video/webm' }).end(body),
+        () => response.writeHead(404).end(),
+      );
+    });
+    server.listen(0, '127.0.0.1', () => done(`http://127.0.0.1:${(server.address() as { port: number }).port}/`));
+    server.unref();
+  });
+  return fixtureServer;
+}

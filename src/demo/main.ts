@@ -68,16 +68,21 @@ const message = (text: string): void => {
 
 // the scene: the base scene, a preset, then the link's values
 const state = readSceneState(location.search, message);
+// a link may name a picture or video, but the camera only with the visitor's yes
+const linked: BackgroundSpec = state.background ? backgroundFromUrl(state.background) : { kind: 'road' };
 const player = new WindshieldPlayer({
   params: presetParams(state.preset ?? 'default'),
   settings: state.look,
   split: state.split ?? (state.preset !== undefined && 'split' in SCENE_PRESETS[state.preset]),
-  background: state.background ? backgroundFromUrl(state.background) : { kind: 'road' },
+  background: linked.kind === 'webcam' ? { kind: 'road' } : linked,
   roadMaxWidth: 2048,
   onMessage: message,
 });
 // (the player checks every value, the look settings above included, and reports what it rejects)
 player.applyParams(state.params);
+if (linked.kind === 'webcam') {
+  toasts.ask('This link shows your camera behind the glass. Use the camera?', 'Use the camera', () => player.setBackground({ kind: 'webcam' }));
+}
 
 // lil-gui's stylesheet as a constructed sheet: its injected <style> is blocked by the page's CSP
 const guiSheet = new CSSStyleSheet();

@@ -8,6 +8,15 @@ import { VideoSource } from '../../src/background/videoSource';
 import { ImageSource, MAX_PICTURE_SIZE } from '../../src/background/imageSource';
 import { createBackground } from '../../src/background/fallback';
 import roadWebm from '../fixtures/road.webm?url';
+import { commands } from 'vitest/browser';
+import { createWindshield } from '../../src/widget/controller';
+
+declare module 'vitest/browser' {
+  interface BrowserCommands {
+    /** The fixtures' folder on another origin whose server sends no CORS header (vitest.config.ts). */
+    serveWithoutCors: () => Promise<string>;
+  }
+}
 
 let renderer: WebGLRenderer;
 
@@ -123,6 +132,35 @@ describe('videos that cannot be shown', () => {
     expect(onError.mock.calls[0][0]).toMatch(/Video "clip\.mkv" is missing or in a format this browser cannot play\..*Showing the road scene instead\./);
     expect(background.current).toBeInstanceOf(RoadSceneSource);
     background.dispose();
+  });
+});
+
+describe('a video from a server that does not allow cross-origin use', () => {
+  it('is refused with a message naming CORS, the road shown, and no tainted-canvas error in the loop', async () => {
+    const url = `${await commands.serveWithoutCors()}road.webm`;
+    // the server does answer (no CORS header): the refusal is the browser's, not a missing file
+    expect(new URL(url).origin).not.toBe(location.origin);
+    const box = document.createElement('div');
+    box.style.cssText = 'width: 96px; height: 48px';
+    document.body.append(box);
+    const messages: string[] = [];
+    const errors = vi.spyOn(console, 'error');
+    const windshield = createWindshield(box, { background: { kind: 'video', url }, onMessage: (m) => messages.push(m) });
+    try {
+      await vi.waitFor(() => expect(messages).toHaveLength(1), { timeout: 20_000 });
+      expect(messages[0]).toBe('Video "road.webm" could not be loaded: the server is unreachable or does not allow cross-origin use (CORS). Showing the road scene instead.');
+      const source = windshield.player.backgroundSource!;
+      expect(source.fellBack).toBe(true);
+      expect(source.current).toBeInstanceOf(RoadSceneSource);
+      // the loop draws on over the road, and nothing of the video ever reached a texture upload
+      const frames = windshield.stats().frames;
+      await vi.waitFor(() => expect(windshield.stats().frames).toBeGreaterThan(frames + 2), { timeout: 30_000 });
+      expect(messages).toHaveLength(1);
+      expect(errors).not.toHaveBeenCalled();
+    } finally {
+      windshield.dispose();
+      box.remove();
+    }
   });
 });
 

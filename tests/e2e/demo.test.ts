@@ -154,6 +154,39 @@ describe('the demo', () => {
     }
   });
 
+  it('a link with bg=webcam asks before using the camera, and uses it only after a click', async () => {
+    const page = await site.browser.newPage({ viewport: { width: 640, height: 360 } });
+    try {
+      // count the camera requests (headless Chromium has no camera: each request fails, which is fine here)
+      await page.addInitScript(() => {
+        const w = window as unknown as { cameraRequests: number };
+        w.cameraRequests = 0;
+        const media = navigator.mediaDevices;
+        const original = media.getUserMedia.bind(media);
+        media.getUserMedia = (constraints) => {
+          w.cameraRequests++;
+          return original(constraints);
+        };
+      });
+      await page.goto(`${site.base}index.html?bg=webcam&rainRate=20`, { waitUntil: 'domcontentloaded' });
+      await framesAbove(page, 2);
+      const before = await page.evaluate(() => ({
+        requests: (window as unknown as { cameraRequests: number }).cameraRequests,
+        kind: window.windshield.player.backgroundRequest.kind,
+        rain: window.windshield.params.rainRate,
+      }));
+      expect(before).toEqual({ requests: 0, kind: 'road', rain: 20 });
+      const question = page.locator('.toast.ask');
+      await expect.poll(() => question.textContent(), POLL).toContain('This link shows your camera behind the glass. Use the camera?');
+      await page.screenshot({ path: resolve(root, 'test-results/screenshots/demo-ask-camera.png') });
+      await question.getByRole('button', { name: 'Use the camera' }).click();
+      await expect.poll(() => page.evaluate(() => (window as unknown as { cameraRequests: number }).cameraRequests), POLL).toBe(1);
+      expect(await question.count()).toBe(0);
+    } finally {
+      await page.close();
+    }
+  });
+
   it('a garbage link warns, falls back to the defaults, injects nothing and still animates', async () => {
     const garbage = await site.browser.newPage({ viewport: { width: 320, height: 180 } });
     const warnings: string[] = [];
