@@ -305,12 +305,19 @@ describe('callbacks and sources that throw', () => {
   it('a simulation that warns on every step while running says it once, not 24 times a frame', async () => {
     const { windshield, messages } = open({ params: { rainRate: 20 } });
     await framesAbove(windshield, 0);
+    const started = performance.now();
     const integrate = vi.spyOn(windshield.simulation as unknown as { integrate(): void }, 'integrate').mockImplementation(() => {
       throw new Error('integration broke');
     });
     await expect.poll(() => integrate.mock.calls.length, { timeout: 30_000 }).toBeGreaterThan(48);
     await framesAbove(windshield, windshield.stats().frames + 2);
-    expect(messages.filter((m) => m.includes('integration broke'))).toHaveLength(1);
+    // once per 10 s window (messages.ts REPEAT_MS): on a loaded machine the frames above can take
+    // longer than one window, and the warning is then due again
+    const windows = 1 + Math.floor((performance.now() - started) / 10_000);
+    const said = messages.filter((m) => m.includes('integration broke')).length;
+    expect(said).toBeGreaterThanOrEqual(1);
+    expect(said).toBeLessThanOrEqual(windows);
+    expect(integrate.mock.calls.length).toBeGreaterThan(24 * said);
     // a value set by hand is still answered every time
     integrate.mockRestore();
     windshield.set('rainRate', NaN);
