@@ -137,6 +137,7 @@ describe('renderer behaviour', () => {
 
     sim.pool.clear();
     sim.mist.coverageRate = 1; // 1/s: the cleared glass is 1 − e^(−t) covered again after t s
+    view.settings.mistRefillGain = 1; // the rain's own rate (the look's default multiplies it)
     const history: number[] = [];
     for (let frame = 0; frame < 30; frame++) {
       view.render(1 / 30);
