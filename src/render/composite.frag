@@ -18,6 +18,10 @@ uniform sampler2D uMistMap;     // tiled: RG = mean micro-droplet normal xy × �
 uniform sampler2D uDryBackground; // background UV: RGB = the picture, linear, ≤ 1 texel per screen pixel
 uniform float uMistLod;         // mip level of the micro-droplet map where a texel ≈ a pixel (at the glass centre)
 uniform vec3 uMist;             // (amount 0…1, m per tile, texels per tile)
+#if WET
+uniform sampler2D uWetness;     // glass UV × uWet.xy: R = wetness of the film 0…1 (WetnessMap)
+uniform vec4 uWet;              // (glass UV → wetness UV x, y; film strength; one wetness texel in its UV)
+#endif
 
 in vec3 vBackground;
 in vec2 vSurf;
@@ -80,6 +84,19 @@ void main() {
   mistColor = mix(lens, mistColor, unresolved);
 #endif
   color = mix(color, mistColor, mistCover);
+#if WET
+  // Hydrophilic glass has no Lotus effect: a running drop leaves a film, not clean glass. The film
+  // is thickest where it was just laid and thins as it dries, so its edges are slopes that bend
+  // the view a little (a UV shift along the wetness gradient); water scatters and absorbs a
+  // little, so the path reads darker and a little hazy (the film's look: the look's wetFilm).
+  vec2 wetUv = glassUv(vSurf) * uWet.xy;
+  float wet = texture(uWetness, wetUv).r;
+  vec2 slope = vec2(texture(uWetness, wetUv + vec2(uWet.w, 0.0)).r - texture(uWetness, wetUv - vec2(uWet.w, 0.0)).r,
+                    texture(uWetness, wetUv + vec2(0.0, uWet.w)).r - texture(uWetness, wetUv - vec2(0.0, uWet.w)).r);
+  vec3 film = texture(uDryBackground, bgUv - 0.003 * slope).rgb;
+  film = mix(film, mistColor, 0.3) * 0.82;
+  color = mix(color, film, clamp(wet * uWet.z, 0.0, 1.0));
+#endif
 #if DROP_MAP
   // the drops of the normal map: the same water lens as dropLens.frag, blended by coverage in
   // linear light. Computed for every pixel (no branch): the refracted fetch takes its mip level

@@ -9,7 +9,7 @@ import {
   ShaderMaterial,
   Vector2,
   Vector3,
-  type Vector4,
+  Vector4,
   type PerspectiveCamera,
   type Texture,
 } from 'three';
@@ -74,12 +74,15 @@ export class GlassComposite {
     uMistLod: { value: number };
     uMist: { value: Vector3 };
     uFritBand: { value: number };
+    uWetness: { value: Texture | null };
+    uWet: { value: Vector4 };
   };
   private dryBackground: Texture | null = null;
   private debugView = 0;
   private mistResolved = 0;
   private mistFromTrail = 0;
   private dropMap = 0;
+  private wet = 0;
   /** Width of the solid black frit band, m (shared with the wiper, which hides behind it). */
   readonly fritSolid = { value: 0.012 };
   /** Width of the dotted fade of the frit inside the solid band, m. */
@@ -126,12 +129,14 @@ export class GlassComposite {
       uMistLod: { value: 0 },
       uMist: { value: new Vector3(1, 0.1, 1) },
       uFritBand: { value: this.fritSolid.value + this.fritFade },
+      uWetness: { value: null },
+      uWet: { value: new Vector4(1, 1, 0, 0) },
     };
     const material = (frit: number): ShaderMaterial =>
       new ShaderMaterial({
         name: frit ? 'GlassCompositeBorder' : 'GlassComposite',
         glslVersion: GLSL3,
-        defines: { FRIT: frit, DEBUG_VIEW: 0, MIST_RESOLVED: 0, MIST_FROM_TRAIL: 0, DROP_MAP: 0 },
+        defines: { FRIT: frit, DEBUG_VIEW: 0, MIST_RESOLVED: 0, MIST_FROM_TRAIL: 0, DROP_MAP: 0, WET: 0 },
         vertexShader: resolveIncludes(vertexShader, 'composite.vert'),
         fragmentShader: resolveIncludes(fragmentShader, 'composite.frag'),
         uniforms: { ...this.uniforms, ...this.lensUniforms },
@@ -210,12 +215,25 @@ export class GlassComposite {
     this.setDefine('dropMap', on ? 1 : 0);
   }
 
+  /**
+   * The wet film of hydrophilic glass (WetnessMap.texture; null: none, compiled out), its UV scale
+   * from glass UV and its strength (0 = not drawn; the look's wetFilm).
+   */
+  setWetness(texture: Texture | null, scaleU = 1, scaleV = 1, strength = 1): void {
+    const on = texture !== null && strength > 0;
+    this.setDefine('wet', on ? 1 : 0);
+    if (!on) return;
+    this.uniforms.uWetness.value = texture;
+    const image = texture.image as { width?: number } | null;
+    this.uniforms.uWet.value.set(scaleU, scaleV, strength, 1 / Math.max(image?.width ?? 1, 1));
+  }
+
   setDebugView(view: DebugView): void {
     this.setDefine('debugView', DEBUG_VIEW_CODES[view] ?? 0); // an unknown view: the final image
   }
 
   /** Switches a compile-time variant (three keeps each program, so switching back is free). */
-  private setDefine(name: 'debugView' | 'mistResolved' | 'mistFromTrail' | 'dropMap', value: number): void {
+  private setDefine(name: 'debugView' | 'mistResolved' | 'mistFromTrail' | 'dropMap' | 'wet', value: number): void {
     if (this[name] === value) return;
     this[name] = value;
     for (const m of this.materials) {
@@ -223,6 +241,7 @@ export class GlassComposite {
       m.defines.MIST_RESOLVED = this.mistResolved;
       m.defines.MIST_FROM_TRAIL = this.mistFromTrail;
       m.defines.DROP_MAP = this.dropMap;
+      m.defines.WET = this.wet;
       m.needsUpdate = true;
     }
   }

@@ -36,6 +36,8 @@ export interface WindshieldSettings {
   specular: boolean;
   /** Show a layer instead of the final image. */
   debugView: DebugView;
+  /** Strength of the wet film running drops leave on hydrophilic glass (0 = not drawn). */
+  wetFilm: number;
 }
 
 export type LookName = keyof WindshieldSettings;
@@ -100,6 +102,15 @@ export const LOOK_SPECS = {
     options: DEBUG_VIEWS,
     label: 'debug view',
     description: 'show one layer instead of the final image: drop normals, trail map or mist',
+  },
+  wetFilm: {
+    kind: 'number',
+    default: 1,
+    min: 0,
+    max: 2,
+    unit: '',
+    label: 'wet film',
+    description: 'how strongly the film running drops leave on hydrophilic glass shows (0 = not drawn; needs wetTrails)',
   },
 } as const satisfies { readonly [K in LookName]: LookSpec };
 

@@ -21,6 +21,19 @@ export interface MistView {
   readonly coverageRate: number;
 }
 
+/** The wet film moving drops leave on hydrophilic glass (src/sim `WetnessField` satisfies it). */
+export interface WetnessView {
+  /** False while the simulation keeps no wet trails (nothing to draw). */
+  readonly enabled: boolean;
+  /** Columns (across, from u = −W/2) and rows (up, from v = 0) of square cells. */
+  readonly cols: number;
+  readonly rows: number;
+  /** Cell size, m. */
+  readonly cell: number;
+  /** Wetness of cell (i, j) now, 0 (dry) … 1 (just wetted). */
+  cellWetness(i: number, j: number): number;
+}
+
 /**
  * What the renderer reads from the simulation, never writes (src/sim `Simulation` satisfies it).
  * Tests build it by hand from a `DropPool` and plain objects.
@@ -30,6 +43,8 @@ export interface WindshieldSim {
   readonly glass: GlassShape;
   readonly wiper: WiperView;
   readonly mist: MistView;
+  /** The wet film on hydrophilic glass; absent: none drawn. */
+  readonly wetness?: WetnessView;
 }
 
 /**

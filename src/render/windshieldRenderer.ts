@@ -25,6 +25,7 @@ import { TrailMap, type TrailMapOptions } from './trailMap';
 import { DROP_PASSES, EYE_DISTANCE, Look, type DropPass, type WindshieldSettings } from './settings';
 import type { BackgroundSource, WindshieldSim } from './types';
 import { placeWindshieldCamera } from './view';
+import { WetnessMap } from './wetnessMap';
 import { WiperMesh } from './wiperMesh';
 
 export interface WindshieldRendererOptions {
@@ -95,6 +96,7 @@ export class WindshieldRenderer {
   private readonly drops: DropBuffer;
   private readonly blur: BackgroundBlur;
   private readonly dryBackground: LinearBackground;
+  private readonly wetness = new WetnessMap();
   private readonly scene = new Scene();
   private readonly state = new RendererStateGuard();
   private readonly fallbackBackground: DataTexture;
@@ -273,6 +275,8 @@ export class WindshieldRenderer {
     c.setSpecular(s.specular ? 1 : 0, this.sunDirection);
     c.setDebugView(debugView);
     c.setDropMap(viaNormalMap);
+    this.wetness.update(s.wetFilm > 0 ? sim.wetness : undefined, sim.glass.width, sim.glass.height, renderer);
+    c.setWetness(this.wetness.active ? this.wetness.texture : null, this.wetness.scale.x, this.wetness.scale.y, s.wetFilm);
 
     // the scene's background clears colour and depth (three sets its own clear colour for it, so
     // the caller's stays untouched)
@@ -351,6 +355,7 @@ export class WindshieldRenderer {
     this.microDroplets.dispose();
     this.blur.dispose();
     this.dryBackground.dispose();
+    this.wetness.dispose();
     this.composite.dispose();
     this.wiper.dispose();
     this.dropLenses.dispose();

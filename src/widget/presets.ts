@@ -40,12 +40,12 @@ export const SCENE_PRESETS = {
   },
   'coating-vs-untreated': {
     label: 'coating vs untreated glass (split)',
-    params: { rainRate: 12, carSpeed: 90 },
+    params: { rainRate: 12, carSpeed: 90, wetTrails: 'on' },
     split: true,
   },
   'untreated-intermittent': {
     label: 'untreated glass, intermittent wiper',
-    params: { rainRate: 6, carSpeed: 50, wiperMode: 'intermittent', wiperInterval: 5, ...glassParams('untreated') },
+    params: { rainRate: 6, carSpeed: 50, wiperMode: 'intermittent', wiperInterval: 5, wetTrails: 'on', ...glassParams('untreated') },
   },
   'superhydrophobic-crosswind': {
     label: 'superhydrophobic glass in a crosswind',
