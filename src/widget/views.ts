@@ -3,7 +3,7 @@
  * split view the untreated twin on the left half (scissored). Both sample one background and
  * share one look; the field of view is fitted to the glass and the canvas.
  */
-import { Vector2, type WebGLRenderer } from 'three';
+import { Color, Vector2, type WebGLRenderer } from 'three';
 import { EYE_DISTANCE, WindshieldRenderer, type BackgroundSource, type DropPass, type Look } from '../render';
 import type { Simulation } from '../sim';
 
@@ -17,6 +17,10 @@ export interface ViewOptions {
 }
 
 const drawingSize = new Vector2();
+const clearColor = new Color();
+/** The split view's divider: CSS pixels either side of the seam, and its colour (sRGB, the frit's near-black). */
+export const SEAM_HALF_WIDTH = 1;
+export const SEAM_COLOR = new Color(0x0c0c0c);
 
 export class SplitViews {
   private main: WindshieldRenderer;
@@ -63,6 +67,13 @@ export class SplitViews {
     untreated.render(dt);
     renderer.setScissor(half, 0, drawingSize.x - half, drawingSize.y);
     this.main.render(dt);
+    // the seam: a thin line over the cut, so neither half's drops run into the other's
+    renderer.setScissor(half - SEAM_HALF_WIDTH, 0, 2 * SEAM_HALF_WIDTH, drawingSize.y);
+    renderer.getClearColor(clearColor);
+    const alpha = renderer.getClearAlpha();
+    renderer.setClearColor(SEAM_COLOR, 1);
+    renderer.clear(true, false, false);
+    renderer.setClearColor(clearColor, alpha);
     renderer.setScissorTest(false);
   }
 
