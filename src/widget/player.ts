@@ -411,6 +411,7 @@ export class WindshieldPlayer {
       const n = Math.min(perFrame, remaining);
       this.step(n);
       this.draw(n * dt);
+      this.frameDrawn();
       remaining -= n;
     }
   }
@@ -425,6 +426,7 @@ export class WindshieldPlayer {
       dt = 0;
     }
     this.draw(dt);
+    this.frameDrawn();
   }
 
   /** A count of fixed steps from a caller: a whole number, at most MAX_STEPS_PER_CALL; 0 (reported) if unusable. */
@@ -467,12 +469,16 @@ export class WindshieldPlayer {
     if (!this.dirty) return;
     // the background advances by simulated time: trails refill and the road moves at the time scale
     this.draw(simulated);
-    if (this.onFrame !== null) {
-      try {
-        this.onFrame(this);
-      } catch (error) {
-        this.reportCallback('onFrame', error);
-      }
+    this.frameDrawn();
+  }
+
+  /** Tells onFrame a frame was drawn (by the loop, advance() or renderNow()). */
+  private frameDrawn(): void {
+    if (this.onFrame === null) return;
+    try {
+      this.onFrame(this);
+    } catch (error) {
+      this.reportCallback('onFrame', error);
     }
   }
 

@@ -3,8 +3,13 @@
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { page } from 'vitest/browser';
 import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, Vector3, type WebGLRenderer } from 'three';
-import { WindshieldRenderer } from '../../src/render';
-import { addDrop, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas, TextureBackground, type TestSim } from './renderHelpers';
+import { Look, WindshieldRenderer } from '../../src/render';
+import { createSimulation } from '../../src/sim';
+import { StatsReadout } from '../../src/demo/stats';
+import { WindshieldPlayer } from '../../src/widget/player';
+import { SEAM_COLOR, SEAM_HALF_WIDTH, SplitViews } from '../../src/widget/views';
+import { WetnessField } from '../../src/sim/wetness';
+import { addDrop, createTestMicroDroplets, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas, TextureBackground, type TestSim } from './renderHelpers';
 
 const W = 320;
 const H = 180;
@@ -123,5 +128,136 @@ describe('picture details', () => {
     view.render(1 / 30);
     expect(view.wiper.ridge.visible).toBe(false);
     expect(view.wiper.carriedVolume).toBe(0);
+  });
+
+  it('a running drop leaves a wet path on untreated glass, a clean one on coated glass', async () => {
+    view.dispose();
+    view.fov = 30;
+    const mist = createTestMicroDroplets(128, 600);
+    /** The glass after one drop ran from v = 0.31 to 0.19 at u = 0 (r 2 mm), the drop gone; `wets`: the simulation keeps its film. */
+    const run = async (wets: boolean, withMist = true): Promise<Uint8Array> => {
+      const field = new WetnessField();
+      field.configure(wets, sim.glass.width, sim.glass.height, 30, 0.2);
+      const glass = Object.assign(createTestSim(64), { wetness: field });
+      const v = new WindshieldRenderer(renderer, glass, { microDroplets: { texture: mist }, trail: { resolution: 1024 }, fov: 30 }); // 1 mm trail texels
+      v.settings.mist = withMist;
+      v.setBackground(background);
+      v.render(0);
+      const i = addDrop(glass.pool, 0, 0.31, 0.002, 0, -0.3);
+      glass.pool.speed[i] = 0.3;
+      for (let frame = 1; frame <= 12; frame++) {
+        glass.pool.posV[i] = 0.31 - 0.01 * frame;
+        field.setTime(frame / 30);
+        if (wets) field.wet(0, glass.pool.posV[i], 0.002); // what the simulation writes under a moving drop on untreated glass
+        v.render(1 / 30);
+      }
+      glass.pool.clear();
+      field.setTime(0.5);
+      v.render(1 / 30);
+      const pixels = readCanvas(renderer);
+      await page.screenshot({ element: renderer.domElement, path: `../../test-results/screenshots/detail-wet-path-${wets ? 'untreated' : withMist ? 'coated' : 'dry'}.png` });
+      v.dispose();
+      return pixels;
+    };
+    const dry = await run(false, false);
+    const coated = await run(false);
+    const untreated = await run(true);
+    // the path's pixels (u = 0, v 0.21 … 0.29) and the misted glass beside it (u = ±2 cm)
+    const difference = (a: Uint8Array, b: Uint8Array, u: number): number => {
+      let sum = 0;
+      let n = 0;
+      for (let p = 0.21; p <= 0.29; p += 0.002) {
+        const k = pixelAt(view, sim, u, p);
+        if (k === null) continue;
+        sum += Math.abs(luma(a, k) - luma(b, k));
+        n++;
+      }
+      return sum / n;
+    };
+    const mistLevel = (difference(coated, dry, 0.02) + difference(coated, dry, -0.02)) / 2;
+    expect(mistLevel).toBeGreaterThan(6); // the mist shows beside the path
+    // coated glass: the drop cleared the mist off its path (Lotus effect): dry glass there
+    expect(difference(coated, dry, 0)).toBeLessThan(0.25 * mistLevel);
+    // untreated glass: a wet film, not clean glass
+    expect(difference(untreated, dry, 0)).toBeGreaterThan(0.5 * mistLevel);
+    expect(difference(untreated, coated, 0)).toBeGreaterThan(0.5 * mistLevel);
+    mist.dispose();
+    view = new WindshieldRenderer(renderer, sim, { microDroplets: { url: null } }); // for afterEach
+  });
+});
+
+describe('the split view', () => {
+  it('draws a divider at the seam, and each half clips its own drops there', () => {
+    const renderer = createTestRenderer(W, H);
+    const background = new TextureBackground(brightPicture(), 16 / 9);
+    const coated = createSimulation({ rainRate: 0, carSpeed: 0 });
+    const untreated = createSimulation({ rainRate: 0, carSpeed: 0 });
+    const options = { look: new Look({ mist: false }, () => {}), dropPass: 'lenses' as const, microDropletUrl: null, fov: 20 };
+    const views = new SplitViews(renderer, coated, untreated, options, true, background, W, H);
+    const frame = (): Uint8Array => {
+      views.render(0);
+      return readCanvas(renderer);
+    };
+    const clean = frame();
+    // one large drop straddling the seam (u = 0 is the middle column), on either glass in turn
+    addDrop(coated.pool, 0, 0.25, 0.006);
+    const right = frame();
+    coated.pool.clear();
+    addDrop(untreated.pool, 0, 0.25, 0.006);
+    const left = frame();
+    const half = W / 2;
+    const seam = { r: Math.round(SEAM_COLOR.clone().convertLinearToSRGB().r * 255) };
+    let seamPixels = 0;
+    let seamOff = 0;
+    let leaked = 0;
+    const drawn = [0, 0];
+    for (let y = 0; y < H; y++) {
+      for (let x = 0; x < W; x++) {
+        const k = 4 * (y * W + x);
+        if (x >= half - SEAM_HALF_WIDTH && x < half + SEAM_HALF_WIDTH) {
+          for (const p of [clean, right, left]) {
+            seamPixels++;
+            if (Math.abs(p[k] - seam.r) > 1 || Math.abs(p[k + 1] - seam.r) > 1 || Math.abs(p[k + 2] - seam.r) > 1) seamOff++;
+          }
+          continue;
+        }
+        // a drop on one glass changes nothing on the other half
+        const changedRight = Math.abs(right[k] - clean[k]) + Math.abs(right[k + 1] - clean[k + 1]) > 3;
+        const changedLeft = Math.abs(left[k] - clean[k]) + Math.abs(left[k + 1] - clean[k + 1]) > 3;
+        if (x < half ? changedRight : changedLeft) leaked++;
+        if (x >= half && changedRight) drawn[1]++;
+        if (x < half && changedLeft) drawn[0]++;
+      }
+    }
+    expect(seamPixels).toBe(3 * 2 * SEAM_HALF_WIDTH * H);
+    expect(seamOff).toBe(0); // the seam columns are the divider's colour, top to bottom
+    expect(leaked).toBe(0); // no drop straddles the seam
+    expect(drawn[0]).toBeGreaterThan(50); // each drop is drawn on its own side
+    expect(drawn[1]).toBeGreaterThan(50);
+    views.dispose();
+    background.dispose();
+    destroyTestRenderer(renderer);
+  });
+});
+
+describe('the demo stats readout', () => {
+  it('counts the drops after a scripted advance()', async () => {
+    const canvas = document.createElement('canvas');
+    canvas.style.width = '160px';
+    canvas.style.height = '90px';
+    document.body.append(canvas);
+    const player = new WindshieldPlayer({ params: { rainRate: 40, carSpeed: 0 }, paused: true });
+    const element = document.createElement('div');
+    const stats = new StatsReadout(element, 100);
+    player.onFrame = (p) => stats.update(p);
+    player.attach(canvas);
+    player.advance(2, 0.1);
+    await new Promise((done) => setTimeout(done, 250));
+    const drops = player.stats().drops;
+    expect(drops).toBeGreaterThan(0);
+    expect(element.textContent).toContain(` ${drops} drops`);
+    expect(element.textContent).toContain('paused');
+    player.dispose();
+    canvas.remove();
   });
 });
