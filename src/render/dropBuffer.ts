@@ -34,8 +34,7 @@ export class DropBuffer {
   /** Drops uploaded by the last update() (those the wiper carries are left out). */
   count = 0;
   private readonly data: Float32Array;
-  /** [0] = the fastest drop's speed at the last update(), m/s (a typed array: no boxed float per frame). */
-  private readonly scalars = new Float64Array(1);
+  private fastest = 0;
 
   constructor(capacity: number) {
     this.capacity = Math.max(1, capacity);
@@ -59,7 +58,7 @@ export class DropBuffer {
 
   /** The fastest drop's speed at the last update(), m/s (0 with no drops). */
   get maxSpeed(): number {
-    return this.scalars[0];
+    return this.fastest;
   }
 
   /**
@@ -92,7 +91,7 @@ export class DropBuffer {
       k += 8;
       drawn++;
     }
-    this.scalars[0] = fastest;
+    this.fastest = fastest;
     this.count = drawn;
     this.geometry.setDrawRange(0, 6 * drawn);
     if (drawn === 0) return;
