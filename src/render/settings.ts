@@ -38,6 +38,8 @@ export interface WindshieldSettings {
   debugView: DebugView;
   /** Rain refills the cleared mist this many times faster than its own impacts do (sim.mist.coverageRate). */
   mistRefillGain: number;
+  /** Strength of the wet film running drops leave on hydrophilic glass (0 = not drawn). */
+  wetFilm: number;
 }
 
 export type LookName = keyof WindshieldSettings;
@@ -111,6 +113,15 @@ export const LOOK_SPECS = {
     unit: '× rain',
     label: 'mist refill gain',
     description: "how many times faster than the rain's small-drop impacts alone cleared glass mists over again (1 = physical: minutes at speed, the haze never shows; 0 = never)",
+  },
+  wetFilm: {
+    kind: 'number',
+    default: 1,
+    min: 0,
+    max: 2,
+    unit: '',
+    label: 'wet film',
+    description: 'how strongly the film running drops leave on hydrophilic glass shows (0 = not drawn; needs wetTrails)',
   },
 } as const satisfies { readonly [K in LookName]: LookSpec };
 
