@@ -83,7 +83,7 @@ export class WindshieldController {
     return this.player.settings;
   }
 
-  /** The WebGL renderer, null while detached. */
+  /** The WebGL renderer, shared by every windshield on the page; null while detached. */
   get renderer(): WebGLRenderer | null {
     return this.player.webgl;
   }
@@ -190,7 +190,7 @@ export class WindshieldController {
    * through onMessage and the glass keeps the map it had.
    */
   setMicroDropletUrl(url: string | null | undefined): void {
-    this.player.setMicroDropletUrl(url);
+    if (!this.inert('setMicroDropletUrl')) this.player.setMicroDropletUrl(url);
   }
 
   get split(): boolean {
@@ -232,7 +232,7 @@ export class WindshieldController {
   async record(options: Omit<RecordOptions, 'capture'> = {}): Promise<void> {
     if (this.disposed) throw new Error('Recording is not available: this windshield was disposed');
     if (this.recorder?.recording) throw new Error('already recording');
-    const canvas = this.player.webgl?.domElement;
+    const canvas = this.player.canvasElement;
     if (!canvas) throw new Error('Recording is not available: no canvas is attached');
     const { CanvasRecorder } = await import('./recorder');
     const recorder = new CanvasRecorder(canvas, { ...options, capture: 'manual' });

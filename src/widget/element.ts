@@ -5,8 +5,8 @@
  *
  * Lifecycle (after google/model-viewer): observers start in connectedCallback and stop in
  * disconnectedCallback; the GPU resources are freed one microtask after removal, so moving the
- * element in the DOM keeps them (and always keeps the simulation); removed for good, it disposes
- * its renderer and releases the WebGL context. It renders only while on screen and the tab is
+ * element in the DOM keeps them (and always keeps the simulation); removed for good, it frees
+ * them and leaves the page's one WebGL renderer (player.ts). It renders only while on screen and the tab is
  * visible, and survives a WebGL context loss with its simulation intact.
  *
  * prefers-reduced-motion: an element without a `paused` attribute starts paused under
@@ -121,7 +121,6 @@ export class WindshieldRainElement extends ElementBase {
   private readonly playButton: HTMLButtonElement;
   private readonly guiBox: HTMLDivElement;
   private panel: GuiBinding | null = null;
-  private released = false;
   // bumped by every connect and disconnect: a pending release checks it is still the latest
   private lifecycle = 0;
   private messageTimer: ReturnType<typeof setTimeout> | undefined;
@@ -166,13 +165,6 @@ export class WindshieldRainElement extends ElementBase {
 
   connectedCallback(): void {
     this.lifecycle++;
-    if (this.released) {
-      // a released canvas's context is lost for good: draw on a fresh one
-      const canvas = this.createCanvas();
-      this.canvas.replaceWith(canvas);
-      this.canvas = canvas;
-      this.released = false;
-    }
     this.player.attach(this.canvas);
     if (!this.reducedMotionChecked) {
       this.reducedMotionChecked = true;
@@ -190,7 +182,6 @@ export class WindshieldRainElement extends ElementBase {
     queueMicrotask(() => {
       if (token !== this.lifecycle || this.isConnected) return;
       this.player.release();
-      this.released = true;
     });
   }
 

@@ -7,7 +7,7 @@
  * look (render/settings.ts), the options (playerOptions.ts), where messages go (messages.ts), what
  * stops the loop (loopGate.ts) and its figures (frameStats.ts).
  */
-import { WebGLRenderer } from 'three';
+import type { WebGLRenderer } from 'three';
 import type { BackgroundSpec, FallbackSwitch } from '../background';
 import { Look, followCanvasSize, type WindshieldSettings } from '../render';
 import type { SetResult, SimParams, Simulation } from '../sim';
@@ -18,6 +18,7 @@ import { LoopGate } from './loopGate';
 import { Messages } from './messages';
 import { checkOptions, messageHandler, type CheckedOptions, type PlayerOptions } from './playerOptions';
 import { SplitTwin } from './twin';
+import { acquireRenderer, fitRenderer, releaseRenderer } from './sharedRenderer';
 import { SceneValues } from './values';
 import { SplitViews } from './views';
 
@@ -35,8 +36,9 @@ export const MAX_DRAWS_PER_CALL = 120;
 const DEAD_CONTEXT_FRAMES = 30;
 
 /**
- * Runs a windshield on a canvas. Create it, attach() a canvas (creates the WebGL renderer),
- * connect() to start the observers (resize, visibility, off-screen), and release() to free the GPU.
+ * Runs a windshield on a canvas. Create it, attach() a canvas (joins the page's one WebGL renderer,
+ * see sharedRenderer.ts: each frame is drawn there and copied onto the canvas), connect() to start
+ * the observers (resize, visibility, off-screen), and release() to free the GPU resources.
  * The simulations survive release(): attaching again resumes the same drops.
  */
 export class WindshieldPlayer {
@@ -66,7 +68,11 @@ export class WindshieldPlayer {
   private lostFrames = 0;
 
   private canvas: HTMLCanvasElement | null = null;
+  /** The canvas's 2D context: each frame is copied there from the shared renderer. */
+  private surface: CanvasRenderingContext2D | null = null;
   private renderer: WebGLRenderer | null = null;
+  /** Drawing-buffer pixels per CSS pixel of this canvas (devicePixelRatio, capped). */
+  private pixelRatio = 1;
   private views: SplitViews | null = null;
   private stopResize: (() => void) | null = null;
 
@@ -273,9 +279,14 @@ export class WindshieldPlayer {
     return this.backdrop.current;
   }
 
-  /** The WebGL renderer (null while no canvas is attached). */
+  /** The WebGL renderer, shared by every windshield on the page (null while no canvas is attached). */
   get webgl(): WebGLRenderer | null {
     return this.renderer;
+  }
+
+  /** The canvas the windshield is shown on (null while none is attached). */
+  get canvasElement(): HTMLCanvasElement | null {
+    return this.canvas;
   }
 
   /** Marks the picture as stale, so a paused player redraws it (after changing `settings` directly). */
@@ -304,7 +315,7 @@ export class WindshieldPlayer {
 
   // --- lifecycle ----------------------------------------------------------------------------
 
-  /** Creates the WebGL renderer, the windshield renderers and the background on `canvas`. */
+  /** Joins the page's WebGL renderer and creates the windshield renderers and the background for `canvas`. */
   attach(canvas: HTMLCanvasElement): void {
     if (this.disposed) {
       this.messages.say('attach: this windshield was disposed; nothing is drawn.');
@@ -319,12 +330,17 @@ export class WindshieldPlayer {
       return;
     }
     try {
+      const surface = canvas.getContext('2d', { alpha: false });
+      if (surface === null) throw new Error('the canvas gives no 2D context to show the WebGL picture in; it may hold another context already');
       this.canvas = canvas;
-      const renderer = new WebGLRenderer({ canvas, antialias: false, alpha: false, powerPreference: 'high-performance' });
-      renderer.setPixelRatio(Math.min(globalThis.devicePixelRatio || 1, this.options.maxPixelRatio));
+      this.surface = surface;
+      this.pixelRatio = Math.min(globalThis.devicePixelRatio || 1, this.options.maxPixelRatio);
+      const renderer = acquireRenderer(this, this.onRendererReplaced);
       this.renderer = renderer;
-      canvas.addEventListener('webglcontextlost', this.onContextLost);
-      canvas.addEventListener('webglcontextrestored', this.onContextRestored);
+      renderer.domElement.addEventListener('webglcontextlost', this.onContextLost);
+      renderer.domElement.addEventListener('webglcontextrestored', this.onContextRestored);
+      // joining while the page's context is lost: wait for its restore with the others
+      if (renderer.getContext().isContextLost()) this.gate.block('context');
       this.backdrop.attach(this.roadSize(), (text) => {
         this.dirty = true;
         this.messages.say(text);
@@ -334,6 +350,7 @@ export class WindshieldPlayer {
       // no WebGL2 (or a GPU that fails us): undo what was made; the simulation stays as it is
       if (this.renderer !== null) this.release();
       this.canvas = null;
+      this.surface = null;
       this.messages.say(`The windshield cannot be drawn here: WebGL2 is unavailable or failed (${errorText(error)}).`);
       return;
     }
@@ -343,8 +360,8 @@ export class WindshieldPlayer {
   }
 
   /**
-   * Frees every GPU resource and releases the WebGL context (renderer.dispose() then
-   * forceContextLoss(), so the browser's context budget gets it back). The simulations stay.
+   * Frees every GPU resource this windshield made and leaves the page's renderer (the last one
+   * to leave frees it and its context). The simulations stay.
    */
   release(): void {
     this.gate.block('detached');
@@ -353,13 +370,12 @@ export class WindshieldPlayer {
     this.disconnect();
     this.disposeViews();
     this.backdrop.release();
-    const canvas = this.canvas!;
-    canvas.removeEventListener('webglcontextlost', this.onContextLost);
-    canvas.removeEventListener('webglcontextrestored', this.onContextRestored);
-    renderer.dispose();
-    renderer.forceContextLoss();
+    renderer.domElement.removeEventListener('webglcontextlost', this.onContextLost);
+    renderer.domElement.removeEventListener('webglcontextrestored', this.onContextRestored);
+    releaseRenderer(this);
     this.renderer = null;
     this.canvas = null;
+    this.surface = null;
     this.gate.clear('context');
   }
 
@@ -371,7 +387,8 @@ export class WindshieldPlayer {
     const canvas = this.canvas;
     const renderer = this.renderer;
     if (canvas === null || renderer === null || this.stopResize !== null) return;
-    this.stopResize = followCanvasSize(canvas, renderer, this, { maxPixelRatio: this.options.maxPixelRatio });
+    const ratio = { setPixelRatio: (r: number) => (this.pixelRatio = r) };
+    this.stopResize = followCanvasSize(canvas, ratio, this, { maxPixelRatio: this.options.maxPixelRatio });
     this.gate.observe(canvas);
     this.gate.unblock('disconnected');
   }
@@ -398,6 +415,16 @@ export class WindshieldPlayer {
   setSize(width: number, height: number): void {
     this.width = width;
     this.height = height;
+    const canvas = this.canvas;
+    if (canvas !== null) {
+      const w = Math.floor(width * this.pixelRatio);
+      const h = Math.floor(height * this.pixelRatio);
+      if (canvas.width !== w || canvas.height !== h) {
+        canvas.width = w;
+        canvas.height = h;
+      }
+    }
+    if (this.renderer !== null) fitRenderer(this.renderer, width, height, this.pixelRatio);
     this.views?.setSize(width, height);
     this.backdrop.fitRoad(this.roadSize());
     this.dirty = true;
@@ -497,8 +524,11 @@ export class WindshieldPlayer {
   private draw(dt: number): void {
     const renderer = this.renderer;
     const views = this.views;
-    if (renderer === null || views === null || this.gate.has('context') || renderer.getContext().isContextLost()) return;
+    const surface = this.surface;
+    if (renderer === null || views === null || surface === null || this.gate.has('context') || renderer.getContext().isContextLost()) return;
     const t0 = performance.now();
+    // the page's renderer at this canvas's size (the widgets draw in turn, each at its own)
+    fitRenderer(renderer, this.width, this.height, this.pixelRatio);
     try {
       // a failing video or image falls back to the road inside; should the road itself fail, the
       // glass is still drawn (over its last picture) and the error reported once
@@ -507,19 +537,21 @@ export class WindshieldPlayer {
       this.reportError(error);
     }
     views.render(dt);
+    // the frame onto this canvas, in the same task (the drawing buffer is only whole until then)
+    surface.drawImage(renderer.domElement, 0, 0);
     this.loopStats.drawn(performance.now() - t0);
     this.dirty = false;
   }
 
   /**
-   * True while the context is lost without its event: after DEAD_CONTEXT_FRAMES such frames the
-   * canvas is taken for dead (it never gets its context back) and replaced by a fresh one, same
-   * attributes, same place, where everything is rebuilt; the simulation goes on.
+   * True while the canvas's 2D context is lost without its event: after DEAD_CONTEXT_FRAMES such
+   * frames the canvas is taken for dead (it never gets its context back) and replaced by a fresh
+   * one, same attributes, same place, where everything is rebuilt; the simulation goes on.
    */
   private contextDied(): boolean {
-    const renderer = this.renderer;
     const canvas = this.canvas;
-    if (renderer === null || canvas === null || this.gate.has('context') || !renderer.getContext().isContextLost()) {
+    const surface = this.surface as (CanvasRenderingContext2D & { isContextLost?: () => boolean }) | null;
+    if (canvas === null || surface === null || this.gate.has('context') || surface.isContextLost?.() !== true) {
       this.lostFrames = 0;
       return false;
     }
@@ -528,7 +560,7 @@ export class WindshieldPlayer {
     const fresh = canvas.cloneNode(false) as HTMLCanvasElement;
     canvas.replaceWith(fresh);
     this.release();
-    this.messages.say('The WebGL context was lost for good (the page it was on went away); drawing on a new canvas.');
+    this.messages.say('The canvas was lost for good (the page it was on went away); drawing on a new one.');
     this.attach(fresh);
     this.connect();
     try {
@@ -573,7 +605,7 @@ export class WindshieldPlayer {
 
   /** The road scene's target for this canvas: the fitted field of view magnifies the picture about 1.5×, so it is rendered that much finer. */
   private roadSize(): RoadSize {
-    const ratio = this.renderer?.getPixelRatio() ?? 1;
+    const ratio = this.pixelRatio;
     const width = Math.min(this.options.roadMaxWidth, Math.max(256, Math.ceil((1.5 * this.width * ratio) / 64) * 64));
     return { width, height: width / 2, samples: width > 512 ? 4 : 2 };
   }
@@ -582,6 +614,18 @@ export class WindshieldPlayer {
     // keep the canvas restorable; the loop stops, and the simulation with it, until it is back
     event.preventDefault();
     this.gate.block('context');
+  };
+
+  /** The page's context was lost and every windshield moves to a fresh renderer: rebuild here. */
+  private readonly onRendererReplaced = (renderer: WebGLRenderer): void => {
+    const old = this.renderer;
+    if (old === null) return;
+    old.domElement.removeEventListener('webglcontextlost', this.onContextLost);
+    old.domElement.removeEventListener('webglcontextrestored', this.onContextRestored);
+    this.renderer = renderer;
+    renderer.domElement.addEventListener('webglcontextlost', this.onContextLost);
+    renderer.domElement.addEventListener('webglcontextrestored', this.onContextRestored);
+    this.onContextRestored();
   };
 
   private readonly onContextRestored = (): void => {

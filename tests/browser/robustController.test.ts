@@ -224,7 +224,7 @@ describe('a canvas whose context dies without an event', () => {
     expect(fresh).toHaveLength(1);
     expect(fresh[0]).not.toBe(canvas);
     expect(fresh[0].getAttribute('part')).toBe('canvas');
-    expect(element.controller.renderer!.domElement).toBe(fresh[0]);
-    expect(messages).toContain('The WebGL context was lost for good (the page it was on went away); drawing on a new canvas.');
+    expect(element.controller.player.canvasElement).toBe(fresh[0]);
+    expect(messages).toContain('The canvas was lost for good (the page it was on went away); drawing on a new one.');
   });
 });

@@ -2,6 +2,7 @@
 // validation, the lifecycle (moves, removal, context loss) and several on one page.
 import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { createWindshield, defineWindshieldElement, type WindshieldRainElement } from '../../src/lib';
+import { rendererUsers } from '../../src/widget/sharedRenderer';
 
 const mounted: HTMLElement[] = [];
 
@@ -147,11 +148,15 @@ describe('<windshield-rain> lifecycle', () => {
     await framesAbove(element, element.stats().frames);
   });
 
-  it('frees its WebGL context when removed: 50 mounts, no context is ever evicted', async () => {
+  it('frees its GPU resources when removed: 50 mounts share the one context, none is ever evicted', async () => {
     // A sentinel stays mounted: Chromium evicts the oldest context once too many are alive.
     const sentinel = mount();
-    await framesAbove(sentinel, 0);
-    const sentinelGl = sentinel.controller.renderer!.getContext();
+    // warmed up, then paused: a running windshield's GPU objects come and go, which would blur
+    // the counts of what each mount leaves behind
+    await framesAbove(sentinel, 2);
+    sentinel.controller.pause();
+    const shared = sentinel.controller.renderer!;
+    const sentinelGl = shared.getContext();
     let evicted = 0;
     sentinel.controller.renderer!.domElement.addEventListener('webglcontextlost', () => evicted++);
 
@@ -193,17 +198,17 @@ describe('<windshield-rain> lifecycle', () => {
       const element = mount({ rain: '20', seed: String(i) });
       // the first few draw for real (programs, targets, the road); the rest mount and go at once
       // (their contexts exist all the same), which keeps software WebGL's shader compiles few
+      const before = { ...shared.info.memory };
       if (i < 3) await framesAbove(element, 0);
       else await Promise.resolve();
-      const renderer = element.controller.renderer!;
-      const gl = renderer.getContext();
+      expect(element.controller.renderer).toBe(shared);
       element.remove();
       await Promise.resolve();
       await Promise.resolve();
       expect(element.controller.renderer).toBeNull();
-      expect(gl.isContextLost(), `context ${i} released`).toBe(true);
+      expect(rendererUsers(), `mount ${i} left the renderer`).toBe(1);
       // everything the windshield created was freed
-      expect(renderer.info.memory, `memory of mount ${i}`).toEqual({ geometries: 0, textures: 0 });
+      expect(shared.info.memory, `memory of mount ${i}`).toEqual(before);
     }
     expect(evicted).toBe(0);
     expect(sentinelGl.isContextLost()).toBe(false);
@@ -211,6 +216,7 @@ describe('<windshield-rain> lifecycle', () => {
     expect(counts.ioDisconnect).toBe(counts.io);
     expect(counts.visibilityOff).toBe(counts.visibilityOn);
     expect(counts.observe).toBe(50);
+    sentinel.controller.resume();
     await framesAbove(sentinel, sentinel.stats().frames);
   });
 
@@ -229,20 +235,19 @@ describe('<windshield-rain> lifecycle', () => {
     const drops = sim.pool.count;
     const time = sim.time;
     const ids = Array.from(sim.pool.id.subarray(0, drops));
-    await new Promise((done) => setTimeout(done, 150));
-    expect(sim.time).toBe(time); // frozen while the context is gone
-
-    const restored = new Promise((done) => canvas.addEventListener('webglcontextrestored', done, { once: true }));
-    lose.restoreContext();
-    await restored;
-    expect(element.controller.simulation).toBe(sim);
+    // the simulation stopped with the loop, its drops as they were
+    expect(element.controller.player.running).toBe(false);
     expect(sim.pool.count).toBe(drops);
     expect(Array.from(sim.pool.id.subarray(0, drops))).toEqual(ids);
 
+    // the page's renderer is replaced by a fresh one (a canvas off the page never gets its
+    // context back), and the same simulation draws on there
     const frames = element.stats().frames;
     await framesAbove(element, frames + 2);
+    expect(element.controller.simulation).toBe(sim);
+    expect(element.controller.renderer).not.toBe(renderer);
+    expect(element.controller.renderer!.getContext().isContextLost()).toBe(false);
     await expect.poll(() => sim.time, { timeout: 30_000 }).toBeGreaterThan(time);
-    expect(renderer.getContext().isContextLost()).toBe(false);
     expect(error).not.toHaveBeenCalled();
   });
 
