@@ -3,6 +3,7 @@ import type { DropPool } from '../sim/pool';
 import dropDataChunk from './dropData.glsl?raw';
 import dropShapeChunk from './dropShape.glsl?raw';
 import { chunkAlone } from './shaderIncludes';
+import { uploadRows } from './textureUpload';
 
 /** GLSL of the drop fetch (fetchDrop(), aDrop, aMotion, corner); prepend it to a drop vertex shader. */
 export const DROP_DATA_GLSL = dropDataChunk;
@@ -96,36 +97,7 @@ export class DropBuffer {
     this.geometry.setDrawRange(0, 6 * drawn);
     if (drawn === 0) return;
     const rows = Math.ceil((2 * drawn) / ROW_TEXELS);
-    // three's record of the texture on the GPU (a new one after a context loss): upload through
-    // three until the texture is there and no full upload is pending
-    const gpu = renderer ? (renderer.properties.get(this.texture) as { __webglTexture?: WebGLTexture; __version?: number }) : undefined;
-    const handle = gpu?.__webglTexture;
-    if (renderer === undefined || handle === undefined || gpu!.__version !== this.texture.version) {
-      this.texture.needsUpdate = true;
-      return;
-    }
-    const gl = renderer.getContext() as WebGL2RenderingContext;
-    const state = renderer.state;
-    state.bindTexture(gl.TEXTURE_2D, handle);
-    // through three's cache of the unpack state where it keeps one (recent releases); older ones
-    // (0.170, the peer range's low end) cache none and set it before each of their own uploads,
-    // so the context's own call is right there
-    if (typeof state.pixelStorei === 'function') {
-      state.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
-      state.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
-      state.pixelStorei(gl.UNPACK_ALIGNMENT, 4);
-      state.pixelStorei(gl.UNPACK_ROW_LENGTH, 0);
-      state.pixelStorei(gl.UNPACK_SKIP_PIXELS, 0);
-      state.pixelStorei(gl.UNPACK_SKIP_ROWS, 0);
-    } else {
-      gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
-      gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
-      gl.pixelStorei(gl.UNPACK_ALIGNMENT, 4);
-      gl.pixelStorei(gl.UNPACK_ROW_LENGTH, 0);
-      gl.pixelStorei(gl.UNPACK_SKIP_PIXELS, 0);
-      gl.pixelStorei(gl.UNPACK_SKIP_ROWS, 0);
-    }
-    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, ROW_TEXELS, rows, gl.RGBA, gl.FLOAT, d, 0);
+    uploadRows(renderer, this.texture, ROW_TEXELS, rows, WebGL2RenderingContext.RGBA, WebGL2RenderingContext.FLOAT, d, 4);
   }
 
   dispose(): void {

@@ -1,5 +1,6 @@
 import { DataTexture, LinearFilter, RedFormat, UnsignedByteType, type WebGLRenderer } from 'three';
 import type { WetnessView } from './types';
+import { uploadRows } from './textureUpload';
 
 /**
  * The simulation's wet film (src/sim/wetness.ts) as a texture for the glass: one texel per cell,
@@ -47,34 +48,10 @@ export class WetnessMap {
     this.upload(renderer);
   }
 
-  /** texSubImage2D of the whole grid; through three (a full upload) until the texture is on the GPU. */
+  /** The whole grid, in one texSubImage2D (uploadRows). */
   private upload(renderer: WebGLRenderer | undefined): void {
-    const gpu = renderer ? (renderer.properties.get(this.texture) as { __webglTexture?: WebGLTexture; __version?: number }) : undefined;
-    const handle = gpu?.__webglTexture;
-    if (renderer === undefined || handle === undefined || gpu!.__version !== this.texture.version) {
-      this.texture.needsUpdate = true;
-      return;
-    }
-    const gl = renderer.getContext() as WebGL2RenderingContext;
-    const state = renderer.state;
-    state.bindTexture(gl.TEXTURE_2D, handle);
-    // (as DropBuffer.update: three's cache of the unpack state where it keeps one)
-    if (typeof state.pixelStorei === 'function') {
-      state.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
-      state.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
-      state.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
-      state.pixelStorei(gl.UNPACK_ROW_LENGTH, 0);
-      state.pixelStorei(gl.UNPACK_SKIP_PIXELS, 0);
-      state.pixelStorei(gl.UNPACK_SKIP_ROWS, 0);
-    } else {
-      gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
-      gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
-      gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
-      gl.pixelStorei(gl.UNPACK_ROW_LENGTH, 0);
-      gl.pixelStorei(gl.UNPACK_SKIP_PIXELS, 0);
-      gl.pixelStorei(gl.UNPACK_SKIP_ROWS, 0);
-    }
-    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, this.texture.image.width, this.texture.image.height, gl.RED, gl.UNSIGNED_BYTE, this.data, 0);
+    const image = this.texture.image as { width: number; height: number };
+    uploadRows(renderer, this.texture, image.width, image.height, WebGL2RenderingContext.RED, WebGL2RenderingContext.UNSIGNED_BYTE, this.data, 1);
   }
 
   dispose(): void {
