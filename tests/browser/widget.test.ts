@@ -259,7 +259,9 @@ describe('<windshield-rain> lifecycle', () => {
     // scrolled far out of view
     element.style.position = 'absolute';
     element.style.top = '20000px';
-    await settle();
+    // the IntersectionObserver reports on its own schedule (later on a loaded machine): wait for
+    // the loop to stop, then check that no frame is drawn after it
+    await expect.poll(() => element.controller.player.running, { timeout: 20_000 }).toBe(false);
     const offscreen = element.stats().frames;
     await settle();
     expect(element.stats().frames).toBe(offscreen);
