@@ -252,10 +252,9 @@ describe('the demo stats readout', () => {
     player.onFrame = (p) => stats.update(p);
     player.attach(canvas);
     player.advance(2, 0.1);
-    await new Promise((done) => setTimeout(done, 250));
     const drops = player.stats().drops;
     expect(drops).toBeGreaterThan(0);
-    expect(element.textContent).toContain(` ${drops} drops`);
+    await expect.poll(() => element.textContent, { timeout: 10_000 }).toContain(` ${drops} drops`);
     expect(element.textContent).toContain('paused');
     player.dispose();
     canvas.remove();
