@@ -30,7 +30,7 @@ const MAX_STEPS_PER_CALL = 240 * 600;
 /** Simulated seconds between trail-map passes while settling (the drops' paths are drawn as straight capsules this long). */
 const SETTLE_FRAME = 1 / 10;
 /** Simulated seconds at the end of settling that run the trail map's passes (several of its memory times in the default scene). */
-const SETTLE_TRAIL = 3;
+const SETTLE_TRAIL = 6;
 /** Simulated seconds between the trail map's refill passes while settling (full-map passes; the drops' paths still every SETTLE_FRAME). */
 const SETTLE_REFILL = 0.5;
 /** Wall-clock milliseconds of settling one animation frame may take before it yields to the page. */

@@ -2,13 +2,24 @@
  * Named scenes. Every scene is the base scene (moderate rain at town speed on FAS-coated glass)
  * plus a few changes, so a scene (and a shared link) only spells out what differs.
  */
-import { defaultParams, type SimParams } from '../sim';
+import { REAL_GLASS, defaultParams, type SimParams } from '../sim';
 import { glassParams } from './params';
 
-/** The scene a page opens on: 8 mm/h rain, 60 km/h, FAS-coated glass, wiper off. */
+/**
+ * The scene a page opens on: 8 mm/h rain, 60 km/h, FAS-coated glass, wiper off, with the
+ * mechanisms of real glass (REAL_GLASS: a varying coating, the windshield's airflow, wet trails,
+ * detachment, pearling) so paths wander, water gathers where the air stagnates at the cowl, and
+ * drops depin one by one. Two stay off for their cost: gusts (every pinned drop a gust could
+ * depin is re-checked each step: about 9× the simulation's time per frame) and splashing (its
+ * fragments add half again as many drops); `turbulenceIntensity: 0.05` and `splash: 'on'` turn
+ * them on. `createSimulation()` on its own keeps the paper's model.
+ */
 export function baseSceneParams(): SimParams {
   return {
     ...defaultParams(),
+    ...REAL_GLASS,
+    turbulenceIntensity: 0,
+    splash: 'off',
     rainRate: 8,
     carSpeed: 60,
     ...glassParams('fas'),

@@ -59,6 +59,7 @@ describe('the first seconds of the default scene', () => {
   let canvas: HTMLCanvasElement;
   let player: WindshieldPlayer;
   let settleMs = 0;
+  let firstMean = NaN;
 
   beforeAll(() => {
     canvas = document.createElement('canvas');
@@ -83,6 +84,7 @@ describe('the first seconds of the default scene', () => {
     expect(player.settling).toBe(false);
     expect(player.sim.time).toBeCloseTo(DEMO_SETTLE, 6); // the demo's settle, simulated seconds
     const first = stripes(readRed(player));
+    firstMean = first.mean;
     player.advance(3, 1 / 15);
     const at3 = stripes(readRed(player));
     player.advance(7, 1 / 15);
@@ -132,7 +134,8 @@ describe('the first seconds of the default scene', () => {
     player.settings.debugView = 'trail';
     player.renderNow(0);
     expect(player.sim.time).toBeCloseTo(DEMO_SETTLE, 6);
-    expect(stripes(readRed(player)).mean).toBeLessThan(0.6);
+    // a fresh glass reads 1 (all mist); settled again, it reads the steady level of the first frame
+    expect(Math.abs(stripes(readRed(player)).mean - firstMean)).toBeLessThan(0.06);
   });
 });
 
