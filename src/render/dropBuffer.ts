@@ -27,7 +27,7 @@ const ROW_TEXELS = 1024;
  */
 export class DropBuffer {
   readonly geometry = new BufferGeometry();
-  /** RGBA32F, 2 texels per drop i at texel 2i, 2i+1: (u m, v m, radius m, stretch ≥ 1), (vel u m/s, vel v m/s, speed m/s, pinned 0/1). */
+  /** RGBA32F, 2 texels per drop i at texel 2i, 2i+1: (u m, v m, radius m, stretch ≥ 1), (vel u m/s, vel v m/s, speed m/s, ±(η + 2 · outline), negative while pinned). */
   readonly texture: DataTexture;
   /** The uniform of dropData.glsl. */
   readonly uniforms: { uDropData: { value: DataTexture } };
@@ -71,7 +71,7 @@ export class DropBuffer {
   update(pool: DropPool, renderer?: WebGLRenderer): void {
     const n = Math.min(pool.count, this.capacity);
     const d = this.data;
-    const { posU, posV, radius, height, stretch, velU, velV, speed, pinned, wiped } = pool;
+    const { posU, posV, radius, height, stretch, velU, velV, speed, pinned, wiped, shape } = pool;
     let fastest = 0;
     let drawn = 0;
     for (let i = 0, k = 0; i < n; i++) {
@@ -84,10 +84,11 @@ export class DropBuffer {
       d[k + 4] = velU[i];
       d[k + 5] = velV[i];
       d[k + 6] = speed[i];
-      // the cap's height over its contact radius (a pool filled without heights: hemispheres),
-      // negative while pinned (dropData.glsl)
+      // the cap's height over its contact radius (a pool filled without heights: hemispheres)
+      // plus twice its outline, negative while pinned (dropData.glsl)
       const eta = height[i] > 0 && radius[i] > 0 ? Math.min(height[i] / radius[i], 1) : 1;
-      d[k + 7] = pinned[i] === 1 ? -eta : eta;
+      const packed = eta + 2 * Math.min(shape[i], 2);
+      d[k + 7] = pinned[i] === 1 ? -packed : packed;
       if (speed[i] > fastest) fastest = speed[i];
       k += 8;
       drawn++;

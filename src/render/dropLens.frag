@@ -14,6 +14,7 @@ in float vHeight;
 in float vEta;
 in vec2 vAxis;
 in float vCoverageScale;
+in float vTip;
 in float vPixels;
 in vec3 vView;
 in vec2 vSurf;
@@ -23,7 +24,7 @@ out vec4 fragColor;
 
 void main() {
   float pixel = length(fwidth(vSurf));
-  vec4 drop = dropSurface(vLocal, vAxes, vHeight, vEta, vAxis, vCoverageScale);
+  vec4 drop = dropSurfaceShaped(vLocal, vAxes, vHeight, vEta, vAxis, vCoverageScale, vTip);
   vec3 N = normalize(vNormal);
   vec3 nDrop = normalFromTangential(drop.xy, normalize(vTangentU), glassTangentV(), N);
   vec3 V = normalize(vView);

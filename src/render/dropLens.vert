@@ -9,6 +9,7 @@ out float vHeight;        // apex height, m
 out float vEta;           // cap height over contact radius
 out vec2 vAxis;           // unit motion direction in (u, v)
 out float vCoverageScale; // < 1 for sub-pixel drops drawn a pixel wide
+out float vTip;           // rear reach in rear semi-axes (1 rounded; dropQuad.glsl)
 out float vPixels;        // half-width on screen, px
 out vec3 vView;           // from the eye to the fragment, world, m (not unit)
 out vec2 vSurf;           // surface coordinates, m
@@ -25,6 +26,7 @@ void main() {
   vEta = q.eta;
   vAxis = q.axis;
   vCoverageScale = q.coverageScale;
+  vTip = q.tip;
   vPixels = q.pixels;
   vView = world - cameraPosition;
   vSurf = q.surf;

@@ -11,11 +11,12 @@ in float vHeight;
 in float vEta;
 in vec2 vAxis;
 in float vCoverageScale;
+in float vTip;
 
 out vec4 fragColor;
 
 void main() {
-  vec4 surface = dropSurface(vLocal, vAxes, vHeight, vEta, vAxis, vCoverageScale);
+  vec4 surface = dropSurfaceShaped(vLocal, vAxes, vHeight, vEta, vAxis, vCoverageScale, vTip);
   if (surface.a <= 0.0) discard;
   fragColor = vec4(surface.xy, surface.z * 1000.0, surface.a);
   gl_FragDepth = dropDepth(surface.z);

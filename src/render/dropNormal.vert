@@ -8,6 +8,7 @@ out float vHeight;        // apex height, m
 out float vEta;           // cap height over contact radius
 out vec2 vAxis;           // unit motion direction in (u, v)
 out float vCoverageScale; // < 1 for sub-pixel drops drawn a pixel wide
+out float vTip;           // rear reach in rear semi-axes (1 rounded; dropQuad.glsl)
 
 void main() {
   fetchDrop();
@@ -19,4 +20,5 @@ void main() {
   vEta = q.eta;
   vAxis = q.axis;
   vCoverageScale = q.coverageScale;
+  vTip = q.tip;
 }

@@ -3,12 +3,20 @@
 // shape: a spherical cap of contact radius R and height ηR (a hemisphere, η = 1, on treated glass,
 // paper §3.1; flatter on untreated glass) stretched along its motion into a teardrop of the same
 // volume: semi-axes R·(1 + 0.4(s−1)) ahead and R·(1 + 1.6(s−1)) behind (total length 2Rs),
-// half-width R/√s and apex height ηR/√s.
+// half-width R/√s and apex height ηR/√s. A running drop above the critical capillary number
+// (DropPool.shape, sim/pearling.ts) has a pointed rear: the convex hull of its rear half and a
+// tip CORNER_TIP (a corner) or CUSP_TIP (a cusp) rear semi-axes behind its centre.
 
 #include "glass.glsl"
 #include "dropData.glsl"
 
 uniform float uPixelAngle; // radians per pixel at the image centre (2 tan(fov/2) / height)
+
+// Rear tips, in rear semi-axes: the hull's half-angle at the tip is asin(1 / tip). A corner's
+// full opening angle closes from 180° to 60° as the drop speeds up (Podgorski et al. 2001); drawn
+// at its middle, 90°; a cusp is sharper than the 60° it starts from, 40°.
+const float CORNER_TIP = 1.41421356;
+const float CUSP_TIP = 2.92380440;
 
 struct DropQuad {
   vec2 surf;          // this corner on the glass, surface coordinates, m
@@ -19,6 +27,7 @@ struct DropQuad {
   vec2 axis;          // unit motion direction in (u, v)
   float coverageScale; // < 1 for sub-pixel drops drawn a pixel wide
   float pixels;        // the drop's half-width on screen, px (before the sub-pixel growth)
+  float tip;           // how far the rear reaches, in rear semi-axes (1: rounded)
 };
 
 DropQuad dropQuad() {
@@ -41,10 +50,11 @@ DropQuad dropQuad() {
   q.height = height * grow;
   q.coverageScale = 1.0 / (grow * grow);
   q.eta = eta;
+  q.tip = aShape > 1.5 ? CUSP_TIP : aShape > 0.5 ? CORNER_TIP : 1.0;
 
   // the antialiased fringe reaches half a pixel past the contact line
   float margin = 0.75 * pixel;
-  q.local = vec2(corner.x > 0.0 ? q.axes.x + margin : -(q.axes.y + margin), corner.y * (q.axes.z + margin));
+  q.local = vec2(corner.x > 0.0 ? q.axes.x + margin : -(q.tip * q.axes.y + margin), corner.y * (q.axes.z + margin));
   q.surf = aDrop.xy + q.local.x * e + q.local.y * p;
   q.axis = e;
   return q;

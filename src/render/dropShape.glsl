@@ -7,18 +7,34 @@
 // z(q) = h (√(ρ² − q²) − (ρ − η)) / η, slope at the contact line tan θ = 2η / (1 − η²) (θ the
 // contact angle). A hemisphere (η = 1, ρ = 1) meets the glass at 90°, where total internal
 // reflection makes the dark rim; a flat cap meets it at a small angle: no such rim, a gentle lens.
-vec4 dropSurface(vec2 local, vec3 axes, float height, float eta, vec2 axis, float coverageScale) {
+//
+// A pointed rear (tip > 1) replaces the contact circle's distance |q| by the gauge of the convex
+// hull of the circle and the point (−tip, 0): behind the tangent points it is the distance to the
+// tangent lines, g = −q.x / tip + |q.y| √(1 − 1/tip²), so the cap rises from a straight-sided
+// wedge with a ridge along its axis. The normal follows z(g): it uses g ∇g where |q| uses q.
+vec4 dropSurfaceShaped(vec2 local, vec3 axes, float height, float eta, vec2 axis, float coverageScale, float tip) {
   float a = local.x >= 0.0 ? axes.x : axes.y;
   vec2 q = local / vec2(a, axes.z);
   float r = length(q);
+  vec2 slope = q; // g ∇g
+  if (tip > 1.0 && -tip * q.x > r) {
+    float side = sqrt(1.0 - 1.0 / (tip * tip));
+    r = -q.x / tip + abs(q.y) * side;
+    slope = r * vec2(-1.0 / tip, sign(q.y) * side);
+  }
   float coverage = clamp((1.0 - r) / max(fwidth(r), 1e-5) + 0.5, 0.0, 1.0);
-  q /= max(r, 1.0); // the antialiased fringe outside the contact line keeps the rim's normal
+  q = slope / max(r, 1.0); // the antialiased fringe outside the contact line keeps the rim's normal
+  float g = min(r, 1.0);
   float rho = (1.0 + eta * eta) / (2.0 * eta);
-  float S = sqrt(max(rho * rho - dot(q, q), 0.0));
+  float S = sqrt(max(rho * rho - g * g, 0.0));
   // normal ∝ (−∂z/∂x, −∂z/∂y, 1) ∝ (h q.x / a, h q.y / b, η S)
   vec3 n = normalize(vec3(height * q.x / a, height * q.y / axes.z, eta * S));
   vec2 tangential = n.x * axis + n.y * vec2(-axis.y, axis.x);
   return vec4(tangential, height * max(S - (rho - eta), 0.0) / eta, coverage * coverageScale);
+}
+
+vec4 dropSurface(vec2 local, vec3 axes, float height, float eta, vec2 axis, float coverageScale) {
+  return dropSurfaceShaped(local, axes, height, eta, axis, coverageScale, 1.0);
 }
 
 // Where drops overlap the thicker water wins (union of heights): depth = 1 − thickness / 1 cm.

@@ -203,6 +203,38 @@ describe('legible drops', () => {
     expect(aspects[2]).toBeGreaterThan(aspects[1] * 1.2);
   });
 
+  it('pearling outlines: a corner and a cusp point the rear of a running drop, its front stays round', () => {
+    view.fov = 5;
+    const outline: { front: number; length: number; taper: number }[] = [];
+    for (const shape of [0, 1, 2]) {
+      sim.pool.clear();
+      const i = addDrop(sim.pool, 0, 0.25, 0.0015, 0, 0.6, 1.3); // climbing: its rear is below it on screen
+      sim.pool.shape[i] = shape;
+      const mask = dropMask(view, renderer);
+      const widths = new Int32Array(H);
+      for (let k = 0; k < mask.length; k++) widths[Math.floor(k / W)] += mask[k];
+      let bottom = H;
+      let top = -1;
+      for (let y = 0; y < H; y++) if (widths[y] > 0) (bottom = Math.min(bottom, y), (top = y));
+      const length = top - bottom + 1;
+      // the width an eighth of the length above the rear end, over the widest row: a pointed rear is narrow there
+      const taper = widths[bottom + Math.round(length / 8)] / Math.max(...widths);
+      outline.push({ front: top, length, taper });
+    }
+    const [rounded, corner, cusp] = outline;
+    console.log(`outline length / taper: rounded ${rounded.length} px / ${rounded.taper.toFixed(2)}, corner ${corner.length} / ${corner.taper.toFixed(2)}, cusp ${cusp.length} / ${cusp.taper.toFixed(2)}`);
+    expect(rounded.length).toBeGreaterThan(14);
+    // the front is the rounded drop's (the tip grows behind)
+    expect(Math.abs(corner.front - rounded.front)).toBeLessThanOrEqual(1);
+    expect(Math.abs(cusp.front - rounded.front)).toBeLessThanOrEqual(1);
+    // the rear reaches further: a corner's tip √2 rear semi-axes behind the centre, a cusp's 2.9
+    expect(corner.length).toBeGreaterThan(rounded.length * 1.1);
+    expect(cusp.length).toBeGreaterThan(corner.length * 1.2);
+    // and narrows to a point
+    expect(corner.taper).toBeLessThan(rounded.taper);
+    expect(cusp.taper).toBeLessThan(rounded.taper * 0.7);
+  });
+
   it('a flat cap on untreated glass: a smaller rim and a weaker lens than a hemisphere of its volume', () => {
     view.fov = 3; // one 8 µL drop, ~30 px across
     view.setBackground(new TextureBackground(stripes(), 16 / 9));
