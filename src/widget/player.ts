@@ -669,6 +669,13 @@ export class WindshieldPlayer {
       onMapError: (text: string) => this.mapFailed(text),
     };
     this.views = new SplitViews(this.renderer!, this.sim, this.twin, options, this.split, this.backdrop.current, this.width, this.height);
+    // rebuilt under a glass that has been raining (a context restore, the split view turned off):
+    // its trail map starts at the steady density of the drops as they are, not fully misted,
+    // which the first climbing drops would cut into stripes (a settle still to come primes it itself)
+    if (this.settleSteps === 0 && this.sim.time > 0) {
+      this.views.sampleSweep();
+      this.views.primeTrail();
+    }
   }
 
   private mapFailed(text: string): void {

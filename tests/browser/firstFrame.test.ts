@@ -134,6 +134,19 @@ describe('the first seconds of the default scene', () => {
     expect(player.sim.time).toBeCloseTo(DEMO_SETTLE, 6);
     expect(stripes(readRed(player)).mean).toBeLessThan(0.6);
   });
+
+  it('views rebuilt under a raining glass (the split view turned off) start at its steady mist, not a fresh one', () => {
+    const level = stripes(readRed(player)).mean;
+    player.setSplit(true);
+    player.renderNow(0); // turning it on settles both halves
+    player.setSplit(false);
+    player.renderNow(0);
+    const rebuilt = stripes(readRed(player));
+    // a fresh trail map reads 1 and 3 s later a barcode
+    expect(Math.abs(rebuilt.mean - level)).toBeLessThan(0.1);
+    player.advance(3, 1 / 15);
+    expect(stripes(readRed(player)).ratio).toBeLessThan(1.8);
+  });
 });
 
 describe('rain refills the mist at sim.mist.coverageRate × the look gain', () => {
