@@ -137,6 +137,19 @@ describe('the first seconds of the default scene', () => {
     // a fresh glass reads 1 (all mist); settled again, it reads the steady level of the first frame
     expect(Math.abs(stripes(readRed(player)).mean - firstMean)).toBeLessThan(0.06);
   });
+
+  it('views rebuilt under a raining glass (the split view turned off) start at its steady mist, not a fresh one', () => {
+    const level = stripes(readRed(player)).mean;
+    player.setSplit(true);
+    player.renderNow(0); // turning it on settles both halves
+    player.setSplit(false);
+    player.renderNow(0);
+    const rebuilt = stripes(readRed(player));
+    // a fresh trail map reads 1 and 3 s later a barcode
+    expect(Math.abs(rebuilt.mean - level)).toBeLessThan(0.1);
+    player.advance(3, 1 / 15);
+    expect(stripes(readRed(player)).ratio).toBeLessThan(1.8);
+  });
 });
 
 describe('rain refills the mist at sim.mist.coverageRate × the look gain', () => {
