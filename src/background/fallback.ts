@@ -1,6 +1,7 @@
 import type { Texture, WebGLRenderer } from 'three';
 import { CanvasSource, ImageSource } from './imageSource';
 import { LOADABLE_PROTOCOLS, type ErrorHandler, type LoadableSource } from './loadStatus';
+import { ROAD_LIGHTINGS, type RoadLighting } from './road/layout';
 import { RoadSceneSource, type RoadSceneOptions } from './roadScene';
 import type { BackgroundSource } from '../render/types';
 import { describeValue, errorText } from '../sim/describe';
@@ -15,6 +16,8 @@ export interface BackgroundSpec {
   url?: string;
   file?: Blob;
   canvas?: HTMLCanvasElement | OffscreenCanvas;
+  /** The road's lighting: 'day' (default) or 'night' (see RoadSceneOptions.lighting). */
+  lighting?: RoadLighting;
 }
 
 /** Options of {@link createBackground}. */
@@ -80,6 +83,10 @@ export class FallbackSwitch implements BackgroundSource {
     return this.source.ready;
   }
 
+  get hdr(): boolean {
+    return this.source.hdr === true;
+  }
+
   /** Replaces the current source by a new one (the old one is disposed). */
   show(spec: BackgroundSpec): void {
     if (this.disposed) return;
@@ -119,9 +126,16 @@ export class FallbackSwitch implements BackgroundSource {
     this.road?.invalidate();
   }
 
-  /** The road scene, built on first use and kept. */
-  private roadScene(): RoadSceneSource {
-    this.road ??= new RoadSceneSource(this.options.road);
+  /**
+   * The road scene, built on first use and kept; built again when asked for another `lighting`
+   * (only build() asks, for the source that replaces the one shown).
+   */
+  private roadScene(lighting?: RoadLighting): RoadSceneSource {
+    if (this.road !== null && lighting !== undefined && this.road.lighting !== lighting) {
+      this.road.dispose();
+      this.road = null;
+    }
+    this.road ??= new RoadSceneSource(lighting === undefined ? this.options.road : { ...this.options.road, lighting });
     return this.road;
   }
 
@@ -141,7 +155,7 @@ export class FallbackSwitch implements BackgroundSource {
       onError(problem);
       return this.roadScene();
     }
-    if (spec.kind === 'road') return this.roadScene();
+    if (spec.kind === 'road') return this.roadScene(spec.lighting ?? 'day');
     try {
       return createSource(spec, { ...this.options, onError });
     } catch (error) {
@@ -183,7 +197,7 @@ export function createSource(
   const { onError, timeout } = options;
   switch (spec.kind) {
     case 'road':
-      return new RoadSceneSource(options.road);
+      return new RoadSceneSource(spec.lighting === undefined ? options.road : { ...options.road, lighting: spec.lighting });
     case 'video':
       return new VideoSource((spec.file ?? spec.url)!, { onError, timeout });
     case 'image':
@@ -206,11 +220,14 @@ export function backgroundSpecProblem(spec: unknown): string | null {
   if (typeof spec !== 'object' || spec === null) {
     return `${spec === null || spec === undefined ? String(spec) : `A ${typeof spec}`} is not a background (a road, video, image, webcam or canvas).`;
   }
-  const { kind, url, file, canvas } = spec as Record<string, unknown>;
+  const { kind, url, file, canvas, lighting } = spec as Record<string, unknown>;
   if (typeof kind !== 'string' || !KINDS.includes(kind)) {
     return `Unknown background kind ${kind === undefined ? '(none given)' : JSON.stringify(kind) ?? String(kind)}: use ${KINDS.join(', ')}.`;
   }
   switch (kind) {
+    case 'road':
+      if (lighting === undefined || ROAD_LIGHTINGS.includes(lighting as RoadLighting)) return null;
+      return `The road's lighting ${describeValue(lighting)} is not one of ${ROAD_LIGHTINGS.join(', ')}.`;
     case 'video':
     case 'image':
       if (file !== undefined) {

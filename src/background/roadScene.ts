@@ -4,6 +4,7 @@ import {
   Color,
   FogExp2,
   Frustum,
+  HalfFloatType,
   LinearFilter,
   LinearSRGBColorSpace,
   LinearMipmapLinearFilter,
@@ -22,6 +23,7 @@ import {
   SRGBColorSpace,
   UniformsLib,
   UniformsUtils,
+  UnsignedByteType,
   Vector3,
   Vector4,
   WebGLRenderTarget,
@@ -44,7 +46,15 @@ import {
   EYE_X,
   GROUND_HALF_WIDTH,
   HEMISPHERE,
+  LAMP_PERIOD,
+  NIGHT_AMBIENT,
+  NIGHT_HEMISPHERE,
+  NIGHT_LAMPLIGHT,
+  NIGHT_SKY,
+  NIGHT_TAIL_LAMP,
   PITCH_DEGREES,
+  STREET_LAMP,
+  type RoadLighting,
   SKY_HORIZON,
   SKY_RADIUS,
   SKY_ZENITH,
@@ -53,6 +63,7 @@ import {
 } from './road/layout';
 import { bake, box, broadleaf, conifer, delineator, hills, lampPost, merge, streakStrips, utilityPole } from './road/props';
 import { createGroundNoiseTexture, createNoise, createRandom } from './road/textures';
+import { NightLights } from './road/nightLights';
 import { Traffic } from './road/traffic';
 import flatVertex from './road/flat.vert?raw';
 import flatFragment from './road/flat.frag?raw';
@@ -79,6 +90,13 @@ export interface RoadSceneOptions {
   fov?: number;
   /** Cars ahead with their tail lights on. Default true. */
   traffic?: boolean;
+  /**
+   * 'day' (default): overcast daylight, an 8-bit target. 'night': a dark sky, the median's street
+   * lamps lighting the road, the cars' tail lights and oncoming headlights, all far above 1 in a
+   * half-float target (the texture's `hdr`): for a windshield that tone-maps (the look's
+   * toneMapping) and blooms.
+   */
+  lighting?: RoadLighting;
 }
 
 // Per-frame scratch (no allocation in update()).
@@ -127,6 +145,8 @@ type Emit = (x: number, z: number, scale: number, yaw: number, tint?: number) =>
 export class RoadSceneSource implements BackgroundSource {
   /** Distance driven, m. */
   travel = 0;
+  /** 'day' or 'night' (see RoadSceneOptions.lighting). */
+  readonly lighting: RoadLighting;
 
   private readonly target: WebGLRenderTarget;
   /** The sky as the camera sees it (it never turns), drawn when stale: the dome copies its pixels. */
@@ -153,9 +173,10 @@ export class RoadSceneSource implements BackgroundSource {
   /** Per car: x of its left and right tail lamp, their z, 1 / streak length (ground.frag); far behind the eye (no streaks) without traffic. */
   private readonly carLamps: Vector4[] = CARS.map(() => new Vector4(0, 0, 1000, 1));
   private readonly traffic: Traffic | null;
-  private readonly fogColour = new Color(SKY_HORIZON);
-  private readonly skyZenith = new Color(SKY_ZENITH);
-  private readonly skyHorizon = new Color(SKY_HORIZON);
+  private readonly nightLights: NightLights | null = null;
+  private readonly fogColour: Color;
+  private readonly skyZenith: Color;
+  private readonly skyHorizon: Color;
   private rendered = false;
   private renderedTravel = Number.NaN;
   private disposed = false;
@@ -165,13 +186,21 @@ export class RoadSceneSource implements BackgroundSource {
     const height = options.height ?? 512;
     const mipmaps = options.mipmaps ?? true;
     const random = createRandom(options.seed ?? 1);
+    this.lighting = options.lighting === 'night' ? 'night' : 'day';
+    const night = this.lighting === 'night';
+    this.skyZenith = night ? new Color(...NIGHT_SKY.zenith) : new Color(SKY_ZENITH);
+    this.skyHorizon = night ? new Color(...NIGHT_SKY.horizon) : new Color(SKY_HORIZON);
+    this.fogColour = this.skyHorizon.clone();
 
     // Linear RGBA8, not sRGB: SwiftShader (software WebGL) encodes every sample written to an
     // SRGB8_ALPHA8 target and resolves multisampled sRGB slowly, and generates its mipmaps at ~6×
     // the cost of RGBA8's; a linear target needs none of that, and its readers (the windshield's
     // drops, its 8-bit linear dry-glass copy) sample linear colour either way. Only the darkest
-    // tones are coarser (the dry-glass copy already is).
+    // tones are coarser (the dry-glass copy already is). At night, half floats: the lights are
+    // far above 1 and the dark sky would band in 8 bits.
+    const type = night ? HalfFloatType : UnsignedByteType;
     this.target = new WebGLRenderTarget(width, height, {
+      type,
       samples: options.samples ?? 4,
       depthBuffer: true,
       resolveDepthBuffer: false,
@@ -182,6 +211,7 @@ export class RoadSceneSource implements BackgroundSource {
       colorSpace: LinearSRGBColorSpace,
     });
     this.skyCache = new WebGLRenderTarget(width, height, {
+      type,
       depthBuffer: false,
       generateMipmaps: false,
       minFilter: NearestFilter,
@@ -196,16 +226,26 @@ export class RoadSceneSource implements BackgroundSource {
     this.scene.fog = new FogExp2(this.fogColour.getHex(), options.fogDensity ?? DEFAULT_FOG_DENSITY);
     this.updateCullFrustum();
 
-    const lit = this.own(flatLitMaterial());
+    const lit = this.own(flatLitMaterial(night));
     this.skyCacheMesh = this.addSky();
-    this.groundMaterial = this.addGround(random);
-    this.addRoadside(random, lit);
-    this.traffic = (options.traffic ?? true) ? this.addTraffic(lit) : null;
+    this.groundMaterial = this.addGround(random, night);
+    this.addRoadside(random, lit, night);
+    this.traffic = (options.traffic ?? true) ? this.addTraffic(lit, night) : null;
+    if (night) {
+      this.nightLights = new NightLights();
+      for (const mesh of this.nightLights.meshes) this.scene.add(mesh);
+      this.nightLights.place(this.travel, (this.scene.fog as FogExp2).density, this.camera.position.z);
+    }
   }
 
-  /** The render target's colour texture (linear RGB, 8 bits; mipmapped unless `mipmaps: false`). */
+  /** The render target's colour texture (linear RGB: 8 bits by day, half floats at night; mipmapped unless `mipmaps: false`). */
   get texture(): Texture {
     return this.target.texture;
+  }
+
+  /** True at night: the texture holds linear values far above 1 (the lights). */
+  get hdr(): boolean {
+    return this.lighting === 'night';
   }
 
   get aspect(): number {
@@ -293,6 +333,7 @@ export class RoadSceneSource implements BackgroundSource {
     for (const material of this.materials) material.dispose();
     for (const texture of this.textures) texture.dispose();
     this.traffic?.dispose();
+    this.nightLights?.dispose();
     this.scene.clear();
   }
 
@@ -342,7 +383,7 @@ export class RoadSceneSource implements BackgroundSource {
    * Road, shoulders and grass in one procedural plane (ground.frag); returns the material whose
    * uniforms all the ground's strips share.
    */
-  private addGround(random: () => number): ShaderMaterial {
+  private addGround(random: () => number, night: boolean): ShaderMaterial {
     const noise = this.own(createGroundNoiseTexture(createNoise(random)));
     const groundMaterial = this.own(
       new ShaderMaterial({
@@ -352,11 +393,14 @@ export class RoadSceneSource implements BackgroundSource {
             uTravel: { value: 0 },
             uSkyZenith: { value: this.skyZenith },
             uSkyHorizon: { value: this.skyHorizon },
-            uAmbient: { value: new Color(AMBIENT) },
-            uLightColor: { value: new Color(1.0, 0.05, 0.02) },
+            uAmbient: { value: night ? new Color(...NIGHT_AMBIENT) : new Color(AMBIENT) },
+            uLightColor: { value: new Color(1.0, 0.05, 0.02).multiplyScalar(night ? NIGHT_TAIL_LAMP.streak : 1) },
+            uLampHead: { value: new Vector3(STREET_LAMP.x + STREET_LAMP.headX, STREET_LAMP.headHeight, LAMP_PERIOD) },
+            uLampLight: { value: new Color(...NIGHT_LAMPLIGHT.colour).multiplyScalar(STREET_LAMP.groundIlluminance) },
+            uLampGlow: { value: new Color(...STREET_LAMP.radiance).multiplyScalar(0.15) },
           },
         ]),
-        defines: { CAR_COUNT: CARS.length },
+        defines: this.groundDefines(night, {}),
         vertexShader: groundVertex,
         fragmentShader: groundFragment,
         fog: true,
@@ -370,7 +414,7 @@ export class RoadSceneSource implements BackgroundSource {
     const verges = this.own(
       new ShaderMaterial({
         uniforms: groundMaterial.uniforms,
-        defines: { CAR_COUNT: CARS.length },
+        defines: this.groundDefines(night, {}),
         vertexShader: groundVertex,
         fragmentShader: groundFragment,
         fog: true,
@@ -383,7 +427,7 @@ export class RoadSceneSource implements BackgroundSource {
     // the carriageway in strips across, each evaluating the streaks of only the cars that can
     // reach it (from the first, groundMaterial; all share its uniforms)
     for (const [index, { left, right, cars }] of streakStrips().entries()) {
-      const defines = { CAR_COUNT: CARS.length, GROUND_ASPHALT: '', STREAK_CARS: cars.map((i) => `STREAK(${i})`).join(' ') };
+      const defines = this.groundDefines(night, { GROUND_ASPHALT: '', STREAK_CARS: cars.map((i) => `STREAK(${i})`).join(' ') });
       const material =
         index === 0
           ? Object.assign(groundMaterial, { defines })
@@ -398,12 +442,19 @@ export class RoadSceneSource implements BackgroundSource {
     return groundMaterial;
   }
 
+  /** ground.frag's defines: the car count, NIGHT at night, and the strip's own. */
+  private groundDefines(night: boolean, strip: Record<string, string>): Record<string, string | number> {
+    return night ? { CAR_COUNT: CARS.length, NIGHT: '', ...strip } : { CAR_COUNT: CARS.length, ...strip };
+  }
+
   /** The hills on the horizon, the median's guard rail and lamp posts, poles, delineators and woods. */
-  private addRoadside(random: () => number, lit: ShaderMaterial): void {
+  private addRoadside(random: () => number, lit: ShaderMaterial, night: boolean): void {
     // unlit hills, fogged almost to the sky colour: the strip has no normals, so the colour is
     // the hemisphere light's midpoint, per pixel shaded only for the fog
     const hillColour = new Color('#2f3a30').multiply(
-      new Color(HEMISPHERE.sky).add(new Color(HEMISPHERE.ground)).multiplyScalar(HEMISPHERE.intensity / 2 / Math.PI),
+      night
+        ? new Color(...NIGHT_HEMISPHERE.sky).add(new Color(...NIGHT_HEMISPHERE.ground)).multiplyScalar(1 / 2 / Math.PI)
+        : new Color(HEMISPHERE.sky).add(new Color(HEMISPHERE.ground)).multiplyScalar(HEMISPHERE.intensity / 2 / Math.PI),
     );
     const hillMaterial = this.own(new MeshBasicMaterial({ color: hillColour }));
     this.scene.add(new Mesh(this.own(hills(random, this.hillRidge)), hillMaterial));
@@ -416,7 +467,7 @@ export class RoadSceneSource implements BackgroundSource {
       emit(-5.35, 0, 1, 0);
     });
 
-    this.addRow(lampPost(), lit, 60, (emit) => emit(-5.9, 0, 1, 0));
+    this.addRow(lampPost(), lit, LAMP_PERIOD, (emit) => emit(STREET_LAMP.x, 0, 1, 0));
     this.addRow(utilityPole(), lit, 45, (emit) => emit(13, 20, 1, 0.05));
     this.addRow(delineator(), lit, 25, (emit) => emit(6.9, 0, 1, 0));
 
@@ -439,8 +490,8 @@ export class RoadSceneSource implements BackgroundSource {
   }
 
   /** The cars ahead, tail lights on. */
-  private addTraffic(lit: ShaderMaterial): Traffic {
-    const traffic = new Traffic(lit, this.carLamps);
+  private addTraffic(lit: ShaderMaterial, night: boolean): Traffic {
+    const traffic = new Traffic(lit, this.carLamps, night);
     for (const mesh of traffic.meshes) this.scene.add(mesh);
     traffic.place(this.travel, (this.scene.fog as FogExp2).density, this.camera.position.z);
     return traffic;
@@ -523,6 +574,7 @@ export class RoadSceneSource implements BackgroundSource {
     }
     this.groundMaterial.uniforms.uTravel.value = this.travel % TRAVEL_WRAP;
     this.traffic?.place(this.travel, (this.scene.fog as FogExp2).density, this.camera.position.z);
+    this.nightLights?.place(this.travel, (this.scene.fog as FogExp2).density, this.camera.position.z);
   }
 
   /**
@@ -609,16 +661,22 @@ export class RoadSceneSource implements BackgroundSource {
   }
 }
 
-/** The roadside's and the cars' per-vertex Lambert (road/flat.vert), lit by HEMISPHERE and DAYLIGHT. */
-function flatLitMaterial(): ShaderMaterial {
-  const sunDirection = new Vector3(...DAYLIGHT.position).normalize(); // towards the light, from its target at the origin
+/**
+ * The roadside's and the cars' per-vertex Lambert (road/flat.vert), lit by HEMISPHERE and
+ * DAYLIGHT, or at night by NIGHT_HEMISPHERE and the lamps' light from above (NIGHT_LAMPLIGHT).
+ */
+function flatLitMaterial(night: boolean): ShaderMaterial {
+  // towards the light, from its target at the origin
+  const sunDirection = new Vector3(...(night ? NIGHT_LAMPLIGHT.position : DAYLIGHT.position)).normalize();
   return new ShaderMaterial({
     uniforms: UniformsUtils.merge([
       UniformsLib.fog,
       {
-        uHemisphereSky: { value: new Color(HEMISPHERE.sky).multiplyScalar(HEMISPHERE.intensity) },
-        uHemisphereGround: { value: new Color(HEMISPHERE.ground).multiplyScalar(HEMISPHERE.intensity) },
-        uSunColour: { value: new Color(DAYLIGHT.colour).multiplyScalar(DAYLIGHT.intensity) },
+        uHemisphereSky: { value: night ? new Color(...NIGHT_HEMISPHERE.sky) : new Color(HEMISPHERE.sky).multiplyScalar(HEMISPHERE.intensity) },
+        uHemisphereGround: { value: night ? new Color(...NIGHT_HEMISPHERE.ground) : new Color(HEMISPHERE.ground).multiplyScalar(HEMISPHERE.intensity) },
+        uSunColour: {
+          value: night ? new Color(...NIGHT_LAMPLIGHT.colour).multiplyScalar(NIGHT_LAMPLIGHT.intensity) : new Color(DAYLIGHT.colour).multiplyScalar(DAYLIGHT.intensity),
+        },
         uSunDirection: { value: sunDirection },
       },
     ]),

@@ -7,7 +7,7 @@ import { WIPER_MODES } from '../sim';
 import { bindGui, type GuiBinding } from '../widget/gui';
 import { WindshieldController, backgroundFromUrl, presetParams } from '../widget/controller';
 import { WindshieldPlayer } from '../widget/player';
-import { SCENE_PRESETS, type ScenePresetName } from '../widget/presets';
+import { SCENE_PRESETS, presetBackground, presetLook, type ScenePresetName } from '../widget/presets';
 import type { BackgroundSpec } from '../background';
 import { DEMO_FOV, DEMO_SETTLE } from './camera';
 import { StatsReadout } from './stats';
@@ -70,10 +70,10 @@ const message = (text: string): void => {
 // the scene: the base scene, a preset, then the link's values
 const state = readSceneState(location.search, message);
 // a link may name a picture or video, but the camera only with the visitor's yes
-const linked: BackgroundSpec = state.background ? backgroundFromUrl(state.background) : { kind: 'road' };
+const linked: BackgroundSpec = state.background ? backgroundFromUrl(state.background) : (presetBackground(state.preset ?? 'default', null) ?? { kind: 'road' });
 const player = new WindshieldPlayer({
   params: presetParams(state.preset ?? 'default'),
-  settings: state.look,
+  settings: { ...presetLook(state.preset ?? 'default'), ...state.look },
   split: state.split ?? (state.preset !== undefined && 'split' in SCENE_PRESETS[state.preset]),
   background: linked.kind === 'webcam' ? { kind: 'road' } : linked,
   roadMaxWidth: 2048,

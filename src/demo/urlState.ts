@@ -1,7 +1,7 @@
 /**
  * The scene in the query string: only what differs from the base scene, so a link is short and
  * reopens the scene as it was. Keys are the parameter names of PARAM_SPECS, the look settings,
- * `split`, `bg` (road, webcam, or a video/picture URL) and, on input only, `preset` and `glass`
+ * `split`, `bg` (road, night, webcam, or a video/picture URL) and, on input only, `preset` and `glass`
  * (a glass preset: its angles and drop shape; angles given in the link win).
  */
 import { GLASS_PRESETS, PARAM_NAMES, PARAM_SPECS, type GlassPresetName, type ParamName, type SimParams } from '../sim';
@@ -114,6 +114,7 @@ export function writeSceneState(
   if (split) query.set('split', '1');
   // files cannot travel in a link; addresses and the camera can
   if (background.kind === 'webcam') query.set('bg', 'webcam');
+  else if (background.kind === 'road' && background.lighting === 'night') query.set('bg', 'night');
   else if ((background.kind === 'video' || background.kind === 'image') && background.url !== undefined && background.file === undefined) {
     query.set('bg', background.url);
   }

@@ -128,6 +128,18 @@ export class BackgroundBlur {
     this.quad.render(renderer, material);
   }
 
+  /**
+   * The haze in half floats (on: the picture holds light above 1, which its 8-bit square root
+   * would clip) or 8 bits (off, the default); a change reduces the picture again on the next update().
+   */
+  setHdr(on: boolean): void {
+    const type = on ? HalfFloatType : UnsignedByteType;
+    if (this.haze.texture.type === type) return;
+    this.haze.texture.type = type;
+    this.haze.dispose(); // three allocates it again, with the new type, when next drawn into
+    this.invalidate();
+  }
+
   /** Reduces the picture again on the next update() (it changed without its texture saying so). */
   invalidate(): void {
     this.sourceVersion = -1;

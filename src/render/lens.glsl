@@ -1,5 +1,6 @@
 // Shared by the glass (composite.frag) and the drops over it (dropLens.frag): the background seen
-// through water, the frit and the sRGB encode. All colour is linear until the final encode.
+// through water, the frit and the sRGB encode. All colour is linear until the final encode (none
+// in the HDR path: hdrOutput.frag encodes after the bloom).
 #include "glass.glsl"
 uniform sampler2D uBackground;  // background picture, RGB colour (decoded to linear by the sampler), mipmapped
 uniform sampler2D uHaze;        // background UV: RGB = √(the background blurred, linear) (BackgroundBlur.haze): read with hazeColor()
@@ -103,7 +104,12 @@ vec3 throughWater(vec3 V, vec3 N, vec3 n, out float transmittance) {
 
 // sRGB encoding with three square roots instead of pow() (Ian Taylor's fit of 1.055 c^(1/2.4) −
 // 0.055; within 0.4/255 of the exact curve everywhere): pow is exp2(log2), dear in software.
+// HDR_OUTPUT (the renderer's HDR path, hdrOutput.ts): the glass pass keeps linear light, values
+// above 1 included, for the bloom and the tone mapping after it.
 vec3 linearToSrgb(vec3 c) {
+#ifdef HDR_OUTPUT
+  return max(c, 0.0);
+#endif
   c = clamp(c, 0.0, 1.0);
   vec3 s1 = sqrt(c);
   vec3 s2 = sqrt(s1);

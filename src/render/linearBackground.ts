@@ -1,4 +1,4 @@
-import { GLSL3, LinearFilter, NoBlending, RGBAFormat, ShaderMaterial, UnsignedByteType, WebGLRenderTarget, type Texture, type WebGLRenderer } from 'three';
+import { GLSL3, HalfFloatType, LinearFilter, NoBlending, RGBAFormat, ShaderMaterial, UnsignedByteType, WebGLRenderTarget, type Texture, type WebGLRenderer } from 'three';
 import type { FullScreenTriangle } from './fullScreenTriangle';
 import fullscreenVert from './fullscreen.vert?raw';
 
@@ -20,10 +20,11 @@ void main() {
  * floats: SwiftShader filters 8-bit UNORM texels in fixed point, about half the cost of a
  * half-float fetch (of the 1280×720 glass pass, ~5 ms); linear 8 bits lose a little precision in
  * the darkest tones (≤ 3/255 after the sRGB encode, ~0.2/255 on average) but filter exactly,
- * unlike a square-root encoding, which darkens hard edges.
+ * unlike a square-root encoding, which darkens hard edges. A picture with light above 1 (an HDR
+ * source, drawn through the renderer's HDR path) is copied into half floats instead (setHdr()).
  */
 export class LinearBackground {
-  /** RGBA8 (UNORM) in picture UV: RGB = the picture, linear, A = 1. */
+  /** RGBA8 (UNORM; half floats after setHdr(true)) in picture UV: RGB = the picture, linear, A = 1. */
   readonly target: WebGLRenderTarget;
   private readonly quad: FullScreenTriangle;
   private readonly material: ShaderMaterial;
@@ -75,6 +76,18 @@ export class LinearBackground {
     this.uSource.value = source;
     renderer.setRenderTarget(this.target);
     this.quad.render(renderer, this.material);
+  }
+
+  /**
+   * Half floats (on: the picture holds light above 1, which 8 bits would clip) or 8 bits (off, the
+   * default); a change reallocates the copy on the next update() and copies again.
+   */
+  setHdr(on: boolean): void {
+    const type = on ? HalfFloatType : UnsignedByteType;
+    if (this.target.texture.type === type) return;
+    this.target.texture.type = type;
+    this.target.dispose(); // three allocates it again, with the new type, when next drawn into
+    this.invalidate();
   }
 
   /** Copies again on the next update() (the picture changed without its texture saying so). */

@@ -24,6 +24,14 @@ export type DebugView = (typeof DEBUG_VIEWS)[number];
 export const DROP_PASSES = ['lenses', 'normal-map'] as const;
 export type DropPass = (typeof DROP_PASSES)[number];
 
+/**
+ * How the HDR path maps linear light to the 8-bit canvas: 'none' keeps the 8-bit path (values
+ * above 1 clip; the day scenes), 'aces' (Narkowicz's fit of the ACES filmic curve) or 'agx'
+ * (Troy Sobotka's AgX, three.js's fit: a gentler shoulder that desaturates very bright lights).
+ */
+export const TONE_MAPPINGS = ['none', 'aces', 'agx'] as const;
+export type ToneMapping = (typeof TONE_MAPPINGS)[number];
+
 /** The look, bound directly by a GUI; see LOOK_SPECS. */
 export interface WindshieldSettings {
   /** Contrast of the image refracted by the drops (1 = as is), paper §4.3. */
@@ -40,6 +48,16 @@ export interface WindshieldSettings {
   mistRefillGain: number;
   /** Strength of the wet film running drops leave on hydrophilic glass (0 = not drawn). */
   wetFilm: number;
+  /** Tone mapping of the HDR path ('none': the 8-bit path unless exposure or bloom need HDR). */
+  toneMapping: ToneMapping;
+  /** Exposure before the tone mapping, stops (EV; 0 = as is). */
+  exposure: number;
+  /** Share of the blurred light above bloomThreshold added back (0 = no bloom). */
+  bloomStrength: number;
+  /** Linear value above which light blooms (1 = the 8-bit path's white). */
+  bloomThreshold: number;
+  /** How far the bloom reaches, as a fraction of the view's height. */
+  bloomRadius: number;
 }
 
 export type LookName = keyof WindshieldSettings;
@@ -123,7 +141,59 @@ export const LOOK_SPECS = {
     label: 'wet film',
     description: 'how strongly the film running drops leave on hydrophilic glass shows (0 = not drawn; needs wetTrails)',
   },
+  toneMapping: {
+    kind: 'choice',
+    default: 'none',
+    options: TONE_MAPPINGS,
+    label: 'tone mapping',
+    description:
+      "how the linear light of the glass pass (half floats) maps to the screen: aces or agx (filmic: lights far above 1 stay bright points with a soft shoulder), none = the 8-bit path, values above 1 clip (faster; the day scenes)",
+  },
+  exposure: {
+    kind: 'number',
+    default: 0,
+    min: -6,
+    max: 6,
+    unit: 'EV',
+    label: 'exposure',
+    description: 'exposure before the tone mapping, in stops (each +1 doubles the light; anything but 0 draws through the HDR path)',
+  },
+  bloomStrength: {
+    kind: 'number',
+    default: 0,
+    min: 0,
+    max: 2,
+    unit: '',
+    label: 'bloom strength',
+    description: 'how much of the light above the bloom threshold is spread around it, the glow of bright lights in a wet lens or eye (0 = no bloom, the 8-bit path unless tone mapping is on)',
+  },
+  bloomThreshold: {
+    kind: 'number',
+    default: 1,
+    min: 0,
+    max: 100,
+    unit: 'linear',
+    label: 'bloom threshold',
+    description: "the linear value above which light blooms, before the exposure (1 = the 8-bit path's white; the night road's lamps are ~60)",
+  },
+  bloomRadius: {
+    kind: 'number',
+    default: 0.03,
+    min: 0.005,
+    max: 0.25,
+    unit: '× view height',
+    label: 'bloom radius',
+    description: "how far the bloom reaches from a light, as a fraction of the view's height (a blur pyramid of as many halvings as it takes)",
+  },
 } as const satisfies { readonly [K in LookName]: LookSpec };
+
+/**
+ * Whether a look draws through the HDR path (a half-float glass pass, bloom, tone mapping and
+ * exposure) rather than straight to the 8-bit canvas.
+ */
+export function usesHdr(look: Readonly<WindshieldSettings>): boolean {
+  return look.toneMapping !== 'none' || look.exposure !== 0 || look.bloomStrength > 0;
+}
 
 /** The look settings' names, in the order of LOOK_SPECS. */
 export const LOOK_NAMES = Object.keys(LOOK_SPECS) as readonly LookName[];

@@ -55,12 +55,18 @@ export interface WindshieldSim {
  * in dispose().
  */
 export interface BackgroundSource {
-  /** The texture to sample this frame (sRGB colour). */
+  /** The texture to sample this frame (sRGB colour, or linear when `hdr`). */
   readonly texture: Texture;
   /** Width / height of the picture, for aspect-correct mapping (1 until known). */
   readonly aspect: number;
   /** True once the texture holds a picture. */
   readonly ready: boolean;
+  /**
+   * True when the texture holds linear values above 1 (a half-float scene with lights in it, the
+   * night road): the renderer's HDR path (the look's toneMapping and bloom) shows them as such.
+   * Absent: false.
+   */
+  readonly hdr?: boolean;
   /**
    * Advances the source by dt seconds (a procedural scene moves at `speed`, m/s) and refreshes the
    * texture. Must not allocate.

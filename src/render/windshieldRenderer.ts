@@ -2,6 +2,7 @@ import {
   Color,
   DataTexture,
   PerspectiveCamera,
+  ShaderMaterial,
   RGBAFormat,
   SRGBColorSpace,
   Scene,
@@ -18,11 +19,12 @@ import { DropLenses } from './dropLenses';
 import { DropNormalMap } from './dropNormalMap';
 import { FullScreenTriangle } from './fullScreenTriangle';
 import { GlassUniforms } from './glassUniforms';
+import { HdrOutput } from './hdrOutput';
 import { LinearBackground } from './linearBackground';
 import { MicroDropletMap, type MicroDropletOptions } from './microDroplets';
 import { RendererStateGuard } from './renderState';
 import { TrailMap, type TrailMapOptions } from './trailMap';
-import { DROP_PASSES, EYE_DISTANCE, Look, type DropPass, type WindshieldSettings } from './settings';
+import { DROP_PASSES, EYE_DISTANCE, Look, usesHdr, type DropPass, type WindshieldSettings } from './settings';
 import type { BackgroundSource, WindshieldSim } from './types';
 import { describeValue } from '../sim/describe';
 import { fitFieldOfView, placeWindshieldCamera } from './view';
@@ -61,6 +63,9 @@ const INTERIOR = new Color(0.012, 0.011, 0.01);
  *   background blur (3 tiny) → linear copy of the picture (when it changed) → trail map (refill,
  *   drops, wiper) → into the current target: the glass, the drops (1 draw, each shading its own
  *   water surface), the wiper.
+ * A look with tone mapping, exposure or bloom (usesHdr) draws the glass, drops and wiper into a
+ * half-float target instead, in linear light with the lights above 1 kept (an HDR background's
+ * copies in half floats too), then blooms and tone-maps it into the current target (HdrOutput).
  * It reads the simulation and never writes it, except `sim.wiper.consumeSweep()` once the swept
  * sector has been cleared from the trail map. No frame allocates.
  */
@@ -94,6 +99,11 @@ export class WindshieldRenderer {
   private readonly blur: BackgroundBlur;
   private readonly dryBackground: LinearBackground;
   private readonly wetness = new WetnessMap();
+  private readonly hdr: HdrOutput;
+  /** The HDR path is in force (the materials compiled with HDR_OUTPUT). */
+  private hdrOn = false;
+  /** The background's copies (dry glass, haze) are half floats. */
+  private hdrCopies = false;
   private readonly scene = new Scene();
   private readonly state = new RendererStateGuard();
   private readonly fallbackBackground: DataTexture;
@@ -130,6 +140,7 @@ export class WindshieldRenderer {
     this.microDroplets = new MicroDropletMap(options.microDroplets);
     this.blur = new BackgroundBlur(this.quad);
     this.dryBackground = new LinearBackground(this.quad);
+    this.hdr = new HdrOutput(this.quad);
     this.composite = new GlassComposite(this.glass);
     this.dropLenses = new DropLenses(this.drops, this.composite.lensUniforms, this.dropNormals.uPixelAngle);
     this.wiper = new WiperMesh(this.glass, this.composite.fritSolid, this.composite.lensUniforms, this.dropNormals.uPixelAngle);
@@ -166,6 +177,7 @@ export class WindshieldRenderer {
     if (size.x !== this.dropNormals.target.width || size.y !== this.dropNormals.target.height) {
       this.dropNormals.setSize(size.x, size.y);
     }
+    if (this.hdrOn) this.hdr.setSize(size.x, size.y);
     const aspect = size.x / Math.max(size.y, 1);
     if (aspect !== this.camera.aspect) {
       this.camera.aspect = aspect;
@@ -224,6 +236,32 @@ export class WindshieldRenderer {
     this.refit();
   }
 
+  /**
+   * Switches between the 8-bit path and the HDR path (`on`), and the background's copies between
+   * 8 bits and half floats (`copies`: an HDR path over an HDR picture). A change recompiles the
+   * glass, drop and wiper materials once (three keeps both programs) and frees what the path left.
+   */
+  private setHdr(on: boolean, copies: boolean): void {
+    if (copies !== this.hdrCopies) {
+      this.hdrCopies = copies;
+      this.dryBackground.setHdr(copies);
+      this.blur.setHdr(copies);
+    }
+    if (on === this.hdrOn) return;
+    this.hdrOn = on;
+    this.scene.traverse((object) => {
+      const material = (object as { material?: unknown }).material;
+      for (const m of Array.isArray(material) ? material : [material]) {
+        if (!(m instanceof ShaderMaterial)) continue;
+        if (on) m.defines.HDR_OUTPUT = '';
+        else delete m.defines.HDR_OUTPUT;
+        m.needsUpdate = true;
+      }
+    });
+    if (on) this.fitToDrawingBuffer();
+    else this.hdr.release();
+  }
+
   /** 'lenses' for a dropPass that is not a DropPass, with one warning. */
   private badDropPass(): DropPass {
     if (!this.dropPassWarned) {
@@ -279,6 +317,8 @@ export class WindshieldRenderer {
     const ready = source !== null && source.ready;
     const picture: Texture = ready ? source.texture : this.fallbackBackground;
     const pictureAspect = ready ? source.aspect : 1;
+    const hdr = usesHdr(s);
+    this.setHdr(hdr, hdr && ready && source.hdr === true);
     // the haze also stands in for what the drops reflect, so it is kept up with the mist off too
     this.blur.update(renderer, picture, pictureAspect);
     this.measure(picture, pictureAspect);
@@ -306,11 +346,12 @@ export class WindshieldRenderer {
 
     // the scene's background clears colour and depth (three sets its own clear colour for it, so
     // the caller's stays untouched)
-    renderer.setRenderTarget(output);
+    renderer.setRenderTarget(this.hdrOn ? this.hdr.target : output);
     renderer.autoClearColor = true;
     renderer.autoClearDepth = true;
     renderer.autoClearStencil = false;
     renderer.render(this.scene, this.camera);
+    if (this.hdrOn) this.hdr.resolve(renderer, output, s);
     this.state.restore(renderer);
   }
 
@@ -411,6 +452,7 @@ export class WindshieldRenderer {
     this.microDroplets.dispose();
     this.blur.dispose();
     this.dryBackground.dispose();
+    this.hdr.dispose();
     this.wetness.dispose();
     this.composite.dispose();
     this.wiper.dispose();

@@ -22,5 +22,9 @@ void main() {
   float bulge = sqrt(max(1.0 - across * across, 0.0));
   float highlight = pow(max(1.0 - abs(across - 0.35), 0.0), 8.0) * (vPart == 2 ? 0.02 : 0.06);
   vec3 c = base * (0.55 + 0.45 * bulge) + highlight;
+#ifdef HDR_OUTPUT
+  fragColor = vec4(c, coverage); // linear: the HDR path encodes after the bloom
+#else
   fragColor = vec4(sRGBTransferOETF(vec4(c, 1.0)).rgb, coverage); // three's encode (colorspace_pars_fragment)
+#endif
 }

@@ -119,8 +119,9 @@ export class Backdrop {
 function plainSpec(spec: unknown): unknown {
   if (typeof spec !== 'object' || spec === null) return spec;
   try {
-    const { kind, url, file, canvas } = spec as Record<string, unknown>;
+    const { kind, url, file, canvas, lighting } = spec as Record<string, unknown>;
     const copy: Record<string, unknown> = { kind };
+    if (lighting !== undefined) copy.lighting = lighting;
     if (url !== undefined) copy.url = url;
     if (file !== undefined) copy.file = file;
     if (canvas !== undefined) copy.canvas = canvas;

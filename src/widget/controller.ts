@@ -9,7 +9,7 @@ import type { WebGLRenderer } from 'three';
 import { describeValue } from '../sim/describe';
 import { WindshieldPlayer, type PlayerOptions, type PlayerStats } from './player';
 import { PLAYER_OPTION_KEYS, copyOptions, readEntries } from './playerOptions';
-import { SCENE_PRESETS, baseSceneParams, type ScenePresetName } from './presets';
+import { SCENE_PRESETS, baseSceneParams, presetBackground, presetLook, type ScenePresetName } from './presets';
 import type { CanvasRecorder, Recording, RecordingStatus, RecordOptions } from './recorder';
 
 export { backgroundFromUrl } from './backgroundUrl';
@@ -218,6 +218,9 @@ export class WindshieldController {
     }
     const preset = SCENE_PRESETS[name];
     this.player.applyParams(presetParams(name));
+    for (const [key, value] of Object.entries(presetLook(name))) this.player.set(key, value);
+    const background = presetBackground(name, this.player.backgroundRequest);
+    if (background !== null) this.player.setBackground(background);
     const split = 'split' in preset && preset.split === true;
     if (split !== this.player.split) this.player.setSplit(split);
     else this.player.reset();
@@ -343,6 +346,9 @@ export function createWindshield(target: HTMLElement, options: WindshieldOptions
     // the preset's values, then the caller's (checked, and reported, by the player)
     params: presetParams(preset),
     split: given.split ?? 'split' in SCENE_PRESETS[preset],
+    // the preset's scene look and road, under what the caller gives
+    settings: { ...presetLook(preset), ...(given.settings as object | undefined) },
+    background: given.background ?? presetBackground(preset, null) ?? undefined,
   } as PlayerOptions);
   for (const text of early) player.report(text);
   if (badPreset) player.report(`${unknownPreset(presetName)}; using the default scene`);

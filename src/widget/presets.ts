@@ -2,6 +2,9 @@
  * Named scenes. Every scene is the base scene (moderate rain at town speed on FAS-coated glass)
  * plus a few changes, so a scene (and a shared link) only spells out what differs.
  */
+import type { BackgroundSpec } from '../background/fallback';
+import type { RoadLighting } from '../background/road/layout';
+import { LOOK_SPECS, type WindshieldSettings } from '../render/settings';
 import { defaultParams, type SimParams } from '../sim';
 import { glassParams } from './params';
 
@@ -22,7 +25,19 @@ export interface ScenePreset {
   params: Partial<SimParams>;
   /** Split view (untreated left, the preset's glass right). */
   split?: boolean;
+  /** The look of the scene (SCENE_LOOK_NAMES only); the rest of them keep their defaults. */
+  look?: Partial<Pick<WindshieldSettings, SceneLookName>>;
+  /** The road's lighting: 'day' (default) or 'night' (the road is then shown, whatever was). */
+  lighting?: RoadLighting;
 }
+
+/**
+ * The look settings that belong to a scene rather than to a viewer's taste: loading any preset
+ * sets each of them, to the preset's value or to its default (leaving the night preset turns the
+ * HDR path off again).
+ */
+export const SCENE_LOOK_NAMES = ['toneMapping', 'exposure', 'bloomStrength', 'bloomThreshold', 'bloomRadius'] as const;
+export type SceneLookName = (typeof SCENE_LOOK_NAMES)[number];
 
 export const SCENE_PRESETS = {
   'default': { label: 'moderate rain in town (FAS glass)', params: {} },
@@ -51,6 +66,33 @@ export const SCENE_PRESETS = {
     label: 'superhydrophobic glass in a crosswind',
     params: { rainRate: 10, carSpeed: 80, crosswind: 40, ...glassParams('superhydrophobic') },
   },
+  'night': {
+    label: 'rain at night: street lamps and car lights (HDR, bloom)',
+    params: { rainRate: 8, carSpeed: 60 },
+    look: { toneMapping: 'aces', exposure: 0, bloomStrength: 0.3, bloomThreshold: 2, bloomRadius: 0.04 },
+    lighting: 'night',
+  },
 } as const satisfies Record<string, ScenePreset>;
 
 export type ScenePresetName = keyof typeof SCENE_PRESETS;
+
+/** A preset's scene look: every SCENE_LOOK_NAMES setting, the preset's value or the default. */
+export function presetLook(name: ScenePresetName): Pick<WindshieldSettings, SceneLookName> {
+  const preset: ScenePreset = SCENE_PRESETS[name] ?? SCENE_PRESETS.default;
+  const look: Record<string, unknown> = {};
+  for (const key of SCENE_LOOK_NAMES) look[key] = preset.look?.[key] ?? LOOK_SPECS[key].default;
+  return look as Pick<WindshieldSettings, SceneLookName>;
+}
+
+/**
+ * The background a preset shows after `current`: the road at the preset's lighting when the
+ * preset has one or the road is shown now (a day preset brings the day back), else null (keep
+ * the video, picture or camera shown).
+ */
+export function presetBackground(name: ScenePresetName, current: BackgroundSpec | null): BackgroundSpec | null {
+  const preset: ScenePreset = SCENE_PRESETS[name] ?? SCENE_PRESETS.default;
+  const lighting = preset.lighting ?? 'day';
+  if (preset.lighting === undefined && current !== null && current.kind !== 'road') return null;
+  if (current?.kind === 'road' && (current.lighting ?? 'day') === lighting) return null;
+  return lighting === 'day' ? { kind: 'road' } : { kind: 'road', lighting };
+}

@@ -21,6 +21,15 @@ uniform vec3 uAmbient;
 // the inverse length of its lamps' streaks (precomputed: only a few cars, many pixels).
 uniform vec4 uCarLamps[CAR_COUNT];
 uniform vec3 uLightColor;
+#ifdef NIGHT
+// The median's street lamps (one every uLampHead.z m of road, at along-road s ≡ 0): their heads at
+// x = uLampHead.x, uLampHead.y above the road; uLampLight = their light colour × the illuminance
+// straight below a head (linear, ≫ the ambient).
+uniform vec3 uLampHead;
+uniform vec3 uLampLight;
+// What the wet road's gloss spreads of a lamp's radiance (linear): its lobe is wider than the lamp.
+uniform vec3 uLampGlow;
+#endif
 
 varying vec3 vWorld;
 
@@ -61,6 +70,23 @@ float streak(vec4 car) {
   float right = vWorld.x - car.y;
   return exp2(-LOG2E * (along + left * left * inverseWidth2)) +
          exp2(-LOG2E * (along + right * right * inverseWidth2));
+}
+#endif
+
+#ifdef NIGHT
+// Illuminance from a lamp `dz` m along the road (point source: inverse square × cosine, E0 h³/r³).
+float lampPool(float dx, float dz) {
+  float h = uLampHead.y;
+  float r2 = dx * dx + dz * dz + h * h;
+  return h * h * h * inversesqrt(r2 * r2 * r2);
+}
+
+// The wet road's glossy reflection of the lamp `dz` m along from this point: a narrow Phong lobe
+// (~2° wide) about the mirror direction, which grazing incidence stretches into a streak towards
+// the viewer.
+float lampGloss(vec3 mirrored, float dz) {
+  vec3 toLamp = normalize(vec3(uLampHead.x - vWorld.x, uLampHead.y, dz));
+  return exp2(1500.0 * (dot(mirrored, toLamp) - 1.0));
 }
 #endif
 
@@ -116,7 +142,22 @@ void main() {
   float fresnel = 0.02 + 0.98 * (grazing2 * grazing2 * grazing);
   float reflectance = clamp(fresnel * wet, 0.0, 0.7) * (1.0 - 0.7 * paint);
 
-  vec3 colour = albedo * uAmbient * (1.0 - reflectance) + skyAt(cosTheta) * reflectance;
+#ifdef NIGHT
+  // the nearest lamp along the road and the next one beyond it on the other side
+  float period = uLampHead.z;
+  float dz0 = period * floor(s / period + 0.5) - s; // along −z from this point to the lamp, m
+  float dz1 = dz0 - sign(dz0) * period;
+  float dx = uLampHead.x - x;
+  vec3 light = uAmbient + uLampLight * (lampPool(dx, dz0) + lampPool(dx, dz1));
+#else
+  vec3 light = uAmbient;
+#endif
+  vec3 colour = albedo * light * (1.0 - reflectance) + skyAt(cosTheta) * reflectance;
+#if defined(NIGHT) && defined(GROUND_ASPHALT)
+  // the world's −z is the road's +s: a lamp dz along the road lies at world z offset −dz
+  vec3 mirrored = reflect(-normalize(toEye), vec3(0.0, 1.0, 0.0));
+  colour += uLampGlow * reflectance * (lampGloss(mirrored, -dz0) + lampGloss(mirrored, -dz1));
+#endif
 
 #ifdef GROUND_ASPHALT
   // tail lights mirrored in the wet asphalt: a streak from below each lamp towards the viewer.

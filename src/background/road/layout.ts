@@ -50,3 +50,34 @@ export const LIGHT_COUNT = 2 * CARS.length;
 export const TAIL_LAMP = { halfSpacing: 0.66, height: 0.88, behind: 2.22 };
 /** How far a car ahead drifts from its place, m, across (period 41 m of travel) and along (97 m). */
 export const CAR_DRIFT = { across: 0.15, along: 2.5 };
+
+/** The road by day (overcast, 8-bit) or by night (street lamps and car lights above 1, half-float). */
+export type RoadLighting = 'day' | 'night';
+export const ROAD_LIGHTINGS: readonly RoadLighting[] = ['day', 'night'];
+
+// The night palette: linear RGB, values above 1 for what emits light. A lamp's sodium-white head
+// is ~60× the white of the day picture, so that it stays a light after the drops, fog and bloom
+// share it out.
+/** Night sky: a near-black zenith, the horizon lit orange by the town's lamps in the rain clouds. */
+export const NIGHT_SKY = { zenith: [0.0025, 0.003, 0.0045], horizon: [0.011, 0.008, 0.006] } as const;
+/** Faint sky light on the roadside (hemisphere, × 1/π in flat.vert) and the lamps' light from above (the directional term). */
+export const NIGHT_HEMISPHERE = { sky: [0.012, 0.012, 0.015], ground: [0.004, 0.0035, 0.003] } as const;
+export const NIGHT_LAMPLIGHT = { colour: [1.0, 0.72, 0.42], intensity: 0.12, position: [8, 60, 2] as const };
+/** Ambient light of the ground (ground.frag uAmbient) at night. */
+export const NIGHT_AMBIENT = [0.02, 0.019, 0.018] as const;
+/**
+ * The street lamps on the median (lampPost(), every LAMP_PERIOD m): the head under the arm's end,
+ * relative to the post (x, height, m), its emitted radiance (linear), and the illuminance it puts on
+ * the road straight below it (ground.frag: E = E0 · h³ / r³, a point source's inverse square and cosine).
+ */
+export const STREET_LAMP = { x: -5.9, headX: 3.4, headHeight: 9.6, radiance: [60, 44, 26], groundIlluminance: 0.8 } as const;
+export const LAMP_PERIOD = 60;
+/** Tail lamps at night: radiance of the lamp, of its halo and of its streak on the wet road (linear, red). */
+export const NIGHT_TAIL_LAMP = { radiance: [24, 0.9, 0.35], halo: 1.2, streak: 3 } as const;
+/**
+ * Oncoming cars on the far carriageway, beyond the median's guard rail (their headlights just
+ * clear it from the driver's eye): lanes x (m), headlight height and half spacing (m), how far
+ * apart the cars come (m), the headlights' radiance (linear) and their halos'. They pass at twice
+ * our speed.
+ */
+export const ONCOMING = { lanes: [-12, -15.5], height: 0.72, halfSpacing: 0.7, period: 150, count: 4, radiance: [40, 40, 36], halo: 2.5 } as const;

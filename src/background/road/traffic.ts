@@ -15,7 +15,7 @@ import {
   type Texture,
   type Vector4,
 } from 'three';
-import { CAR_COLOURS, CAR_DRIFT, CARS, LIGHT_COUNT, TAIL_LAMP, type Car } from './layout';
+import { CAR_COLOURS, CAR_DRIFT, CARS, LIGHT_COUNT, NIGHT_TAIL_LAMP, TAIL_LAMP, type Car } from './layout';
 import { carBody } from './props';
 import { createGlowTexture } from './textures';
 
@@ -57,21 +57,23 @@ export class Traffic {
 
   /**
    * `lit` is the roadside's per-vertex Lambert material (road/flat.vert); `carLamps` receives, per
-   * car, x of its left and right tail lamp, their z and 1 / streak length (ground.frag).
+   * car, x of its left and right tail lamp, their z and 1 / streak length (ground.frag). At
+   * `night` the lamps and halos shine far above 1 (NIGHT_TAIL_LAMP) and the spray is unlit.
    */
-  constructor(lit: ShaderMaterial, private readonly carLamps: Vector4[]) {
+  constructor(lit: ShaderMaterial, private readonly carLamps: Vector4[], night = false) {
     // their own copy of the material: three compiles an instanced variant of a material, and a
     // material drawn both instanced and not would switch program (and rebuild its parameters,
     // an allocation-heavy lookup) twice every frame
     this.bodies = new InstancedMesh(this.own(carBody()), this.own(lit.clone()), CARS.length);
     CARS.forEach((_, i) => this.bodies.setColorAt(i, new Color(CAR_COLOURS[i % 3])));
-    const lampMaterial = this.own(new MeshBasicMaterial({ color: new Color(1, 0.04, 0.02) }));
+    const [lampR, lampG, lampB] = NIGHT_TAIL_LAMP.radiance;
+    const lampMaterial = this.own(new MeshBasicMaterial({ color: night ? new Color(lampR, lampG, lampB) : new Color(1, 0.04, 0.02) }));
     this.lamps = new InstancedMesh(this.own(new BoxGeometry(0.34, 0.13, 0.05)), lampMaterial, LIGHT_COUNT);
     const glow = this.own(createGlowTexture());
     const haloMaterial = this.own(
       new MeshBasicMaterial({
         map: glow,
-        color: new Color(1, 0.07, 0.03),
+        color: new Color(1, 0.07, 0.03).multiplyScalar(night ? NIGHT_TAIL_LAMP.halo : 1),
         transparent: true,
         blending: AdditiveBlending,
         depthWrite: false,
@@ -83,7 +85,7 @@ export class Traffic {
     const sprayMaterial = this.own(
       new MeshBasicMaterial({
         map: glow,
-        color: new Color('#9aa0a6'),
+        color: night ? new Color(0.05, 0.012, 0.01) : new Color('#9aa0a6'),
         transparent: true,
         opacity: 0.55,
         depthWrite: false,
