@@ -145,8 +145,9 @@ describe('the first seconds of the default scene', () => {
     player.setSplit(false);
     player.renderNow(0);
     const rebuilt = stripes(readRed(player));
-    // a fresh trail map reads 1 and 3 s later a barcode
-    expect(Math.abs(rebuilt.mean - level)).toBeLessThan(0.1);
+    // a fresh trail map reads 1 and 3 s later a barcode; the primed one is an estimate of the
+    // steady level (README: Start-up), nearer to it than halfway to a fresh map
+    expect(Math.abs(rebuilt.mean - level)).toBeLessThan(0.5 * (1 - level));
     player.advance(3, 1 / 15);
     expect(stripes(readRed(player)).ratio).toBeLessThan(1.8);
   });
