@@ -29,6 +29,8 @@ export interface WindshieldRainAttributes {
   mist?: boolean | 'true' | 'false';
   /** The micro-droplet map's address; empty: the map shipped with the package; `none`: no mist layer. */
   'micro-droplet-url'?: string;
+  /** Simulated seconds a fresh glass is rained on before it is shown, 0–600 (default 20; 0: a dry glass at once). */
+  settle?: number | `${number}`;
   id?: string;
   class?: string;
   className?: string;

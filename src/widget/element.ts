@@ -19,6 +19,7 @@ import { describeValue, parseDecimal } from '../sim/describe';
 import { bindGui, type GuiBinding } from './gui';
 import { glassPresetOf } from './params';
 import { WindshieldPlayer, type PlayerStats } from './player';
+import { MAX_SETTLE, SCENE_SETTLE } from './playerOptions';
 import { baseSceneParams } from './presets';
 import { ELEMENT_CSS, GUI_CSS } from './styles';
 
@@ -30,6 +31,7 @@ type AttributeKind =
   | { kind: 'glass' }
   | { kind: 'src' }
   | { kind: 'map' }
+  | { kind: 'settle' }
   | { kind: 'flag'; fallback: boolean }
   | { kind: 'look'; look: LookName };
 
@@ -45,6 +47,7 @@ const ATTRIBUTES: Readonly<Record<string, AttributeKind>> = {
   'glass': { kind: 'glass' },
   'src': { kind: 'src' },
   'micro-droplet-url': { kind: 'map' },
+  'settle': { kind: 'settle' },
   'paused': { kind: 'flag', fallback: false },
   'gui': { kind: 'flag', fallback: false },
   'split': { kind: 'flag', fallback: false },
@@ -152,6 +155,7 @@ export class WindshieldRainElement extends ElementBase {
 
     this.player = new WindshieldPlayer({
       params: ELEMENT_DEFAULTS,
+      settle: SCENE_SETTLE,
       maxPixelRatio: 2,
       roadMaxWidth: 1024,
       onMessage: (text) => this.showMessage(text),
@@ -202,6 +206,15 @@ export class WindshieldRainElement extends ElementBase {
         // absent or empty: the map shipped with the package; "none": no mist layer
         this.player.setMicroDropletUrl(value === null || value.trim() === '' ? undefined : value.trim().toLowerCase() === 'none' ? null : value.trim());
         break;
+      case 'settle': {
+        const seconds = value === null ? SCENE_SETTLE : parseDecimal(value.trim());
+        if (Number.isFinite(seconds) && seconds >= 0 && seconds <= MAX_SETTLE) this.player.setSettle(seconds);
+        else {
+          this.warnAttribute(name, value ?? '', `not simulated seconds in [0, ${MAX_SETTLE}]`, String(SCENE_SETTLE));
+          this.player.setSettle(SCENE_SETTLE);
+        }
+        break;
+      }
       case 'flag': {
         const on = this.parseFlag(name, value, spec.fallback);
         if (name === 'paused') this.player.paused = on;
@@ -301,6 +314,17 @@ export class WindshieldRainElement extends ElementBase {
   }
   set microDropletUrl(value: string) {
     this.reflect('micro-droplet-url', value);
+  }
+
+  /**
+   * Simulated seconds a fresh glass is rained on before it is first shown (attribute `settle`,
+   * 0–600, default 20): the first frame is the scene's steady state; 0 shows a dry glass at once.
+   */
+  get settle(): number {
+    return this.player.settleSeconds;
+  }
+  set settle(value: number) {
+    this.reflect('settle', value);
   }
 
   /** Paused (attribute `paused`). */

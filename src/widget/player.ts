@@ -16,7 +16,7 @@ import { Backdrop, type RoadSize } from './backdrop';
 import { FrameStats, type PlayerStats } from './frameStats';
 import { LoopGate } from './loopGate';
 import { Messages } from './messages';
-import { checkOptions, messageHandler, type CheckedOptions, type PlayerOptions } from './playerOptions';
+import { MAX_SETTLE, checkOptions, messageHandler, type CheckedOptions, type PlayerOptions } from './playerOptions';
 import { SplitTwin } from './twin';
 import { acquireRenderer, fitRenderer, releaseRenderer } from './sharedRenderer';
 import { SceneValues } from './values';
@@ -239,6 +239,26 @@ export class WindshieldPlayer {
     this.views?.resetTrail();
     this.resettle();
     this.dirty = true;
+  }
+
+  /** The `settle` option in force, simulated seconds. */
+  get settleSeconds(): number {
+    return this.options.settle;
+  }
+
+  /**
+   * Sets the `settle` option. A settle not yet begun takes the new value, 0 ends one under way
+   * (the glass is shown as it is), and the next fresh glass (reset(), preset(), the split view
+   * turned on) settles this long. A value that is not seconds in [0, 600] is reported and ignored.
+   */
+  setSettle(seconds: unknown): void {
+    if (typeof seconds !== 'number' || !Number.isFinite(seconds) || seconds < 0 || seconds > MAX_SETTLE) {
+      this.messages.say(`settle: ${describeValue(seconds)} is not simulated seconds in [0, ${MAX_SETTLE}]; keeping ${this.options.settle}`);
+      return;
+    }
+    this.options.settle = seconds;
+    if (seconds === 0) this.settleSteps = 0;
+    else if (this.settleSteps === -1 || (this.settleSteps === 0 && this.sim.time === 0 && this.loopStats.frames === 0)) this.settleSteps = -1;
   }
 
   /** True until a fresh (or reset) glass has been rained on for the `settle` option's seconds. */

@@ -34,9 +34,10 @@ export interface PlayerOptions {
   fov?: number | 'fit';
   /**
    * Simulated seconds a fresh glass is rained on before its first shown frame, drops and trail map
-   * together, so the first frame shows the scene's steady state (the demo: 20). Default 0: a dry,
-   * fully misted glass at once (settling costs ~0.5 s of simulation and shows nothing meanwhile,
-   * many seconds in software WebGL).
+   * together, so the first frame shows the scene's steady state. `createWindshield` and
+   * `<windshield-rain>` default to SCENE_SETTLE (20 s); a bare WindshieldPlayer to 0: a dry, fully
+   * misted glass at once (settling costs ~1 s of simulation and shows nothing meanwhile, many
+   * seconds in software WebGL).
    */
   settle?: number;
   /** URL of the micro-droplet map (null: none); default the renderer's. */
@@ -64,9 +65,12 @@ export interface CheckedOptions {
 }
 
 const DEFAULT_CAPACITY = 16384;
-/** Simulated seconds of rain before a fresh glass is first shown, unless asked (README: "Start-up"). */
+/** Simulated seconds of rain before a fresh glass is first shown by a bare WindshieldPlayer, unless asked (README: "Start-up"). */
 export const DEFAULT_SETTLE = 0;
-const MAX_SETTLE = 600;
+/** What `createWindshield` and `<windshield-rain>` settle unless told: the default scene's steady state. */
+export const SCENE_SETTLE = 20;
+/** The longest settle accepted, simulated seconds. */
+export const MAX_SETTLE = 600;
 /** Largest pool a player accepts (two of them: the glass and its twin). */
 const MAX_CAPACITY = 1 << 20;
 

@@ -98,7 +98,7 @@ describe('drop passes: lenses and normal map', () => {
       box.style.height = '90px';
       document.body.append(box);
       const messages: string[] = [];
-      const windshield = createWindshield(box, { dropPass: dropPass as DropPass, params: { rainRate: 30 }, onMessage: (m) => messages.push(m) });
+      const windshield = createWindshield(box, { dropPass: dropPass as DropPass, params: { rainRate: 30 }, settle: 0, onMessage: (m) => messages.push(m) });
       await expect.poll(() => windshield.stats().frames, { timeout: 60_000, interval: 50 }).toBeGreaterThan(2);
       expect(messages.filter((m) => m.includes('dropPass')).length).toBe(expected);
       if (expected) expect(messages.find((m) => m.includes('dropPass'))).toMatch(/'lenses' or 'normal-map'/);

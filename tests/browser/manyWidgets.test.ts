@@ -64,6 +64,7 @@ describe(`${COUNT} widgets on one page`, () => {
       const element = document.createElement('windshield-rain');
       element.style.width = '48px';
       element.style.height = '24px';
+      element.setAttribute('settle', '0'); // 30 settles would be minutes of software WebGL
       element.setAttribute('rain', '60');
       element.setAttribute('src', src);
       element.setAttribute('seed', String(i + 1));

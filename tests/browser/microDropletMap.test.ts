@@ -54,7 +54,7 @@ describe('<windshield-rain micro-droplet-url>', () => {
     const element = document.createElement('windshield-rain');
     element.style.width = '160px';
     element.style.height = '90px';
-    for (const [name, value] of Object.entries(attributes)) element.setAttribute(name, value);
+    for (const [name, value] of Object.entries({ settle: '0', ...attributes })) element.setAttribute(name, value);
     const messages: string[] = [];
     element.addEventListener('windshield-message', (event) => messages.push((event as CustomEvent<{ message: string }>).detail.message));
     document.body.append(element);

@@ -131,7 +131,7 @@ describe('controller.record()', () => {
     box.style.width = '320px';
     box.style.height = '160px';
     document.body.appendChild(box);
-    const controller = createWindshield(box, { params: { rainRate: 30, carSpeed: 60 } });
+    const controller = createWindshield(box, { params: { rainRate: 30, carSpeed: 60 }, settle: 0 });
     try {
       expect(controller.recordingStatus.state).toBe('idle');
       await expect(controller.stop()).rejects.toThrow('not recording');

@@ -145,7 +145,7 @@ describe('a video from a server that does not allow cross-origin use', () => {
     document.body.append(box);
     const messages: string[] = [];
     const errors = vi.spyOn(console, 'error');
-    const windshield = createWindshield(box, { background: { kind: 'video', url }, onMessage: (m) => messages.push(m) });
+    const windshield = createWindshield(box, { background: { kind: 'video', url }, settle: 0, onMessage: (m) => messages.push(m) });
     try {
       await vi.waitFor(() => expect(messages).toHaveLength(1), { timeout: 20_000 });
       expect(messages[0]).toBe('Video "road.webm" could not be loaded: the server is unreachable or does not allow cross-origin use (CORS). Showing the road scene instead.');

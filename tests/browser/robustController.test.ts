@@ -24,7 +24,7 @@ function open(options: Parameters<typeof createWindshield>[1] = {}): { windshiel
   box.style.height = '48px';
   document.body.append(box);
   const messages: string[] = [];
-  const windshield = createWindshield(box, { onMessage: (m) => messages.push(m), ...options });
+  const windshield = createWindshield(box, { onMessage: (m) => messages.push(m), settle: 0, ...options });
   cleanups.push(() => {
     windshield.dispose();
     box.remove();
@@ -204,6 +204,7 @@ describe('a canvas whose context dies without an event', () => {
     const element = document.createElement('windshield-rain') as WindshieldRainElement;
     element.style.width = '96px';
     element.style.height = '48px';
+    element.setAttribute('settle', '0');
     document.body.append(element);
     cleanups.push(() => element.remove());
     await framesAbove(element, 1);

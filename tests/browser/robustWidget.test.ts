@@ -35,7 +35,7 @@ function open(options: Parameters<typeof createWindshield>[1] = {}): { windshiel
   box.style.height = '80px';
   document.body.append(box);
   const messages: string[] = [];
-  const windshield = createWindshield(box, { onMessage: (m) => messages.push(m), ...options });
+  const windshield = createWindshield(box, { onMessage: (m) => messages.push(m), settle: 0, ...options });
   cleanups.push(() => {
     windshield.dispose();
     box.remove();
@@ -47,7 +47,8 @@ function mount(attributes: Record<string, string> = {}): WindshieldRainElement {
   const element = document.createElement('windshield-rain');
   element.style.width = '160px';
   element.style.height = '80px';
-  for (const [name, value] of Object.entries(attributes)) element.setAttribute(name, value);
+  // no settling unless a test asks (20 simulated seconds each are seconds of software WebGL)
+  for (const [name, value] of Object.entries({ settle: '0', ...attributes })) element.setAttribute(name, value);
   document.body.append(element);
   cleanups.push(() => element.remove());
   return element;

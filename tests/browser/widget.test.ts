@@ -21,7 +21,8 @@ function mount(attributes: Record<string, string> = {}, parent: HTMLElement = do
   const element = document.createElement('windshield-rain');
   element.style.width = '240px';
   element.style.height = '120px';
-  for (const [name, value] of Object.entries(attributes)) element.setAttribute(name, value);
+  // no settling unless a test asks (20 simulated seconds each are seconds of software WebGL)
+  for (const [name, value] of Object.entries({ settle: '0', ...attributes })) element.setAttribute(name, value);
   parent.append(element);
   mounted.push(element);
   return element;
@@ -280,6 +281,28 @@ describe('<windshield-rain> lifecycle', () => {
     await framesAbove(element, hidden);
   });
 
+  it('settles before its first frame by default: the first one shown is the scene raining for 20 s', async () => {
+    const warn = vi.spyOn(console, 'warn');
+    const settled = document.createElement('windshield-rain'); // no settle attribute: the default
+    settled.style.width = '240px';
+    settled.style.height = '120px';
+    document.body.append(settled);
+    mounted.push(settled);
+    const dry = mount({ settle: '0' });
+    const bad = mount({ settle: '-3' });
+    expect(settled.settle).toBe(20);
+    expect(dry.settle).toBe(0);
+    expect(bad.settle).toBe(20); // reported, and the default kept
+    expect(warn.mock.calls.some((call) => String(call[0]).includes('settle="-3"'))).toBe(true);
+    // settle="0": drawn at once, a dry glass
+    await framesAbove(dry, 0);
+    expect(dry.controller.simulation.time).toBeLessThan(1);
+    await framesAbove(settled, 0);
+    // the default: its first frame shows 20 simulated seconds of rain on the glass
+    expect(settled.controller.simulation.time).toBeGreaterThanOrEqual(20);
+    expect(settled.stats().drops).toBeGreaterThan(100);
+  });
+
   it('runs several on one page', async () => {
     const elements = [mount({ rain: '5' }), mount({ rain: '15', glass: 'untreated' }), mount({ rain: '25', split: '' })];
     for (const element of elements) await framesAbove(element, 1);
@@ -306,7 +329,7 @@ describe('createWindshield()', () => {
     box.style.height = '100px';
     document.body.append(box);
     mounted.push(box);
-    const windshield = createWindshield(box, { params: { rainRate: 20, carSpeed: 80 } });
+    const windshield = createWindshield(box, { params: { rainRate: 20, carSpeed: 80 }, settle: 0 });
     expect(windshield.params.rainRate).toBe(20);
     expect(windshield.set('recedingAngle', 150).ok).toBe(false); // above θa: rejected, kept
     expect(windshield.params.recedingAngle).toBe(95);
