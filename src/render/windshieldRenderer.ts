@@ -431,14 +431,16 @@ export class WindshieldRenderer {
       dropMapDebugOnly: time(() => this.dropNormals.render(renderer, this.camera)),
       trail: time(() => this.trail.update(renderer, 1 / 60, this.sim.mist.coverageRate, this.settings.mistRefillGain, null, this.glass, this.microDroplets)),
       composite: time(() => {
-        renderer.setRenderTarget(output);
+        renderer.setRenderTarget(this.hdrOn ? this.hdr.target : output);
         renderer.render(this.scene, this.camera);
       }),
       dropLenses: time(() => {
-        renderer.setRenderTarget(output);
+        renderer.setRenderTarget(this.hdrOn ? this.hdr.target : output);
         renderer.clear(false, true, false);
         renderer.render(this.dropLenses.mesh, this.camera);
       }),
+      // the HDR path's bloom and tone mapping (0 on the 8-bit path)
+      hdrResolve: this.hdrOn ? time(() => this.hdr.resolve(renderer, output, this.settings)) : 0,
       frame: time(() => this.render(1 / 60)),
     };
     this.state.restore(renderer);

@@ -4,7 +4,7 @@
 // default, physics on, both given tests/bench/render/road.png as the background), then one line
 // per drop count with the frame-rate ratio ours / raindrop-fx.
 //   npm run bench:render [-- --seconds 4 --drops 0,1000,10000 --impl both|windshield-rain|raindrop-fx
-//                            --sizes matched|default --background image|picture|road --profile
+//                            --sizes matched|default --background image|picture|road|night --profile
 //                            --capture-background --screenshots DIR --size 1280x720 --query 'k=v&…'
 //                            --repeat N]
 // --profile adds per-pass timings of ours (each pass run to completion); --capture-background

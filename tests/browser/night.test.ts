@@ -1,7 +1,8 @@
 // The HDR path: lights above 1 refracted by the drops as bright points, the bloom's halo, and the
 // 8-bit path left as it was. One small canvas, a hand-made HDR picture (dark road at 0.01, lights
 // at 40, linear half floats) and hand-placed drops.
-import { DataTexture, DataUtils, HalfFloatType, LinearFilter, LinearSRGBColorSpace, RGBAFormat } from 'three';
+import { DataTexture, DataUtils, HalfFloatType, LinearFilter, LinearSRGBColorSpace, RGBAFormat, type WebGLRenderer } from 'three';
+import { RoadSceneSource } from '../../src/background/roadScene';
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { WindshieldRenderer } from '../../src/render';
 import { bloomLevels } from '../../src/render/bloom';
@@ -92,6 +93,10 @@ function haloReach(pixels: Uint8Array, cx: number, cy: number, level: number): n
   return reach;
 }
 
+function memory(renderer: WebGLRenderer): { geometries: number; textures: number } {
+  return { geometries: renderer.info.memory.geometries, textures: renderer.info.memory.textures };
+}
+
 describe('night: the HDR path', () => {
   const cleanups: (() => void)[] = [];
   afterEach(() => {
@@ -102,6 +107,7 @@ describe('night: the HDR path', () => {
     const errors = vi.spyOn(console, 'error');
     const warnings = vi.spyOn(console, 'warn');
     const renderer = createTestRenderer(WIDTH, HEIGHT);
+    const baseline = memory(renderer);
     const sim = createTestSim(16);
     sim.wiper.outerRadius = sim.wiper.innerRadius; // no blade: its antialiased edges blend in linear light in the HDR path
     const mist = createTestMicroDroplets();
@@ -235,7 +241,46 @@ describe('night: the HDR path', () => {
     expect(view.settings.toneMapping).toBe('aces');
     expect(warnings.mock.calls.some((call) => String(call[0]).includes('bloomStrength'))).toBe(true);
     expect(warnings.mock.calls.some((call) => String(call[0]).includes('toneMapping'))).toBe(true);
-    expect(errors).not.toHaveBeenCalled();
     console.log(JSON.stringify({ roadLevel, overLight, overRoad, brightPoints, dropPixels: drops.left.length, reachOff, reachOn, tight, dryDifference }));
+
+    // the HDR targets, the bloom pyramid and the half-float copies are freed with the renderer
+    view.dispose();
+    day.dispose();
+    night.dispose();
+    mist.dispose();
+    expect(memory(renderer)).toEqual(baseline);
+    cleanups.length = 0;
+    destroyTestRenderer(renderer);
+    expect(errors).not.toHaveBeenCalled();
+  });
+
+  it('the night road: lights far above 1 in half floats over a dark sky, and all of it disposed', () => {
+    const renderer = createTestRenderer(64, 32);
+    cleanups.push(() => destroyTestRenderer(renderer));
+    const baseline = memory(renderer);
+    const road = new RoadSceneSource({ width: 256, height: 128, samples: 0, mipmaps: false, lighting: 'night' });
+    expect(road.hdr).toBe(true);
+    expect(road.texture.type).toBe(HalfFloatType);
+    road.update(renderer, 1 / 30, 60 / 3.6);
+    expect(road.ready).toBe(true);
+    const halves = new Uint16Array(256 * 128 * 4);
+    renderer.readRenderTargetPixels((road as unknown as { target: Parameters<WebGLRenderer['readRenderTargetPixels']>[0] }).target, 0, 0, 256, 128, halves);
+    let brightest = 0;
+    const upper: number[] = [];
+    for (let k = 0; k < 256 * 128; k++) {
+      const value = Math.max(DataUtils.fromHalfFloat(halves[4 * k]), DataUtils.fromHalfFloat(halves[4 * k + 1]), DataUtils.fromHalfFloat(halves[4 * k + 2]));
+      brightest = Math.max(brightest, value);
+      if (Math.floor(k / 256) >= 120) upper.push(value); // the top rows: sky
+    }
+    upper.sort((a, b) => a - b);
+    expect(brightest).toBeGreaterThan(10); // lamps and tail lights, not clipped at 1
+    expect(upper[Math.floor(upper.length / 2)]).toBeLessThan(0.02); // a night sky
+    // by day the same scene stays in 8 bits
+    const dayRoad = new RoadSceneSource({ width: 64, height: 32, samples: 0 });
+    expect(dayRoad.hdr).toBe(false);
+    expect(dayRoad.texture.type).not.toBe(HalfFloatType);
+    dayRoad.dispose();
+    road.dispose();
+    expect(memory(renderer)).toEqual(baseline);
   });
 });

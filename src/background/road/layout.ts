@@ -73,7 +73,7 @@ export const NIGHT_AMBIENT = [0.02, 0.019, 0.018] as const;
 export const STREET_LAMP = { x: -5.9, headX: 3.4, headHeight: 9.6, radiance: [60, 44, 26], groundIlluminance: 0.8 } as const;
 export const LAMP_PERIOD = 60;
 /** Tail lamps at night: radiance of the lamp, of its halo and of its streak on the wet road (linear, red). */
-export const NIGHT_TAIL_LAMP = { radiance: [24, 0.9, 0.35], halo: 1.2, streak: 3 } as const;
+export const NIGHT_TAIL_LAMP = { radiance: [24, 0.9, 0.35], halo: 0.8, streak: 3 } as const;
 /**
  * Oncoming cars on the far carriageway, beyond the median's guard rail (their headlights just
  * clear it from the driver's eye): lanes x (m), headlight height and half spacing (m), how far

@@ -57,8 +57,8 @@ export class NightLights {
       );
     const [lr, lg, lb] = STREET_LAMP.radiance;
     // the lamp's lens under the head, fogged like any object (its light fades in the rain haze)
-    this.lampHeads = new InstancedMesh(this.own(new BoxGeometry(0.6, 0.06, 0.26)), this.own(new MeshBasicMaterial({ color: new Color(lr, lg, lb) })), LAMP_COUNT);
-    this.lampHalos = new InstancedMesh(this.own(new PlaneGeometry(4.5, 4.5)), halo(0.6, STREET_LAMP.radiance), LAMP_COUNT);
+    this.lampHeads = new InstancedMesh(this.own(new BoxGeometry(0.7, 0.14, 0.36)), this.own(new MeshBasicMaterial({ color: new Color(lr, lg, lb) })), LAMP_COUNT);
+    this.lampHalos = new InstancedMesh(this.own(new PlaneGeometry(4.5, 4.5)), halo(1.5, STREET_LAMP.radiance), LAMP_COUNT);
     const [hr, hg, hb] = ONCOMING.radiance;
     this.headlights = new InstancedMesh(this.own(new PlaneGeometry(0.26, 0.12)), this.own(new MeshBasicMaterial({ color: new Color(hr, hg, hb) })), HEADLIGHT_COUNT);
     this.headlightHalos = new InstancedMesh(this.own(new PlaneGeometry(2.4, 1.6)), halo(ONCOMING.halo, ONCOMING.radiance), HEADLIGHT_COUNT);

@@ -1,10 +1,11 @@
 // Benchmark page of tests/bench/bench-render.ts: the full frame (physics + renderer) at the
 // canvas's size, with `drops` drops kept on the glass.
-//   ?drops=N&seconds=S&fov=fit|DEGREES&background=image|picture|road&profile=1&capture=1
+//   ?drops=N&seconds=S&fov=fit|DEGREES&background=image|picture|road|night&profile=1&capture=1
 // fov=fit frames the glass as the product does (src/widget/player.ts fitFov: 10 % of the glass
 // beyond each edge of the view, so the glass fills the screen); a number sets it in degrees.
 // background: image = tests/bench/render/road.png (the picture both implementations get), picture =
-// a generated checkerboard, road = the live procedural road scene. profile=1 times each pass to
+// a generated checkerboard, road = the live procedural road scene, night = the road at night
+// with the night preset's look (HDR path, bloom, tone mapping). profile=1 times each pass to
 // completion before the run; capture=1 draws the road scene alone (to write road.png).
 import {
   DataTexture,
@@ -24,6 +25,7 @@ import { ImageSource } from '../../../src/background/imageSource';
 import { RoadSceneSource, type RoadSceneOptions } from '../../../src/background/roadScene';
 import { WindshieldRenderer, followCanvasSize } from '../../../src/render';
 import { createSimulation, surfacePoint, type Simulation, type Vec3 } from '../../../src/sim';
+import { presetLook } from '../../../src/widget/presets';
 import roadPictureUrl from './road.png?url';
 import { benchLoop, publish, type BenchResult } from './benchLoop';
 
@@ -115,13 +117,19 @@ async function run(): Promise<BenchResult | null> {
   const sim = createSimulation({ carSpeed: 40, rainRate: 0 }, { capacity: Math.max(1024, target * 2) });
   // ?dropPass=normal-map draws the drops through the screen-space normal map (default: lenses)
   const view = new WindshieldRenderer(renderer, sim, { fov: 75, dropPass: query.get('dropPass') === 'normal-map' ? 'normal-map' : 'lenses' });
+  // background=night: the night road with the night preset's look (HDR path, bloom, tone mapping)
   const background =
-    backgroundKind === 'road' ? new RoadSceneSource(roadOptions(query)) : backgroundKind === 'picture' ? checkerPicture() : new ImageSource(roadPictureUrl);
+    backgroundKind === 'road' || backgroundKind === 'night'
+      ? new RoadSceneSource({ ...roadOptions(query), lighting: backgroundKind === 'night' ? 'night' : 'day' })
+      : backgroundKind === 'picture'
+        ? checkerPicture()
+        : new ImageSource(roadPictureUrl);
+  if (backgroundKind === 'night') Object.assign(view.settings, presetLook('night'));
   view.setBackground(background);
   const stop = followCanvasSize(canvas, renderer, view, { maxPixelRatio: 1 });
   const fov = query.get('fov') ?? 'fit';
   view.fov = fov === 'fit' ? fitFov(sim, view.camera.aspect) : Number(fov);
-  if (backgroundKind !== 'road') await whenReady(background); // the road is ready once drawn, in the first frame
+  if (backgroundKind !== 'road' && backgroundKind !== 'night') await whenReady(background); // the road is ready once drawn, in the first frame
   // the micro-droplet map is part of the look: wait for it (a 2048² PNG) like the product does
   const mistStarted = performance.now();
   while (view.microDroplets.texelsPerTile <= 1 && performance.now() - mistStarted < 20_000) await new Promise((r) => setTimeout(r, 20));
@@ -147,6 +155,7 @@ async function run(): Promise<BenchResult | null> {
   const result = await benchLoop(seconds, (dt) => {
     topUp();
     sim.update(dt);
+    background.update(renderer, dt, sim.params.carSpeed / 3.6); // the road redraws as it moves; a picture costs nothing
     view.render(dt);
     return sim.pool.count;
   });
