@@ -59,6 +59,7 @@ describe('the first seconds of the default scene', () => {
   let canvas: HTMLCanvasElement;
   let player: WindshieldPlayer;
   let settleMs = 0;
+  let firstMean = NaN;
 
   beforeAll(() => {
     canvas = document.createElement('canvas');
@@ -83,6 +84,7 @@ describe('the first seconds of the default scene', () => {
     expect(player.settling).toBe(false);
     expect(player.sim.time).toBeCloseTo(DEMO_SETTLE, 6); // the demo's settle, simulated seconds
     const first = stripes(readRed(player));
+    firstMean = first.mean;
     player.advance(3, 1 / 15);
     const at3 = stripes(readRed(player));
     player.advance(7, 1 / 15);
@@ -132,7 +134,22 @@ describe('the first seconds of the default scene', () => {
     player.settings.debugView = 'trail';
     player.renderNow(0);
     expect(player.sim.time).toBeCloseTo(DEMO_SETTLE, 6);
-    expect(stripes(readRed(player)).mean).toBeLessThan(0.6);
+    // a fresh glass reads 1 (all mist); settled again, it reads the steady level of the first frame
+    expect(Math.abs(stripes(readRed(player)).mean - firstMean)).toBeLessThan(0.06);
+  });
+
+  it('views rebuilt under a raining glass (the split view turned off) start at its steady mist, not a fresh one', () => {
+    const level = stripes(readRed(player)).mean;
+    player.setSplit(true);
+    player.renderNow(0); // turning it on settles both halves
+    player.setSplit(false);
+    player.renderNow(0);
+    const rebuilt = stripes(readRed(player));
+    // a fresh trail map reads 1 and 3 s later a barcode; the primed one is an estimate of the
+    // steady level (README: Start-up), nearer to it than halfway to a fresh map
+    expect(Math.abs(rebuilt.mean - level)).toBeLessThan(0.5 * (1 - level));
+    player.advance(3, 1 / 15);
+    expect(stripes(readRed(player)).ratio).toBeLessThan(1.8);
   });
 });
 
