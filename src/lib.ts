@@ -16,7 +16,7 @@ export {
 } from './widget/controller';
 export { WindshieldRainElement, defineWindshieldElement, WINDSHIELD_TAG } from './widget/element';
 export { type WindshieldPlayer, type PlayerOptions, type PlayerStats } from './widget/player';
-export { LOOK_SPECS, LOOK_NAMES, DEBUG_VIEWS, DROP_PASSES, type LookName, type LookSpec } from './render/settings';
+export { LOOK_SPECS, LOOK_NAMES, DEBUG_VIEWS, DROP_PASSES, type Look, type LookName, type LookSpec } from './render/settings';
 export type { Recording, RecordingStatus, RecordOptions, RecordFormat, RecordCodec, RecordMethod } from './widget/recorder';
 export { SCENE_PRESETS, type ScenePreset, type ScenePresetName } from './widget/presets';
 export {
@@ -64,3 +64,13 @@ export {
 } from './background';
 export type { LoadStatus } from './background/loadStatus';
 export type { WindshieldRainAttributes } from './entries/jsx';
+export {
+  renderOffline,
+  type OfflineRenderOptions,
+  type OfflineResult,
+  type OfflineFrame,
+  type OfflineProgress,
+  type GroundTruth,
+  type DropRecord,
+} from './record/offline';
+export type { OfflineScene } from './record/scene';
