@@ -8,7 +8,7 @@ import type { GlassPresetName, SetResult, SimParams, Simulation } from '../sim';
 import type { WebGLRenderer } from 'three';
 import { describeValue } from '../sim/describe';
 import { WindshieldPlayer, type PlayerOptions, type PlayerStats } from './player';
-import { PLAYER_OPTION_KEYS, SCENE_SETTLE, copyOptions, readEntries } from './playerOptions';
+import { PLAYER_OPTION_KEYS, SCENE_SETTLE, SCENE_SETTLE_BUDGET, copyOptions, readEntries } from './playerOptions';
 import { SCENE_PRESETS, baseSceneParams, presetBackground, presetLook, type ScenePresetName } from './presets';
 import type { CanvasRecorder, Recording, RecordingStatus, RecordOptions } from './recorder';
 
@@ -344,6 +344,7 @@ export function createWindshield(target: HTMLElement, options: WindshieldOptions
   const player = new WindshieldPlayer({
     // the first frame shows the scene's steady state unless the caller says otherwise
     settle: SCENE_SETTLE,
+    settleBudget: SCENE_SETTLE_BUDGET,
     ...given,
     // the preset's values, then the caller's (checked, and reported, by the player)
     params: presetParams(preset),

@@ -19,7 +19,7 @@ import { describeValue, parseDecimal } from '../sim/describe';
 import { bindGui, type GuiBinding } from './gui';
 import { glassPresetOf } from './params';
 import { WindshieldPlayer, type PlayerStats } from './player';
-import { MAX_SETTLE, SCENE_SETTLE } from './playerOptions';
+import { MAX_SETTLE, SCENE_SETTLE, SCENE_SETTLE_BUDGET } from './playerOptions';
 import { baseSceneParams } from './presets';
 import { ELEMENT_CSS, GUI_CSS } from './styles';
 
@@ -99,6 +99,7 @@ function describeDefault(param: ParamName): string {
  * @attr {"untreated" | "silicone" | "fas" | "ods" | "superhydrophobic"} glass - Glass preset. Default fas.
  * @attr {string} src - Video or picture URL behind the glass, or `webcam`; empty: the road scene.
  * @attr {string} micro-droplet-url - The micro-droplet map's address; empty: the map shipped with the package; `none`: no mist layer.
+ * @attr {number} settle - Simulated seconds a fresh glass is rained on before it is first shown (0–600; 0: a dry glass at once), within 3 s of the page's time. Default 20.
  * @attr {boolean} paused - Present: paused.
  * @attr {boolean} gui - Present: the lil-gui panel.
  * @attr {boolean} split - Present: untreated glass left, the chosen glass right.
@@ -156,6 +157,7 @@ export class WindshieldRainElement extends ElementBase {
     this.player = new WindshieldPlayer({
       params: ELEMENT_DEFAULTS,
       settle: SCENE_SETTLE,
+      settleBudget: SCENE_SETTLE_BUDGET,
       maxPixelRatio: 2,
       roadMaxWidth: 1024,
       onMessage: (text) => this.showMessage(text),

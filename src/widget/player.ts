@@ -88,6 +88,8 @@ export class WindshieldPlayer {
   private dirty = true;
   /** Fixed steps of settling left (see settle()); -1 while a settle is due but not yet begun. */
   private settleSteps = -1;
+  /** Wall-clock time (performance.now(), ms) the settle under way began. */
+  private settleBegan = 0;
   private errorReported = false;
   // a map that does not load is said once (its message names the address), not once per renderer or rebuild
   private mapFailureSaid = '';
@@ -288,8 +290,11 @@ export class WindshieldPlayer {
     const dt = this.sim.params.timeStep;
     const perFrame = Math.max(1, Math.round(SETTLE_FRAME / dt));
     const trailSteps = Math.round(SETTLE_TRAIL / dt);
-    if (this.settleSteps < 0) this.settleSteps = Math.min(MAX_STEPS_PER_CALL, Math.max(1, Math.round(this.options.settle / dt)));
     const t0 = performance.now();
+    if (this.settleSteps < 0) {
+      this.settleSteps = Math.min(MAX_STEPS_PER_CALL, Math.max(1, Math.round(this.options.settle / dt)));
+      this.settleBegan = t0;
+    }
     this.messages.beginRun();
     try {
       while (this.settleSteps > 0) {
@@ -307,6 +312,16 @@ export class WindshieldPlayer {
       }
     } finally {
       this.messages.endRun();
+    }
+    const budget = this.options.settleBudget;
+    if (this.settleSteps > 0 && budgetMs !== Infinity && budget > 0 && performance.now() - this.settleBegan >= budget) {
+      // out of start-up time (a slow machine): show the glass as it is, its trail map at the
+      // steady density of the drops so far rather than fresh mist
+      if (this.settleSteps > trailSteps) {
+        views.sampleSweep();
+        views.primeTrail();
+      }
+      this.settleSteps = 0;
     }
     this.dirty = true;
     return this.settleSteps === 0;

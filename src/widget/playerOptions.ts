@@ -40,6 +40,14 @@ export interface PlayerOptions {
    * seconds in software WebGL).
    */
   settle?: number;
+  /**
+   * Wall-clock milliseconds the animation loop may spend settling (in slices between frames) before
+   * it shows the glass as it is: the simulated seconds not yet run are skipped and the trail map
+   * starts at the steady density of the drops so far. 0 (a bare WindshieldPlayer's default): no
+   * limit. `createWindshield` and `<windshield-rain>`: SCENE_SETTLE_BUDGET (3000). advance() and
+   * renderNow() always settle in full.
+   */
+  settleBudget?: number;
   /** URL of the micro-droplet map (null: none); default the renderer's. */
   microDropletUrl?: string | null;
   /** How the renderer draws drops: 'lenses' (default) or 'normal-map' (see DropPass). */
@@ -60,6 +68,7 @@ export interface CheckedOptions {
   roadMaxWidth: number;
   fov: number | 'fit';
   settle: number;
+  settleBudget: number;
   microDropletUrl: string | null | undefined;
   dropPass: DropPass;
 }
@@ -69,6 +78,8 @@ const DEFAULT_CAPACITY = 16384;
 export const DEFAULT_SETTLE = 0;
 /** What `createWindshield` and `<windshield-rain>` settle unless told: the default scene's steady state. */
 export const SCENE_SETTLE = 20;
+/** The wall-clock budget of `createWindshield`'s and `<windshield-rain>`'s settle, ms: a GPU machine settles the default scene within it. */
+export const SCENE_SETTLE_BUDGET = 3000;
 /** The longest settle accepted, simulated seconds. */
 export const MAX_SETTLE = 600;
 /** Largest pool a player accepts (two of them: the glass and its twin). */
@@ -86,7 +97,7 @@ export function readOption(options: object, key: string, say: (message: string) 
 
 /** Every option a player takes. */
 export const PLAYER_OPTION_KEYS = [
-  'params', 'settings', 'background', 'split', 'paused', 'capacity', 'maxPixelRatio', 'roadMaxWidth', 'fov', 'settle', 'microDropletUrl', 'dropPass', 'onMessage',
+  'params', 'settings', 'background', 'split', 'paused', 'capacity', 'maxPixelRatio', 'roadMaxWidth', 'fov', 'settle', 'settleBudget', 'microDropletUrl', 'dropPass', 'onMessage',
 ] as const satisfies ReadonlyArray<keyof PlayerOptions>;
 
 /**
@@ -131,6 +142,7 @@ export function checkOptions(options: unknown, say: (message: string) => void): 
     roadMaxWidth: option('roadMaxWidth', read('roadMaxWidth'), 1024, (v) => isNumber(v) && v >= 16 && v <= 8192, 'a width in [16, 8192] px'),
     fov: option<number | 'fit'>('fov', read('fov'), 'fit', (v) => v === 'fit' || (isNumber(v) && v >= 1 && v <= 179), "'fit' or degrees in [1, 179]"),
     settle: option('settle', read('settle'), DEFAULT_SETTLE, (v) => isNumber(v) && v >= 0 && v <= MAX_SETTLE, `simulated seconds in [0, ${MAX_SETTLE}]`),
+    settleBudget: option('settleBudget', read('settleBudget'), 0, (v) => isNumber(v) && v >= 0 && v <= 600_000, 'milliseconds in [0, 600000] (0: no limit)'),
     dropPass: option<DropPass>('dropPass', read('dropPass'), 'lenses', (v) => (DROP_PASSES as readonly unknown[]).includes(v), DROP_PASSES.map((p) => `'${p}'`).join(' or ')),
     microDropletUrl: option<string | null | undefined>('microDropletUrl', read('microDropletUrl'), undefined, (v) => v === null || typeof v === 'string', 'an address or null'),
     split: option('split', read('split'), false, (v) => typeof v === 'boolean', 'true or false'),

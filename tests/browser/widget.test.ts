@@ -281,8 +281,9 @@ describe('<windshield-rain> lifecycle', () => {
     await framesAbove(element, hidden);
   });
 
-  it('settles before its first frame by default: the first one shown is the scene raining for 20 s', async () => {
+  it('settles before its first frame by default, within its start-up budget', async () => {
     const warn = vi.spyOn(console, 'warn');
+    const mountedAt = performance.now();
     const settled = document.createElement('windshield-rain'); // no settle attribute: the default
     settled.style.width = '240px';
     settled.style.height = '120px';
@@ -297,10 +298,31 @@ describe('<windshield-rain> lifecycle', () => {
     // settle="0": drawn at once, a dry glass
     await framesAbove(dry, 0);
     expect(dry.controller.simulation.time).toBeLessThan(1);
-    await framesAbove(settled, 0);
-    // the default: its first frame shows 20 simulated seconds of rain on the glass
-    expect(settled.controller.simulation.time).toBeGreaterThanOrEqual(20);
-    expect(settled.stats().drops).toBeGreaterThan(100);
+    // the default: its first frame shows the glass after 20 simulated seconds of rain, or after as
+    // many as 3 s of the page's time allowed (software WebGL is that slow)
+    let firstFrameAt = 0;
+    await expect.poll(() => (settled.stats().frames > 0 ? (firstFrameAt ||= performance.now()) : 0), { timeout: 60_000, interval: 20 }).toBeGreaterThan(0);
+    const time = settled.controller.simulation.time;
+    expect(time).toBeGreaterThan(0.5);
+    expect(time >= 20 || firstFrameAt - mountedAt >= 3000).toBe(true);
+    expect(settled.stats().drops).toBeGreaterThan(10);
+  });
+
+  it('a settle out of its wall-clock budget shows the glass as it is', async () => {
+    const box = document.createElement('div');
+    box.style.width = '240px';
+    box.style.height = '120px';
+    document.body.append(box);
+    const windshield = createWindshield(box, { settle: 20, settleBudget: 1 });
+    try {
+      await framesAbove(windshield, 0);
+      // the loop's first slice outlasts 1 ms: the rest of the 20 s is skipped
+      expect(windshield.simulation.time).toBeGreaterThan(0);
+      expect(windshield.simulation.time).toBeLessThan(20);
+    } finally {
+      windshield.dispose();
+      box.remove();
+    }
   });
 
   it('runs several on one page', async () => {
