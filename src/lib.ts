@@ -16,9 +16,9 @@ export {
 } from './widget/controller';
 export { WindshieldRainElement, defineWindshieldElement, WINDSHIELD_TAG } from './widget/element';
 export { type WindshieldPlayer, type PlayerOptions, type PlayerStats } from './widget/player';
-export { LOOK_SPECS, LOOK_NAMES, DEBUG_VIEWS, DROP_PASSES, type LookName, type LookSpec } from './render/settings';
+export { LOOK_SPECS, LOOK_NAMES, DEBUG_VIEWS, DROP_PASSES, TONE_MAPPINGS, type LookName, type LookSpec, type ToneMapping } from './render/settings';
 export type { Recording, RecordingStatus, RecordOptions, RecordFormat, RecordCodec, RecordMethod } from './widget/recorder';
-export { SCENE_PRESETS, type ScenePreset, type ScenePresetName } from './widget/presets';
+export { SCENE_PRESETS, SCENE_LOOK_NAMES, type ScenePreset, type ScenePresetName, type SceneLookName } from './widget/presets';
 export {
   WindshieldRenderer,
   defaultWindshieldSettings,
@@ -54,6 +54,7 @@ export {
   type ErrorHandler,
   type LoadableSource,
   type RoadSceneOptions,
+  type RoadLighting,
   type MediaSourceOptions,
   type VideoSourceOptions,
   type WebcamSourceOptions,

@@ -3,6 +3,7 @@
 export type { BackgroundSource } from './types';
 export type { ErrorHandler, LoadableSource } from './loadStatus';
 export { RoadSceneSource, type RoadSceneOptions } from './roadScene';
+export { ROAD_LIGHTINGS, type RoadLighting } from './road/layout';
 export {
   VideoSource,
   WebcamSource,
