@@ -15,7 +15,7 @@ precision highp float;
 uniform sampler2D uDropMap;     // screen space: RG = drop normal along the tangents (u, v), B = thickness mm, A = coverage
 uniform sampler2D uTrailMap;    // glass UV (TrailMap.displayTexture, 8 bits): R = micro-droplet density (1 covered, 0 cleared), G = R × micro-droplet coverage
 uniform sampler2D uMistMap;     // tiled: RG = mean micro-droplet normal xy × ½ + ½ (premultiplied by A), B = thickness 0…1, A = coverage
-uniform sampler2D uDryBackground; // background UV: RGB = the picture, linear, ≤ 1 texel per screen pixel
+uniform sampler2D uDryBackground; // background UV: RGB = the picture, linear (above 1 for an HDR picture), ≤ 1 texel per screen pixel
 uniform float uMistLod;         // mip level of the micro-droplet map where a texel ≈ a pixel (at the glass centre)
 uniform vec3 uMist;             // (amount 0…1, m per tile, texels per tile)
 #if WET

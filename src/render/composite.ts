@@ -153,7 +153,7 @@ export class GlassComposite {
 
   /**
    * The layers of this frame: `haze` is BackgroundBlur.haze (what unresolved micro-droplets show),
-   * `dryBackground` LinearBackground.texture (the picture, linear, 8 bits; default: the
+   * `dryBackground` LinearBackground.texture (the picture, linear, 8 bits or, for an HDR picture in the HDR path, half floats; default: the
    * picture itself).
    */
   setLayers(dropMap: Texture, trailMap: Texture, mistMap: Texture, haze: Texture, dryBackground: Texture | null = null): void {

@@ -58,7 +58,8 @@ export class Traffic {
   /**
    * `lit` is the roadside's per-vertex Lambert material (road/flat.vert); `carLamps` receives, per
    * car, x of its left and right tail lamp, their z and 1 / streak length (ground.frag). At
-   * `night` the lamps and halos shine far above 1 (NIGHT_TAIL_LAMP) and the spray is unlit.
+   * `night` the lamps and halos shine far above 1 (NIGHT_TAIL_LAMP) and the spray, unlit by the
+   * sky, glows only faintly red in the lamps.
    */
   constructor(lit: ShaderMaterial, private readonly carLamps: Vector4[], night = false) {
     // their own copy of the material: three compiles an instanced variant of a material, and a
@@ -81,7 +82,7 @@ export class Traffic {
       }),
     );
     this.halos = new InstancedMesh(this.own(new PlaneGeometry(1.7, 1.3)), haloMaterial, LIGHT_COUNT);
-    // road spray thrown up behind each car, lit grey by the overcast sky
+    // road spray thrown up behind each car, lit grey by the overcast sky (at night: by the tail lamps)
     const sprayMaterial = this.own(
       new MeshBasicMaterial({
         map: glow,
