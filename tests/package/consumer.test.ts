@@ -127,8 +127,17 @@ async function expectAnimates(page: Page, selector: string): Promise<void> {
     selector,
     { timeout: 2 * MINUTES },
   );
-  const first = await picture();
+  // a fresh glass settles before its first frame (up to 3 s of wall-clock time): blank until then
+  const flat = (p: number[]): boolean => {
+    const grey = p.filter((_, i) => i % 4 === 0);
+    return Math.max(...grey) - Math.min(...grey) <= 8;
+  };
+  let first = await picture();
   expect(first, `${selector} has a canvas`).not.toBeNull();
+  for (let attempt = 0; attempt < 120 && flat(first!); attempt++) {
+    await page.waitForTimeout(500);
+    first = await picture();
+  }
   let changed = false;
   for (let attempt = 0; attempt < 40 && !changed; attempt++) {
     await page.waitForTimeout(500);
