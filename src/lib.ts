@@ -65,13 +65,4 @@ export {
 } from './background';
 export type { LoadStatus } from './background/loadStatus';
 export type { WindshieldRainAttributes } from './entries/jsx';
-export {
-  renderOffline,
-  type OfflineRenderOptions,
-  type OfflineResult,
-  type OfflineFrame,
-  type OfflineProgress,
-  type GroundTruth,
-  type DropRecord,
-} from './record/offline';
-export type { OfflineScene } from './record/scene';
+
