@@ -1,8 +1,9 @@
 /**
  * The forces of the paper (§3.2–3.5), each a small function in SI units, and the hemisphere shape
- * (§3.1). The simulation computes each drop's constants with them when its volume or the
- * parameters change, and its integration evaluates reynolds() and DragTable.lookup() per moving
- * drop: the functions the tests check and the validation page plots are the ones the step runs.
+ * (§3.1). The simulation caches each drop's constants from them when its volume or the parameters
+ * change (their expressions, split into per-parameter constants, equal to these functions bit for
+ * bit: tests/sim/forces.test.ts), and its integration evaluates reynolds() and DragTable.lookup()
+ * per moving drop: the functions the tests check and the validation page plots are the step's.
  */
 import { AIR_DENSITY, AIR_VISCOSITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
 

@@ -111,6 +111,8 @@ export class ImpactSampler {
   private expMinusMean = 1;
   /** v_n at the table's points, m/s. */
   private readonly vn = new Float64Array(1025);
+  /** count()'s and fill()'s uniforms (Random.nextInto(): they run once a step, inlined into a large stage or not at all). */
+  private readonly draws = new Float64Array(2);
 
   constructor() {
     this.configure(1, 0.1, 6, 0, 0);
@@ -144,8 +146,10 @@ export class ImpactSampler {
   count(rng: Random): number {
     const mean = this.mean;
     if (!(mean > 0)) return 0;
+    const u = this.draws;
     if (mean < 30) {
-      const x = rng.next();
+      rng.nextInto(u, 0);
+      const x = u[0];
       let n = 0;
       let p = this.expMinusMean; // P(N = n)
       let cdf = p;
@@ -156,7 +160,9 @@ export class ImpactSampler {
       }
       return n;
     }
-    const gauss = Math.sqrt(-2 * Math.log(rng.nextOpen())) * Math.cos(2 * Math.PI * rng.next());
+    rng.nextOpenInto(u, 0);
+    rng.nextInto(u, 1);
+    const gauss = Math.sqrt(-2 * Math.log(u[0])) * Math.cos(2 * Math.PI * u[1]);
     return Math.max(0, Math.round(mean + Math.sqrt(mean) * gauss));
   }
 
@@ -173,16 +179,19 @@ export class ImpactSampler {
     const eMin = this.eMin;
     const eSpan = this.eSpan;
     const scale = this.vnScale;
+    const u = this.draws;
     for (let k = 0; k < count; k++) {
       out[k] = NaN;
       for (let tries = 0; tries < 1000 && vMax > 0; tries++) {
         // mpInverseCdf(u) with u uniform in (0, 1)
-        const d = -Math.log(eMin - rng.nextOpen() * eSpan) / lambda;
+        rng.nextOpenInto(u, 0);
+        const d = -Math.log(eMin - u[0] * eSpan) / lambda;
         let x = (d - dMin) * scale;
         if (x < 0) x = 0;
         else if (x > last) x = last;
         const j = Math.min(x | 0, last - 1);
-        if (rng.next() * vMax < vn[j] + (x - j) * (vn[j + 1] - vn[j])) {
+        rng.nextInto(u, 1);
+        if (u[1] * vMax < vn[j] + (x - j) * (vn[j + 1] - vn[j])) {
           out[k] = d;
           break;
         }

@@ -79,4 +79,17 @@ export class Random {
     st[3] = (d + 1) | 0;
     return ((t >>> 0) + 0.5) * INV_2_32;
   }
+
+  /**
+   * next() written into out[index], for a caller the optimiser may not inline next() into (a large
+   * once-a-step stage): no float crosses this call, and next() inlines into it.
+   */
+  nextInto(out: Float64Array, index: number): void {
+    out[index] = this.next();
+  }
+
+  /** nextOpen() written into out[index] (as nextInto()). */
+  nextOpenInto(out: Float64Array, index: number): void {
+    out[index] = this.nextOpen();
+  }
 }

@@ -21,7 +21,7 @@
 import { AirflowModel } from './airflow';
 import { AIR_DENSITY, GRAVITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
 import { ContactField } from './contactField';
-import { boundaryLayerFactor, capGeometry, dropMass, DragTable, frontalArea, hemisphereRadius, retentionForce, reynolds, rollingResistance, type CapGeometry } from './forces';
+import { CAP_MIN_ANGLE, DragTable, reynolds } from './forces';
 import { impactAcross, meanBendCosine, type GlassShape } from './glass';
 import { DropGrid } from './grid';
 import { defaultParams, describeValue, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
@@ -224,8 +224,8 @@ export class Simulation {
   private readonly impactDiameters = new Float64Array(256);
   private readonly dead: Uint8Array;
   private readonly warn: (message: string) => void;
-  /** refreshDrop()'s spherical-cap shape. */
-  private readonly shape: CapGeometry = { contactRadius: 0.5, footprintRadius: 0.5, height: 0.5, frontalArea: 0.5 };
+  /** refreshDrop()'s constants (deriveShape()). */
+  private readonly shapeK = new Float64Array(11);
 
   private simulatedTime = 0;
   private largestRadius = 0;
@@ -254,12 +254,14 @@ export class Simulation {
    * wetness, [4] 1 − f_wet, [5] airflow model on, [6] gusts on, [7] contact field on, [8] wetness on
    * (1 or 0), [9] the largest gust |δ|, m/s, [10] splashing on, [11] K_c, [12] detachment on,
    * [13] pearling on, [14] the corner's critical speed U_c = Ca_c γ/μ_w, m/s, [15] the tail's
-   * width β (pearling.ts).
+   * width β, [16] the smallest pearl width, [17] the pearl spacing over the width (pearling.ts).
    * Slots read once a step: a getter called once a step may run unoptimised, boxing its floats.
    */
-  private readonly extra = new Float64Array(16);
+  private readonly extra = new Float64Array(18);
   /** integrate()'s per-drop air velocity and extra force, deposit()'s particle volume. */
   private readonly dropScratch = new Float64Array(4);
+  /** deposit()'s uniforms: [0, 1] the impact point's, [2] the splash fraction's. */
+  private readonly drawScratch = new Float64Array(3);
   /** v_n at SPLASH_SAMPLES + 1 diameters over [mistDiameter, Dmax] (from deriveMechanisms()), m/s; [last + 1] the scale. */
   private readonly splashSpeeds = new Float64Array(SPLASH_SAMPLES + 3);
 
@@ -444,6 +446,7 @@ export class Simulation {
     this.wiper.stepSeconds = p.timeStep;
     this.wiper.configure(p.wiperMode, p.wiperPivotU, p.wiperPivotV, p.wiperInnerRadius, p.wiperLength, p.wiperParkAngle * DEG, p.wiperSweep * DEG, p.wiperInterval);
     this.deriveMechanisms();
+    this.deriveShape();
     for (let i = 0; i < this.pool.count; i++) this.refreshDrop(i);
   }
 
@@ -479,6 +482,8 @@ export class Simulation {
     x[13] = p.pearling === 'on' ? 1 : 0;
     x[14] = (criticalCapillaryNumber(tr, p.pearlingLogRatio) * SURFACE_TENSION) / WATER_VISCOSITY;
     x[15] = p.pearlingTailWidth;
+    x[16] = MIN_PEARL_WIDTH;
+    x[17] = RAYLEIGH_WAVELENGTH;
     if (x[13] === 0) this.pool.shape.fill(0);
     // K = We^½ Re^¼ grows with D (v_n does): tabulate v_n over the particle sizes
     const t = this.splashSpeeds;
@@ -489,32 +494,67 @@ export class Simulation {
     t[SPLASH_SAMPLES + 2] = SPLASH_SAMPLES / span;
   }
 
-  /** Caches drop i's radius, mass and force coefficients from its volume (and unsettles it). */
-  private refreshDrop(i: number): void {
+  /**
+   * The shape and force constants refreshDrop() scales by the volume, from the parameters: the
+   * same expressions as capGeometry(), retentionForce(), boundaryLayerFactor() and
+   * rollingResistance() of forces.ts, split where their arithmetic allows (bit for bit:
+   * tests/sim/forces.test.ts compares the cached coefficients with those functions).
+   */
+  private deriveShape(): void {
     const p = this.current;
+    const k = this.shapeK;
+    const theta = this.staticAngle > CAP_MIN_ANGLE ? this.staticAngle : CAP_MIN_ANGLE;
+    const c = Math.cos(theta);
+    const s = Math.sin(theta);
+    k[0] = p.dropShape === 'cap' ? 1 : 0;
+    k[1] = Math.PI * (2 + c) * (1 - c) * (1 - c);
+    k[2] = s;
+    k[3] = theta >= Math.PI / 2 ? 1 : 0;
+    k[4] = 1 - c;
+    k[5] = theta - s * c;
+    k[6] = p.retentionCoefficient * SURFACE_TENSION * 2;
+    k[7] = Math.cos(this.receding) - Math.cos(this.advancing);
+    k[8] = p.boundaryLayerHeight * 1e-3;
+    k[9] = p.boundaryLayerExponent;
+    k[10] = p.rollingCoefficient * WATER_VISCOSITY;
+  }
+
+  /**
+   * Caches drop i's radius, mass and force coefficients from its volume (and unsettles it). Runs
+   * for every merge, pearl and impact: it calls no function with a float (see the header).
+   */
+  private refreshDrop(i: number): void {
     const pool = this.pool;
+    const k = this.shapeK;
     const vol = pool.volume[i];
-    const t = this.shape;
-    if (p.dropShape === 'cap') {
-      capGeometry(vol, this.staticAngle, t);
+    let footprint: number;
+    let contact: number;
+    let h: number;
+    let frontal: number;
+    if (k[0] === 1) {
+      // capGeometry(): ρ from V = (π/3) ρ³ (2 + cos θ)(1 − cos θ)²
+      const rho = Math.cbrt((3 * vol) / k[1]);
+      contact = rho * k[2];
+      footprint = k[3] === 1 ? rho : contact;
+      h = rho * k[4];
+      frontal = rho * rho * k[5];
     } else {
-      // the paper's hemisphere: footprint = contact = height = R
-      const r = hemisphereRadius(vol);
-      t.footprintRadius = r;
-      t.contactRadius = r;
-      t.height = r;
-      t.frontalArea = frontalArea(r);
+      // the paper's hemisphere (hemisphereRadius(), frontalArea()): footprint = contact = height = R
+      const r = Math.cbrt((1.5 * vol) / Math.PI);
+      footprint = r;
+      contact = r;
+      h = r;
+      frontal = 0.5 * Math.PI * r * r;
     }
-    const h = t.height;
-    pool.radius[i] = t.footprintRadius;
+    pool.radius[i] = footprint;
     pool.height[i] = h;
-    pool.mass[i] = dropMass(vol);
-    pool.retention[i] = retentionForce(t.contactRadius, this.advancing, this.receding, p.retentionCoefficient);
-    const s = boundaryLayerFactor(h, p.boundaryLayerHeight * 1e-3, p.boundaryLayerExponent);
+    pool.mass[i] = WATER_DENSITY * vol;
+    pool.retention[i] = k[6] * contact * k[7];
+    const s = h < k[8] ? Math.pow(h / k[8], k[9]) : 1;
     pool.windFactor[i] = s;
     // D = ½ ρ_a C_D S s² |V| V with S the frontal area: dragForce() with C_D and |V| left out
-    pool.dragFactor[i] = 0.5 * AIR_DENSITY * t.frontalArea * s * s;
-    pool.rolling[i] = rollingResistance(1, h, p.rollingCoefficient);
+    pool.dragFactor[i] = 0.5 * AIR_DENSITY * frontal * s * s;
+    pool.rolling[i] = k[10] * h;
     pool.settled[i] = 0;
   }
 
@@ -1018,6 +1058,10 @@ export class Simulation {
     const x = this.extra;
     const onset = CUSP_FACTOR * x[14];
     const tailScale = 2 * x[1] * x[15]; // 2 β R_c / footprint radius
+    // pearling.ts's constants from slots: an imported binding is a tagged value to the optimiser,
+    // and `w > MIN_PEARL_WIDTH ? w : MIN_PEARL_WIDTH` would box w for every shedding drop
+    const minWidth = x[16];
+    const wavelength = x[17];
     const b = this.budget;
     for (let i = 0; i < n; i++) {
       if (settled[i] !== 0 || dead[i] === 1 || wiped[i] === 1) continue;
@@ -1027,8 +1071,8 @@ export class Simulation {
       if (!(speed > onset)) continue;
       const w = radius[i] * tailScale * (1 - onset / speed);
       tail[i] += ((Math.PI * w * w) / 8) * speed * dt;
-      const wp = w > MIN_PEARL_WIDTH ? w : MIN_PEARL_WIDTH;
-      const vp = ((Math.PI * wp * wp) / 8) * RAYLEIGH_WAVELENGTH * wp;
+      const wp = w > minWidth ? w : minWidth;
+      const vp = ((Math.PI * wp * wp) / 8) * wavelength * wp;
       const backU = -vu / speed;
       const backV = -vv / speed;
       for (let k = 0; k < MAX_PEARLS_PER_STEP && tail[i] >= vp; k++) {
@@ -1051,7 +1095,7 @@ export class Simulation {
         this.refreshDrop(i);
         this.refreshDrop(j);
         // the k-th pearl of the step a wavelength further back, each just clear of the drop
-        const gap = (radius[i] + radius[j]) * (1 + 1e-6) + k * RAYLEIGH_WAVELENGTH * wp;
+        const gap = (radius[i] + radius[j]) * (1 + 1e-6) + k * wavelength * wp;
         posU[j] = posU[i] + backU * gap;
         posV[j] = posV[i] + backV * gap;
         b.pearlCount++;
@@ -1114,14 +1158,18 @@ export class Simulation {
     const splashD0 = vn[SPLASH_SAMPLES + 1];
     const splashScale = vn[SPLASH_SAMPLES + 2];
     const rc = g.curvatureRadius;
+    // the draws through slots: deposit() is large, and next() returning a float un-inlined allocates
+    const draws = this.drawScratch;
     for (let k = 0; k < count; k++) {
       const d = diameters[k];
       if (!(d > 0)) continue;
       const impacts = first + k < extra ? each + 1 : each;
       const dm = d * 1e-3;
       const vol = impacts * (Math.PI / 6) * dm * dm * dm;
-      const u = impactAcross(g, rng.next());
-      const v = rng.next() * g.height;
+      rng.nextInto(draws, 0);
+      rng.nextInto(draws, 1);
+      const u = impactAcross(g, draws[0]);
+      const v = draws[1] * g.height;
       if (d < p.mistDiameter) {
         b.mistCount += impacts;
         b.mistVolume += vol;
@@ -1137,7 +1185,8 @@ export class Simulation {
         const vNormal = (vn[js] + (xs - js) * (vn[js + 1] - vn[js])) * (rc > 0 ? Math.cos(u / rc) : 1);
         const kSplash = vNormal > 0 ? Math.sqrt((WATER_DENSITY * dm * vNormal * vNormal) / SURFACE_TENSION) * Math.pow((WATER_DENSITY * dm * vNormal) / WATER_VISCOSITY, 0.25) : 0;
         if (kSplash > splashThreshold) {
-          const mistPart = vol * (SPLASH_MIN_FRACTION + SPLASH_FRACTION_SPAN * this.splashRng.next());
+          this.splashRng.nextInto(draws, 2);
+          const mistPart = vol * (SPLASH_MIN_FRACTION + SPLASH_FRACTION_SPAN * draws[2]);
           kept[0] = vol - mistPart;
           b.splashCount += impacts;
           b.splashVolume += mistPart;

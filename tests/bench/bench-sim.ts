@@ -4,7 +4,8 @@
  * highway), prints one JSON line per case: drops on the glass, how many of them moved, wall ms per
  * step (median of many steps), ns per drop, and bytes allocated per step (V8 sampling heap
  * profiler, collected garbage included, 32-byte sampling interval).
- * BENCH_TYPICAL_ONLY=1: the typical cases only; BENCH_REGIMES_ONLY=1: the regimes only.
+ * BENCH_TYPICAL_ONLY=1: the typical cases only; BENCH_REGIMES_ONLY=1: the regimes only;
+ * BENCH_CASE=text: only the cases whose name contains it (e.g. BENCH_CASE='10k allMoving').
  */
 import { Session } from 'node:inspector';
 import { createSimulation, REAL_GLASS, type Simulation } from '../../src/sim';
@@ -74,14 +75,20 @@ await post('HeapProfiler.enable');
  * highway with every mechanism beyond the paper on (REAL_GLASS). `npm run bench:mechanisms` runs
  * each mechanism's regimes over a 10k fill, on coated and on untreated glass.
  */
+/** Untreated glass (the `untreated` glass preset, as a cap): wet trails and pearling both act there. */
+const UNTREATED = { advancingAngle: 40, recedingAngle: 8, dropShape: 'cap' } as const;
 const REGIMES: Record<string, { params: Parameters<typeof createSimulation>[0]; grow: number }> = {
   'parked drizzle': { params: { carSpeed: 0, rainRate: 2, wiperMode: 'off', seed: 3 }, grow: 300 },
   city: { params: { carSpeed: 50, crosswind: 10, rainRate: 10, wiperMode: 'intermittent', seed: 3 }, grow: 60 },
   highway: { params: { carSpeed: 110, crosswind: 20, rainRate: 30, wiperMode: 'low', seed: 3 }, grow: 60 },
   'highway, real glass': { params: { carSpeed: 110, crosswind: 20, rainRate: 30, wiperMode: 'low', seed: 3, ...REAL_GLASS }, grow: 60 },
+  'city, untreated real glass': { params: { carSpeed: 50, crosswind: 10, rainRate: 10, wiperMode: 'intermittent', seed: 3, ...REAL_GLASS, ...UNTREATED }, grow: 60 },
+  'highway, untreated real glass': { params: { carSpeed: 110, crosswind: 20, rainRate: 30, wiperMode: 'low', seed: 3, ...REAL_GLASS, ...UNTREATED }, grow: 60 },
 };
 
 async function bench(target: number, scenario: 'typical' | 'allMoving' | keyof typeof REGIMES): Promise<void> {
+  const only = process.env.BENCH_CASE;
+  if (only && !(REGIMES[scenario] ? scenario : `${target / 1000}k ${scenario}`).includes(only)) return;
   const typical = scenario === 'typical';
   const regime = REGIMES[scenario];
   const sim = regime

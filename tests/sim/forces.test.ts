@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import {
   AIR_DENSITY, AIR_VISCOSITY, DragTable, SURFACE_TENSION, boundaryLayerFactor, dragCoefficient,
   dragForce, frontalArea, hemisphereRadius, hemisphereVolume, laplacePressure, retentionForce, reynolds,
-  rollingResistance, microliters, DEG, CAPILLARY_LENGTH,
+  rollingResistance, microliters, DEG, CAPILLARY_LENGTH, capGeometry, createSimulation, dropMass,
 } from '../../src/sim';
 
 describe('sphere drag coefficient (Morrison 2013)', () => {
@@ -103,5 +103,40 @@ describe('drop shape and forces', () => {
     expect(rollingResistance(0.2, 1e-3, 100) / 2.004e-5).toBeCloseTo(1, 12);
     expect(laplacePressure(1e-3)).toBeCloseTo(145.6, 6);
     expect(laplacePressure(0.5e-3)).toBeGreaterThan(laplacePressure(1e-3));
+  });
+});
+
+describe("the simulation's cached drop coefficients", () => {
+  // refreshDrop() splits these functions' arithmetic into per-parameter constants times the
+  // volume's terms (to call no function with a float): it must still give their values bit for bit
+  it.each([
+    ['hemisphere', {}],
+    ['cap, coated', { dropShape: 'cap' as const }],
+    ['cap, untreated (θ_s < 90°)', { dropShape: 'cap' as const, advancingAngle: 40, recedingAngle: 8 }],
+    ['cap, thin boundary layer', { dropShape: 'cap' as const, boundaryLayerHeight: 0.4, boundaryLayerExponent: 0.3, retentionCoefficient: 0.9, rollingCoefficient: 120 }],
+  ])('equal capGeometry(), retentionForce(), boundaryLayerFactor() and rollingResistance() exactly (%s)', (_name, params) => {
+    const sim = createSimulation(params, { onWarning: () => {} });
+    const p = sim.params;
+    const ts = 0.5 * (p.advancingAngle * DEG + p.recedingAngle * DEG); // as the simulation derives θ_s
+    const shape = { contactRadius: 0, footprintRadius: 0, height: 0, frontalArea: 0 };
+    for (const ul of [0.001, 0.05, 1, 7.5, 60]) {
+      const id = sim.addDrop({ u: 0, v: 0.25, volume: microliters(ul) });
+      const i = sim.indexOf(id);
+      const vol = sim.pool.volume[i];
+      if (p.dropShape === 'cap') capGeometry(vol, ts, shape);
+      else {
+        const r = hemisphereRadius(vol);
+        Object.assign(shape, { contactRadius: r, footprintRadius: r, height: r, frontalArea: frontalArea(r) });
+      }
+      const s = boundaryLayerFactor(shape.height, p.boundaryLayerHeight * 1e-3, p.boundaryLayerExponent);
+      expect(sim.pool.radius[i]).toBe(shape.footprintRadius);
+      expect(sim.pool.height[i]).toBe(shape.height);
+      expect(sim.pool.mass[i]).toBe(dropMass(vol));
+      expect(sim.pool.retention[i]).toBe(retentionForce(shape.contactRadius, p.advancingAngle * DEG, p.recedingAngle * DEG, p.retentionCoefficient));
+      expect(sim.pool.windFactor[i]).toBe(s);
+      expect(sim.pool.dragFactor[i]).toBe(0.5 * AIR_DENSITY * shape.frontalArea * s * s);
+      expect(sim.pool.rolling[i]).toBe(rollingResistance(1, shape.height, p.rollingCoefficient));
+      sim.reset();
+    }
   });
 });
