@@ -258,7 +258,7 @@ export class Simulation {
    * Slots read once a step: a getter called once a step may run unoptimised, boxing its floats.
    */
   private readonly extra = new Float64Array(18);
-  /** integrate()'s per-drop air velocity and extra force, deposit()'s particle volume. */
+  /** deposit()'s particle volume. */
   private readonly dropScratch = new Float64Array(4);
   /** deposit()'s uniforms: [0, 1] the impact point's, [2] the splash fraction's. */
   private readonly drawScratch = new Float64Array(3);
@@ -768,7 +768,6 @@ export class Simulation {
     const wetWrites = x[3] === 1;
     if (wetOn) wet.input[0] = this.simulatedTime;
     const detach = x[12] === 1;
-    const air = this.dropScratch; // [0, 1] the air at the drop, [2, 3] the extra force on it
     const pull = SURFACE_TENSION * Math.PI; // γ π: the gradient force per R_c² ∇cos θ
     let maxR = 0;
     let maxSweep2 = 0;
@@ -782,36 +781,37 @@ export class Simulation {
       const gu = rc > 0 ? gCosTilt * Math.sin(posU[i] / rc) : 0; // towards the lower sides of the bulge
       let vu = velU[i];
       let vv = velV[i];
-      air[0] = airU;
-      air[1] = airV;
-      air[2] = 0;
-      air[3] = 0;
+      // the air at the drop (aU, aV) and the extra force on it (eU, eV)
+      let aU = airU;
+      let aV = airV;
+      let eU = 0;
+      let eV = 0;
       if (flowOn) {
         flow.airFor(posU, posV, i);
-        air[0] = flow.result[0];
-        air[1] = flow.result[1];
+        aU = flow.result[0];
+        aV = flow.result[1];
       }
       if (gustOn) {
         gust.gustFor(posU, posV, i);
-        air[0] += gust.result[0];
-        air[1] += gust.result[1];
+        aU += gust.result[0];
+        aV += gust.result[1];
       }
       const contact = r * x[1];
       if (fieldOn) {
         // the wettability gradient pulls towards more wettable glass: γ π R_c² ∇cos θ_s
         field.gradientFor(posU, posV, i);
-        air[2] = pull * contact * contact * field.result[1];
-        air[3] = pull * contact * contact * field.result[2];
+        eU = pull * contact * contact * field.result[1];
+        eV = pull * contact * contact * field.result[2];
       }
       // air velocity relative to the drop; eq. 4 scales it inside the boundary layer
-      const relU = air[0] - vu;
-      const relV = air[1] - vv;
+      const relU = aU - vu;
+      const relV = aV - vv;
       const rel = Math.sqrt(relU * relU + relV * relV);
       // D = ½ ρ_a C_D(Re) S V'² along the relative wind, V' = s |V|: linear in V with kDrag, kg/s
       const kDrag = rel > 0 ? dragFactor[i] * drag.lookup(reynolds(rel * windFactor[i], height[i])) * rel : 0;
       // driving force on the drop as it moves now, N
-      let fu = m * gu + kDrag * relU + air[2];
-      let fv = m * gv + kDrag * relV + air[3];
+      let fu = m * gu + kDrag * relU + eU;
+      let fv = m * gv + kDrag * relV + eV;
       let dirU: number;
       let dirV: number;
       const speed = Math.sqrt(vu * vu + vv * vv);
@@ -830,8 +830,8 @@ export class Simulation {
         wet.input[2] = dirU;
         wet.input[3] = dirV;
         wet.sampleFor(posU, posV, i);
-        air[2] += SURFACE_TENSION * x[2] * wet.result[1];
-        air[3] += SURFACE_TENSION * x[2] * wet.result[2];
+        eU += SURFACE_TENSION * x[2] * wet.result[1];
+        eV += SURFACE_TENSION * x[2] * wet.result[2];
         fu += SURFACE_TENSION * x[2] * wet.result[1];
         fv += SURFACE_TENSION * x[2] * wet.result[2];
       }
@@ -869,8 +869,8 @@ export class Simulation {
       // v' = (v + dt/m (m g + kDrag V_air + F_extra − F_ret dir)) / (1 + dt/m (kDrag + c μ R))
       const invM = dt / m;
       const denom = 1 + invM * (kDrag + rolling[i]);
-      const nu = (vu + invM * (m * gu + kDrag * air[0] + air[2] - fRet * dirU)) / denom;
-      const nv = (vv + invM * (m * gv + kDrag * air[1] + air[3] - fRet * dirV)) / denom;
+      const nu = (vu + invM * (m * gu + kDrag * aU + eU - fRet * dirU)) / denom;
+      const nv = (vv + invM * (m * gv + kDrag * aV + eV - fRet * dirV)) / denom;
       if (nu * dirU + nv * dirV <= 0) {
         // retention stopped the drop within the step: it is pinned until the drive beats it again
         velU[i] = 0;
@@ -932,12 +932,20 @@ export class Simulation {
     // the longest distance a drop covered this step: integrated ones, and those the blade carried
     const maxSweep = Math.max(this.maxSweep, this.wiper.carrySweep);
     const grid = this.grid;
-    const { cellStart, sorted, cols, rows } = grid;
+    const { cellStart, sorted, cellOf, cols, rows } = grid;
     const cellSize = grid.cellSize;
     const originU = grid.originU;
     const originV = grid.originV;
     const maxPairs = this.maxPairTests;
     let pairs = 0;
+    // no drop's segment is longer than `bound` (a merge averages velocities, so it stays one): two
+    // drops whose centres are touch + bound apart or more cannot meet(), which is then skipped
+    let fastest2 = 0;
+    for (let i = 0; i < n; i++) {
+      const s2 = velU[i] * velU[i] + velV[i] * velV[i];
+      if (s2 > fastest2) fastest2 = s2;
+    }
+    const bound = Math.sqrt(fastest2) * dt;
     for (let i = 0; i < n; i++) {
       if (pairs >= maxPairs) {
         // the drops not searched stay active, so that they search next step instead of settling
@@ -966,17 +974,36 @@ export class Simulation {
       if (cy0 < 0) cy0 = 0;
       if (cx1 >= cols) cx1 = cols - 1;
       if (cy1 >= rows) cy1 = rows - 1;
+      // a row's cells cx0 … cx1 are one run of `sorted` (the grid is sorted by cell): scan it in one loop
+      let ui = posU[i];
+      let vi = posV[i];
+      let ri = radius[i];
       search: for (let cy = cy0; cy <= cy1; cy++) {
-        for (let cx = cx0; cx <= cx1; cx++) {
-          const c = cy * cols + cx;
-          const end = cellStart[c + 1];
-          pairs += 1 + end - cellStart[c]; // a cell visited and the drops in it
-          for (let s = cellStart[c]; s < end; s++) {
-            const j = sorted[s];
-            if (j === i || dead[j]) continue;
-            if (this.meet(i, j) && this.coalesce(i, j) !== i) break search; // i emptied into j
+        const first = cy * cols + cx0;
+        const last = cy * cols + cx1;
+        const start = cellStart[first];
+        const end = cellStart[last + 1];
+        for (let s = start; s < end; s++) {
+          const j = sorted[s];
+          if (j === i || dead[j]) continue;
+          // the margin covers the rounding of this test against meet()'s
+          const du = posU[j] - ui;
+          const dv = posV[j] - vi;
+          const far = (ri + radius[j] + bound) * (1 + 1e-9);
+          if (du * du + dv * dv >= far * far) continue;
+          if (this.meet(i, j)) {
+            if (this.coalesce(i, j) !== i) {
+              // i emptied into j: the cells visited are those up to j's
+              const c = cellOf[j];
+              pairs += c - first + 1 + cellStart[c + 1] - start;
+              break search;
+            }
+            ui = posU[i]; // i grew and moved to the centre of mass
+            vi = posV[i];
+            ri = radius[i];
           }
         }
+        pairs += last - first + 1 + end - start; // the cells visited and the drops in them
       }
     }
     this.pairTests += pairs;
