@@ -256,6 +256,11 @@ export class RoadSceneSource implements BackgroundSource {
     return this.rendered;
   }
 
+  /** Whether the cars ahead are in the scene (options.traffic); the widget feeds the nearest to the simulation's spray. */
+  get showsTraffic(): boolean {
+    return this.traffic !== null;
+  }
+
   /**
    * The last picture as an sRGB RGBA8 render target, to read its pixels back (tests, tools): the
    * scene is drawn into a linear target (`texture`); this copy is encoded from it, with the renderer

@@ -24,7 +24,7 @@ import { ContactField } from './contactField';
 import { CAP_MIN_ANGLE, DragTable, reynolds } from './forces';
 import { impactAcross, meanBendCosine, type GlassShape } from './glass';
 import { DropGrid } from './grid';
-import { defaultParams, describeValue, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
+import { defaultParams, describeValue, PARAM_SPECS, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
 import { DropPool } from './pool';
 import { CUSP_FACTOR, criticalCapillaryNumber, MAX_PEARLS_PER_STEP, MIN_PEARL_WIDTH, RAYLEIGH_WAVELENGTH, SHAPE_CORNER, SHAPE_CUSP, SHAPE_ROUNDED } from './pearling';
 import { ImpactSampler, impactIntegral, mpLambda, normalClosingSpeed } from './rain';
@@ -163,6 +163,7 @@ const MAX_CAPACITY = 1 << 24;
 export const MAX_DROP_SPEED = 250;
 
 export type SetResult = ValidationResult;
+const SET_OK: SetResult = Object.freeze({ ok: true });
 
 export class Simulation {
   readonly pool: DropPool;
@@ -242,6 +243,8 @@ export class Simulation {
   private airV = 0;
   /** Spray water the glass catches in a step, m³ (spray.ts). */
   private sprayPerStep = 0;
+  /** The rain's micro-droplet rates (volume, impacts, coverage) before the spray is added, and the bend's mean cosine. */
+  private readonly rainMist = new Float64Array(4);
   /** Impacts per unit glass area and time, averaged over the bent glass, m⁻² s⁻¹. */
   private impactRatePerArea = 0;
   /** [cos θ_r − cos θ_a]'s angles, rad, and the cap's static angle (θ_a + θ_r)/2. */
@@ -434,20 +437,54 @@ export class Simulation {
       ? bend * impactIntegral(p.rainRate, u, g.tilt, Math.max(p.mistDiameter, p.dropDiameterMin), p.dropDiameterMax,
         (d) => (splashNumber(d * 1e-3, normalClosingSpeed(d, u, g.tilt)) > p.splashThreshold ? splashMean * (Math.PI / 6) * (d * 1e-3) ** 3 : 0))
       : 0;
-    // spray from the traffic ahead: micro-droplets of SPRAY_DIAMETER, through the same bent normal
-    const spray = bend * sprayDeposition(p.trafficDistance, p.trafficVehicleArea, p.roadFilmDepth * 1e-3, u, g.tilt);
-    const sprayDrops = spray / ((Math.PI / 6) * SPRAY_DIAMETER ** 3);
-    this.mist.sprayVolumeRate = spray;
-    this.mist.volumeRate += spray;
-    this.mist.impactRate += sprayDrops;
-    this.mist.coverageRate += sprayDrops * Math.PI * (SPRAY_DIAMETER / r3) ** 2;
-    this.sprayPerStep = spray * g.width * g.height * this.dt;
+    const rain = this.rainMist;
+    rain[0] = this.mist.volumeRate;
+    rain[1] = this.mist.impactRate;
+    rain[2] = this.mist.coverageRate;
+    rain[3] = bend;
+    this.deriveSpray();
     this.grid.setBounds(-0.5 * g.width, 0, g.width, g.height);
     this.wiper.stepSeconds = p.timeStep;
     this.wiper.configure(p.wiperMode, p.wiperPivotU, p.wiperPivotV, p.wiperInnerRadius, p.wiperLength, p.wiperParkAngle * DEG, p.wiperSweep * DEG, p.wiperInterval);
     this.deriveMechanisms();
     this.deriveShape();
     for (let i = 0; i < this.pool.count; i++) this.refreshDrop(i);
+  }
+
+  /** The traffic's spray (spray.ts) on top of the rain's micro-droplets: micro-droplets of SPRAY_DIAMETER, through the bent normal. */
+  private deriveSpray(): void {
+    const p = this.current;
+    const g = this.glass;
+    const rain = this.rainMist;
+    const spray = rain[3] * sprayDeposition(p.trafficDistance, p.trafficVehicleArea, p.roadFilmDepth * 1e-3, kmh(p.carSpeed), g.tilt);
+    const sprayDrops = spray / ((Math.PI / 6) * SPRAY_DIAMETER ** 3);
+    this.mist.sprayVolumeRate = spray;
+    this.mist.volumeRate = rain[0] + spray;
+    this.mist.impactRate = rain[1] + sprayDrops;
+    this.mist.coverageRate = rain[2] + sprayDrops * Math.PI * (SPRAY_DIAMETER / Math.cbrt(4)) ** 2;
+    this.sprayPerStep = spray * g.width * g.height * this.dt;
+  }
+
+  /**
+   * The vehicle ahead, as a scene that knows it sets it each frame: `trafficDistance` (m, 0 = no
+   * traffic) and `trafficVehicleArea` (m²), checked against their specs (a bad value is reported
+   * and the previous pair kept). Unlike setParams() it allocates nothing and recomputes only the
+   * spray (the drops are left as they are: the spray does not act on them).
+   */
+  setTraffic(distance: number, area: number): SetResult {
+    const d = PARAM_SPECS.trafficDistance;
+    const a = PARAM_SPECS.trafficVehicleArea;
+    if (!(typeof distance === 'number' && distance >= d.min && distance <= d.max) || !(typeof area === 'number' && area >= a.min && area <= a.max)) {
+      const message = `setTraffic: the distance must be in [${d.min}, ${d.max}] m and the area in [${a.min}, ${a.max}] m², got ${describeValue(distance)} m, ${describeValue(area)} m²; keeping ${this.current.trafficDistance} m, ${this.current.trafficVehicleArea} m²`;
+      this.warn(message);
+      return { ok: false, message };
+    }
+    if (distance !== this.current.trafficDistance || area !== this.current.trafficVehicleArea) {
+      this.current.trafficDistance = distance;
+      this.current.trafficVehicleArea = area;
+      this.deriveSpray();
+    }
+    return SET_OK;
   }
 
   /** Configures the mechanisms beyond the paper (each off reproduces the paper's model exactly). */

@@ -17,6 +17,7 @@ import { FrameStats, type PlayerStats } from './frameStats';
 import { LoopGate } from './loopGate';
 import { Messages } from './messages';
 import { checkOptions, messageHandler, type CheckedOptions, type PlayerOptions } from './playerOptions';
+import { SceneTraffic } from './sceneTraffic';
 import { SplitTwin } from './twin';
 import { acquireRenderer, fitRenderer, releaseRenderer } from './sharedRenderer';
 import { SceneValues } from './values';
@@ -69,6 +70,8 @@ export class WindshieldPlayer {
   private readonly look: Look;
   private readonly values: SceneValues;
   private readonly backdrop: Backdrop;
+  /** The road scene's car ahead as the glasses' traffic spray (sceneTraffic.ts). */
+  private readonly traffic = new SceneTraffic();
   private readonly gate: LoopGate;
   private callbackReported = false;
   private isPaused: boolean;
@@ -612,6 +615,7 @@ export class WindshieldPlayer {
       // a failing video or image falls back to the road inside; should the road itself fail, the
       // glass is still drawn (over its last picture) and the error reported once
       this.backdrop.update(renderer, dt, this.sim.params.carSpeed / 3.6);
+      this.traffic.feed(this.backdrop.current?.current, this.sim, this.glasses.split ? this.twin : null); // its car ahead sprays
     } catch (error) {
       this.reportError(error);
     }

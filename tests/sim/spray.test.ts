@@ -46,4 +46,37 @@ describe('spray from the traffic ahead', () => {
     // parked behind a car: no spray
     expect(create({ trafficDistance: 5 }).mist.sprayVolumeRate).toBe(0);
   });
+
+  it('setTraffic() (a scene feeding its car ahead each frame) gives setParams()\'s spray bit for bit, leaves the drops alone and refuses bad values', () => {
+    const params = { carSpeed: 40, rainRate: 20, curvatureRadius: 2.5, seed: 4 };
+    const fed = create(params);
+    const set = create(params);
+    for (let k = 0; k < 720; k++) {
+      fed.step();
+      set.step();
+    }
+    const settled = Array.from(fed.pool.settled.subarray(0, fed.pool.count));
+    expect(settled.filter((s) => s === 1).length).toBeGreaterThan(10); // drops the step skips until something changes
+    expect(fed.setTraffic(18.5, 2.35).ok).toBe(true);
+    set.setParams({ trafficDistance: 18.5, trafficVehicleArea: 2.35 });
+    expect(fed.params.trafficDistance).toBe(18.5);
+    expect(fed.params.trafficVehicleArea).toBe(2.35);
+    expect(fed.mist).toEqual(set.mist);
+    expect(fed.mist.sprayVolumeRate).toBe(meanBendCosine(fed.glass) * sprayDeposition(18.5, 2.35, 5e-4, 40 / 3.6, fed.glass.tilt));
+    // the spray does not act on drops: setTraffic() leaves their settled state as it was (setParams() rechecks every drop)
+    expect(Array.from(fed.pool.settled.subarray(0, fed.pool.count))).toEqual(settled);
+    const warnings: string[] = [];
+    const strict = createSimulation({ carSpeed: 90, trafficDistance: 30 }, { onWarning: (m) => warnings.push(m) });
+    const before = { ...strict.mist };
+    for (const [d, a] of [[NaN, 2.5], [-1, 2.5], [30, 0], [30, Infinity], [2000, 2.5]]) {
+      const r = strict.setTraffic(d, a);
+      expect(r.ok).toBe(false);
+    }
+    expect(warnings).toHaveLength(5);
+    expect(warnings[0]).toMatch(/setTraffic: .*keeping 30 m, 2.5 m²/);
+    expect(strict.params.trafficDistance).toBe(30);
+    expect(strict.mist).toEqual(before);
+    expect(strict.setTraffic(0, 2.5).ok).toBe(true); // no traffic: no spray
+    expect(strict.mist.sprayVolumeRate).toBe(0);
+  });
 });
