@@ -245,6 +245,8 @@ export class Simulation {
   private sprayPerStep = 0;
   /** The rain's micro-droplet rates (volume, impacts, coverage) before the spray is added, and the bend's mean cosine. */
   private readonly rainMist = new Float64Array(4);
+  /** The scene's vehicle ahead (setSceneTraffic()): distance m (0: none), frontal area m². */
+  private readonly scene = new Float64Array([0, 2.5]);
   /** Impacts per unit glass area and time, averaged over the bent glass, m⁻² s⁻¹. */
   private impactRatePerArea = 0;
   /** [cos θ_r − cos θ_a]'s angles, rad, and the cap's static angle (θ_a + θ_r)/2. */
@@ -456,7 +458,10 @@ export class Simulation {
     const p = this.current;
     const g = this.glass;
     const rain = this.rainMist;
-    const spray = rain[3] * sprayDeposition(p.trafficDistance, p.trafficVehicleArea, p.roadFilmDepth * 1e-3, kmh(p.carSpeed), g.tilt);
+    const own = p.trafficDistance > 0; // the user's vehicle wins over the scene's
+    const distance = own ? p.trafficDistance : this.scene[0];
+    const area = own ? p.trafficVehicleArea : this.scene[1];
+    const spray = rain[3] * sprayDeposition(distance, area, p.roadFilmDepth * 1e-3, kmh(p.carSpeed), g.tilt);
     const sprayDrops = spray / ((Math.PI / 6) * SPRAY_DIAMETER ** 3);
     this.mist.sprayVolumeRate = spray;
     this.mist.volumeRate = rain[0] + spray;
@@ -466,25 +471,33 @@ export class Simulation {
   }
 
   /**
-   * The vehicle ahead, as a scene that knows it sets it each frame: `trafficDistance` (m, 0 = no
-   * traffic) and `trafficVehicleArea` (m²), checked against their specs (a bad value is reported
-   * and the previous pair kept). Unlike setParams() it allocates nothing and recomputes only the
-   * spray (the drops are left as they are: the spray does not act on them).
+   * The vehicle ahead that the scene behind the glass knows (the widget's road scene sets its
+   * nearest car each frame): distance m (0: none) and frontal area m². It sprays while
+   * `trafficDistance` is 0; a trafficDistance you set (> 0) wins, with your trafficVehicleArea. The
+   * parameters stay what you set. Allocates nothing and recomputes only the spray; a bad value is
+   * reported and the previous one kept.
    */
-  setTraffic(distance: number, area: number): SetResult {
+  setSceneTraffic(distance: number, area: number): SetResult {
     const d = PARAM_SPECS.trafficDistance;
     const a = PARAM_SPECS.trafficVehicleArea;
-    if (!(typeof distance === 'number' && distance >= d.min && distance <= d.max) || !(typeof area === 'number' && area >= a.min && area <= a.max)) {
-      const message = `setTraffic: the distance must be in [${d.min}, ${d.max}] m and the area in [${a.min}, ${a.max}] m², got ${describeValue(distance)} m, ${describeValue(area)} m²; keeping ${this.current.trafficDistance} m, ${this.current.trafficVehicleArea} m²`;
+    const none = distance === 0;
+    if (!(typeof distance === 'number' && distance >= d.min && distance <= d.max) || !(none || (typeof area === 'number' && area >= a.min && area <= a.max))) {
+      const message = `setSceneTraffic: the distance must be in [${d.min}, ${d.max}] m and the area in [${a.min}, ${a.max}] m², got ${describeValue(distance)} m, ${describeValue(area)} m²; keeping ${this.scene[0]} m, ${this.scene[1]} m²`;
       this.warn(message);
       return { ok: false, message };
     }
-    if (distance !== this.current.trafficDistance || area !== this.current.trafficVehicleArea) {
-      this.current.trafficDistance = distance;
-      this.current.trafficVehicleArea = area;
+    if (distance !== this.scene[0] || (!none && area !== this.scene[1])) {
+      this.scene[0] = distance;
+      if (!none) this.scene[1] = area;
       this.deriveSpray();
     }
     return SET_OK;
+  }
+
+  /** The vehicle the spray comes from: [distance m (0: none), frontal area m²], the parameters' when trafficDistance > 0, else the scene's (setSceneTraffic()). */
+  get traffic(): readonly [number, number] {
+    const p = this.current;
+    return p.trafficDistance > 0 ? [p.trafficDistance, p.trafficVehicleArea] : [this.scene[0], this.scene[1]];
   }
 
   /** Configures the mechanisms beyond the paper (each off reproduces the paper's model exactly). */

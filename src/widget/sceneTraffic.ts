@@ -1,16 +1,16 @@
 /**
  * The road scene's traffic as the simulation's spray source (spray.ts): while the road scene with
- * its cars is the background, the nearest car ahead in our lane sets `trafficDistance` (from the
- * driver's eye to its rear bumper, m) and `trafficVehicleArea` (its frontal area, m²) on every glass,
- * each frame the scene moves. A trafficDistance the user sets (> 0) wins: the scene only writes
- * while the value is 0 (the default, no traffic) or the one it wrote last, and hands a 0 back when
- * the scene goes (another background, or the road without traffic). Allocates nothing per frame.
+ * its cars is the background, the nearest car ahead in our lane (its distance from the driver's eye
+ * to its rear bumper, m, and its frontal area, m²) is the glasses' scene traffic, each frame
+ * (Simulation.setSceneTraffic(): it sprays while the user's `trafficDistance` is 0; a distance the
+ * user sets wins, and the parameters, the panel and a shared link keep what the user set). Another
+ * background, or the road without traffic: none. Allocates nothing per frame.
  */
 import { Vector3 } from 'three';
 import { RoadSceneSource, type BackgroundSource } from '../background';
 import { CARS, EYE_X } from '../background/road/layout';
 import { carPosition } from '../background/road/traffic';
-import { PARAM_SPECS, type Simulation } from '../sim';
+import type { Simulation } from '../sim';
 
 /** Our lane: the right one, centred at 1.8 m, 3.6 m wide (road/layout.ts: the driver sits at EYE_X, left of its centre). */
 const LANE_CENTRE = 1.8;
@@ -45,35 +45,16 @@ export function nearestCarAhead(travel: number, out: Float64Array): boolean {
   return best < Infinity;
 }
 
-/** Feeds a background's traffic to the glasses; one per player. */
+/** Feeds a background's traffic to the glasses (Simulation.setSceneTraffic()); one per player. */
 export class SceneTraffic {
   private readonly found = new Float64Array(2);
-  /** The distance the scene wrote last (0: none). */
-  private last = 0;
-  /** 1 while the scene holds a glass's traffic (from its first car until it hands the traffic back). */
-  private readonly owned = new Uint8Array(2);
-  /** Each glass's trafficVehicleArea before the scene took it over, given back with the distance 0. */
-  private readonly userArea = new Float64Array(2).fill(PARAM_SPECS.trafficVehicleArea.default);
 
-  /** Once a frame, after the background moved: the glasses (the twin only while split) follow its nearest car ahead. */
+  /** Once a frame, after the background moved: the glasses (the twin only while split) get its nearest car ahead, or none. */
   feed(source: BackgroundSource | null | undefined, sim: Simulation, twin: Simulation | null): void {
     const road = source instanceof RoadSceneSource && source.showsTraffic ? source : null;
     const ahead = road !== null && Number.isFinite(road.travel) && nearestCarAhead(road.travel, this.found);
-    this.apply(sim, 0, ahead);
-    if (twin !== null) this.apply(twin, 1, ahead);
-    this.last = ahead ? this.found[0] : 0;
-  }
-
-  private apply(sim: Simulation, k: number, ahead: boolean): void {
-    const current = sim.params.trafficDistance;
-    if (current !== 0 && current !== this.last) return; // the user's vehicle: theirs until they set 0
-    if (ahead) {
-      if (this.owned[k] === 0) this.userArea[k] = sim.params.trafficVehicleArea;
-      this.owned[k] = 1;
-      sim.setTraffic(this.found[0], this.found[1]);
-    } else if (this.owned[k] === 1) {
-      sim.setTraffic(0, this.userArea[k]); // the scene's car is gone: no traffic, the user's area back
-      this.owned[k] = 0;
-    }
+    const distance = ahead ? this.found[0] : 0;
+    sim.setSceneTraffic(distance, this.found[1]);
+    if (twin !== null) twin.setSceneTraffic(distance, this.found[1]);
   }
 }

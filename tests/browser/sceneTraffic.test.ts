@@ -6,7 +6,7 @@ import { kmh, meanBendCosine, sprayDeposition } from '../../src/sim';
 import { WindshieldPlayer } from '../../src/widget/player';
 import { nearestCarAhead } from '../../src/widget/sceneTraffic';
 
-it('the nearest car ahead sets the spray and it follows the car; a distance the user sets wins; another background leaves the user\'s values', () => {
+it('the nearest car ahead sets the spray and it follows the car; a distance the user sets wins; another background: none', () => {
   const canvas = document.createElement('canvas');
   canvas.style.width = '160px';
   canvas.style.height = '90px';
@@ -25,8 +25,8 @@ it('the nearest car ahead sets the spray and it follows the car; a distance the 
     expect(nearestCarAhead(road().travel, car)).toBe(true);
     expect(car[0]).toBeGreaterThan(15); // the car 24 m ahead in our lane (road/layout.ts), less its length and drift
     expect(car[0]).toBeLessThan(30);
-    expect(sim.params.trafficDistance).toBe(car[0]);
-    expect(sim.params.trafficVehicleArea).toBe(car[1]);
+    expect(sim.traffic).toEqual([car[0], car[1]]);
+    expect(sim.params.trafficDistance).toBe(0); // what the user set (the default): the panel and a shared link keep it
     expect(sim.mist.sprayVolumeRate).toBeGreaterThan(0);
     expect(Math.abs(sim.mist.sprayVolumeRate / expected(car[0], car[1]) - 1)).toBeLessThan(1e-12);
     const sprayed = sim.budget.sprayVolume;
@@ -37,19 +37,19 @@ it('the nearest car ahead sets the spray and it follows the car; a distance the 
     player.advance(40, 5);
     expect(nearestCarAhead(road().travel, car)).toBe(true);
     expect(Math.abs(car[0] - before)).toBeGreaterThan(0.1);
-    expect(sim.params.trafficDistance).toBe(car[0]);
+    expect(sim.traffic).toEqual([car[0], car[1]]);
     expect(Math.abs(sim.mist.sprayVolumeRate / expected(car[0], car[1]) - 1)).toBeLessThan(1e-12);
     expect(sim.budget.sprayVolume).toBeGreaterThan(sprayed);
 
     // the user's vehicle wins over the scene's, and 0 hands it back
     expect(player.set('trafficDistance', 60).ok).toBe(true);
     player.advance(2, 1);
-    expect(sim.params.trafficDistance).toBe(60);
-    expect(Math.abs(sim.mist.sprayVolumeRate / expected(60, sim.params.trafficVehicleArea) - 1)).toBeLessThan(1e-12);
+    expect(sim.traffic).toEqual([60, 2.5]);
+    expect(Math.abs(sim.mist.sprayVolumeRate / expected(60, 2.5) - 1)).toBeLessThan(1e-12);
     player.set('trafficDistance', 0);
     player.advance(0.1, 0.1);
     expect(nearestCarAhead(road().travel, car)).toBe(true);
-    expect(sim.params.trafficDistance).toBe(car[0]);
+    expect(sim.traffic).toEqual([car[0], car[1]]);
 
     // another background: no traffic, the user's values back (distance 0, the default area), no spray
     const picture = document.createElement('canvas');
@@ -59,8 +59,8 @@ it('the nearest car ahead sets the spray and it follows the car; a distance the 
     player.setBackground({ kind: 'canvas', canvas: picture });
     player.advance(0.1, 0.1);
     expect(road()).not.toBeInstanceOf(RoadSceneSource);
+    expect(sim.traffic[0]).toBe(0);
     expect(sim.params.trafficDistance).toBe(0);
-    expect(sim.params.trafficVehicleArea).toBe(2.5);
     expect(sim.mist.sprayVolumeRate).toBe(0);
     const after = sim.budget.sprayVolume;
     player.advance(1, 1);

@@ -47,7 +47,7 @@ describe('spray from the traffic ahead', () => {
     expect(create({ trafficDistance: 5 }).mist.sprayVolumeRate).toBe(0);
   });
 
-  it('setTraffic() (a scene feeding its car ahead each frame) gives setParams()\'s spray bit for bit, leaves the drops alone and refuses bad values', () => {
+  it('setSceneTraffic() (a scene feeding its car ahead each frame) gives setParams()\'s spray bit for bit, leaves the parameters and drops alone, yields to the user\'s distance and refuses bad values', () => {
     const params = { carSpeed: 40, rainRate: 20, curvatureRadius: 2.5, seed: 4 };
     const fed = create(params);
     const set = create(params);
@@ -57,26 +57,31 @@ describe('spray from the traffic ahead', () => {
     }
     const settled = Array.from(fed.pool.settled.subarray(0, fed.pool.count));
     expect(settled.filter((s) => s === 1).length).toBeGreaterThan(10); // drops the step skips until something changes
-    expect(fed.setTraffic(18.5, 2.35).ok).toBe(true);
+    expect(fed.setSceneTraffic(18.5, 2.35).ok).toBe(true);
     set.setParams({ trafficDistance: 18.5, trafficVehicleArea: 2.35 });
-    expect(fed.params.trafficDistance).toBe(18.5);
-    expect(fed.params.trafficVehicleArea).toBe(2.35);
+    expect(fed.params.trafficDistance).toBe(0); // the user's parameters are untouched
+    expect(fed.params.trafficVehicleArea).toBe(2.5);
+    expect(fed.traffic).toEqual([18.5, 2.35]);
     expect(fed.mist).toEqual(set.mist);
     expect(fed.mist.sprayVolumeRate).toBe(meanBendCosine(fed.glass) * sprayDeposition(18.5, 2.35, 5e-4, 40 / 3.6, fed.glass.tilt));
-    // the spray does not act on drops: setTraffic() leaves their settled state as it was (setParams() rechecks every drop)
+    // the spray does not act on drops: setSceneTraffic() leaves their settled state as it was (setParams() rechecks every drop)
     expect(Array.from(fed.pool.settled.subarray(0, fed.pool.count))).toEqual(settled);
+    // a distance the user sets wins, with their area; back at 0 the scene's vehicle sprays again
+    fed.setParams({ trafficDistance: 60, trafficVehicleArea: 10 });
+    expect(fed.traffic).toEqual([60, 10]);
+    expect(fed.mist.sprayVolumeRate).toBe(meanBendCosine(fed.glass) * sprayDeposition(60, 10, 5e-4, 40 / 3.6, fed.glass.tilt));
+    fed.set('trafficDistance', 0);
+    expect(fed.mist).toEqual(set.mist);
+    expect(fed.setSceneTraffic(0, NaN).ok).toBe(true); // no vehicle (its area is then not read): no spray
+    expect(fed.mist.sprayVolumeRate).toBe(0);
     const warnings: string[] = [];
-    const strict = createSimulation({ carSpeed: 90, trafficDistance: 30 }, { onWarning: (m) => warnings.push(m) });
+    const strict = createSimulation({ carSpeed: 90 }, { onWarning: (m) => warnings.push(m) });
+    strict.setSceneTraffic(30, 2.5);
     const before = { ...strict.mist };
-    for (const [d, a] of [[NaN, 2.5], [-1, 2.5], [30, 0], [30, Infinity], [2000, 2.5]]) {
-      const r = strict.setTraffic(d, a);
-      expect(r.ok).toBe(false);
-    }
+    for (const [d, a] of [[NaN, 2.5], [-1, 2.5], [30, 0], [30, Infinity], [2000, 2.5]]) expect(strict.setSceneTraffic(d, a).ok).toBe(false);
     expect(warnings).toHaveLength(5);
-    expect(warnings[0]).toMatch(/setTraffic: .*keeping 30 m, 2.5 m²/);
-    expect(strict.params.trafficDistance).toBe(30);
+    expect(warnings[0]).toMatch(/setSceneTraffic: .*keeping 30 m, 2.5 m²/);
+    expect(strict.traffic).toEqual([30, 2.5]);
     expect(strict.mist).toEqual(before);
-    expect(strict.setTraffic(0, 2.5).ok).toBe(true); // no traffic: no spray
-    expect(strict.mist.sprayVolumeRate).toBe(0);
   });
 });
