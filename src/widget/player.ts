@@ -292,6 +292,8 @@ export class WindshieldPlayer {
     const perFrame = Math.max(1, Math.round(SETTLE_FRAME / dt));
     const trailSteps = Math.round(SETTLE_TRAIL / dt);
     if (this.settleSteps < 0) this.settleSteps = Math.min(MAX_STEPS_PER_CALL, Math.max(1, Math.round(this.options.settle / dt)));
+    // the glass settles under the spray of the road's car ahead, as it will run (draw() feeds it later)
+    this.traffic.feed(this.backdrop.current?.current, this.sim, this.glasses.split ? this.twin : null);
     const t0 = performance.now();
     this.messages.beginRun();
     try {
