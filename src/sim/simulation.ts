@@ -21,10 +21,10 @@
 import { AirflowModel } from './airflow';
 import { AIR_DENSITY, GRAVITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
 import { ContactField } from './contactField';
-import { boundaryLayerFactor, capGeometry, dropMass, DragTable, frontalArea, hemisphereRadius, retentionForce, reynolds, rollingResistance, type CapGeometry } from './forces';
+import { CAP_MIN_ANGLE, DragTable, reynolds } from './forces';
 import { impactAcross, meanBendCosine, type GlassShape } from './glass';
 import { DropGrid } from './grid';
-import { defaultParams, describeValue, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
+import { defaultParams, describeValue, PARAM_SPECS, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
 import { DropPool } from './pool';
 import { CUSP_FACTOR, criticalCapillaryNumber, MAX_PEARLS_PER_STEP, MIN_PEARL_WIDTH, RAYLEIGH_WAVELENGTH, SHAPE_CORNER, SHAPE_CUSP, SHAPE_ROUNDED } from './pearling';
 import { ImpactSampler, impactIntegral, mpLambda, normalClosingSpeed } from './rain';
@@ -163,6 +163,7 @@ const MAX_CAPACITY = 1 << 24;
 export const MAX_DROP_SPEED = 250;
 
 export type SetResult = ValidationResult;
+const SET_OK: SetResult = Object.freeze({ ok: true });
 
 export class Simulation {
   readonly pool: DropPool;
@@ -224,8 +225,8 @@ export class Simulation {
   private readonly impactDiameters = new Float64Array(256);
   private readonly dead: Uint8Array;
   private readonly warn: (message: string) => void;
-  /** refreshDrop()'s spherical-cap shape. */
-  private readonly shape: CapGeometry = { contactRadius: 0.5, footprintRadius: 0.5, height: 0.5, frontalArea: 0.5 };
+  /** refreshDrop()'s constants (deriveShape()). */
+  private readonly shapeK = new Float64Array(11);
 
   private simulatedTime = 0;
   private largestRadius = 0;
@@ -242,6 +243,10 @@ export class Simulation {
   private airV = 0;
   /** Spray water the glass catches in a step, m³ (spray.ts). */
   private sprayPerStep = 0;
+  /** The rain's micro-droplet rates (volume, impacts, coverage) before the spray is added, and the bend's mean cosine. */
+  private readonly rainMist = new Float64Array(4);
+  /** The scene's vehicle ahead (setSceneTraffic()): distance m (0: none), frontal area m². */
+  private readonly scene = new Float64Array([0, 2.5]);
   /** Impacts per unit glass area and time, averaged over the bent glass, m⁻² s⁻¹. */
   private impactRatePerArea = 0;
   /** [cos θ_r − cos θ_a]'s angles, rad, and the cap's static angle (θ_a + θ_r)/2. */
@@ -254,12 +259,14 @@ export class Simulation {
    * wetness, [4] 1 − f_wet, [5] airflow model on, [6] gusts on, [7] contact field on, [8] wetness on
    * (1 or 0), [9] the largest gust |δ|, m/s, [10] splashing on, [11] K_c, [12] detachment on,
    * [13] pearling on, [14] the corner's critical speed U_c = Ca_c γ/μ_w, m/s, [15] the tail's
-   * width β (pearling.ts).
+   * width β, [16] the smallest pearl width, [17] the pearl spacing over the width (pearling.ts).
    * Slots read once a step: a getter called once a step may run unoptimised, boxing its floats.
    */
-  private readonly extra = new Float64Array(16);
-  /** integrate()'s per-drop air velocity and extra force, deposit()'s particle volume. */
+  private readonly extra = new Float64Array(18);
+  /** deposit()'s particle volume. */
   private readonly dropScratch = new Float64Array(4);
+  /** deposit()'s uniforms: [0, 1] the impact point's, [2] the splash fraction's. */
+  private readonly drawScratch = new Float64Array(3);
   /** v_n at SPLASH_SAMPLES + 1 diameters over [mistDiameter, Dmax] (from deriveMechanisms()), m/s; [last + 1] the scale. */
   private readonly splashSpeeds = new Float64Array(SPLASH_SAMPLES + 3);
 
@@ -432,19 +439,65 @@ export class Simulation {
       ? bend * impactIntegral(p.rainRate, u, g.tilt, Math.max(p.mistDiameter, p.dropDiameterMin), p.dropDiameterMax,
         (d) => (splashNumber(d * 1e-3, normalClosingSpeed(d, u, g.tilt)) > p.splashThreshold ? splashMean * (Math.PI / 6) * (d * 1e-3) ** 3 : 0))
       : 0;
-    // spray from the traffic ahead: micro-droplets of SPRAY_DIAMETER, through the same bent normal
-    const spray = bend * sprayDeposition(p.trafficDistance, p.trafficVehicleArea, p.roadFilmDepth * 1e-3, u, g.tilt);
-    const sprayDrops = spray / ((Math.PI / 6) * SPRAY_DIAMETER ** 3);
-    this.mist.sprayVolumeRate = spray;
-    this.mist.volumeRate += spray;
-    this.mist.impactRate += sprayDrops;
-    this.mist.coverageRate += sprayDrops * Math.PI * (SPRAY_DIAMETER / r3) ** 2;
-    this.sprayPerStep = spray * g.width * g.height * this.dt;
+    const rain = this.rainMist;
+    rain[0] = this.mist.volumeRate;
+    rain[1] = this.mist.impactRate;
+    rain[2] = this.mist.coverageRate;
+    rain[3] = bend;
+    this.deriveSpray();
     this.grid.setBounds(-0.5 * g.width, 0, g.width, g.height);
     this.wiper.stepSeconds = p.timeStep;
     this.wiper.configure(p.wiperMode, p.wiperPivotU, p.wiperPivotV, p.wiperInnerRadius, p.wiperLength, p.wiperParkAngle * DEG, p.wiperSweep * DEG, p.wiperInterval);
     this.deriveMechanisms();
+    this.deriveShape();
     for (let i = 0; i < this.pool.count; i++) this.refreshDrop(i);
+  }
+
+  /** The traffic's spray (spray.ts) on top of the rain's micro-droplets: micro-droplets of SPRAY_DIAMETER, through the bent normal. */
+  private deriveSpray(): void {
+    const p = this.current;
+    const g = this.glass;
+    const rain = this.rainMist;
+    const own = p.trafficDistance > 0; // the user's vehicle wins over the scene's
+    const distance = own ? p.trafficDistance : this.scene[0];
+    const area = own ? p.trafficVehicleArea : this.scene[1];
+    const spray = rain[3] * sprayDeposition(distance, area, p.roadFilmDepth * 1e-3, kmh(p.carSpeed), g.tilt);
+    const sprayDrops = spray / ((Math.PI / 6) * SPRAY_DIAMETER ** 3);
+    this.mist.sprayVolumeRate = spray;
+    this.mist.volumeRate = rain[0] + spray;
+    this.mist.impactRate = rain[1] + sprayDrops;
+    this.mist.coverageRate = rain[2] + sprayDrops * Math.PI * (SPRAY_DIAMETER / Math.cbrt(4)) ** 2;
+    this.sprayPerStep = spray * g.width * g.height * this.dt;
+  }
+
+  /**
+   * The vehicle ahead that the scene behind the glass knows (the widget's road scene sets its
+   * nearest car each frame): distance m (0: none) and frontal area m². It sprays while
+   * `trafficDistance` is 0; a trafficDistance you set (> 0) wins, with your trafficVehicleArea. The
+   * parameters stay what you set. Allocates nothing and recomputes only the spray; a bad value is
+   * reported and the previous one kept.
+   */
+  setSceneTraffic(distance: number, area: number): SetResult {
+    const d = PARAM_SPECS.trafficDistance;
+    const a = PARAM_SPECS.trafficVehicleArea;
+    const none = distance === 0;
+    if (!(typeof distance === 'number' && distance >= d.min && distance <= d.max) || !(none || (typeof area === 'number' && area >= a.min && area <= a.max))) {
+      const message = `setSceneTraffic: the distance must be in [${d.min}, ${d.max}] m and the area in [${a.min}, ${a.max}] m², got ${describeValue(distance)} m, ${describeValue(area)} m²; keeping ${this.scene[0]} m, ${this.scene[1]} m²`;
+      this.warn(message);
+      return { ok: false, message };
+    }
+    if (distance !== this.scene[0] || (!none && area !== this.scene[1])) {
+      this.scene[0] = distance;
+      if (!none) this.scene[1] = area;
+      this.deriveSpray();
+    }
+    return SET_OK;
+  }
+
+  /** The vehicle the spray comes from: [distance m (0: none), frontal area m²], the parameters' when trafficDistance > 0, else the scene's (setSceneTraffic()). */
+  get traffic(): readonly [number, number] {
+    const p = this.current;
+    return p.trafficDistance > 0 ? [p.trafficDistance, p.trafficVehicleArea] : [this.scene[0], this.scene[1]];
   }
 
   /** Configures the mechanisms beyond the paper (each off reproduces the paper's model exactly). */
@@ -479,6 +532,8 @@ export class Simulation {
     x[13] = p.pearling === 'on' ? 1 : 0;
     x[14] = (criticalCapillaryNumber(tr, p.pearlingLogRatio) * SURFACE_TENSION) / WATER_VISCOSITY;
     x[15] = p.pearlingTailWidth;
+    x[16] = MIN_PEARL_WIDTH;
+    x[17] = RAYLEIGH_WAVELENGTH;
     if (x[13] === 0) this.pool.shape.fill(0);
     // K = We^½ Re^¼ grows with D (v_n does): tabulate v_n over the particle sizes
     const t = this.splashSpeeds;
@@ -489,32 +544,67 @@ export class Simulation {
     t[SPLASH_SAMPLES + 2] = SPLASH_SAMPLES / span;
   }
 
-  /** Caches drop i's radius, mass and force coefficients from its volume (and unsettles it). */
-  private refreshDrop(i: number): void {
+  /**
+   * The shape and force constants refreshDrop() scales by the volume, from the parameters: the
+   * same expressions as capGeometry(), retentionForce(), boundaryLayerFactor() and
+   * rollingResistance() of forces.ts, split where their arithmetic allows (bit for bit:
+   * tests/sim/forces.test.ts compares the cached coefficients with those functions).
+   */
+  private deriveShape(): void {
     const p = this.current;
+    const k = this.shapeK;
+    const theta = this.staticAngle > CAP_MIN_ANGLE ? this.staticAngle : CAP_MIN_ANGLE;
+    const c = Math.cos(theta);
+    const s = Math.sin(theta);
+    k[0] = p.dropShape === 'cap' ? 1 : 0;
+    k[1] = Math.PI * (2 + c) * (1 - c) * (1 - c);
+    k[2] = s;
+    k[3] = theta >= Math.PI / 2 ? 1 : 0;
+    k[4] = 1 - c;
+    k[5] = theta - s * c;
+    k[6] = p.retentionCoefficient * SURFACE_TENSION * 2;
+    k[7] = Math.cos(this.receding) - Math.cos(this.advancing);
+    k[8] = p.boundaryLayerHeight * 1e-3;
+    k[9] = p.boundaryLayerExponent;
+    k[10] = p.rollingCoefficient * WATER_VISCOSITY;
+  }
+
+  /**
+   * Caches drop i's radius, mass and force coefficients from its volume (and unsettles it). Runs
+   * for every merge, pearl and impact: it calls no function with a float (see the header).
+   */
+  private refreshDrop(i: number): void {
     const pool = this.pool;
+    const k = this.shapeK;
     const vol = pool.volume[i];
-    const t = this.shape;
-    if (p.dropShape === 'cap') {
-      capGeometry(vol, this.staticAngle, t);
+    let footprint: number;
+    let contact: number;
+    let h: number;
+    let frontal: number;
+    if (k[0] === 1) {
+      // capGeometry(): ρ from V = (π/3) ρ³ (2 + cos θ)(1 − cos θ)²
+      const rho = Math.cbrt((3 * vol) / k[1]);
+      contact = rho * k[2];
+      footprint = k[3] === 1 ? rho : contact;
+      h = rho * k[4];
+      frontal = rho * rho * k[5];
     } else {
-      // the paper's hemisphere: footprint = contact = height = R
-      const r = hemisphereRadius(vol);
-      t.footprintRadius = r;
-      t.contactRadius = r;
-      t.height = r;
-      t.frontalArea = frontalArea(r);
+      // the paper's hemisphere (hemisphereRadius(), frontalArea()): footprint = contact = height = R
+      const r = Math.cbrt((1.5 * vol) / Math.PI);
+      footprint = r;
+      contact = r;
+      h = r;
+      frontal = 0.5 * Math.PI * r * r;
     }
-    const h = t.height;
-    pool.radius[i] = t.footprintRadius;
+    pool.radius[i] = footprint;
     pool.height[i] = h;
-    pool.mass[i] = dropMass(vol);
-    pool.retention[i] = retentionForce(t.contactRadius, this.advancing, this.receding, p.retentionCoefficient);
-    const s = boundaryLayerFactor(h, p.boundaryLayerHeight * 1e-3, p.boundaryLayerExponent);
+    pool.mass[i] = WATER_DENSITY * vol;
+    pool.retention[i] = k[6] * contact * k[7];
+    const s = h < k[8] ? Math.pow(h / k[8], k[9]) : 1;
     pool.windFactor[i] = s;
     // D = ½ ρ_a C_D S s² |V| V with S the frontal area: dragForce() with C_D and |V| left out
-    pool.dragFactor[i] = 0.5 * AIR_DENSITY * t.frontalArea * s * s;
-    pool.rolling[i] = rollingResistance(1, h, p.rollingCoefficient);
+    pool.dragFactor[i] = 0.5 * AIR_DENSITY * frontal * s * s;
+    pool.rolling[i] = k[10] * h;
     pool.settled[i] = 0;
   }
 
@@ -728,7 +818,6 @@ export class Simulation {
     const wetWrites = x[3] === 1;
     if (wetOn) wet.input[0] = this.simulatedTime;
     const detach = x[12] === 1;
-    const air = this.dropScratch; // [0, 1] the air at the drop, [2, 3] the extra force on it
     const pull = SURFACE_TENSION * Math.PI; // γ π: the gradient force per R_c² ∇cos θ
     let maxR = 0;
     let maxSweep2 = 0;
@@ -742,36 +831,37 @@ export class Simulation {
       const gu = rc > 0 ? gCosTilt * Math.sin(posU[i] / rc) : 0; // towards the lower sides of the bulge
       let vu = velU[i];
       let vv = velV[i];
-      air[0] = airU;
-      air[1] = airV;
-      air[2] = 0;
-      air[3] = 0;
+      // the air at the drop (aU, aV) and the extra force on it (eU, eV)
+      let aU = airU;
+      let aV = airV;
+      let eU = 0;
+      let eV = 0;
       if (flowOn) {
         flow.airFor(posU, posV, i);
-        air[0] = flow.result[0];
-        air[1] = flow.result[1];
+        aU = flow.result[0];
+        aV = flow.result[1];
       }
       if (gustOn) {
         gust.gustFor(posU, posV, i);
-        air[0] += gust.result[0];
-        air[1] += gust.result[1];
+        aU += gust.result[0];
+        aV += gust.result[1];
       }
       const contact = r * x[1];
       if (fieldOn) {
         // the wettability gradient pulls towards more wettable glass: γ π R_c² ∇cos θ_s
         field.gradientFor(posU, posV, i);
-        air[2] = pull * contact * contact * field.result[1];
-        air[3] = pull * contact * contact * field.result[2];
+        eU = pull * contact * contact * field.result[1];
+        eV = pull * contact * contact * field.result[2];
       }
       // air velocity relative to the drop; eq. 4 scales it inside the boundary layer
-      const relU = air[0] - vu;
-      const relV = air[1] - vv;
+      const relU = aU - vu;
+      const relV = aV - vv;
       const rel = Math.sqrt(relU * relU + relV * relV);
       // D = ½ ρ_a C_D(Re) S V'² along the relative wind, V' = s |V|: linear in V with kDrag, kg/s
       const kDrag = rel > 0 ? dragFactor[i] * drag.lookup(reynolds(rel * windFactor[i], height[i])) * rel : 0;
       // driving force on the drop as it moves now, N
-      let fu = m * gu + kDrag * relU + air[2];
-      let fv = m * gv + kDrag * relV + air[3];
+      let fu = m * gu + kDrag * relU + eU;
+      let fv = m * gv + kDrag * relV + eV;
       let dirU: number;
       let dirV: number;
       const speed = Math.sqrt(vu * vu + vv * vv);
@@ -790,8 +880,8 @@ export class Simulation {
         wet.input[2] = dirU;
         wet.input[3] = dirV;
         wet.sampleFor(posU, posV, i);
-        air[2] += SURFACE_TENSION * x[2] * wet.result[1];
-        air[3] += SURFACE_TENSION * x[2] * wet.result[2];
+        eU += SURFACE_TENSION * x[2] * wet.result[1];
+        eV += SURFACE_TENSION * x[2] * wet.result[2];
         fu += SURFACE_TENSION * x[2] * wet.result[1];
         fv += SURFACE_TENSION * x[2] * wet.result[2];
       }
@@ -829,8 +919,8 @@ export class Simulation {
       // v' = (v + dt/m (m g + kDrag V_air + F_extra − F_ret dir)) / (1 + dt/m (kDrag + c μ R))
       const invM = dt / m;
       const denom = 1 + invM * (kDrag + rolling[i]);
-      const nu = (vu + invM * (m * gu + kDrag * air[0] + air[2] - fRet * dirU)) / denom;
-      const nv = (vv + invM * (m * gv + kDrag * air[1] + air[3] - fRet * dirV)) / denom;
+      const nu = (vu + invM * (m * gu + kDrag * aU + eU - fRet * dirU)) / denom;
+      const nv = (vv + invM * (m * gv + kDrag * aV + eV - fRet * dirV)) / denom;
       if (nu * dirU + nv * dirV <= 0) {
         // retention stopped the drop within the step: it is pinned until the drive beats it again
         velU[i] = 0;
@@ -892,12 +982,20 @@ export class Simulation {
     // the longest distance a drop covered this step: integrated ones, and those the blade carried
     const maxSweep = Math.max(this.maxSweep, this.wiper.carrySweep);
     const grid = this.grid;
-    const { cellStart, sorted, cols, rows } = grid;
+    const { cellStart, sorted, cellOf, cols, rows } = grid;
     const cellSize = grid.cellSize;
     const originU = grid.originU;
     const originV = grid.originV;
     const maxPairs = this.maxPairTests;
     let pairs = 0;
+    // no drop's segment is longer than `bound` (a merge averages velocities, so it stays one): two
+    // drops whose centres are touch + bound apart or more cannot meet(), which is then skipped
+    let fastest2 = 0;
+    for (let i = 0; i < n; i++) {
+      const s2 = velU[i] * velU[i] + velV[i] * velV[i];
+      if (s2 > fastest2) fastest2 = s2;
+    }
+    const bound = Math.sqrt(fastest2) * dt;
     for (let i = 0; i < n; i++) {
       if (pairs >= maxPairs) {
         // the drops not searched stay active, so that they search next step instead of settling
@@ -926,17 +1024,36 @@ export class Simulation {
       if (cy0 < 0) cy0 = 0;
       if (cx1 >= cols) cx1 = cols - 1;
       if (cy1 >= rows) cy1 = rows - 1;
+      // a row's cells cx0 … cx1 are one run of `sorted` (the grid is sorted by cell): scan it in one loop
+      let ui = posU[i];
+      let vi = posV[i];
+      let ri = radius[i];
       search: for (let cy = cy0; cy <= cy1; cy++) {
-        for (let cx = cx0; cx <= cx1; cx++) {
-          const c = cy * cols + cx;
-          const end = cellStart[c + 1];
-          pairs += 1 + end - cellStart[c]; // a cell visited and the drops in it
-          for (let s = cellStart[c]; s < end; s++) {
-            const j = sorted[s];
-            if (j === i || dead[j]) continue;
-            if (this.meet(i, j) && this.coalesce(i, j) !== i) break search; // i emptied into j
+        const first = cy * cols + cx0;
+        const last = cy * cols + cx1;
+        const start = cellStart[first];
+        const end = cellStart[last + 1];
+        for (let s = start; s < end; s++) {
+          const j = sorted[s];
+          if (j === i || dead[j]) continue;
+          // the margin covers the rounding of this test against meet()'s
+          const du = posU[j] - ui;
+          const dv = posV[j] - vi;
+          const far = (ri + radius[j] + bound) * (1 + 1e-9);
+          if (du * du + dv * dv >= far * far) continue;
+          if (this.meet(i, j)) {
+            if (this.coalesce(i, j) !== i) {
+              // i emptied into j: the cells visited are those up to j's
+              const c = cellOf[j];
+              pairs += c - first + 1 + cellStart[c + 1] - start;
+              break search;
+            }
+            ui = posU[i]; // i grew and moved to the centre of mass
+            vi = posV[i];
+            ri = radius[i];
           }
         }
+        pairs += last - first + 1 + end - start; // the cells visited and the drops in them
       }
     }
     this.pairTests += pairs;
@@ -1018,6 +1135,10 @@ export class Simulation {
     const x = this.extra;
     const onset = CUSP_FACTOR * x[14];
     const tailScale = 2 * x[1] * x[15]; // 2 β R_c / footprint radius
+    // pearling.ts's constants from slots: an imported binding is a tagged value to the optimiser,
+    // and `w > MIN_PEARL_WIDTH ? w : MIN_PEARL_WIDTH` would box w for every shedding drop
+    const minWidth = x[16];
+    const wavelength = x[17];
     const b = this.budget;
     for (let i = 0; i < n; i++) {
       if (settled[i] !== 0 || dead[i] === 1 || wiped[i] === 1) continue;
@@ -1027,8 +1148,8 @@ export class Simulation {
       if (!(speed > onset)) continue;
       const w = radius[i] * tailScale * (1 - onset / speed);
       tail[i] += ((Math.PI * w * w) / 8) * speed * dt;
-      const wp = w > MIN_PEARL_WIDTH ? w : MIN_PEARL_WIDTH;
-      const vp = ((Math.PI * wp * wp) / 8) * RAYLEIGH_WAVELENGTH * wp;
+      const wp = w > minWidth ? w : minWidth;
+      const vp = ((Math.PI * wp * wp) / 8) * wavelength * wp;
       const backU = -vu / speed;
       const backV = -vv / speed;
       for (let k = 0; k < MAX_PEARLS_PER_STEP && tail[i] >= vp; k++) {
@@ -1051,7 +1172,7 @@ export class Simulation {
         this.refreshDrop(i);
         this.refreshDrop(j);
         // the k-th pearl of the step a wavelength further back, each just clear of the drop
-        const gap = (radius[i] + radius[j]) * (1 + 1e-6) + k * RAYLEIGH_WAVELENGTH * wp;
+        const gap = (radius[i] + radius[j]) * (1 + 1e-6) + k * wavelength * wp;
         posU[j] = posU[i] + backU * gap;
         posV[j] = posV[i] + backV * gap;
         b.pearlCount++;
@@ -1114,14 +1235,18 @@ export class Simulation {
     const splashD0 = vn[SPLASH_SAMPLES + 1];
     const splashScale = vn[SPLASH_SAMPLES + 2];
     const rc = g.curvatureRadius;
+    // the draws through slots: deposit() is large, and next() returning a float un-inlined allocates
+    const draws = this.drawScratch;
     for (let k = 0; k < count; k++) {
       const d = diameters[k];
       if (!(d > 0)) continue;
       const impacts = first + k < extra ? each + 1 : each;
       const dm = d * 1e-3;
       const vol = impacts * (Math.PI / 6) * dm * dm * dm;
-      const u = impactAcross(g, rng.next());
-      const v = rng.next() * g.height;
+      rng.nextInto(draws, 0);
+      rng.nextInto(draws, 1);
+      const u = impactAcross(g, draws[0]);
+      const v = draws[1] * g.height;
       if (d < p.mistDiameter) {
         b.mistCount += impacts;
         b.mistVolume += vol;
@@ -1137,7 +1262,8 @@ export class Simulation {
         const vNormal = (vn[js] + (xs - js) * (vn[js + 1] - vn[js])) * (rc > 0 ? Math.cos(u / rc) : 1);
         const kSplash = vNormal > 0 ? Math.sqrt((WATER_DENSITY * dm * vNormal * vNormal) / SURFACE_TENSION) * Math.pow((WATER_DENSITY * dm * vNormal) / WATER_VISCOSITY, 0.25) : 0;
         if (kSplash > splashThreshold) {
-          const mistPart = vol * (SPLASH_MIN_FRACTION + SPLASH_FRACTION_SPAN * this.splashRng.next());
+          this.splashRng.nextInto(draws, 2);
+          const mistPart = vol * (SPLASH_MIN_FRACTION + SPLASH_FRACTION_SPAN * draws[2]);
           kept[0] = vol - mistPart;
           b.splashCount += impacts;
           b.splashVolume += mistPart;
