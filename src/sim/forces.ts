@@ -142,35 +142,58 @@ export function criticalAngle(volume: number, advancing: number, receding: numbe
 }
 
 /**
- * Drag coefficient lookup over log10(Re) ∈ [−1, 6], 128 samples per decade, linear interpolation
- * (relative error < 0.1 % against Morrison); below Re 0.1 the Stokes limit dragCoefficient() uses
- * there, 24/Re + 0.52 Re, exactly. The simulation's integration calls it for every moving drop, in
- * place of three pow() calls. Both branches are computed inline and chosen by one conditional
- * expression: a float returned from a call the optimiser does not inline (dragCoefficient() has
- * three pow()s) is boxed, 16 B per moving drop per step (`npm run bench:sim`).
+ * Drag coefficient lookup over Re ∈ [2⁻⁴, 2²⁰] (0.0625 … 1.05e6), 64 samples per octave, linear
+ * in Re between them (relative error < 0.05 % against Morrison); below Re 0.1 the Stokes limit
+ * dragCoefficient() uses there, 24/Re + 0.52 Re, exactly. The simulation's integration calls it
+ * for every moving drop, in place of three pow() calls. The sample is found from Re's IEEE-754
+ * bits, the exponent and the top six bits of the mantissa, which is an index spaced evenly in
+ * log2 Re with no logarithm: Math.log10 cost about as much as the rest of a moving drop's forces.
+ * Both branches are computed inline and chosen by one conditional expression: a float returned
+ * from a call the optimiser does not inline (dragCoefficient() has three pow()s) is boxed, 16 B per
+ * moving drop per step (`npm run bench:sim`).
  */
 export class DragTable {
-  static readonly MIN_LOG = -1;
-  static readonly PER_DECADE = 128;
-  static readonly SIZE = 7 * 128 + 2;
-  /** C_D at log10(Re) = MIN_LOG + i / PER_DECADE. */
+  /** log2 of the first sample's Re. */
+  static readonly MIN_EXPONENT = -4;
+  static readonly OCTAVES = 24;
+  /** Samples per octave: 2^MANTISSA_BITS. */
+  static readonly MANTISSA_BITS = 6;
+  static readonly SIZE = 24 * 64 + 1;
+  /** C_D at Re = 2^(MIN_EXPONENT + ⌊k/64⌋) (1 + (k mod 64)/64). */
   private readonly values = new Float64Array(DragTable.SIZE);
+  /** Re as a double and as its two 32-bit words: words[high] holds sign, exponent and top mantissa. */
+  private readonly bits = new Float64Array(1);
+  private readonly words = new Uint32Array(this.bits.buffer);
+  private readonly high: number;
+  private readonly low: number;
 
   constructor() {
-    for (let i = 0; i < DragTable.SIZE; i++) {
-      this.values[i] = dragCoefficient(Math.pow(10, DragTable.MIN_LOG + i / DragTable.PER_DECADE));
+    const per = 1 << DragTable.MANTISSA_BITS;
+    for (let k = 0; k < DragTable.SIZE; k++) {
+      const octave = Math.floor(k / per);
+      this.values[k] = dragCoefficient(2 ** (DragTable.MIN_EXPONENT + octave) * (1 + (k - octave * per) / per));
     }
+    // the word order is the platform's: read it once from a number whose high word is known
+    this.bits[0] = 1;
+    this.high = this.words[1] === 0x3ff00000 ? 1 : 0;
+    this.low = 1 - this.high;
   }
 
-  /** C_D(Re) for Re > 0 (Re ≤ 0 has no flow: callers give no drag for it); clamped above 1e6. */
+  /** C_D(Re) for Re > 0 (Re ≤ 0 has no flow: callers give no drag for it); clamped above 2²⁰. */
   lookup(re: number): number {
-    let x = (Math.log10(re) - DragTable.MIN_LOG) * DragTable.PER_DECADE;
-    if (!(x > 0)) x = 0;
-    const last = DragTable.SIZE - 2;
-    if (x >= last) x = last;
-    const i = x | 0;
-    const f = x - i;
-    const table = this.values[i] + f * (this.values[i + 1] - this.values[i]);
+    this.bits[0] = re;
+    const high = this.words[this.high];
+    // (biased exponent, top 6 mantissa bits) counted from 2^MIN_EXPONENT; the other 46 bits are the fraction
+    let k = (high >>> 14) - ((1023 + DragTable.MIN_EXPONENT) << 6);
+    let f = (high & 0x3fff) * (1 / 16384) + this.words[this.low] * (1 / 70368744177664);
+    if (k < 0) {
+      k = 0;
+      f = 0;
+    } else if (k >= DragTable.SIZE - 1) {
+      k = DragTable.SIZE - 2;
+      f = 1;
+    }
+    const table = this.values[k] + f * (this.values[k + 1] - this.values[k]);
     return re < 0.1 ? 24 / re + 0.52 * re : table;
   }
 }

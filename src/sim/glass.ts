@@ -94,6 +94,26 @@ export function tangentialGravity(shape: GlassShape, g: number, u: number, out: 
 }
 
 /**
+ * sin φ for the bend angle φ = u / R_c, by its Taylor series to φ¹⁷ in Horner form. On the glass
+ * |φ| ≤ π/2 (R_c ≥ width/π), where the remainder φ¹⁹/19! is below 5e-14. The integration
+ * evaluates it for every moving drop instead of Math.sin, which V8 runs as an out-of-line call.
+ */
+export function bendSine(phi: number): number {
+  const p2 = phi * phi;
+  return phi * (1 + p2 * (S3 + p2 * (S5 + p2 * (S7 + p2 * (S9 + p2 * (S11 + p2 * (S13 + p2 * (S15 + p2 * S17))))))));
+}
+
+/** The series' coefficients (−1)ᵏ/(2k+1)!. */
+const S3 = -1 / 6;
+const S5 = 1 / 120;
+const S7 = -1 / 5040;
+const S9 = 1 / 362880;
+const S11 = -1 / 39916800;
+const S13 = 1 / 6227020800;
+const S15 = -1 / 1307674368000;
+const S17 = 1 / 355687428096000;
+
+/**
  * Normal force on a drop of mass m at u moving across the bend at du/dt (N): it balances the
  * normal component of gravity and supplies the centripetal acceleration (du/dt)²/R_c of a drop
  * following the convex cross-section. A value ≤ 0 would mean the drop leaves the glass.

@@ -16,6 +16,11 @@ export class DropGrid {
   originV = 0;
   /** Drops up to this radius count as small in the last build, m: twice the mean radius, at least 0.2 mm. */
   smallRadius = 2e-4;
+  /**
+   * The largest radius among the small drops of the last build, m (0 with none): a small drop's
+   * neighbour search reaches this far beyond its own contact circle, not the whole smallRadius.
+   */
+  smallReach = 0;
   /** Size of the gridded rectangle, m. */
   private width = 1;
   private height = 1;
@@ -70,13 +75,13 @@ export class DropGrid {
     this.rows = Math.max(1, Math.ceil(height / cell));
     const cells = this.cols * this.rows;
     this.cellStart.fill(0, 0, cells + 1);
-    this.countCells(posU, posV, count);
+    this.countCells(posU, posV, radius, count);
     this.prefixSums(cells);
     this.scatter(count);
   }
 
-  /** Pass 1: the cell of every drop and the number of drops in every cell. */
-  private countCells(posU: Float64Array, posV: Float64Array, count: number): void {
+  /** Pass 1: the cell of every drop, the number of drops in every cell, and the small drops' reach. */
+  private countCells(posU: Float64Array, posV: Float64Array, radius: Float64Array, count: number): void {
     const u0 = this.originU;
     const v0 = this.originV;
     const inv = 1 / this.cellSize;
@@ -84,7 +89,11 @@ export class DropGrid {
     const rows = this.rows;
     const start = this.cellStart;
     const cellOf = this.cellOf;
+    const small = this.smallRadius;
+    let reach = 0;
     for (let i = 0; i < count; i++) {
+      const r = radius[i];
+      if (r <= small && r > reach) reach = r;
       // the drop's cell: truncation is floor for the non-negative offsets, clamped below
       let cx = ((posU[i] - u0) * inv) | 0;
       let cy = ((posV[i] - v0) * inv) | 0;
@@ -96,6 +105,7 @@ export class DropGrid {
       cellOf[i] = c;
       start[c] = start[c] + 1;
     }
+    this.smallReach = reach;
   }
 
   /** Pass 2: inclusive prefix sums, so that after pass 3 cellStart[c] is the first slot of c. */

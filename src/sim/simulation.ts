@@ -22,7 +22,7 @@ import { AirflowModel } from './airflow';
 import { AIR_DENSITY, GRAVITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
 import { ContactField } from './contactField';
 import { CAP_MIN_ANGLE, DragTable, reynolds } from './forces';
-import { impactAcross, meanBendCosine, type GlassShape } from './glass';
+import { bendSine, impactAcross, meanBendCosine, type GlassShape } from './glass';
 import { DropGrid } from './grid';
 import { defaultParams, describeValue, PARAM_SPECS, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
 import { DropPool } from './pool';
@@ -828,7 +828,7 @@ export class Simulation {
       // depin it: its forces are checked every step, but it has not moved, so it need not search
       if (settled[i] === 1 || settled[i] === 2 || wiped[i] === 1) continue;
       const m = mass[i];
-      const gu = rc > 0 ? gCosTilt * Math.sin(posU[i] / rc) : 0; // towards the lower sides of the bulge
+      const gu = rc > 0 ? gCosTilt * bendSine(posU[i] / rc) : 0; // towards the lower sides of the bulge
       let vu = velU[i];
       let vv = velV[i];
       // the air at the drop (aU, aV) and the extra force on it (eU, eV)
@@ -970,7 +970,9 @@ export class Simulation {
    * Settled drops have neither moved nor grown, so two of them cannot have come into contact: only
    * active drops search. An active drop searches for small neighbours (radius ≤ smallRadius) around
    * the segment it covered this step; a large drop, settled or not, searches for every neighbour
-   * whose segment may reach it. Every touching pair is thus found in O(active · cells).
+   * whose segment may reach it. Every touching pair is thus found in O(active · cells). A small
+   * neighbour is no wider than the grid's smallReach, raised as merges grow small drops, so the
+   * searches reach that far, not the whole smallRadius.
    */
   private merge(): void {
     const dt = this.dt;
@@ -979,6 +981,7 @@ export class Simulation {
     const { posU, posV, velU, velV, radius, settled } = pool;
     const dead = this.dead;
     const small = this.grid.smallRadius;
+    let smallReach = this.grid.smallReach;
     // the longest distance a drop covered this step: integrated ones, and those the blade carried
     const maxSweep = Math.max(this.maxSweep, this.wiper.carrySweep);
     const grid = this.grid;
@@ -1008,9 +1011,9 @@ export class Simulation {
       const active = settled[i] !== 1 && settled[i] !== 3; // 3: pinned and unmoved, forces rechecked
       if (!active && r <= small) continue;
       const sweep = Math.sqrt(velU[i] * velU[i] + velV[i] * velV[i]) * dt;
-      // small neighbours are within r + small of the segment; a large drop also waits for any
+      // small neighbours are within r + smallReach of the segment; a large drop also waits for any
       // active drop whose segment ends up to maxSweep away
-      const reach = r > small ? 2 * r + sweep + maxSweep + small : r + small + sweep;
+      const reach = r > small ? 2 * r + sweep + maxSweep + smallReach : r + smallReach + sweep;
       // every drop with a centre within `reach` of i's segment: the cells of the segment's bounding box grown by it
       const u1 = posU[i];
       const v1 = posV[i];
@@ -1042,7 +1045,10 @@ export class Simulation {
           const far = (ri + radius[j] + bound) * (1 + 1e-9);
           if (du * du + dv * dv >= far * far) continue;
           if (this.meet(i, j)) {
-            if (this.coalesce(i, j) !== i) {
+            const kept = this.coalesce(i, j);
+            const grown = radius[kept];
+            if (grown <= small && grown > smallReach) smallReach = grown;
+            if (kept !== i) {
               // i emptied into j: the cells visited are those up to j's
               const c = cellOf[j];
               pairs += c - first + 1 + cellStart[c + 1] - start;

@@ -45,6 +45,26 @@ describe('sphere drag coefficient (Morrison 2013)', () => {
     // below Re 0.1 it is the formula's Stokes branch itself, to the bit
     for (const re of [1e-9, 3.7e-5, 0.002, 0.05, 0.0999]) expect(table.lookup(re)).toBe(dragCoefficient(re));
   });
+
+  it('the lookup is within 0.05 % of Morrison everywhere in Re 0.1 … 1e6, exact at its samples, continuous across them, clamped above 2²⁰', () => {
+    const table = new DragTable();
+    let worst = 0;
+    for (let lg = -1; lg <= 6; lg += 1e-4) {
+      const re = 10 ** lg;
+      worst = Math.max(worst, Math.abs(table.lookup(re) / dragCoefficient(re) - 1));
+    }
+    expect(worst).toBeLessThan(5e-4);
+    // samples at 2^e (1 + m/64): the table's value there is the formula's, up to the rounding of the fraction
+    for (const re of [0.125, 1, 1.5, 3, 1000, 2 ** 10 * (1 + 17 / 64), 65536]) {
+      expect(table.lookup(re) / dragCoefficient(re) - 1).toBeCloseTo(0, 12);
+    }
+    // just below and at an octave's start, and a sample boundary inside one, meet
+    for (const edge of [1, 2, 1024, 2 ** 12 * (1 + 5 / 64)]) {
+      expect(table.lookup(edge * (1 - 1e-12)) / table.lookup(edge) - 1).toBeCloseTo(0, 9);
+    }
+    expect(table.lookup(2 ** 20)).toBe(table.lookup(1e9));
+    expect(Number.isFinite(table.lookup(Infinity))).toBe(true);
+  });
 });
 
 describe('drop shape and forces', () => {

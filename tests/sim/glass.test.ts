@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import {
-  DEG, GRAVITY, impactAcross, meanBendCosine, normalClosingSpeed, surfaceFrame, surfacePoint, tangentialGravity, normalForce,
+  bendSine, DEG, GRAVITY, impactAcross, meanBendCosine, normalClosingSpeed, surfaceFrame, surfacePoint, tangentialGravity, normalForce,
   type GlassShape, type Vec3,
 } from '../../src/sim';
 
@@ -52,6 +52,19 @@ describe('windshield surface', () => {
       expect(normalForce(curved, GRAVITY, 1, u, 0)).toBeCloseTo(GRAVITY * n.y, 12);
     }
     expect(out.u).toBeGreaterThan(0); // right of centre, gravity pulls further right (downhill)
+  });
+
+  it('bendSine, the integration’s sin φ, is Math.sin to 1e-13 over the widest bend (|φ| ≤ π/2)', () => {
+    let worst = 0;
+    for (let k = -2000; k <= 2000; k++) {
+      const phi = (k / 2000) * (Math.PI / 2);
+      worst = Math.max(worst, Math.abs(bendSine(phi) - Math.sin(phi)));
+    }
+    expect(worst).toBeLessThan(1e-13);
+    expect(worst).toBeGreaterThan(0); // a series, not Math.sin itself
+    expect(bendSine(0)).toBe(0);
+    expect(bendSine(-0.3)).toBe(-bendSine(0.3));
+    expect(bendSine(NaN)).toBeNaN();
   });
 
   it('rain closes on the bent glass at cos φ of the centreline speed; the glass catches the mean of cos φ', () => {

@@ -4,6 +4,8 @@
  * the water budget. tests/fixtures/paper-state.json holds the digest the simulation (main at 87b1fbb) gave before the
  * mechanisms beyond the paper were hooked into its step (`npx tsx tests/sim/paperRun.ts <src/sim>`
  * prints it for the simulation in that folder); with every mechanism off the step must reproduce it.
+ * A later change to the paper's own arithmetic (the fixture's `patched`) is applied to 87b1fbb's
+ * step as well, and the digest that gives replaces the old one.
  */
 type Sim = {
   step(): void;
