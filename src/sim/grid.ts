@@ -59,12 +59,22 @@ export class DropGrid {
     this.rebuild(posU, posV, radius, count);
   }
 
+  /**
+   * The sum of radius[0 … count−1] in index order, when the caller has it for the next rebuild
+   * (the simulation's integration reads every radius anyway); NaN: rebuild() sums them itself.
+   */
+  readonly radiusSum = new Float64Array([NaN]);
+
   /** Sorts the first `count` drops (centres, radii) into cells over the rectangle of setBounds(). */
   rebuild(posU: Float64Array, posV: Float64Array, radius: Float64Array, count: number): void {
     const width = this.width;
     const height = this.height;
-    let sum = 0;
-    for (let i = 0; i < count; i++) sum += radius[i];
+    let sum = this.radiusSum[0];
+    this.radiusSum[0] = NaN;
+    if (sum !== sum) {
+      sum = 0;
+      for (let i = 0; i < count; i++) sum += radius[i];
+    }
     this.smallRadius = Math.max(count > 0 ? (2 * sum) / count : 0, 2e-4);
     // no more cells than about two per drop: clearing and prefix-summing empty cells is wasted work
     const cap = Math.min(this.maxCells, Math.max(256, 2 * count));

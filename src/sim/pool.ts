@@ -30,8 +30,13 @@ export class DropPool {
   readonly speed: Float32Array;
   /** Elongation along the velocity for rendering (1 = round), fig. 12. */
   readonly stretch: Float32Array;
-  /** Seconds since the drop appeared. */
-  readonly age: Float32Array;
+  /**
+   * Simulated time at the start of the step the drop appeared in, s: its age is sim.time − born (a
+   * birth time, not an age, so that the drops at rest cost nothing per step).
+   */
+  readonly born: Float64Array;
+  /** The simulated time claim() writes into `born`; the simulation sets it before each step, s. */
+  readonly clock = new Float64Array(1);
   /** Stable identity, unique for the life of the simulation. */
   readonly id: Uint32Array;
   /** 1 while a wiper blade carries the drop. */
@@ -75,7 +80,7 @@ export class DropPool {
     this.pinned = new Uint8Array(capacity);
     this.speed = new Float32Array(capacity);
     this.stretch = new Float32Array(capacity);
-    this.age = new Float32Array(capacity);
+    this.born = new Float64Array(capacity);
     this.id = new Uint32Array(capacity);
     this.wiped = new Uint8Array(capacity);
     this.settled = new Uint8Array(capacity);
@@ -117,7 +122,7 @@ export class DropPool {
     this.pinned[i] = 1;
     this.speed[i] = 0;
     this.stretch[i] = 1;
-    this.age[i] = 0;
+    this.born[i] = this.clock[0];
     this.wiped[i] = 0;
     this.settled[i] = 0;
     this.shape[i] = 0;
@@ -142,7 +147,7 @@ export class DropPool {
     this.pinned[i] = this.pinned[last];
     this.speed[i] = this.speed[last];
     this.stretch[i] = this.stretch[last];
-    this.age[i] = this.age[last];
+    this.born[i] = this.born[last];
     this.id[i] = this.id[last];
     this.wiped[i] = this.wiped[last];
     this.settled[i] = this.settled[last];

@@ -234,6 +234,8 @@ export class Simulation {
   private accumulator = 0;
   /** Longest distance an active drop covered in the last integration, m. */
   private maxSweep = 0;
+  /** The integration moved every drop that moves this step (none rides the blade): maxSweep bounds them all. */
+  private sweepFromIntegration = false;
 
   // SI constants derived from the parameters when they change.
   private dt = 1 / 240;
@@ -639,6 +641,7 @@ export class Simulation {
       this.warn(`addDrop: (${u}, ${v}) m is off the glass [${-0.5 * g.width}, ${0.5 * g.width}] × [0, ${g.height}]`);
       return -1;
     }
+    this.pool.clock[0] = this.simulatedTime;
     const i = this.pool.push(u, v, vu, vv, volume);
     if (i < 0) {
       this.warn(`addDrop: the pool is full (${this.pool.capacity} drops)`);
@@ -738,6 +741,7 @@ export class Simulation {
    */
   step(): void {
     let stage = 0;
+    this.pool.clock[0] = this.simulatedTime; // the birth time of the drops this step adds
     try {
       this.wiper.step(); // wiper kinematics
       this.dead.fill(0, 0, this.pool.count); // nothing has merged away or left yet this step
@@ -820,13 +824,20 @@ export class Simulation {
     const detach = x[12] === 1;
     const pull = SURFACE_TENSION * Math.PI; // γ π: the gradient force per R_c² ∇cos θ
     let maxR = 0;
+    let radiusSum = 0;
     let maxSweep2 = 0;
+    let carried = 0;
     for (let i = 0; i < n; i++) {
       const r = radius[i];
       if (r > maxR) maxR = r;
-      // still pinned as last checked (1, 2) / the blade moves it; 3 is pinned where a gust may still
-      // depin it: its forces are checked every step, but it has not moved, so it need not search
-      if (settled[i] === 1 || settled[i] === 2 || wiped[i] === 1) continue;
+      radiusSum += r;
+      if (wiped[i] === 1) {
+        carried = 1;
+        continue; // the blade moves it
+      }
+      // still pinned as last checked (1, 2); 3 is pinned where a gust may still depin it: its
+      // forces are checked every step, but it has not moved, so it need not search
+      if (settled[i] === 1 || settled[i] === 2) continue;
       const m = mass[i];
       const gu = rc > 0 ? gCosTilt * bendSine(posU[i] / rc) : 0; // towards the lower sides of the bulge
       let vu = velU[i];
@@ -950,7 +961,10 @@ export class Simulation {
       if (sweep2 > maxSweep2) maxSweep2 = sweep2;
     }
     this.largestRadius = maxR;
+    this.grid.radiusSum[0] = radiusSum;
     this.maxSweep = Math.sqrt(maxSweep2) * dt;
+    // every drop not integrated is at rest (pinned) or carried by the blade, which sets its velocity
+    this.sweepFromIntegration = carried === 0;
   }
 
   /**
@@ -992,13 +1006,17 @@ export class Simulation {
     const maxPairs = this.maxPairTests;
     let pairs = 0;
     // no drop's segment is longer than `bound` (a merge averages velocities, so it stays one): two
-    // drops whose centres are touch + bound apart or more cannot meet(), which is then skipped
-    let fastest2 = 0;
-    for (let i = 0; i < n; i++) {
-      const s2 = velU[i] * velU[i] + velV[i] * velV[i];
-      if (s2 > fastest2) fastest2 = s2;
+    // drops whose centres are touch + bound apart or more cannot meet(), which is then skipped.
+    // While the blade pushes nothing, the integration's longest sweep is it: every other drop is pinned.
+    let bound = this.maxSweep;
+    if (!this.sweepFromIntegration || this.wiper.pushing) {
+      let fastest2 = 0;
+      for (let i = 0; i < n; i++) {
+        const s2 = velU[i] * velU[i] + velV[i] * velV[i];
+        if (s2 > fastest2) fastest2 = s2;
+      }
+      bound = Math.sqrt(fastest2) * dt;
     }
-    const bound = Math.sqrt(fastest2) * dt;
     for (let i = 0; i < n; i++) {
       if (pairs >= maxPairs) {
         // the drops not searched stay active, so that they search next step instead of settling
@@ -1310,7 +1328,7 @@ export class Simulation {
     const h = g.height;
     const stretchPerSpeed = this.current.stretchPerSpeed;
     const maxStretch = this.current.maxStretch;
-    const { posU, posV, velU, velV, volume, speed, stretch, age, wiped, settled, shape } = pool;
+    const { posU, posV, velU, velV, volume, speed, stretch, wiped, settled, shape } = pool;
     const dead = this.dead;
     // the outline of running drops (pearling.ts): a corner above U_c, a cusp above 2 U_c
     const outline = this.extra[13] === 1;
@@ -1323,7 +1341,6 @@ export class Simulation {
         pool.swapRemove(i);
         continue;
       }
-      age[i] += dt;
       if (settled[i] === 1 || settled[i] === 3) {
         // has not moved since it was last checked: on the glass, at rest, finite
         onGlass += volume[i];

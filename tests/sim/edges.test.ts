@@ -14,6 +14,27 @@ describe('edge cases of the parameters and the glass', () => {
     expect([sim.pool.count, sim.pool.posV[0], sim.budget.rainedCount + sim.budget.mistCount]).toEqual([1, 0.25, 0]);
   });
 
+  it('drops keep their birth time: addDrop writes the current time, rain the start of the step it lands in', () => {
+    const sim = createSimulation({ rainRate: 50, carSpeed: 0, seed: 4 }, { capacity: 4096, ...quiet });
+    for (let k = 0; k < 100; k++) sim.step();
+    const t = sim.time;
+    const id = sim.addDrop({ u: 0, v: 0.25, volume: microliters(2) });
+    const i = sim.indexOf(id);
+    expect(sim.pool.born[i]).toBe(t);
+    const before = new Set(Array.from(sim.pool.id.subarray(0, sim.pool.count)));
+    sim.step();
+    let landed = 0;
+    for (let k = 0; k < sim.pool.count; k++) {
+      if (before.has(sim.pool.id[k])) continue;
+      landed++;
+      expect(sim.pool.born[k]).toBe(t); // the step began at t; its age is one step
+      expect(sim.time - sim.pool.born[k]).toBeCloseTo(1 / 240, 12);
+    }
+    expect(landed).toBeGreaterThan(0);
+    // older drops are older
+    expect(Math.min(...Array.from(sim.pool.born.subarray(0, sim.pool.count)))).toBeLessThan(t - 0.1);
+  });
+
   it('a drop exactly on the glass edge is on the glass; it is removed once it moves off', () => {
     const sim = createSimulation({ curvatureRadius: 0 }, { capacity: 8, ...quiet });
     // small (pinned) drops on each edge and corner
