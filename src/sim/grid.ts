@@ -65,8 +65,23 @@ export class DropGrid {
    */
   readonly radiusSum = new Float64Array([NaN]);
 
-  /** Sorts the first `count` drops (centres, radii) into cells over the rectangle of setBounds(). */
+  /**
+   * Sorts the first `count` drops (centres, radii) into cells over the rectangle of setBounds().
+   * Its own code does no floating-point arithmetic: it runs once a step, and V8 may leave such a
+   * small function unoptimised, where every float would be a heap allocation; the passes below
+   * have the loops that get them optimised.
+   */
   rebuild(posU: Float64Array, posV: Float64Array, radius: Float64Array, count: number): void {
+    this.countCells(posU, posV, radius, count);
+    this.prefixSums(this.cols * this.rows);
+    this.scatter(count);
+  }
+
+  /**
+   * Pass 1: the cell size from the drops' mean radius, then the cell of every drop, the number of
+   * drops in every cell, and the small drops' reach.
+   */
+  private countCells(posU: Float64Array, posV: Float64Array, radius: Float64Array, count: number): void {
     const width = this.width;
     const height = this.height;
     let sum = this.radiusSum[0];
@@ -83,15 +98,7 @@ export class DropGrid {
     this.cellSize = cell;
     this.cols = Math.max(1, Math.ceil(width / cell));
     this.rows = Math.max(1, Math.ceil(height / cell));
-    const cells = this.cols * this.rows;
-    this.cellStart.fill(0, 0, cells + 1);
-    this.countCells(posU, posV, radius, count);
-    this.prefixSums(cells);
-    this.scatter(count);
-  }
-
-  /** Pass 1: the cell of every drop, the number of drops in every cell, and the small drops' reach. */
-  private countCells(posU: Float64Array, posV: Float64Array, radius: Float64Array, count: number): void {
+    this.cellStart.fill(0, 0, this.cols * this.rows + 1);
     const u0 = this.originU;
     const v0 = this.originV;
     const inv = 1 / this.cellSize;
