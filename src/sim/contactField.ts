@@ -56,8 +56,8 @@ export class ContactField {
    * [2] ∂cos θ_s/∂v at the centre, 1/m. A typed array: floats stored here are never boxed.
    */
   readonly result = new Float64Array(3);
-  /** [σ rad, ℓ m, 1/spacing 1/m, θ_a rad, θ_r rad, seed] as configured. */
-  private readonly config = new Float64Array([NaN, NaN, NaN, NaN, NaN, NaN]);
+  /** [σ rad, ℓ m, 1/spacing 1/m, θ_a rad, θ_r rad, seed, lineSlope 1/m] as configured. */
+  private readonly config = new Float64Array([NaN, NaN, NaN, NaN, NaN, NaN, 0]);
 
   /** Unit Gaussian fields ξ_a, ξ_r on the tile (zero mean, unit variance exactly); empty until first configured. */
   get xiA(): Float64Array {
@@ -80,6 +80,16 @@ export class ContactField {
   /** Amplitude σ (standard deviation of each angle), rad. */
   get amplitude(): number {
     return this.config[0];
+  }
+
+  /**
+   * How fast hysteresisFor()'s cos θ_r(rear) − cos θ_a(front) can change as its two points move,
+   * 1/m: √2 times the steepest edge of either bilinear tile, for each tile. Turning the direction of
+   * a drop of contact radius R_c moves each point by at most 2R_c, so the factor changes by at
+   * most 2R_c times this.
+   */
+  get lineSlope(): number {
+    return this.config[6];
   }
 
   /** Turns the field off (amplitude 0) without discarding its noise. */
@@ -126,6 +136,18 @@ export class ContactField {
       cosR[k] = Math.cos(r);
       gradU[k] = Math.cos(0.5 * (a + r));
     }
+    let steepA = 0;
+    let steepR = 0;
+    for (let y = 0; y < N; y++) {
+      for (let x = 0; x < N; x++) {
+        const k = y * N + x;
+        const right = y * N + ((x + 1) & MASK);
+        const up = ((y + 1) & MASK) * N + x;
+        steepA = Math.max(steepA, Math.abs(cosA[right] - cosA[k]), Math.abs(cosA[up] - cosA[k]));
+        steepR = Math.max(steepR, Math.abs(cosR[right] - cosR[k]), Math.abs(cosR[up] - cosR[k]));
+      }
+    }
+    c[6] = Math.SQRT2 * (steepA + steepR) * c[2];
     const half = 0.5 * c[2];
     for (let y = 0; y < N; y++) {
       for (let x = 0; x < N; x++) {

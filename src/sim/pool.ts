@@ -35,6 +35,11 @@ export class DropPool {
    * birth time, not an age, so that the drops at rest cost nothing per step).
    */
   readonly born: Float64Array;
+  /**
+   * For a drop pinned where a gust may still depin it (settled 3): the simulated time before which
+   * no gust can, s; its forces are rechecked from then on.
+   */
+  readonly calmUntil: Float64Array;
   /** The simulated time claim() writes into `born`; the simulation sets it before each step, s. */
   readonly clock = new Float64Array(1);
   /** Stable identity, unique for the life of the simulation. */
@@ -81,6 +86,7 @@ export class DropPool {
     this.speed = new Float32Array(capacity);
     this.stretch = new Float32Array(capacity);
     this.born = new Float64Array(capacity);
+    this.calmUntil = new Float64Array(capacity);
     this.id = new Uint32Array(capacity);
     this.wiped = new Uint8Array(capacity);
     this.settled = new Uint8Array(capacity);
@@ -123,6 +129,7 @@ export class DropPool {
     this.speed[i] = 0;
     this.stretch[i] = 1;
     this.born[i] = this.clock[0];
+    this.calmUntil[i] = 0;
     this.wiped[i] = 0;
     this.settled[i] = 0;
     this.shape[i] = 0;
@@ -148,6 +155,7 @@ export class DropPool {
     this.speed[i] = this.speed[last];
     this.stretch[i] = this.stretch[last];
     this.born[i] = this.born[last];
+    this.calmUntil[i] = this.calmUntil[last];
     this.id[i] = this.id[last];
     this.wiped[i] = this.wiped[last];
     this.settled[i] = this.settled[last];

@@ -259,12 +259,13 @@ export class Simulation {
    * The mechanisms beyond the paper, from deriveMechanisms(): [0] 1/Δcos (0 when Δcos is 0),
    * [1] contact radius over footprint radius, [2] 1 − cos θ_s, [3] 1 when moving drops write the
    * wetness, [4] 1 − f_wet, [5] airflow model on, [6] gusts on, [7] contact field on, [8] wetness on
-   * (1 or 0), [9] the largest gust |δ|, m/s, [10] splashing on, [11] K_c, [12] detachment on,
+   * (1 or 0), [9] the largest gust |δ| (the vector's), m/s, [10] splashing on, [11] K_c, [12] detachment on,
    * [13] pearling on, [14] the corner's critical speed U_c = Ca_c γ/μ_w, m/s, [15] the tail's
-   * width β, [16] the smallest pearl width, [17] the pearl spacing over the width (pearling.ts).
+   * width β, [16] the smallest pearl width, [17] the pearl spacing over the width (pearling.ts),
+   * [18] the fastest change of the gust at a point, m/s², [19] the contact field's lineSlope (0 off).
    * Slots read once a step: a getter called once a step may run unoptimised, boxing its floats.
    */
-  private readonly extra = new Float64Array(18);
+  private readonly extra = new Float64Array(20);
   /** deposit()'s particle volume. */
   private readonly dropScratch = new Float64Array(4);
   /** deposit()'s uniforms: [0, 1] the impact point's, [2] the splash fraction's. */
@@ -528,6 +529,8 @@ export class Simulation {
     x[7] = this.contactField.enabled ? 1 : 0;
     x[8] = this.wetness.enabled ? 1 : 0;
     x[9] = Math.SQRT2 * this.gusts.bound;
+    x[18] = this.gusts.rate;
+    x[19] = this.contactField.enabled ? this.contactField.lineSlope : 0;
     x[10] = p.splash === 'on' ? 1 : 0;
     x[11] = p.splashThreshold;
     x[12] = p.detachment === 'on' && g.curvatureRadius > 0 ? 1 : 0;
@@ -815,11 +818,16 @@ export class Simulation {
       gust.step();
     }
     const gustReach = x[9];
+    const gustRate = x[18];
+    const lineSlope = x[19];
+    const now = this.simulatedTime;
+    const calmUntil = pool.calmUntil;
     const field = this.contactField;
     const fieldOn = x[7] === 1;
     const wet = this.wetness;
-    const wetOn = x[8] === 1;
     const wetWrites = x[3] === 1;
+    // a field nothing has wetted reads 0 everywhere (coated glass with wet trails on): not read
+    const wetOn = x[8] === 1 && (wetWrites || !wet.dry);
     if (wetOn) wet.input[0] = this.simulatedTime;
     const detach = x[12] === 1;
     const pull = SURFACE_TENSION * Math.PI; // γ π: the gradient force per R_c² ∇cos θ
@@ -836,8 +844,10 @@ export class Simulation {
         continue; // the blade moves it
       }
       // still pinned as last checked (1, 2); 3 is pinned where a gust may still depin it: its
-      // forces are checked every step, but it has not moved, so it need not search
+      // forces are checked again once a gust could have changed enough (calmUntil), and it has
+      // not moved, so it need not search
       if (settled[i] === 1 || settled[i] === 2) continue;
+      if (settled[i] === 3 && calmUntil[i] > now) continue;
       const m = mass[i];
       const gu = rc > 0 ? gCosTilt * bendSine(posU[i] / rc) : 0; // towards the lower sides of the bulge
       let vu = velU[i];
@@ -914,11 +924,31 @@ export class Simulation {
           velV[i] = 0;
           pinned[i] = 1;
           // held this step; settles at the end of it, after its neighbour search, unless a gust
-          // could still depin it (C_D V² grows with V: the drag at V + δ is at most kDrag (V+δ)²/V)
+          // could still depin it
           settled[i] = 2;
           if (gustOn) {
-            const still = Math.sqrt((fu - kDrag * relU) * (fu - kDrag * relU) + (fv - kDrag * relV) * (fv - kDrag * relV));
-            if (!(rel > 0) || still + (kDrag * (rel + gustReach) * (rel + gustReach)) / rel > fRet) settled[i] = 3;
+            // A gust that changes the air at the drop by δ changes the drag by at most
+            // E = 2 (kDrag/V)(V + δ) δ: D(W) = k(|W|) W with k = kDrag at |W|, and as Re grows C_D
+            // falls while C_D Re rises, so |∂D/∂W| ≤ 2 k(|W|) ≤ 2 kDrag |W|/V. On a contact-angle
+            // field the retention depends on the drive's direction too: for E ≤ |F| the drive turns
+            // by at most (π/2) E/|F|, which moves the front and rear points by R_c times that and
+            // changes the retention by at most `slack` E/|F|. The drop holds while
+            // |F| + E + slack E/|F| ≤ F_ret: for every change of the air up to `calm`.
+            const slack = fieldOn ? retention[i] * x[0] * contact * lineSlope * (0.5 * Math.PI) : 0;
+            let budget = fRet - f;
+            if (slack > 0) budget = f > 0 ? Math.min(budget / (1 + slack / f), f) : 0;
+            const k2 = rel > 0 ? (2 * kDrag) / rel : 0;
+            const calm = k2 > 0 && budget > 0 ? 0.5 * (Math.sqrt(rel * rel + (4 * budget) / k2) - rel) : 0;
+            // the air at it can change by no more than its gust now plus the strongest there can be
+            const gustU = gust.result[0];
+            const gustV = gust.result[1];
+            if (!(calm > Math.sqrt(gustU * gustU + gustV * gustV) + gustReach)) {
+              // a gust can depin it, but not before the air has changed by `calm`, which takes
+              // calm / gustRate at least (the margin covers rounding). On wet glass its retention
+              // changes with the film: checked every step.
+              settled[i] = 3;
+              calmUntil[i] = wetOn ? now : now + (calm / gustRate) * (1 - 1e-6);
+            }
           }
           continue;
         }

@@ -52,9 +52,9 @@ export class GustField {
   private readonly nodeV = new Float64Array(NMAX * NMAX);
   /**
    * [σ m/s, amplitude per wave m/s, u0 m, 1/du 1/m, 1/dv 1/m, columns, rows, seed, L m, |V∞| m/s,
-   *  time of the lattice s].
+   *  time of the lattice s, fastest change of the fluctuation |dδ/dt| m/s²].
    */
-  private readonly config = new Float64Array(11);
+  private readonly config = new Float64Array(12);
   /** Output of gustAt(): [0] fluctuation across, [1] up the slope, m/s. */
   readonly result = new Float64Array(2);
 
@@ -75,6 +75,15 @@ export class GustField {
   /** Largest |δ| of each component, σ √(2M), m/s. */
   get bound(): number {
     return this.config[1] * M;
+  }
+
+  /**
+   * Fastest change of the fluctuation vector at a point, m/s²: each component's derivative is at
+   * most its amplitude times Σ ω_m over its waves, and the lattice's bilinear weights do not add
+   * to that. Over τ seconds the gust at a drop at rest changes by at most rate · τ.
+   */
+  get rate(): number {
+    return this.config[11];
   }
 
   /**
@@ -113,6 +122,13 @@ export class GustField {
         this.colSin[w * NMAX + col] = Math.sin(this.kU[w] * u);
       }
     }
+    let rateU = 0;
+    let rateV = 0;
+    for (let m = 0; m < M; m++) {
+      rateU += this.omega[m];
+      rateV += this.omega[M + m];
+    }
+    c[11] = c[1] * Math.sqrt(rateU * rateU + rateV * rateV);
   }
 
   /** The time (s) advance() evaluates at, set by the caller (a slot: no float crosses the call). */

@@ -96,6 +96,11 @@ export class WetnessField {
   /** Whether anything was wetted since the last clear. */
   private written = true;
 
+  /** Nothing was wetted since the last clear: the wetness is 0 everywhere, and sample() reads zeros. */
+  get dry(): boolean {
+    return !this.written;
+  }
+
   /**
    * [0] the time reads and writes happen at, s; [1] the contact radius of wetFor()/sampleFor(), m;
    * [2], [3] the unit direction of sampleFor().

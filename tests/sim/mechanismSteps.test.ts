@@ -90,6 +90,35 @@ describe('gusts in the step', () => {
     expect(gusty.moved).toBeGreaterThan(0);
   });
 
+  it('drops a gust cannot reach yet are not rechecked, and skipping them changes nothing: the same state as rechecking every pinned drop every step', () => {
+    // coated glass with every mechanism on (the contact field's direction term included) and
+    // untreated glass (wet film: rechecked every step), a head wind near the stop zone and gusts
+    for (const glass of [{}, { advancingAngle: 40, recedingAngle: 8, dropShape: 'cap' as const }]) {
+      const params = { ...REAL_GLASS, ...glass, seed: 9, rainRate: 20, carSpeed: 40, crosswind: 10, turbulenceIntensity: 0.1 };
+      const skipping = createSimulation(params, quiet);
+      const checking = createSimulation(params, quiet);
+      let skipped = 0;
+      for (let k = 0; k < 240 * 3; k++) {
+        const t = skipping.time;
+        for (let i = 0; i < skipping.pool.count; i++) if (skipping.pool.settled[i] === 3 && skipping.pool.calmUntil[i] > t) skipped++;
+        skipping.step();
+        checking.pool.calmUntil.fill(0); // every pinned drop within a gust's reach is due
+        checking.step();
+      }
+      const state = (sim: Simulation) => {
+        const p = sim.pool;
+        const out: number[] = [p.count, sim.budget.onGlassVolume];
+        for (let i = 0; i < p.count; i++) out.push(p.id[i], p.posU[i], p.posV[i], p.velU[i], p.velV[i], p.volume[i], p.pinned[i]);
+        return out;
+      };
+      expect(skipping.pool.count).toBeGreaterThan(100);
+      expect(state(skipping)).toEqual(state(checking));
+      // on coated glass most rechecks are skipped; on the wet untreated glass none are
+      if (!('recedingAngle' in glass)) expect(skipped).toBeGreaterThan(500_000);
+      else expect(skipped).toBe(0);
+    }
+  });
+
   it('everything on: the same state at 30, 60 and 144 frames per second', () => {
     const run = (fps: number) => {
       const sim = createSimulation({ ...REAL_GLASS, seed: 6, rainRate: 30, carSpeed: 90, crosswind: 15, wiperMode: 'low' }, quiet);
