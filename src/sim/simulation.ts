@@ -1059,9 +1059,10 @@ export class Simulation {
       const active = settled[i] !== 1 && settled[i] !== 3; // 3: pinned and unmoved, forces rechecked
       if (!active && r <= small) continue;
       const sweep = Math.sqrt(velU[i] * velU[i] + velV[i] * velV[i]) * dt;
-      // small neighbours are within r + smallReach of the segment; a large drop also waits for any
+      // small neighbours i can meet are within r + smallReach of its segment (one that meets i
+      // along its own, faster path finds i in its own search); a large drop also waits for any
       // active drop whose segment ends up to maxSweep away
-      const reach = r > small ? 2 * r + sweep + maxSweep + smallReach : r + smallReach + sweep;
+      const reach = r > small ? 2 * r + sweep + maxSweep + smallReach : r + smallReach;
       // every drop with a centre within `reach` of i's segment: the cells of the segment's bounding box grown by it
       const u1 = posU[i];
       const v1 = posV[i];
