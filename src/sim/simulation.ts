@@ -1054,10 +1054,11 @@ export class Simulation {
         this.pairBudgetReached(pairs);
         break;
       }
-      if (dead[i]) continue;
+      // most drops are settled and small: decided from two arrays before a third is read
+      const st = settled[i];
+      const active = st !== 1 && st !== 3; // 3: pinned and unmoved, forces rechecked
       const r = radius[i];
-      const active = settled[i] !== 1 && settled[i] !== 3; // 3: pinned and unmoved, forces rechecked
-      if (!active && r <= small) continue;
+      if ((!active && r <= small) || dead[i]) continue;
       const sweep = Math.sqrt(velU[i] * velU[i] + velV[i] * velV[i]) * dt;
       // small neighbours i can meet are within r + smallReach of its segment (one that meets i
       // along its own, faster path finds i in its own search); a large drop also waits for any
