@@ -20,12 +20,28 @@ const vec3 DASHBOARD = vec3(0.010, 0.009, 0.008);
 const vec3 HEADLINER = vec3(0.16, 0.155, 0.145);
 const vec3 SUN = vec3(9.0, 8.4, 7.4);
 
-// Picture UV of a world direction: the background is the environment at infinity, laid out as
-// the default view camera sees it, so dry glass shows the picture exactly as it is.
-vec2 backgroundUv(vec3 direction) {
+// Picture UV of a world direction, outside 0…1 beyond the picture's edges: the background is the
+// environment at infinity, laid out as the default view camera sees it, so dry glass shows the
+// picture exactly as it is.
+vec2 unfoldedUv(vec3 direction) {
   vec4 clip = uViewProjection * vec4(direction, 0.0);
   vec2 ndc = clip.xy / max(clip.w, 1e-3);
-  return clamp(0.5 * ndc * uBackgroundScale + 0.5, 0.0, 1.0);
+  return 0.5 * ndc * uBackgroundScale + 0.5;
+}
+
+// Beyond the picture's edges (the lower drops refract directions below its bottom edge) the
+// picture is folded back at the edge, a mirrored repeat: it continues each edge with the picture's
+// own colours and texture, where a clamp stretched the last row into streaks with a hard line at
+// the edge (the night road's lamp pool along the bottom), and it needs nothing but the picture,
+// so it serves a video as well as the road. background() blurs the mirrored copy more the farther
+// out it lies, so it reads as more of the same scene rather than a reflection; folding stops half
+// a picture out, blurred to its average by then.
+vec2 foldUv(vec2 uv) {
+  return 1.0 - abs(1.0 - abs(clamp(uv, -0.5, 1.5)));
+}
+
+vec2 backgroundUv(vec3 direction) {
+  return foldUv(unfoldedUv(direction));
 }
 
 // The haze at picture UV uv, linear: stored as its square root in 8 bits (a cheaper fetch for a
@@ -35,8 +51,13 @@ vec3 hazeColor(vec2 uv) {
   return uRefraction.y * (h * h);
 }
 
+// The picture along a direction, folded beyond its edges (foldUv) with a mip bias rising from 0
+// at the edge, so the fold shows no seam.
+const float BEYOND_BLUR = 40.0; // mip levels per picture size beyond the edge
 vec3 background(vec3 direction) {
-  return texture(uBackground, backgroundUv(direction)).rgb;
+  vec2 uv = unfoldedUv(direction);
+  vec2 beyond = max(max(-uv, uv - 1.0), 0.0);
+  return texture(uBackground, foldUv(uv), BEYOND_BLUR * length(beyond)).rgb;
 }
 
 // Brightness and contrast of the image seen through water: a lens gathers light from a wider cone
