@@ -10,6 +10,8 @@ import { RenderPanel } from './renderPanel';
 import { sceneFileText } from './sceneFile';
 import { addUserPresets, type UserPresets } from './userPresets';
 import type { SceneState } from '../demo/urlState';
+import { SCENE_LOOK_NAMES } from '../widget/presets';
+import type { OfflineScene } from './scene';
 
 export interface DemoPanel {
   readonly record: RecordControl;
@@ -49,7 +51,10 @@ export function addDemoPanel(gui: GUI, controller: WindshieldController, options
   return { record, render, presets };
 }
 
-function lookOf(controller: WindshieldController): { refractionContrast: number; brightness: number; mist: boolean; specular: boolean } {
+/** The look on screen that an offline render takes, the scene's own rows (tone mapping, bloom) included. */
+function lookOf(controller: WindshieldController): OfflineScene['look'] {
   const s = controller.settings;
-  return { refractionContrast: s.refractionContrast, brightness: s.brightness, mist: s.mist, specular: s.specular };
+  const look: OfflineScene['look'] = { refractionContrast: s.refractionContrast, brightness: s.brightness, mist: s.mist, specular: s.specular };
+  for (const key of SCENE_LOOK_NAMES) (look as Record<string, unknown>)[key] = s[key];
+  return look;
 }

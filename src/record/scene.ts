@@ -4,8 +4,8 @@
  * parameters; bad entries are reported and left out, never thrown.
  */
 import { PARAM_NAMES, validateParam, validateParams, type SimParams } from '../sim';
-import type { DropPass, WindshieldSettings } from '../render';
-import { SCENE_PRESETS, baseSceneParams, type ScenePresetName } from '../widget/presets';
+import { validateLook, type DropPass, type WindshieldSettings } from '../render/settings';
+import { SCENE_LOOK_NAMES, SCENE_PRESETS, baseSceneParams, presetLook, type ScenePresetName } from '../widget/presets';
 
 export interface OfflineScene {
   /** A preset of SCENE_PRESETS (default 'default'); a split preset renders its coated glass only. */
@@ -14,8 +14,12 @@ export interface OfflineScene {
   params?: Partial<SimParams> | Record<string, unknown>;
   /** The random seed (same as params.seed; this one wins). */
   seed?: number;
-  /** Look settings (refractionContrast, brightness, mist, specular). */
-  look?: Partial<Pick<WindshieldSettings, 'refractionContrast' | 'brightness' | 'mist' | 'specular'>>;
+  /**
+   * Look settings (refractionContrast, brightness, mist, specular, and the scene's own:
+   * toneMapping, exposure, bloomStrength, bloomThreshold, bloomRadius, which default to the
+   * preset's, as loading the preset on screen sets them).
+   */
+  look?: Partial<Pick<WindshieldSettings, (typeof LOOK_KEYS)[number]>>;
   /** How drops are drawn (default 'lenses', as on screen). */
   dropPass?: DropPass;
   /** Vertical field of view, degrees (default 75, the paper's camera). */
@@ -32,7 +36,7 @@ export interface ResolvedScene {
   warnings: string[];
 }
 
-const LOOK_KEYS = ['refractionContrast', 'brightness', 'mist', 'specular'] as const;
+const LOOK_KEYS = ['refractionContrast', 'brightness', 'mist', 'specular', ...SCENE_LOOK_NAMES] as const satisfies readonly (keyof WindshieldSettings)[];
 
 /** The preset's parameters with the scene's changes, each checked like the panel checks it. */
 export function resolveScene(scene: OfflineScene = {}): ResolvedScene {
@@ -65,13 +69,14 @@ export function resolveScene(scene: OfflineScene = {}): ResolvedScene {
     const seed = params.seed;
     Object.assign(params, baseSceneParams(), SCENE_PRESETS[preset].params, { seed });
   }
-  const look: Partial<WindshieldSettings> = {};
+  // the preset's look rows (the night road's tone mapping and bloom) as on screen, then the scene's
+  const look: Partial<WindshieldSettings> = { ...presetLook(preset) };
   for (const key of LOOK_KEYS) {
     const value = scene.look?.[key];
     if (value === undefined) continue;
-    const good = typeof value === (key === 'mist' || key === 'specular' ? 'boolean' : 'number') && (typeof value !== 'number' || Number.isFinite(value));
-    if (good) (look as Record<string, unknown>)[key] = value;
-    else warnings.push(`look.${key} = ${JSON.stringify(value)} left out`);
+    const check = validateLook(key, value);
+    if (check.ok) (look as Record<string, unknown>)[key] = value;
+    else warnings.push(`look.${check.message}; left out`);
   }
   let dropPass: DropPass = 'lenses';
   if (scene.dropPass !== undefined) {
