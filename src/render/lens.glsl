@@ -34,8 +34,8 @@ vec2 unfoldedUv(vec3 direction) {
 // own colours and texture, where a clamp stretched the last row into streaks with a hard line at
 // the edge (the night road's lamp pool along the bottom), and it needs nothing but the picture,
 // so it serves a video as well as the road. background() blurs the mirrored copy more the farther
-// out it lies, so it reads as more of the same scene rather than a reflection; folding stops half
-// a picture out, blurred to its average by then.
+// out it lies (on a mipmapped picture), so it reads as more of the same scene rather than a
+// reflection; folding stops half a picture out.
 vec2 foldUv(vec2 uv) {
   return 1.0 - abs(1.0 - abs(clamp(uv, -0.5, 1.5)));
 }
