@@ -10,8 +10,6 @@ import { RenderPanel } from './renderPanel';
 import { sceneFileText } from './sceneFile';
 import { addUserPresets, type UserPresets } from './userPresets';
 import type { SceneState } from '../demo/urlState';
-import { SCENE_LOOK_NAMES } from '../widget/presets';
-import type { OfflineScene } from './scene';
 
 export interface DemoPanel {
   readonly record: RecordControl;
@@ -31,7 +29,7 @@ export function addDemoPanel(gui: GUI, controller: WindshieldController, options
   const folder = gui.addFolder('record & render');
   folder.close();
   const record = new RecordControl(controller, { onMessage: options.onMessage });
-  const render = new RenderPanel(() => ({ params: { ...controller.params }, look: { ...lookOf(controller) } }));
+  const render = new RenderPanel(() => ({ params: { ...controller.params }, look: { ...controller.settings } }));
   const children = (folder as unknown as { $children: HTMLElement }).$children;
   const heading = (text: string): HTMLElement => {
     const p = document.createElement('p');
@@ -49,12 +47,4 @@ export function addDemoPanel(gui: GUI, controller: WindshieldController, options
     onMessage: options.onMessage,
   });
   return { record, render, presets };
-}
-
-/** The look on screen that an offline render takes, the scene's own rows (tone mapping, bloom) included. */
-function lookOf(controller: WindshieldController): OfflineScene['look'] {
-  const s = controller.settings;
-  const look: OfflineScene['look'] = { refractionContrast: s.refractionContrast, brightness: s.brightness, mist: s.mist, specular: s.specular };
-  for (const key of SCENE_LOOK_NAMES) (look as Record<string, unknown>)[key] = s[key];
-  return look;
 }

@@ -4,8 +4,8 @@
  * parameters; bad entries are reported and left out, never thrown.
  */
 import { PARAM_NAMES, validateParam, validateParams, type SimParams } from '../sim';
-import { validateLook, type DropPass, type WindshieldSettings } from '../render/settings';
-import { SCENE_LOOK_NAMES, SCENE_PRESETS, baseSceneParams, presetLook, type ScenePresetName } from '../widget/presets';
+import { LOOK_NAMES, defaultWindshieldSettings, validateLook, type DropPass, type WindshieldSettings } from '../render/settings';
+import { SCENE_PRESETS, baseSceneParams, presetLook, type ScenePresetName } from '../widget/presets';
 
 export interface OfflineScene {
   /** A preset of SCENE_PRESETS (default 'default'); a split preset renders its coated glass only. */
@@ -15,11 +15,10 @@ export interface OfflineScene {
   /** The random seed (same as params.seed; this one wins). */
   seed?: number;
   /**
-   * Look settings (refractionContrast, brightness, mist, specular, and the scene's own:
-   * toneMapping, exposure, bloomStrength, bloomThreshold, bloomRadius, which default to the
-   * preset's, as loading the preset on screen sets them).
+   * Look settings (any of LOOK_SPECS; the scene's own, SCENE_LOOK_NAMES: tone mapping, exposure,
+   * bloom, default to the preset's, as loading the preset on screen sets them).
    */
-  look?: Partial<Pick<WindshieldSettings, (typeof LOOK_KEYS)[number]>>;
+  look?: Partial<WindshieldSettings>;
   /** How drops are drawn (default 'lenses', as on screen). */
   dropPass?: DropPass;
   /** Vertical field of view, degrees (default 75, the paper's camera). */
@@ -29,14 +28,13 @@ export interface OfflineScene {
 export interface ResolvedScene {
   preset: ScenePresetName;
   params: SimParams;
-  look: Partial<WindshieldSettings>;
+  /** Every look setting: the default, the preset's scene rows over it, the scene's over those. */
+  look: WindshieldSettings;
   dropPass: DropPass;
   fov: number;
   /** One line per entry that was left out, and why. */
   warnings: string[];
 }
-
-const LOOK_KEYS = ['refractionContrast', 'brightness', 'mist', 'specular', ...SCENE_LOOK_NAMES] as const satisfies readonly (keyof WindshieldSettings)[];
 
 /** The preset's parameters with the scene's changes, each checked like the panel checks it. */
 export function resolveScene(scene: OfflineScene = {}): ResolvedScene {
@@ -70,12 +68,12 @@ export function resolveScene(scene: OfflineScene = {}): ResolvedScene {
     Object.assign(params, baseSceneParams(), SCENE_PRESETS[preset].params, { seed });
   }
   // the preset's look rows (the night road's tone mapping and bloom) as on screen, then the scene's
-  const look: Partial<WindshieldSettings> = { ...presetLook(preset) };
-  for (const key of LOOK_KEYS) {
+  const look: WindshieldSettings = { ...defaultWindshieldSettings(), ...presetLook(preset) };
+  for (const key of LOOK_NAMES) {
     const value = scene.look?.[key];
     if (value === undefined) continue;
     const check = validateLook(key, value);
-    if (check.ok) (look as Record<string, unknown>)[key] = value;
+    if (check.ok) (look as unknown as Record<string, unknown>)[key] = value;
     else warnings.push(`look.${check.message}; left out`);
   }
   let dropPass: DropPass = 'lenses';

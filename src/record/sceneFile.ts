@@ -1,12 +1,14 @@
 /**
  * The whole scene as a JSON file: the object the link holds (parameters, look, split, background
- * address), with every parameter written out so the file says what was in force. Reading goes
- * through the link's reader, so a file is checked exactly like a link: what cannot be read is
- * reported and left out.
+ * address), with every parameter and every look setting written out so the file says what was in
+ * force. Reading goes through the link's reader, so a file is checked like a link: what cannot be
+ * read is reported and left out.
  */
 import type { SimParams } from '../sim';
-import type { WindshieldSettings } from '../render';
+import { describeValue } from '../sim/describe';
+import { LOOK_NAMES, defaultWindshieldSettings, validateLook, type WindshieldSettings } from '../render';
 import { readSceneState, type SceneState } from '../demo/urlState';
+import { presetLook } from '../widget/presets';
 
 export const SCENE_FILE_FORMAT = 'windshield-rain-scene';
 
@@ -26,7 +28,7 @@ export function sceneFileText(params: Readonly<SimParams>, look: Readonly<Windsh
     format: SCENE_FILE_FORMAT,
     version: 1,
     params: { ...params },
-    look: { refractionContrast: look.refractionContrast, brightness: look.brightness, mist: look.mist, specular: look.specular, debugView: look.debugView },
+    look: Object.fromEntries(LOOK_NAMES.map((name) => [name, look[name]])),
     split,
   };
   if (background !== undefined) file.background = background;
@@ -35,7 +37,9 @@ export function sceneFileText(params: Readonly<SimParams>, look: Readonly<Windsh
 
 /**
  * The scene in a file's text, or null (with a message) when it is not a scene file. Entries are
- * checked like a link's; each one left out is reported through `warn`.
+ * checked like a link's; each one left out is reported through `warn`. The look comes back whole:
+ * a file holds the whole scene, so a row it lacks (a file written before the row existed) or
+ * leaves out takes the file's preset's value or the default, not whatever is on screen.
  */
 export function readSceneFile(text: string, warn: (message: string) => void): SceneState | null {
   let data: unknown;
@@ -71,5 +75,14 @@ export function readSceneFile(text: string, warn: (message: string) => void): Sc
   add(file.look, 'look');
   if (typeof file.split === 'boolean') query.set('split', file.split ? '1' : '0');
   if (typeof file.background === 'string') query.set('bg', file.background);
-  return readSceneState(query.toString(), (message) => warn(message.replace(/^Link:/, 'Scene file:')));
+  const state = readSceneState(query.toString(), (message) => warn(message.replace(/^Link:/, 'Scene file:')));
+  // a link leaves the ranges to the player, which would keep the value on screen; a file keeps the fallback
+  const look: Record<string, unknown> = { ...defaultWindshieldSettings(), ...presetLook(state.preset ?? 'default') };
+  for (const [name, value] of Object.entries(state.look)) {
+    const check = validateLook(name, value);
+    if (check.ok) look[name] = value;
+    else warn(`Scene file: ${check.message}; left out, using ${describeValue(look[name])}.`);
+  }
+  state.look = look as unknown as WindshieldSettings;
+  return state;
 }

@@ -68,7 +68,7 @@ async function render(video: Blob, scene: OfflineScene): Promise<Frame> {
       n++;
     }
   }
-  return { brightest, halo: sum / n, look: result.scene.look as Record<string, unknown> };
+  return { brightest, halo: sum / n, look: { ...result.scene.look } };
 }
 
 describe('offline rendering: the scene look', () => {

@@ -2,8 +2,8 @@
 // a message, entries that cannot be read are reported and left out.
 import { afterEach, describe, expect, it } from 'vitest';
 import GUI from 'lil-gui';
-import { defaultWindshieldSettings } from '../../src/render';
-import { baseSceneParams } from '../../src/widget/presets';
+import { LOOK_NAMES, defaultWindshieldSettings } from '../../src/render';
+import { baseSceneParams, presetLook } from '../../src/widget/presets';
 import { readSceneFile, sceneFileText } from '../../src/record/sceneFile';
 import { addUserPresets } from '../../src/record/userPresets';
 import type { SceneState } from '../../src/demo/urlState';
@@ -40,7 +40,7 @@ describe('scene files', () => {
     const state = readSceneFile(text, (m) => warnings.push(m))!;
     expect(warnings).toEqual([]);
     expect(state.params).toEqual(params);
-    expect(state.look).toEqual({ refractionContrast: look.refractionContrast, brightness: 1.7, mist: false, specular: true, debugView: 'none' });
+    expect(state.look).toEqual(look);
     expect(state.split).toBe(true);
     expect(state.background).toBe('https://example.com/clip.mp4');
   });
@@ -91,6 +91,51 @@ describe('user presets', () => {
     expect(presets.save('  ')).toBe(false);
     expect(messages.at(-1)).toBe('A preset needs a name.');
     expect(JSON.parse(storage.getItem('windshield-rain.presets')!)).toHaveProperty('wet highway');
+  });
+
+  it("keeps the night look, every row, and restores it on screen; a preset saved before the rows loads the default look", async () => {
+    gui = new GUI({ injectStyles: false });
+    const { createWindshield } = await import('../../src/widget');
+    const { addDemoPanel } = await import('../../src/record/demoPanel');
+    const box = document.createElement('div');
+    box.style.width = '64px';
+    box.style.height = '32px';
+    document.body.appendChild(box);
+    const messages: string[] = [];
+    const controller = createWindshield(box, { settle: 0, onMessage: (m) => messages.push(m) });
+    try {
+      // the panel stores in window.localStorage: clear what this test leaves there
+      const key = 'windshield-rain.presets';
+      const before = localStorage.getItem(key);
+      try {
+        const { presets } = addDemoPanel(gui, controller, { onMessage: (m) => messages.push(m) });
+        controller.preset('night');
+        for (const [name, value] of Object.entries({ exposure: 0.5, refractionContrast: 1.6, mist: false, debugView: 'trail', mistRefillGain: 120, wetFilm: 0.4 })) expect(controller.set(name, value).ok).toBe(true);
+        const night = { ...controller.settings };
+        expect(night).toMatchObject({ ...presetLook('night'), exposure: 0.5 });
+        expect(presets.save('night out')).toBe(true);
+        controller.preset('default');
+        for (const name of LOOK_NAMES) controller.set(name, defaultWindshieldSettings()[name]);
+        expect(controller.settings.toneMapping).toBe('none');
+        expect(presets.load('night out')).toBe(true);
+        expect({ ...controller.settings }).toEqual(night);
+        // a preset stored before the look rows were written: the rows it lacks go back to the default
+        const stored = JSON.parse(localStorage.getItem(key)!) as Record<string, string>;
+        const old = JSON.parse(stored['night out']) as { look: Record<string, unknown> };
+        old.look = { refractionContrast: 1.6, brightness: 1.3, mist: false, specular: true, debugView: 'none' };
+        stored['old'] = JSON.stringify(old);
+        localStorage.setItem(key, JSON.stringify(stored));
+        expect(presets.load('old')).toBe(true);
+        expect({ ...controller.settings }).toEqual({ ...defaultWindshieldSettings(), refractionContrast: 1.6, mist: false });
+        expect(messages.filter((m) => /rejected|not one of|outside|ignored|left out/.test(m))).toEqual([]);
+      } finally {
+        if (before === null) localStorage.removeItem(key);
+        else localStorage.setItem(key, before);
+      }
+    } finally {
+      controller.dispose();
+      box.remove();
+    }
   });
 });
 
