@@ -5,6 +5,10 @@ import { describe, expect, it } from 'vitest';
 import { BufferTarget, CanvasSource, Output, WebMOutputFormat } from 'mediabunny';
 import { renderOffline } from '../../src/record/offline';
 import { resolveScene, type OfflineScene } from '../../src/record/scene';
+import { sceneFileText } from '../../src/record/sceneFile';
+import { defaultWindshieldSettings } from '../../src/render/settings';
+import { presetLook } from '../../src/widget/presets';
+import { presetParams } from '../../src/widget/controller';
 
 const W = 128;
 const H = 72;
@@ -93,6 +97,20 @@ describe('offline rendering: the scene look', () => {
     expect(clipped.brightest).toBeGreaterThanOrEqual(250);
     // the bloom spreads the disc's light around it
     expect(bloom.halo - noBloom.halo).toBeGreaterThan(4);
+  }, 300_000);
+
+  it('renders a saved night scene file as the night preset: its tone mapping and bloom come back', async () => {
+    const video = await discVideo();
+    const look = { ...defaultWindshieldSettings(), ...presetLook('night'), specular: false, bloomThreshold: 0.5 };
+    // the file names no preset: everything it renders with comes from the file itself
+    const saved = JSON.parse(sceneFileText(presetParams('night'), look, false)) as OfflineScene;
+    const fromFile = await render(video, saved);
+    const preset = await render(video, { preset: 'night', look: { bloomThreshold: 0.5 } });
+    console.log(`offline look: saved night scene brightest ${fromFile.brightest}, halo ${fromFile.halo.toFixed(2)}; night preset ${preset.brightest}, ${preset.halo.toFixed(2)}`);
+    expect(fromFile.look).toEqual(look);
+    expect(fromFile.brightest).toBe(preset.brightest);
+    expect(fromFile.halo).toBeCloseTo(preset.halo, 6);
+    expect(fromFile.brightest).toBeLessThan(240); // ACES, not the 8-bit path's clipped 255
   }, 300_000);
 
   it('reports a bad look row and keeps the preset value', () => {
