@@ -328,7 +328,7 @@ export async function renderOffline(options: OfflineRenderOptions): Promise<Offl
     let scratch: WebGLRenderTarget | null = null;
     if (groundTruth) {
       const drySim: WindshieldSim = { pool: new DropPool(1), glass: sim.glass, wiper: new BorrowedWiper(sim.wiper), mist: { coverageRate: 0 } };
-      dry = new WindshieldRenderer(renderer, drySim, { settings: { ...scene.look, mist: false }, dropPass: scene.dropPass, microDroplets: { url: null }, capacity: 1, fov: scene.fov });
+      dry = new WindshieldRenderer(renderer, drySim, { settings: { ...scene.look, mist: false, debugView: 'none' }, dropPass: scene.dropPass, microDroplets: { url: null }, capacity: 1, fov: scene.fov });
       dry.setSize(width, height);
       dry.setBackground(background);
       scratch = new WebGLRenderTarget(width, height, { type: UnsignedByteType, format: RGBAFormat, minFilter: NearestFilter, magFilter: NearestFilter, depthBuffer: true, generateMipmaps: false });
