@@ -254,6 +254,41 @@ describe('night: the HDR path', () => {
     expect(errors).not.toHaveBeenCalled();
   });
 
+  it('the night road has no seam across it: the lamps’ light and gloss change smoothly from row to row as we drive', () => {
+    const renderer = createTestRenderer(64, 32);
+    cleanups.push(() => destroyTestRenderer(renderer));
+    const W = 256;
+    const H = 128;
+    const road = new RoadSceneSource({ width: W, height: H, samples: 0, mipmaps: false, lighting: 'night' });
+    cleanups.push(() => road.dispose());
+    const halves = new Uint16Array(W * H * 4);
+    let worst = 0;
+    // a few positions along a lamp period (the lamps stand every few tens of metres)
+    for (let frame = 0; frame < 8; frame++) {
+      road.update(renderer, 0.45, 60 / 3.6);
+      renderer.readRenderTargetPixels((road as unknown as { target: Parameters<WebGLRenderer['readRenderTargetPixels']>[0] }).target, 0, 0, W, H, halves);
+      // each row's mean brightness over the road (the lower rows; row 0 is the picture's bottom)
+      const rows: number[] = [];
+      for (let y = 4; y < 48; y++) {
+        let sum = 0;
+        for (let x = 0; x < W; x++) {
+          const k = 4 * (y * W + x);
+          sum += 0.2126 * DataUtils.fromHalfFloat(halves[k]) + 0.7152 * DataUtils.fromHalfFloat(halves[k + 1]) + 0.0722 * DataUtils.fromHalfFloat(halves[k + 2]);
+        }
+        rows.push(sum / W);
+      }
+      // a seam is a step between neighbouring rows far beyond the step to the rows around them
+      for (let r = 2; r < rows.length - 3; r++) {
+        const step = Math.abs(rows[r + 1] - rows[r]);
+        const around = (Math.abs(rows[r] - rows[r - 1]) + Math.abs(rows[r + 2] - rows[r + 1])) / 2;
+        const level = (rows[r] + rows[r + 1]) / 2;
+        worst = Math.max(worst, (step - around) / level);
+      }
+    }
+    console.log(`worst row step beyond its neighbours' on the night road: ${(100 * worst).toFixed(1)} % of the level`);
+    expect(worst).toBeLessThan(0.15); // 74 % with the two-lamp sum's seam, 5 % without
+  });
+
   it('the night road: lights far above 1 in half floats over a dark sky, and all of it disposed', () => {
     const renderer = createTestRenderer(64, 32);
     cleanups.push(() => destroyTestRenderer(renderer));

@@ -81,6 +81,11 @@ float lampPool(float dx, float dz) {
   return h * h * h * inversesqrt(r2 * r2 * r2);
 }
 
+// A lamp's share by its distance along the road: whole within 1.5 periods, none beyond 2.5.
+float lampWeight(float dz, float period) {
+  return 1.0 - smoothstep(1.5 * period, 2.5 * period, abs(dz));
+}
+
 // The wet road's glossy reflection of the lamp `dz` m along from this point: a narrow Phong lobe
 // (~2° wide) about the mirror direction, which grazing incidence stretches into a streak towards
 // the viewer.
@@ -143,12 +148,20 @@ void main() {
   float reflectance = clamp(fresnel * wet, 0.0, 0.7) * (1.0 - 0.7 * paint);
 
 #ifdef NIGHT
-  // the nearest lamp along the road and the next one beyond it on the other side
+  // The lamps within two and a half periods along the road, the outer ones faded out: the set
+  // moves on by one lamp where the nearest changes (half-way between two), and the lamp that
+  // enters or leaves then has weight 0, so the light has no seam across the road. (The nearest
+  // lamp and the next one beyond it alone switched the second lamp from behind to ahead right
+  // abreast of the nearest: the wet road's gloss of it jumped there, a hard line across the road.)
   float period = uLampHead.z;
-  float dz0 = period * floor(s / period + 0.5) - s; // along −z from this point to the lamp, m
-  float dz1 = dz0 - sign(dz0) * period;
+  float dz0 = period * floor(s / period + 0.5) - s; // along −z from this point to the nearest lamp, m
   float dx = uLampHead.x - x;
-  vec3 light = uAmbient + uLampLight * (lampPool(dx, dz0) + lampPool(dx, dz1));
+  float pool = 0.0;
+  for (int k = -2; k <= 2; k++) {
+    float dz = dz0 + float(k) * period;
+    pool += lampWeight(dz, period) * lampPool(dx, dz);
+  }
+  vec3 light = uAmbient + uLampLight * pool;
 #else
   vec3 light = uAmbient;
 #endif
@@ -156,7 +169,12 @@ void main() {
 #if defined(NIGHT) && defined(GROUND_ASPHALT)
   // the world's −z is the road's +s: a lamp dz along the road lies at world z offset −dz
   vec3 mirrored = reflect(-normalize(toEye), vec3(0.0, 1.0, 0.0));
-  colour += uLampGlow * reflectance * (lampGloss(mirrored, -dz0) + lampGloss(mirrored, -dz1));
+  float gloss = 0.0;
+  for (int k = -2; k <= 2; k++) {
+    float dz = dz0 + float(k) * period;
+    gloss += lampWeight(dz, period) * lampGloss(mirrored, -dz);
+  }
+  colour += uLampGlow * reflectance * gloss;
 #endif
 
 #ifdef GROUND_ASPHALT
