@@ -24,7 +24,7 @@ import { ContactField } from './contactField';
 import { CAP_MIN_ANGLE, DragTable, reynolds } from './forces';
 import { bendSine, impactAcross, meanBendCosine, type GlassShape } from './glass';
 import { DropGrid } from './grid';
-import { defaultParams, describeValue, PARAM_SPECS, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
+import { defaultParams, describeValue, PARAM_SPECS, REAL_GLASS, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
 import { DropPool } from './pool';
 import { CUSP_FACTOR, criticalCapillaryNumber, MAX_PEARLS_PER_STEP, MIN_PEARL_WIDTH, RAYLEIGH_WAVELENGTH, SHAPE_CORNER, SHAPE_CUSP, SHAPE_ROUNDED } from './pearling';
 import { ImpactSampler, impactIntegral, mpLambda, normalClosingSpeed } from './rain';
@@ -274,6 +274,7 @@ export class Simulation {
   private readonly splashSpeeds = new Float64Array(SPLASH_SAMPLES + 3);
 
   constructor(params: Partial<SimParams> | null = {}, options: SimulationOptions | null = {}) {
+    if (!shapesPrimed) primeShapes();
     const opts = readOptions(options);
     this.warn = opts.warn;
     this.maxImpacts = opts.impactsPerStep;
@@ -1408,6 +1409,30 @@ const SPLASH_SAMPLES = 256;
 /** The splash stream's seed: the rain's seed, decorrelated. */
 function splashSeed(seed: number): number {
   return (seed ^ 0x68e31da4) >>> 0;
+}
+
+/**
+ * Whether the objects a simulation is made of have taken their final hidden classes in this realm.
+ *
+ * A class's fields start as small integers (`= 0`) and become doubles once configured or stepped,
+ * which moves each object to a new hidden class. Optimised code depends on the classes it saw, so
+ * the next simulation built after one has run hot throws the step's optimised code away; Node 20's
+ * V8 (11.3) then never optimises those loops again: the second glass of a process stepped 30 %
+ * slower and allocated 150–290 kB per step (10k moving drops), for good. Chromium re-optimises.
+ * So before the first simulation, two small ones are built, one stepped a few times, with
+ * non-integral parameters: every class reaches its final shape before any loop gets hot.
+ */
+let shapesPrimed = false;
+
+function primeShapes(): void {
+  shapesPrimed = true; // before the two below, which pass through the constructor too
+  const base = { carSpeed: 60.5, crosswind: 5.5, rainRate: 20.5, wiperMode: 'high', seed: 7, glassWidth: 0.3, glassHeight: 0.3 } as const;
+  const quiet = { capacity: 64, onWarning: () => {} };
+  const coated = new Simulation(base, quiet);
+  for (let k = 0; k < 40; k++) coated.addDrop({ u: -0.14 + 0.007 * k, v: 0.29 - 0.001 * k, volume: 2e-8 + 1e-9 * k });
+  for (let k = 0; k < 12; k++) coated.step();
+  // (the contact-angle field off: its tables take 30 ms to build and keep their class)
+  new Simulation({ ...base, ...REAL_GLASS, contactAngleSpread: 0, advancingAngle: 40.5, recedingAngle: 8.5, dropShape: 'cap' }, quiet);
 }
 
 /** Creates a simulation. Unknown or invalid parameters and options are reported and their defaults kept. Never throws. */
