@@ -30,18 +30,26 @@ export class DropGrid {
   readonly sorted: Int32Array;
   /** Cell of each drop. */
   readonly cellOf: Int32Array;
+  /**
+   * The drops of the last build that search for neighbours, in index order (searcherCount of
+   * them): every drop larger than smallRadius, and every drop not at rest as last checked (its
+   * `settled` flag neither 1 nor 3, the simulation's flags for a pinned drop that has not moved).
+   */
+  readonly searchers: Int32Array;
+  searcherCount = 0;
 
   constructor(capacity: number, maxCells = 1 << 18) {
     this.maxCells = maxCells;
     this.cellStart = new Int32Array(maxCells + 1);
     this.sorted = new Int32Array(capacity);
     this.cellOf = new Int32Array(capacity);
+    this.searchers = new Int32Array(capacity);
     // Run every loop once on two points, so the optimising compiler has type feedback for all of
     // them: a simulation that starts empty would otherwise get code that deoptimises the first
     // time drops appear (see simulation.ts on allocation).
     if (capacity >= 2) {
       const u = new Float64Array([0.1, 0.9]);
-      this.build(u, u, u, 2, 0, 0, 1, 1);
+      this.build(u, u, u, new Uint8Array([0, 1]), 2, 0, 0, 1, 1);
     }
   }
 
@@ -53,10 +61,10 @@ export class DropGrid {
     this.height = height;
   }
 
-  /** Sets the rectangle and sorts the first `count` drops (centres, radii) into cells. */
-  build(posU: Float64Array, posV: Float64Array, radius: Float64Array, count: number, u0: number, v0: number, width: number, height: number): void {
+  /** Sets the rectangle and sorts the first `count` drops (centres, radii, settled flags) into cells. */
+  build(posU: Float64Array, posV: Float64Array, radius: Float64Array, settled: Uint8Array, count: number, u0: number, v0: number, width: number, height: number): void {
     this.setBounds(u0, v0, width, height);
-    this.rebuild(posU, posV, radius, count);
+    this.rebuild(posU, posV, radius, settled, count);
   }
 
   /**
@@ -71,17 +79,17 @@ export class DropGrid {
    * small function unoptimised, where every float would be a heap allocation; the passes below
    * have the loops that get them optimised.
    */
-  rebuild(posU: Float64Array, posV: Float64Array, radius: Float64Array, count: number): void {
-    this.countCells(posU, posV, radius, count);
+  rebuild(posU: Float64Array, posV: Float64Array, radius: Float64Array, settled: Uint8Array, count: number): void {
+    this.countCells(posU, posV, radius, settled, count);
     this.prefixSums(this.cols * this.rows);
     this.scatter(count);
   }
 
   /**
    * Pass 1: the cell size from the drops' mean radius, then the cell of every drop, the number of
-   * drops in every cell, and the small drops' reach.
+   * drops in every cell, the small drops' reach and the drops that search.
    */
-  private countCells(posU: Float64Array, posV: Float64Array, radius: Float64Array, count: number): void {
+  private countCells(posU: Float64Array, posV: Float64Array, radius: Float64Array, settled: Uint8Array, count: number): void {
     const width = this.width;
     const height = this.height;
     let sum = this.radiusSum[0];
@@ -107,9 +115,13 @@ export class DropGrid {
     const start = this.cellStart;
     const cellOf = this.cellOf;
     const small = this.smallRadius;
+    const searchers = this.searchers;
     let reach = 0;
+    let searching = 0;
     for (let i = 0; i < count; i++) {
       const r = radius[i];
+      const st = settled[i];
+      if (r > small || (st !== 1 && st !== 3)) searchers[searching++] = i;
       if (r <= small && r > reach) reach = r;
       // the drop's cell: truncation is floor for the non-negative offsets, clamped below
       let cx = ((posU[i] - u0) * inv) | 0;
@@ -123,6 +135,7 @@ export class DropGrid {
       start[c] = start[c] + 1;
     }
     this.smallReach = reach;
+    this.searcherCount = searching;
   }
 
   /** Pass 2: inclusive prefix sums, so that after pass 3 cellStart[c] is the first slot of c. */

@@ -224,6 +224,8 @@ export class Simulation {
   /** A batch of the step's impact diameters, mm. */
   private readonly impactDiameters = new Float64Array(256);
   private readonly dead: Uint8Array;
+  /** Drops a merge made active after the start of merge(), beyond the one searching: searched later in the same pass. */
+  private readonly lateSearchers: Int32Array;
   private readonly warn: (message: string) => void;
   /** refreshDrop()'s constants (deriveShape()). */
   private readonly shapeK = new Float64Array(11);
@@ -284,6 +286,7 @@ export class Simulation {
     this.pool = new DropPool(opts.capacity);
     this.grid = new DropGrid(opts.capacity);
     this.dead = new Uint8Array(opts.capacity);
+    this.lateSearchers = new Int32Array(opts.capacity);
     this.current = defaultParams();
     const view = {} as Record<string, unknown>;
     const current = this.current as unknown as Record<string, unknown>;
@@ -1004,7 +1007,7 @@ export class Simulation {
    */
   private hash(): void {
     const pool = this.pool;
-    this.grid.rebuild(pool.posU, pool.posV, pool.radius, pool.count);
+    this.grid.rebuild(pool.posU, pool.posV, pool.radius, pool.settled, pool.count);
   }
 
   /**
@@ -1040,6 +1043,13 @@ export class Simulation {
     // drops whose centres are touch + bound apart or more cannot meet(), which is then skipped.
     // While the blade pushes nothing, the integration's longest sweep is it: every other drop is pinned.
     let bound = this.maxSweep;
+    // The drops that search are the active ones and the large ones: the grid lists them as it
+    // sorts, and a merge that makes a drop further on active adds it (late). When they are most of
+    // the drops every drop is looked at instead (the lists cost more than they save then). The
+    // order is the same.
+    const searchers = grid.searchers;
+    const searcherCount = grid.searcherCount;
+    const listed = 4 * searcherCount < n;
     if (!this.sweepFromIntegration || this.wiper.pushing) {
       let fastest2 = 0;
       for (let i = 0; i < n; i++) {
@@ -1048,7 +1058,20 @@ export class Simulation {
       }
       bound = Math.sqrt(fastest2) * dt;
     }
-    for (let i = 0; i < n; i++) {
+    const late = this.lateSearchers;
+    let lateCount = 0;
+    let a = 0;
+    let c = 0;
+    let i = -1;
+    for (;;) {
+      if (listed) {
+        // the lower of the two sorted lists' next indices
+        if (a < searcherCount && (c >= lateCount || searchers[a] <= late[c])) {
+          i = searchers[a++];
+          if (c < lateCount && late[c] === i) c++;
+        } else if (c < lateCount) i = late[c++];
+        else break;
+      } else if (++i >= n) break;
       if (pairs >= maxPairs) {
         // the drops not searched stay active, so that they search next step instead of settling
         for (let k = i; k < n; k++) if (settled[k] === 2) settled[k] = 0;
@@ -1099,6 +1122,12 @@ export class Simulation {
             const kept = this.coalesce(i, j);
             const grown = radius[kept];
             if (grown <= small && grown > smallReach) smallReach = grown;
+            // j is active now: if no list holds it yet, it searches when its index comes
+            if (listed && kept > i && !contains(searchers, a, searcherCount, kept) && !contains(late, c, lateCount, kept)) {
+              let k = lateCount++;
+              for (; k > c && late[k - 1] > kept; k--) late[k] = late[k - 1];
+              late[k] = kept;
+            }
             if (kept !== i) {
               // i emptied into j: the cells visited are those up to j's
               const c = cellOf[j];
@@ -1401,6 +1430,18 @@ export class Simulation {
     b.onGlassCount = pool.count;
     b.onGlassVolume = onGlass;
   }
+}
+
+/** Whether the sorted list[from … to−1] holds x (binary search). */
+function contains(list: Int32Array, from: number, to: number, x: number): boolean {
+  let lo = from;
+  let hi = to;
+  while (lo < hi) {
+    const mid = (lo + hi) >>> 1;
+    if (list[mid] < x) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo < to && list[lo] === x;
 }
 
 /** Intervals of the splash criterion's closing-speed table. */
