@@ -1,3 +1,5 @@
+import { perDrop } from './pool';
+
 /**
  * Uniform grid over the glass's (u, v) rectangle for neighbour queries, built each step by counting
  * sort into preallocated Int32Arrays (count → prefix sum → fill), after Ten Minute Physics
@@ -41,9 +43,9 @@ export class DropGrid {
   constructor(capacity: number, maxCells = 1 << 18) {
     this.maxCells = maxCells;
     this.cellStart = new Int32Array(maxCells + 1);
-    this.sorted = new Int32Array(capacity);
-    this.cellOf = new Int32Array(capacity);
-    this.searchers = new Int32Array(capacity);
+    this.sorted = perDrop(Int32Array, capacity);
+    this.cellOf = perDrop(Int32Array, capacity);
+    this.searchers = perDrop(Int32Array, capacity);
     // Run every loop once on two points, so the optimising compiler has type feedback for all of
     // them: a simulation that starts empty would otherwise get code that deoptimises the first
     // time drops appear (see simulation.ts on allocation).

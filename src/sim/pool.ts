@@ -1,3 +1,20 @@
+let staggered = 0;
+
+/**
+ * A per-drop array whose start lies a different number of cache lines past a page boundary from
+ * the last one's. Large arrays are page-aligned, so arrays of one capacity all started at the same
+ * offset within a page, and a loop reading and writing several of them at one index (every pass
+ * over the drops) made the processor's loads wait on stores to other arrays (4K aliasing): in some
+ * processes the step at 100k drops took 4.3 ms instead of 3.0.
+ */
+export function perDrop<T extends Float64Array | Float32Array | Int32Array | Uint32Array | Uint8Array>(
+  kind: { new (buffer: ArrayBuffer, byteOffset: number, length: number): T; BYTES_PER_ELEMENT: number },
+  capacity: number,
+): T {
+  const offset = ((staggered++ * 5) % 64) * 64; // 0 … 4032 bytes, 5 lines apart, a whole number of elements
+  return new kind(new ArrayBuffer(offset + capacity * kind.BYTES_PER_ELEMENT), offset, capacity);
+}
+
 /**
  * The drop pool: structure of arrays, allocated once at a fixed capacity, with a live `count`.
  * Drops 0 … count−1 are live; a removal swaps the last live drop into the hole, so indices are not
@@ -74,28 +91,28 @@ export class DropPool {
   constructor(capacity: number) {
     if (!Number.isInteger(capacity) || capacity < 1) throw new RangeError(`capacity must be a positive integer, got ${capacity}`);
     this.capacity = capacity;
-    this.posU = new Float64Array(capacity);
-    this.posV = new Float64Array(capacity);
-    this.velU = new Float64Array(capacity);
-    this.velV = new Float64Array(capacity);
-    this.volume = new Float64Array(capacity);
-    this.radius = new Float64Array(capacity);
-    this.height = new Float64Array(capacity);
-    this.mass = new Float64Array(capacity);
-    this.pinned = new Uint8Array(capacity);
-    this.speed = new Float32Array(capacity);
-    this.stretch = new Float32Array(capacity);
-    this.born = new Float64Array(capacity);
-    this.calmUntil = new Float64Array(capacity);
-    this.id = new Uint32Array(capacity);
-    this.wiped = new Uint8Array(capacity);
-    this.settled = new Uint8Array(capacity);
-    this.shape = new Uint8Array(capacity);
-    this.tail = new Float64Array(capacity);
-    this.retention = new Float64Array(capacity);
-    this.dragFactor = new Float64Array(capacity);
-    this.windFactor = new Float64Array(capacity);
-    this.rolling = new Float64Array(capacity);
+    this.posU = perDrop(Float64Array, capacity);
+    this.posV = perDrop(Float64Array, capacity);
+    this.velU = perDrop(Float64Array, capacity);
+    this.velV = perDrop(Float64Array, capacity);
+    this.volume = perDrop(Float64Array, capacity);
+    this.radius = perDrop(Float64Array, capacity);
+    this.height = perDrop(Float64Array, capacity);
+    this.mass = perDrop(Float64Array, capacity);
+    this.pinned = perDrop(Uint8Array, capacity);
+    this.speed = perDrop(Float32Array, capacity);
+    this.stretch = perDrop(Float32Array, capacity);
+    this.born = perDrop(Float64Array, capacity);
+    this.calmUntil = perDrop(Float64Array, capacity);
+    this.id = perDrop(Uint32Array, capacity);
+    this.wiped = perDrop(Uint8Array, capacity);
+    this.settled = perDrop(Uint8Array, capacity);
+    this.shape = perDrop(Uint8Array, capacity);
+    this.tail = perDrop(Float64Array, capacity);
+    this.retention = perDrop(Float64Array, capacity);
+    this.dragFactor = perDrop(Float64Array, capacity);
+    this.windFactor = perDrop(Float64Array, capacity);
+    this.rolling = perDrop(Float64Array, capacity);
   }
 
   /** Appends a drop and returns its index, or −1 when the pool is full. Caller fills derived fields. */

@@ -25,7 +25,7 @@ import { CAP_MIN_ANGLE, DragTable, reynolds } from './forces';
 import { bendSine, impactAcross, meanBendCosine, type GlassShape } from './glass';
 import { DropGrid } from './grid';
 import { defaultParams, describeValue, PARAM_SPECS, REAL_GLASS, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
-import { DropPool } from './pool';
+import { DropPool, perDrop } from './pool';
 import { CUSP_FACTOR, criticalCapillaryNumber, MAX_PEARLS_PER_STEP, MIN_PEARL_WIDTH, RAYLEIGH_WAVELENGTH, SHAPE_CORNER, SHAPE_CUSP, SHAPE_ROUNDED } from './pearling';
 import { ImpactSampler, impactIntegral, mpLambda, normalClosingSpeed } from './rain';
 import { Random } from './random';
@@ -285,7 +285,7 @@ export class Simulation {
     for (const message of opts.problems) this.warn(message);
     this.pool = new DropPool(opts.capacity);
     this.grid = new DropGrid(opts.capacity);
-    this.dead = new Uint8Array(opts.capacity);
+    this.dead = perDrop(Uint8Array, opts.capacity);
     this.lateSearchers = new Int32Array(opts.capacity);
     this.current = defaultParams();
     const view = {} as Record<string, unknown>;
