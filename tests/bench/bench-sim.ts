@@ -2,12 +2,24 @@
  * Simulation benchmark: `npm run bench:sim`. For 1k, 10k and 100k active drops with merging and
  * wind on, and for three driving regimes grown from a dry glass (parked in drizzle, city,
  * highway), prints one JSON line per case: drops on the glass, how many of them moved, wall ms per
- * step (median of many steps), ns per drop, and bytes allocated per step (V8 sampling heap
- * profiler, collected garbage included, 32-byte sampling interval).
+ * step (median of many steps), ns per drop, and bytes allocated per step: the growth of V8's young
+ * generation over a run of steps in which no garbage collection ran (the child runs with 64 MB
+ * semi-spaces). BENCH_ALLOC_SITES=1 also prints where the simulation allocated, from V8's sampling
+ * heap profiler; that profiler throws the optimised code away when it starts, so its bytes are
+ * not the figure.
  * BENCH_TYPICAL_ONLY=1: the typical cases only; BENCH_REGIMES_ONLY=1: the regimes only;
  * BENCH_CASE=text: only the cases whose name contains it (e.g. BENCH_CASE='10k allMoving').
+ *
+ * Each case runs in a process of its own, as an application runs its one scene: in one shared
+ * process the optimising compiler's code for a case was shaped by the cases before it, and the
+ * heap profiler of the cases before it had thrown that code away (10k all moving measured 2.05 ms
+ * per step after the other cases, 1.14 ms on its own).
  */
+import { spawnSync } from 'node:child_process';
 import { Session } from 'node:inspector';
+import { PerformanceObserver } from 'node:perf_hooks';
+import { fileURLToPath } from 'node:url';
+import v8 from 'node:v8';
 import { createSimulation, REAL_GLASS, type Simulation } from '../../src/sim';
 
 
@@ -44,12 +56,30 @@ interface SamplingNode {
   children: SamplingNode[];
 }
 
-/** Bytes sampled under the simulation's frames (src/sim), not the benchmark's own. */
-function sampledBytes(node: SamplingNode, inSim: boolean): number {
-  const here = inSim || node.callFrame.url.includes('/src/sim/');
-  let total = here ? node.selfSize : 0;
-  for (const child of node.children) total += sampledBytes(child, here);
-  return total;
+const collections: { start: number; end: number }[] = [];
+new PerformanceObserver((list) => {
+  for (const e of list.getEntries()) collections.push({ start: e.startTime, end: e.startTime + e.duration });
+}).observe({ entryTypes: ['gc'] });
+
+function youngBytes(): number {
+  let used = 0;
+  for (const space of v8.getHeapSpaceStatistics()) if (space.space_name === 'new_space' || space.space_name === 'new_large_object_space') used += space.space_used_size;
+  return used;
+}
+
+/** Bytes the young generation grew by over `steps` steps of a run with no collection in it (five tries). */
+async function allocatedBytes(sim: Simulation, steps: number): Promise<number> {
+  for (let attempt = 0; attempt < 5; attempt++) {
+    const t0 = performance.now();
+    const idle0 = youngBytes();
+    const before = youngBytes(); // reading the heap's statistics allocates too: idle0 → before is that
+    for (let k = 0; k < steps; k++) sim.step();
+    const after = youngBytes();
+    const t1 = performance.now();
+    await new Promise((resolve) => setTimeout(resolve, 20)); // collections are reported asynchronously
+    if (!collections.some((c) => c.end >= t0 && c.start <= t1)) return Math.max(0, after - before - (before - idle0));
+  }
+  throw new Error('bench: a garbage collection ran during every allocation run');
 }
 
 /** With BENCH_ALLOC_SITES=1: where the simulation allocated (innermost three frames). */
@@ -87,8 +117,6 @@ const REGIMES: Record<string, { params: Parameters<typeof createSimulation>[0]; 
 };
 
 async function bench(target: number, scenario: 'typical' | 'allMoving' | keyof typeof REGIMES): Promise<void> {
-  const only = process.env.BENCH_CASE;
-  if (only && !(REGIMES[scenario] ? scenario : `${target / 1000}k ${scenario}`).includes(only)) return;
   const typical = scenario === 'typical';
   const regime = REGIMES[scenario];
   const sim = regime
@@ -112,23 +140,26 @@ async function bench(target: number, scenario: 'typical' | 'allMoving' | keyof t
     drops += sim.pool.count;
     for (let i = 0; i < sim.pool.count; i++) moving += sim.pool.pinned[i] === 0 ? 1 : 0;
   }
-  // allocation: V8's sampling heap profiler over a run of steps, counting objects the GC has
-  // already collected too (short-lived garbage is what a heap-size delta misses)
-  const allocSteps = regime ? 1000 : typical ? (target >= 100_000 ? 100 : 1000) : 10;
-  // steady state: first let the optimising compiler settle (its deoptimise/re-optimise rounds run
-  // loops in the interpreter, which boxes every number)
-  if (typical || regime) for (let k = 0, n = target >= 100_000 ? 1500 : 6000; k < n; k++) sim.step();
-  // Starting the profiler makes V8 throw away optimised code, and the interpreter boxes every
-  // number until the code is optimised again: profile a first run of steps and discard it, then
-  // measure a second one.
-  let profile: SamplingNode = { callFrame: { url: '' }, selfSize: 0, children: [] };
-  for (let round = 0; round < 3; round++) {
-    await post('HeapProfiler.startSampling', { samplingInterval: 32, includeObjectsCollectedByMajorGC: true, includeObjectsCollectedByMinorGC: true });
-    for (let k = 0; k < allocSteps; k++) sim.step();
-    profile = (await post('HeapProfiler.stopSampling')).profile.head;
+  // allocation: the compiler's deoptimise/re-optimise rounds first, then a run of steps with no
+  // collection in it
+  const allocSteps = regime ? 200 : typical ? (target >= 100_000 ? 50 : 200) : 10;
+  let profiled = sim;
+  if (typical || regime) {
+    for (let k = 0, n = target >= 100_000 ? 1500 : 6000; k < n; k++) sim.step();
+  } else {
+    // all moving: the glass clears as its drops leave, so the compiler settles over fresh fills
+    for (let glass = 0; glass <= 6; glass++) {
+      profiled = createSimulation(sim.params, { capacity: Math.ceil(target * 1.2), onWarning: () => {} });
+      fill(profiled, target, 8e-4, 8e-4);
+      for (let k = 0; k < (glass < 6 ? 80 : 20); k++) profiled.step();
+    }
   }
-  const bytes = sampledBytes(profile, false);
-  if (process.env.BENCH_ALLOC_SITES) printSites(profile as never, []);
+  const bytes = await allocatedBytes(profiled, allocSteps);
+  if (process.env.BENCH_ALLOC_SITES) {
+    await post('HeapProfiler.startSampling', { samplingInterval: 32, includeObjectsCollectedByMajorGC: true, includeObjectsCollectedByMinorGC: true });
+    for (let k = 0; k < allocSteps; k++) profiled.step();
+    printSites((await post('HeapProfiler.stopSampling')).profile.head, []);
+  }
   const sorted = Array.from(times).sort((a, b) => a - b);
   const median = sorted[Math.floor(samples / 2)];
   const meanDrops = drops / samples;
@@ -146,9 +177,32 @@ async function bench(target: number, scenario: 'typical' | 'allMoving' | keyof t
   );
 }
 
-if (!process.env.BENCH_REGIMES_ONLY) {
-  for (const n of [1_000, 10_000, 100_000]) await bench(n, 'typical');
-  if (!process.env.BENCH_TYPICAL_ONLY) for (const n of [1_000, 10_000, 100_000]) await bench(n, 'allMoving');
+/** The cases in the order printed, as the parent process runs them. */
+function caseNames(): string[] {
+  const names: string[] = [];
+  if (!process.env.BENCH_REGIMES_ONLY) {
+    for (const n of [1, 10, 100]) names.push(`${n}k typical`);
+    if (!process.env.BENCH_TYPICAL_ONLY) for (const n of [1, 10, 100]) names.push(`${n}k allMoving`);
+  }
+  if (!process.env.BENCH_TYPICAL_ONLY) names.push(...Object.keys(REGIMES));
+  const only = process.env.BENCH_CASE;
+  return only ? names.filter((name) => name.includes(only)) : names;
 }
-if (!process.env.BENCH_TYPICAL_ONLY) for (const name of Object.keys(REGIMES)) await bench(0, name);
+
+const one = process.env.BENCH_ONE;
+if (one === undefined) {
+  // each case in a child process of its own (see the header), through the same loader (tsx)
+  for (const name of caseNames()) {
+    const child = spawnSync(process.execPath, [...process.execArgv, '--max-semi-space-size=64', '--min-semi-space-size=64', fileURLToPath(import.meta.url)], { env: { ...process.env, BENCH_ONE: name }, stdio: 'inherit' });
+    if (child.status !== 0) {
+      console.error(`bench: the case "${name}" failed (exit ${child.status ?? child.signal})`);
+      process.exitCode = 1;
+    }
+  }
+} else {
+  const typical = /^(\d+)k (typical|allMoving)$/.exec(one);
+  if (REGIMES[one]) await bench(0, one);
+  else if (typical) await bench(Number(typical[1]) * 1000, typical[2] as 'typical' | 'allMoving');
+  else throw new Error(`bench: no case named "${one}"`);
+}
 session.disconnect();
