@@ -3,9 +3,9 @@ let staggered = 0;
 /**
  * A per-drop array whose start lies a different number of cache lines past a page boundary from
  * the last one's. Large arrays are page-aligned, so arrays of one capacity all started at the same
- * offset within a page, and a loop reading and writing several of them at one index (every pass
- * over the drops) made the processor's loads wait on stores to other arrays (4K aliasing): in some
- * processes the step at 100k drops took 4.3 ms instead of 3.0.
+ * offset within a page, where a loop reading and writing several of them at one index (every pass
+ * over the drops) can stall on 4K aliasing, loads waiting on stores to other arrays. Measured: the
+ * step at 100k drops took 4.0–4.7 ms instead of 3.0 in most processes before, in a quarter after.
  */
 export function perDrop<T extends Float64Array | Float32Array | Int32Array | Uint32Array | Uint8Array>(
   kind: { new (buffer: ArrayBuffer, byteOffset: number, length: number): T; BYTES_PER_ELEMENT: number },
