@@ -1473,7 +1473,12 @@ function primeShapes(): void {
   for (let k = 0; k < 40; k++) coated.addDrop({ u: -0.14 + 0.007 * k, v: 0.29 - 0.001 * k, volume: 2e-8 + 1e-9 * k });
   for (let k = 0; k < 12; k++) coated.step();
   // (the contact-angle field off: its tables take 30 ms to build and keep their class)
-  new Simulation({ ...base, ...REAL_GLASS, contactAngleSpread: 0, advancingAngle: 40.5, recedingAngle: 8.5, dropShape: 'cap' }, quiet);
+  const real = new Simulation({ ...base, ...REAL_GLASS, contactAngleSpread: 0, advancingAngle: 40.5, recedingAngle: 8.5, dropShape: 'cap' }, quiet);
+  // the water budget's and mist's fields hold doubles sooner or later (a first pearl, a first
+  // splash): all of them at once here
+  for (const record of [coated.budget, coated.mist, real.budget, real.mist] as unknown as Record<string, number>[]) {
+    for (const key of Object.keys(record)) if (typeof record[key] === 'number') record[key] += 0.5;
+  }
 }
 
 /** Creates a simulation. Unknown or invalid parameters and options are reported and their defaults kept. Never throws. */

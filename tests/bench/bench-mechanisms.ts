@@ -3,12 +3,14 @@
  * parked in drizzle, city, highway — each with the paper's model and with REAL_GLASS (every
  * mechanism on), over 10k drops of 0.3–0.9 mm on coated glass and on untreated glass (wet trails
  * act there). One JSON line per case: drops, moving drops, median ms per step, bytes allocated per
- * step (V8 sampling heap profiler under src/sim, as bench-sim.ts).
+ * step. Each case runs in a process of its own, allocation is read from the young generation
+ * (isolate.ts, as bench-sim.ts).
  */
-import { Session } from 'node:inspector';
+import { fileURLToPath } from 'node:url';
 import { createSimulation, REAL_GLASS, type SimParams, type Simulation } from '../../src/sim';
+import { allocatedBytes, ONE_CASE, runEachInOwnProcess } from './isolate';
 
-let seed = 12345;
+let seed = 12345; // each case runs in a fresh process, so every fill starts from it
 const rand = (): number => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296);
 
 function fill(sim: Simulation, target: number): void {
@@ -25,24 +27,6 @@ function fill(sim: Simulation, target: number): void {
   }
 }
 
-interface SamplingNode {
-  callFrame: { url: string };
-  selfSize: number;
-  children: SamplingNode[];
-}
-function sampledBytes(node: SamplingNode, inSim: boolean): number {
-  const here = inSim || node.callFrame.url.includes('/src/sim/');
-  let total = here ? node.selfSize : 0;
-  for (const child of node.children) total += sampledBytes(child, here);
-  return total;
-}
-const session = new Session();
-session.connect();
-function post(method: string, params: object = {}): Promise<any> {
-  return new Promise((resolve, reject) => session.post(method, params, (error, result) => (error ? reject(error) : resolve(result))));
-}
-await post('HeapProfiler.enable');
-
 const REGIMES: Record<string, Partial<SimParams>> = {
   'parked drizzle': { carSpeed: 0, rainRate: 2 },
   city: { carSpeed: 50, crosswind: 5, rainRate: 10 },
@@ -53,42 +37,42 @@ const GLASSES: Record<string, Partial<SimParams>> = {
   untreated: { advancingAngle: 40, recedingAngle: 8, dropShape: 'cap' },
 };
 
-for (const [regime, params] of Object.entries(REGIMES)) {
-  for (const [glass, glassParams] of Object.entries(GLASSES)) {
-    for (const model of ['paper', 'real glass'] as const) {
-      seed = 12345;
-      const sim = createSimulation({ seed: 1, ...glassParams, ...params, ...(model === 'paper' ? {} : REAL_GLASS) }, { capacity: 12000, onWarning: () => {} });
-      fill(sim, 10_000);
-      for (let k = 0; k < 2000; k++) sim.step();
-      const samples = 400;
-      const times = new Float64Array(samples);
-      let drops = 0;
-      let moving = 0;
-      for (let k = 0; k < samples; k++) {
-        const t0 = performance.now();
-        sim.step();
-        times[k] = performance.now() - t0;
-        drops += sim.pool.count;
-        for (let i = 0; i < sim.pool.count; i++) moving += sim.pool.pinned[i] === 0 ? 1 : 0;
-      }
-      let profile: SamplingNode = { callFrame: { url: '' }, selfSize: 0, children: [] };
-      const allocSteps = 500;
-      for (let round = 0; round < 3; round++) {
-        await post('HeapProfiler.startSampling', { samplingInterval: 32, includeObjectsCollectedByMajorGC: true, includeObjectsCollectedByMinorGC: true });
-        for (let k = 0; k < allocSteps; k++) sim.step();
-        profile = (await post('HeapProfiler.stopSampling')).profile.head;
-      }
-      const sorted = Array.from(times).sort((a, b) => a - b);
-      console.log(JSON.stringify({
-        case: `${regime}, ${glass}, ${model}`,
-        drops: Math.round(drops / samples),
-        movingDrops: Math.round(moving / samples),
-        msPerStep: +sorted[samples >> 1].toFixed(3),
-        bytesPerStep: +(sampledBytes(profile, false) / allocSteps).toFixed(1),
-        splashes: sim.budget.splashCount,
-        detached: sim.budget.detachedCount,
-      }));
-    }
+/** One case, in this process. */
+async function bench(regime: string, glass: string, model: 'paper' | 'real glass'): Promise<void> {
+  const sim = createSimulation({ seed: 1, ...GLASSES[glass], ...REGIMES[regime], ...(model === 'paper' ? {} : REAL_GLASS) }, { capacity: 12000, onWarning: () => {} });
+  fill(sim, 10_000);
+  for (let k = 0; k < 2000; k++) sim.step();
+  const samples = 400;
+  const times = new Float64Array(samples);
+  let drops = 0;
+  let moving = 0;
+  for (let k = 0; k < samples; k++) {
+    const t0 = performance.now();
+    sim.step();
+    times[k] = performance.now() - t0;
+    drops += sim.pool.count;
+    for (let i = 0; i < sim.pool.count; i++) moving += sim.pool.pinned[i] === 0 ? 1 : 0;
   }
+  const allocSteps = 500;
+  const bytes = await allocatedBytes(sim, allocSteps);
+  const sorted = Array.from(times).sort((a, b) => a - b);
+  console.log(JSON.stringify({
+    case: `${regime}, ${glass}, ${model}`,
+    drops: Math.round(drops / samples),
+    movingDrops: Math.round(moving / samples),
+    msPerStep: +sorted[samples >> 1].toFixed(3),
+    bytesPerStep: +(bytes / allocSteps).toFixed(1),
+    splashes: sim.budget.splashCount,
+    detached: sim.budget.detachedCount,
+  }));
 }
-session.disconnect();
+
+const cases: [string, string, 'paper' | 'real glass'][] = [];
+for (const regime of Object.keys(REGIMES)) for (const glass of Object.keys(GLASSES)) for (const model of ['paper', 'real glass'] as const) cases.push([regime, glass, model]);
+if (ONE_CASE === undefined) {
+  if (!runEachInOwnProcess(fileURLToPath(import.meta.url), cases.map((c) => c.join(', ')))) process.exitCode = 1;
+} else {
+  const found = cases.find((c) => c.join(', ') === ONE_CASE);
+  if (!found) throw new Error(`bench: no case named "${ONE_CASE}"`);
+  await bench(...found);
+}

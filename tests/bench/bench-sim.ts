@@ -2,25 +2,20 @@
  * Simulation benchmark: `npm run bench:sim`. For 1k, 10k and 100k active drops with merging and
  * wind on, and for three driving regimes grown from a dry glass (parked in drizzle, city,
  * highway), prints one JSON line per case: drops on the glass, how many of them moved, wall ms per
- * step (median of many steps), ns per drop, and bytes allocated per step: the growth of V8's young
- * generation over a run of steps in which no garbage collection ran (the child runs with 64 MB
- * semi-spaces). BENCH_ALLOC_SITES=1 also prints where the simulation allocated, from V8's sampling
- * heap profiler; that profiler throws the optimised code away when it starts, so its bytes are
- * not the figure.
+ * step (median of many steps), ns per drop, and bytes allocated per step (isolate.ts: the young
+ * generation's growth). BENCH_ALLOC_SITES=1 also prints where the simulation allocated, from V8's
+ * sampling heap profiler (which throws the optimised code away, so its bytes are not the figure).
  * BENCH_TYPICAL_ONLY=1: the typical cases only; BENCH_REGIMES_ONLY=1: the regimes only;
  * BENCH_CASE=text: only the cases whose name contains it (e.g. BENCH_CASE='10k allMoving').
  *
- * Each case runs in a process of its own, as an application runs its one scene: in one shared
- * process the optimising compiler's code for a case was shaped by the cases before it, and the
- * heap profiler of the cases before it had thrown that code away (10k all moving measured 2.05 ms
- * per step after the other cases, 1.14 ms on its own).
+ * Each case runs in a process of its own (isolate.ts), as an application runs its one scene: in
+ * one shared process 10k all moving measured 2.05 ms per step after the other cases, 1.14 ms on
+ * its own.
  */
-import { spawnSync } from 'node:child_process';
 import { Session } from 'node:inspector';
-import { PerformanceObserver } from 'node:perf_hooks';
 import { fileURLToPath } from 'node:url';
-import v8 from 'node:v8';
 import { createSimulation, REAL_GLASS, type Simulation } from '../../src/sim';
+import { allocatedBytes, ONE_CASE, runEachInOwnProcess } from './isolate';
 
 
 let seed = 12345;
@@ -54,32 +49,6 @@ interface SamplingNode {
   callFrame: { url: string };
   selfSize: number;
   children: SamplingNode[];
-}
-
-const collections: { start: number; end: number }[] = [];
-new PerformanceObserver((list) => {
-  for (const e of list.getEntries()) collections.push({ start: e.startTime, end: e.startTime + e.duration });
-}).observe({ entryTypes: ['gc'] });
-
-function youngBytes(): number {
-  let used = 0;
-  for (const space of v8.getHeapSpaceStatistics()) if (space.space_name === 'new_space' || space.space_name === 'new_large_object_space') used += space.space_used_size;
-  return used;
-}
-
-/** Bytes the young generation grew by over `steps` steps of a run with no collection in it (five tries). */
-async function allocatedBytes(sim: Simulation, steps: number): Promise<number> {
-  for (let attempt = 0; attempt < 5; attempt++) {
-    const t0 = performance.now();
-    const idle0 = youngBytes();
-    const before = youngBytes(); // reading the heap's statistics allocates too: idle0 → before is that
-    for (let k = 0; k < steps; k++) sim.step();
-    const after = youngBytes();
-    const t1 = performance.now();
-    await new Promise((resolve) => setTimeout(resolve, 20)); // collections are reported asynchronously
-    if (!collections.some((c) => c.end >= t0 && c.start <= t1)) return Math.max(0, after - before - (before - idle0));
-  }
-  throw new Error('bench: a garbage collection ran during every allocation run');
 }
 
 /** With BENCH_ALLOC_SITES=1: where the simulation allocated (innermost three frames). */
@@ -189,16 +158,9 @@ function caseNames(): string[] {
   return only ? names.filter((name) => name.includes(only)) : names;
 }
 
-const one = process.env.BENCH_ONE;
+const one = ONE_CASE;
 if (one === undefined) {
-  // each case in a child process of its own (see the header), through the same loader (tsx)
-  for (const name of caseNames()) {
-    const child = spawnSync(process.execPath, [...process.execArgv, '--max-semi-space-size=64', '--min-semi-space-size=64', fileURLToPath(import.meta.url)], { env: { ...process.env, BENCH_ONE: name }, stdio: 'inherit' });
-    if (child.status !== 0) {
-      console.error(`bench: the case "${name}" failed (exit ${child.status ?? child.signal})`);
-      process.exitCode = 1;
-    }
-  }
+  if (!runEachInOwnProcess(fileURLToPath(import.meta.url), caseNames())) process.exitCode = 1;
 } else {
   const typical = /^(\d+)k (typical|allMoving)$/.exec(one);
   if (REGIMES[one]) await bench(0, one);

@@ -1,0 +1,63 @@
+/**
+ * What the simulation benchmarks share: each case in a Node process of its own, and allocation read
+ * from V8's young generation.
+ *
+ * In one shared process the optimising compiler's code for a case is shaped by the cases before
+ * it, and V8's sampling heap profiler throws optimised code away when it starts (in Node 20 the
+ * step's loops may then stay unoptimised for good): its bytes measured the profiler, not the step.
+ * The young generation's growth over steps in which no collection ran changes nothing the
+ * compiler sees; the children get 64 MB semi-spaces so that a run of steps fits.
+ */
+import { spawnSync } from 'node:child_process';
+import { PerformanceObserver } from 'node:perf_hooks';
+import v8 from 'node:v8';
+
+/** The case a child process runs (BENCH_ONE), or undefined in the parent. */
+export const ONE_CASE = process.env.BENCH_ONE;
+
+/** In the parent: runs `file` once per case, each in a child process; false if one failed. */
+export function runEachInOwnProcess(file: string, names: string[]): boolean {
+  let ok = true;
+  for (const name of names) {
+    const child = spawnSync(process.execPath, [...process.execArgv, '--max-semi-space-size=64', '--min-semi-space-size=64', file], {
+      env: { ...process.env, BENCH_ONE: name },
+      stdio: 'inherit',
+    });
+    if (child.status !== 0) {
+      console.error(`bench: the case "${name}" failed (exit ${child.status ?? child.signal})`);
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+const collections: { start: number; end: number }[] = [];
+let observing = false;
+
+function youngBytes(): number {
+  let used = 0;
+  for (const space of v8.getHeapSpaceStatistics()) if (space.space_name === 'new_space' || space.space_name === 'new_large_object_space') used += space.space_used_size;
+  return used;
+}
+
+/** Bytes the young generation grew by over `steps` steps of a run with no collection in it (five tries). */
+export async function allocatedBytes(sim: { step(): void }, steps: number): Promise<number> {
+  if (!observing) {
+    observing = true;
+    const observer = new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) collections.push({ start: e.startTime, end: e.startTime + e.duration });
+    });
+    observer.observe({ entryTypes: ['gc'] });
+  }
+  for (let attempt = 0; attempt < 5; attempt++) {
+    const t0 = performance.now();
+    const idle = youngBytes();
+    const before = youngBytes(); // reading the statistics allocates too: idle → before is that
+    for (let k = 0; k < steps; k++) sim.step();
+    const after = youngBytes();
+    const t1 = performance.now();
+    await new Promise((resolve) => setTimeout(resolve, 20)); // collections are reported asynchronously
+    if (!collections.some((c) => c.end >= t0 && c.start <= t1)) return Math.max(0, after - before - (before - idle));
+  }
+  throw new Error('bench: a garbage collection ran during every allocation run');
+}
