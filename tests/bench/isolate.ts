@@ -40,16 +40,21 @@ function youngBytes(): number {
   return used;
 }
 
-/** Bytes the young generation grew by over `steps` steps of a run with no collection in it (five tries). */
-export async function allocatedBytes(sim: { step(): void }, steps: number): Promise<number> {
+/**
+ * Bytes the young generation grew by over `steps` steps: the least over `runs` runs in which no
+ * collection ran (four more tries for runs a collection spoiled). More than one run leaves out a
+ * run from before the optimising compiler, which works in the background, had finished.
+ */
+export async function allocatedBytes(sim: { step(): void }, steps: number, runs = 1): Promise<number> {
   if (!observing) {
     observing = true;
-    const observer = new PerformanceObserver((list) => {
+    new PerformanceObserver((list) => {
       for (const e of list.getEntries()) collections.push({ start: e.startTime, end: e.startTime + e.duration });
-    });
-    observer.observe({ entryTypes: ['gc'] });
+    }).observe({ entryTypes: ['gc'] });
   }
-  for (let attempt = 0; attempt < 5; attempt++) {
+  let least = Infinity;
+  let clean = 0;
+  for (let attempt = 0; attempt < runs + 4 && clean < runs && least > 0; attempt++) {
     const t0 = performance.now();
     const idle = youngBytes();
     const before = youngBytes(); // reading the statistics allocates too: idle → before is that
@@ -57,7 +62,10 @@ export async function allocatedBytes(sim: { step(): void }, steps: number): Prom
     const after = youngBytes();
     const t1 = performance.now();
     await new Promise((resolve) => setTimeout(resolve, 20)); // collections are reported asynchronously
-    if (!collections.some((c) => c.end >= t0 && c.start <= t1)) return Math.max(0, after - before - (before - idle));
+    if (collections.some((c) => c.end >= t0 && c.start <= t1)) continue;
+    clean++;
+    least = Math.min(least, Math.max(0, after - before - (before - idle)));
   }
-  throw new Error('bench: a garbage collection ran during every allocation run');
+  if (clean === 0) throw new Error('a garbage collection ran during every allocation run');
+  return least;
 }
