@@ -8,7 +8,7 @@
  */
 import { fileURLToPath } from 'node:url';
 import { createSimulation, REAL_GLASS, type SimParams, type Simulation } from '../../src/sim';
-import { allocatedBytes, ONE_CASE, runEachInOwnProcess } from './isolate';
+import { allocatedBytes, ONE_CASE, runEachInOwnProcess, timeSteps } from './isolate';
 
 let seed = 12345; // each case runs in a fresh process, so every fill starts from it
 const rand = (): number => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296);
@@ -42,25 +42,14 @@ async function bench(regime: string, glass: string, model: 'paper' | 'real glass
   const sim = createSimulation({ seed: 1, ...GLASSES[glass], ...REGIMES[regime], ...(model === 'paper' ? {} : REAL_GLASS) }, { capacity: 12000, onWarning: () => {} });
   fill(sim, 10_000);
   for (let k = 0; k < 2000; k++) sim.step();
-  const samples = 400;
-  const times = new Float64Array(samples);
-  let drops = 0;
-  let moving = 0;
-  for (let k = 0; k < samples; k++) {
-    const t0 = performance.now();
-    sim.step();
-    times[k] = performance.now() - t0;
-    drops += sim.pool.count;
-    for (let i = 0; i < sim.pool.count; i++) moving += sim.pool.pinned[i] === 0 ? 1 : 0;
-  }
+  const { median, meanDrops, meanMoving } = timeSteps(sim, 400);
   const allocSteps = 500;
   const bytes = await allocatedBytes(sim, allocSteps);
-  const sorted = Array.from(times).sort((a, b) => a - b);
   console.log(JSON.stringify({
     case: `${regime}, ${glass}, ${model}`,
-    drops: Math.round(drops / samples),
-    movingDrops: Math.round(moving / samples),
-    msPerStep: +sorted[samples >> 1].toFixed(3),
+    drops: Math.round(meanDrops),
+    movingDrops: Math.round(meanMoving),
+    msPerStep: +median.toFixed(3),
     bytesPerStep: +(bytes / allocSteps).toFixed(1),
     splashes: sim.budget.splashCount,
     detached: sim.budget.detachedCount,

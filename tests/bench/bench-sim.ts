@@ -15,7 +15,7 @@
 import { Session } from 'node:inspector';
 import { fileURLToPath } from 'node:url';
 import { createSimulation, REAL_GLASS, type Simulation } from '../../src/sim';
-import { allocatedBytes, ONE_CASE, runEachInOwnProcess } from './isolate';
+import { allocatedBytes, ONE_CASE, runEachInOwnProcess, timeSteps } from './isolate';
 
 
 let seed = 12345;
@@ -98,17 +98,7 @@ async function bench(target: number, scenario: 'typical' | 'allMoving' | keyof t
   else if (typical) fill(sim, target);
   else fill(sim, target, 8e-4, 8e-4);
   for (let k = 0; k < 20; k++) sim.step();
-  const samples = regime ? 600 : typical ? (target >= 100_000 ? 200 : 600) : 60;
-  const times = new Float64Array(samples);
-  let drops = 0;
-  let moving = 0;
-  for (let k = 0; k < samples; k++) {
-    const t0 = performance.now();
-    sim.step();
-    times[k] = performance.now() - t0;
-    drops += sim.pool.count;
-    for (let i = 0; i < sim.pool.count; i++) moving += sim.pool.pinned[i] === 0 ? 1 : 0;
-  }
+  const { median, p90, meanDrops, meanMoving } = timeSteps(sim, regime ? 600 : typical ? (target >= 100_000 ? 200 : 600) : 60);
   // allocation: the compiler's deoptimise/re-optimise rounds first, then a run of steps with no
   // collection in it
   const allocSteps = regime ? 200 : typical ? (target >= 100_000 ? 50 : 200) : 10;
@@ -129,16 +119,13 @@ async function bench(target: number, scenario: 'typical' | 'allMoving' | keyof t
     for (let k = 0; k < allocSteps; k++) profiled.step();
     printSites((await post('HeapProfiler.stopSampling')).profile.head, []);
   }
-  const sorted = Array.from(times).sort((a, b) => a - b);
-  const median = sorted[Math.floor(samples / 2)];
-  const meanDrops = drops / samples;
   console.log(
     JSON.stringify({
       case: regime ? scenario : `${target / 1000}k ${scenario}`,
       drops: Math.round(meanDrops),
-      movingDrops: Math.round(moving / samples),
+      movingDrops: Math.round(meanMoving),
       msPerStep: +median.toFixed(3),
-      p90msPerStep: +sorted[Math.floor(samples * 0.9)].toFixed(3),
+      p90msPerStep: +p90.toFixed(3),
       nsPerDrop: +((median * 1e6) / meanDrops).toFixed(1),
       bytesPerStep: +(bytes / allocSteps).toFixed(1),
       mergesPerStep: +(sim.budget.mergedCount / (sim.steps)).toFixed(2),

@@ -1,6 +1,6 @@
 /**
- * What the simulation benchmarks share: each case in a Node process of its own, and allocation read
- * from V8's young generation.
+ * What the simulation benchmarks share: each case in a Node process of its own, the timing of a run
+ * of steps, and allocation read from V8's young generation.
  *
  * In one shared process the optimising compiler's code for a case is shaped by the cases before
  * it, and V8's sampling heap profiler throws optimised code away when it starts (in Node 20 the
@@ -29,6 +29,22 @@ export function runEachInOwnProcess(file: string, names: string[]): boolean {
     }
   }
   return ok;
+}
+
+/** Median and 90th percentile of the wall time of `samples` steps, ms, and the mean number of drops and of moving drops. */
+export function timeSteps(sim: { step(): void; pool: { count: number; pinned: Uint8Array } }, samples: number): { median: number; p90: number; meanDrops: number; meanMoving: number } {
+  const times = new Float64Array(samples);
+  let drops = 0;
+  let moving = 0;
+  for (let k = 0; k < samples; k++) {
+    const t0 = performance.now();
+    sim.step();
+    times[k] = performance.now() - t0;
+    drops += sim.pool.count;
+    for (let i = 0; i < sim.pool.count; i++) moving += sim.pool.pinned[i] === 0 ? 1 : 0;
+  }
+  times.sort();
+  return { median: times[Math.floor(samples / 2)], p90: times[Math.floor(samples * 0.9)], meanDrops: drops / samples, meanMoving: moving / samples };
 }
 
 const collections: { start: number; end: number }[] = [];

@@ -9,12 +9,12 @@
  * optimised step now and then under load, about one run in eight: not covered here.)
  */
 import { describe, expect, it } from 'vitest';
-import { createSimulation, type SimParams, type Simulation } from '../../src/sim';
+import { createSimulation, type Simulation } from '../../src/sim';
 import { allocatedBytes } from '../bench/isolate';
 
 /** The benchmark's worst case (bench-sim.ts allMoving): 10k drops of 0.8 mm radius climbing in a 110 km/h wind. */
-function allMoving(extra: Partial<SimParams> = {}): Simulation {
-  const sim = createSimulation({ carSpeed: 110, crosswind: 0, rainRate: 0, seed: 1, glassHeight: 2, glassWidth: 0.25, ...extra }, { capacity: 12_000, onWarning: () => {} });
+function allMoving(): Simulation {
+  const sim = createSimulation({ carSpeed: 110, crosswind: 0, rainRate: 0, seed: 1, glassHeight: 2, glassWidth: 0.25 }, { capacity: 12_000, onWarning: () => {} });
   const target = 10_000;
   const w = sim.glass.width;
   const h = sim.glass.height;
