@@ -1060,16 +1060,16 @@ export class Simulation {
     }
     const late = this.lateSearchers;
     let lateCount = 0;
-    let a = 0;
-    let c = 0;
+    let nextSearcher = 0;
+    let nextLate = 0;
     let i = -1;
     for (;;) {
       if (listed) {
         // the lower of the two sorted lists' next indices
-        if (a < searcherCount && (c >= lateCount || searchers[a] <= late[c])) {
-          i = searchers[a++];
-          if (c < lateCount && late[c] === i) c++;
-        } else if (c < lateCount) i = late[c++];
+        if (nextSearcher < searcherCount && (nextLate >= lateCount || searchers[nextSearcher] <= late[nextLate])) {
+          i = searchers[nextSearcher++];
+          if (nextLate < lateCount && late[nextLate] === i) nextLate++;
+        } else if (nextLate < lateCount) i = late[nextLate++];
         else break;
       } else if (++i >= n) break;
       if (pairs >= maxPairs) {
@@ -1123,9 +1123,9 @@ export class Simulation {
             const grown = radius[kept];
             if (grown <= small && grown > smallReach) smallReach = grown;
             // j is active now: if no list holds it yet, it searches when its index comes
-            if (listed && kept > i && !contains(searchers, a, searcherCount, kept) && !contains(late, c, lateCount, kept)) {
+            if (listed && kept > i && !contains(searchers, nextSearcher, searcherCount, kept) && !contains(late, nextLate, lateCount, kept)) {
               let k = lateCount++;
-              for (; k > c && late[k - 1] > kept; k--) late[k] = late[k - 1];
+              for (; k > nextLate && late[k - 1] > kept; k--) late[k] = late[k - 1];
               late[k] = kept;
             }
             if (kept !== i) {
@@ -1460,10 +1460,11 @@ function splashSeed(seed: number): number {
  * the next simulation built after one has run hot throws the step's optimised code away; Node 20's
  * V8 (11.3) then never optimises those loops again: the second glass of a process stepped 30 %
  * slower and allocated 150–290 kB per step (10k moving drops), for good. Chromium re-optimises.
- * So before the first simulation, two small ones are built, one stepped a few times, with
- * non-integral parameters: every class reaches its final shape before any loop gets hot.
+ * So before the first simulation under Node, two small ones are built, one stepped a few times,
+ * with non-integral parameters: every class reaches its final shape before any loop gets hot. A
+ * browser skips them (about 20 ms at start-up for nothing measured there).
  */
-let shapesPrimed = false;
+let shapesPrimed = !(globalThis as { process?: { versions?: { node?: string } } }).process?.versions?.node;
 
 function primeShapes(): void {
   shapesPrimed = true; // before the two below, which pass through the constructor too
