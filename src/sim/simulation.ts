@@ -264,10 +264,13 @@ export class Simulation {
    * (1 or 0), [9] the largest gust |δ| (the vector's), m/s, [10] splashing on, [11] K_c, [12] detachment on,
    * [13] pearling on, [14] the corner's critical speed U_c = Ca_c γ/μ_w, m/s, [15] the tail's
    * width β, [16] the smallest pearl width, [17] the pearl spacing over the width (pearling.ts),
-   * [18] the fastest change of the gust at a point, m/s², [19] the contact field's lineSlope (0 off).
-   * Slots read once a step: a getter called once a step may run unoptimised, boxing its floats.
+   * [18] the fastest change of the gust at a point, m/s², [19] the contact field's lineSlope (0 off),
+   * [20] the mist diameter, mm, [21] stretchPerSpeed, s/m, [22] maxStretch, [23] the rain rate, mm/h.
+   * The step reads parameters from these slots, never from `current`: a load from an object that
+   * more than four hidden classes have passed through is a generic one, which boxes each float it
+   * returns (16 B), per impact in deposit().
    */
-  private readonly extra = new Float64Array(20);
+  private readonly extra = new Float64Array(24);
   /** deposit()'s particle volume. */
   private readonly dropScratch = new Float64Array(4);
   /** deposit()'s uniforms: [0, 1] the impact point's, [2] the splash fraction's. */
@@ -543,6 +546,10 @@ export class Simulation {
     x[15] = p.pearlingTailWidth;
     x[16] = MIN_PEARL_WIDTH;
     x[17] = RAYLEIGH_WAVELENGTH;
+    x[20] = p.mistDiameter;
+    x[21] = p.stretchPerSpeed;
+    x[22] = p.maxStretch;
+    x[23] = p.rainRate;
     if (x[13] === 0) this.pool.shape.fill(0);
     // K = We^½ Re^¼ grows with D (v_n does): tabulate v_n over the particle sizes
     const t = this.splashSpeeds;
@@ -1274,13 +1281,12 @@ export class Simulation {
    * rest at random points: uniform up the slope, ∝ cos(u/R_c) across a bent glass.
    */
   private spawn(): void {
-    const p = this.current;
     if (this.sprayPerStep > 0) {
       // the traffic's spray joins the micro-droplet layer at its mean rate (no draw: the rain's stream is left alone)
       this.budget.sprayVolume += this.sprayPerStep;
       this.budget.mistVolume += this.sprayPerStep;
     }
-    if (!(p.rainRate > 0) || !(this.impactRatePerArea > 0)) return;
+    if (!(this.extra[23] > 0) || !(this.impactRatePerArea > 0)) return;
     const rng = this.rng;
     const n = this.impacts.count(rng);
     // the work budget: at most maxImpacts draws; beyond that each draw stands for ⌊n/m⌋ or
@@ -1309,7 +1315,6 @@ export class Simulation {
    * `first + k` of the step stands for `each` impacts, one more for the first `extra` of the step.
    */
   private deposit(count: number, first: number, each: number, extra: number): void {
-    const p = this.current;
     const g = this.glass;
     const rng = this.rng;
     const pool = this.pool;
@@ -1321,6 +1326,7 @@ export class Simulation {
     const splashD0 = vn[SPLASH_SAMPLES + 1];
     const splashScale = vn[SPLASH_SAMPLES + 2];
     const rc = g.curvatureRadius;
+    const mistDiameter = this.extra[20];
     // the draws through slots: deposit() is large, and next() returning a float un-inlined allocates
     const draws = this.drawScratch;
     for (let k = 0; k < count; k++) {
@@ -1333,7 +1339,7 @@ export class Simulation {
       rng.nextInto(draws, 1);
       const u = impactAcross(g, draws[0]);
       const v = draws[1] * g.height;
-      if (d < p.mistDiameter) {
+      if (d < mistDiameter) {
         b.mistCount += impacts;
         b.mistVolume += vol;
         continue;
@@ -1388,8 +1394,8 @@ export class Simulation {
     const b = this.budget;
     const halfW = 0.5 * g.width;
     const h = g.height;
-    const stretchPerSpeed = this.current.stretchPerSpeed;
-    const maxStretch = this.current.maxStretch;
+    const stretchPerSpeed = this.extra[21];
+    const maxStretch = this.extra[22];
     const { posU, posV, velU, velV, volume, speed, stretch, wiped, settled, shape } = pool;
     const dead = this.dead;
     // the outline of running drops (pearling.ts): a corner above U_c, a cusp above 2 U_c
