@@ -100,17 +100,19 @@ async function bench(target: number, scenario: 'typical' | 'allMoving' | keyof t
   for (let k = 0; k < 20; k++) sim.step();
   const { median, p90, meanDrops, meanMoving } = timeSteps(sim, regime ? 600 : typical ? (target >= 100_000 ? 200 : 600) : 60);
   // allocation: the compiler's deoptimise/re-optimise rounds first, then a run of steps with no
-  // collection in it
+  // collection in it. The code that runs once a step (the step itself, the rain's count, the
+  // wiper) stays in V8's baseline tier, which boxes every float, until about 1,400 steps in
+  // Node 20 (about 600 B per step until then): each case steps past that first.
   const allocSteps = regime ? 200 : typical ? (target >= 100_000 ? 50 : 200) : 10;
   let profiled = sim;
   if (typical || regime) {
     for (let k = 0, n = target >= 100_000 ? 1500 : 6000; k < n; k++) sim.step();
   } else {
     // all moving: the glass clears as its drops leave, so the compiler settles over fresh fills
-    for (let glass = 0; glass <= 6; glass++) {
+    for (let glass = 0; glass <= 20; glass++) {
       profiled = createSimulation(sim.params, { capacity: Math.ceil(target * 1.2), onWarning: () => {} });
       fill(profiled, target, 8e-4, 8e-4);
-      for (let k = 0; k < (glass < 6 ? 80 : 20); k++) profiled.step();
+      for (let k = 0; k < (glass < 20 ? 80 : 20); k++) profiled.step();
     }
   }
   const bytes = await allocatedBytes(profiled, allocSteps);
