@@ -13,6 +13,12 @@ export class DropGrid {
   rows = 1;
   /** Cell edge, m. */
   cellSize = 1;
+  /**
+   * 1 / cellSize, 1/m: a point's cell is ⌊(u − originU) · invCellSize⌋, here and in every search,
+   * so that a search over the cells of [a, b] finds every point in [a, b] (the same monotone
+   * arithmetic on both sides).
+   */
+  invCellSize = 1;
   /** Lower-left corner of the gridded rectangle, m. */
   originU = 0;
   originV = 0;
@@ -112,6 +118,7 @@ export class DropGrid {
     const u0 = this.originU;
     const v0 = this.originV;
     const inv = 1 / this.cellSize;
+    this.invCellSize = inv;
     const cols = this.cols;
     const rows = this.rows;
     const start = this.cellStart;

@@ -1041,7 +1041,7 @@ export class Simulation {
     const maxSweep = Math.max(this.maxSweep, this.wiper.carrySweep);
     const grid = this.grid;
     const { cellStart, sorted, cellOf, cols, rows } = grid;
-    const cellSize = grid.cellSize;
+    const invCell = grid.invCellSize;
     const originU = grid.originU;
     const originV = grid.originV;
     const maxPairs = this.maxPairTests;
@@ -1100,10 +1100,11 @@ export class Simulation {
       const v1 = posV[i];
       const u0 = u1 - velU[i] * dt;
       const v0 = v1 - velV[i] * dt;
-      let cx0 = Math.floor((Math.min(u0, u1) - reach - originU) / cellSize);
-      let cx1 = Math.floor((Math.max(u0, u1) + reach - originU) / cellSize);
-      let cy0 = Math.floor((Math.min(v0, v1) - reach - originV) / cellSize);
-      let cy1 = Math.floor((Math.max(v0, v1) + reach - originV) / cellSize);
+      // (countCells()'s arithmetic; truncation is floor where it matters: below 0 is clamped to 0)
+      let cx0 = ((Math.min(u0, u1) - reach - originU) * invCell) | 0;
+      let cx1 = ((Math.max(u0, u1) + reach - originU) * invCell) | 0;
+      let cy0 = ((Math.min(v0, v1) - reach - originV) * invCell) | 0;
+      let cy1 = ((Math.max(v0, v1) + reach - originV) * invCell) | 0;
       if (cx0 < 0) cx0 = 0;
       if (cy0 < 0) cy0 = 0;
       if (cx1 >= cols) cx1 = cols - 1;
