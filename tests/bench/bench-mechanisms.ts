@@ -44,7 +44,7 @@ async function bench(regime: string, glass: string, model: 'paper' | 'real glass
   for (let k = 0; k < 2000; k++) sim.step();
   const { median, meanDrops, meanMoving } = timeSteps(sim, 400);
   const allocSteps = 500;
-  const bytes = await allocatedBytes(sim, allocSteps);
+  const bytes = await allocatedBytes(sim, allocSteps, 3);
   console.log(JSON.stringify({
     case: `${regime}, ${glass}, ${model}`,
     drops: Math.round(meanDrops),

@@ -115,7 +115,7 @@ async function bench(target: number, scenario: 'typical' | 'allMoving' | keyof t
       for (let k = 0; k < (glass < 20 ? 80 : 20); k++) profiled.step();
     }
   }
-  const bytes = await allocatedBytes(profiled, allocSteps);
+  const bytes = await allocatedBytes(profiled, allocSteps, 3);
   if (process.env.BENCH_ALLOC_SITES) {
     await post('HeapProfiler.startSampling', { samplingInterval: 32, includeObjectsCollectedByMajorGC: true, includeObjectsCollectedByMinorGC: true });
     for (let k = 0; k < allocSteps; k++) profiled.step();
