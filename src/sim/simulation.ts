@@ -271,6 +271,8 @@ export class Simulation {
    * returns (16 B), per impact in deposit().
    */
   private readonly extra = new Float64Array(24);
+  /** merge()'s reach of the small drops, raised as merges grow them, m. */
+  private readonly reachSlot = new Float64Array(1);
   /** deposit()'s particle volume. */
   private readonly dropScratch = new Float64Array(4);
   /** deposit()'s uniforms: [0, 1] the impact point's, [2] the splash fraction's. */
@@ -1036,7 +1038,9 @@ export class Simulation {
     const { posU, posV, velU, velV, radius, settled } = pool;
     const dead = this.dead;
     const small = this.grid.smallRadius;
-    let smallReach = this.grid.smallReach;
+    // the running reach in a slot: as a local, TurboFan kept it tagged and boxed each raise (16 B)
+    const reachSlot = this.reachSlot;
+    reachSlot[0] = this.grid.smallReach;
     // the longest distance a drop covered this step: integrated ones, and those the blade carried
     const maxSweep = Math.max(this.maxSweep, this.wiper.carrySweep);
     const grid = this.grid;
@@ -1094,6 +1098,7 @@ export class Simulation {
       // small neighbours i can meet are within r + smallReach of its segment (one that meets i
       // along its own, faster path finds i in its own search); a large drop also waits for any
       // active drop whose segment ends up to maxSweep away
+      const smallReach = reachSlot[0];
       const reach = r > small ? 2 * r + sweep + maxSweep + smallReach : r + smallReach;
       // every drop with a centre within `reach` of i's segment: the cells of the segment's bounding box grown by it
       const u1 = posU[i];
@@ -1129,7 +1134,7 @@ export class Simulation {
           if (this.meet(i, j)) {
             const kept = this.coalesce(i, j);
             const grown = radius[kept];
-            if (grown <= small && grown > smallReach) smallReach = grown;
+            if (grown <= small && grown > reachSlot[0]) reachSlot[0] = grown;
             // j is active now: if no list holds it yet, it searches when its index comes
             if (listed && kept > i && !contains(searchers, nextSearcher, searcherCount, kept) && !contains(late, nextLate, lateCount, kept)) {
               let k = lateCount++;
@@ -1478,8 +1483,15 @@ function primeShapes(): void {
   const base = { carSpeed: 60.5, crosswind: 5.5, rainRate: 20.5, wiperMode: 'high', seed: 7, glassWidth: 0.3, glassHeight: 0.3 } as const;
   const quiet = { capacity: 64, onWarning: () => {} };
   const coated = new Simulation(base, quiet);
-  for (let k = 0; k < 40; k++) coated.addDrop({ u: -0.14 + 0.007 * k, v: 0.29 - 0.001 * k, volume: 2e-8 + 1e-9 * k });
-  for (let k = 0; k < 12; k++) coated.step();
+  // large drops that the wind drives into small pinned ones just above them: the neighbour search
+  // and the merge run from the first steps
+  for (let k = 0; k < 20; k++) {
+    const u = -0.14 + 0.014 * k;
+    const v = 0.1 + 0.005 * k;
+    coated.addDrop({ u, v, volume: 2e-8 + 1e-9 * k });
+    coated.addDrop({ u: u + 5e-4, v: v + 4.5e-3, volume: 1e-10 });
+  }
+  for (let k = 0; k < 20; k++) coated.step();
   // (the contact-angle field off: its tables take 30 ms to build and keep their class)
   const real = new Simulation({ ...base, ...REAL_GLASS, contactAngleSpread: 0, advancingAngle: 40.5, recedingAngle: 8.5, dropShape: 'cap' }, quiet);
   // the water budget's and mist's fields hold doubles sooner or later (a first pearl, a first
