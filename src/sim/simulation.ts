@@ -265,12 +265,18 @@ export class Simulation {
    * [13] pearling on, [14] the corner's critical speed U_c = Ca_c γ/μ_w, m/s, [15] the tail's
    * width β, [16] the smallest pearl width, [17] the pearl spacing over the width (pearling.ts),
    * [18] the fastest change of the gust at a point, m/s², [19] the contact field's lineSlope (0 off),
-   * [20] the mist diameter, mm, [21] stretchPerSpeed, s/m, [22] maxStretch, [23] the rain rate, mm/h.
+   * [20] the mist diameter, mm, [21] stretchPerSpeed, s/m, [22] maxStretch.
    * The step reads parameters from these slots, never from `current`: a load from an object that
    * more than four hidden classes have passed through is a generic one, which boxes each float it
    * returns (16 B), per impact in deposit().
    */
-  private readonly extra = new Float64Array(24);
+  private readonly extra = new Float64Array(23);
+  /**
+   * What spawn() has this step, 1 or 0: [0] rain impacts, [1] spray. Integers, read before any
+   * float: until V8 optimises spawn() (about 1,500 steps in Node 20) its baseline code boxes every
+   * float it reads, 16 B each, and a glass without rain should cost nothing.
+   */
+  private readonly spawning = new Uint8Array(2);
   /** merge()'s reach of the small drops, raised as merges grow them, m. */
   private readonly reachSlot = new Float64Array(1);
   /** deposit()'s particle volume. */
@@ -435,6 +441,7 @@ export class Simulation {
     // leans sideways by φ = u/R_c and the closing speed falls as cos φ (glass.ts meanBendCosine)
     const bend = meanBendCosine(g);
     this.impactRatePerArea = bend * impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, p.dropDiameterMax);
+    this.spawning[0] = p.rainRate > 0 && this.impactRatePerArea > 0 ? 1 : 0;
     const impactsPerStep = this.impactRatePerArea * g.width * g.height * this.dt;
     this.impacts.configure(mpLambda(Math.max(p.rainRate, 1e-9)), p.dropDiameterMin, p.dropDiameterMax, u, g.tilt, impactsPerStep);
     this.advancing = p.advancingAngle * DEG;
@@ -480,6 +487,7 @@ export class Simulation {
     this.mist.impactRate = rain[1] + sprayDrops;
     this.mist.coverageRate = rain[2] + sprayDrops * Math.PI * (SPRAY_DIAMETER / Math.cbrt(4)) ** 2;
     this.sprayPerStep = spray * g.width * g.height * this.dt;
+    this.spawning[1] = this.sprayPerStep > 0 ? 1 : 0;
   }
 
   /**
@@ -551,7 +559,6 @@ export class Simulation {
     x[20] = p.mistDiameter;
     x[21] = p.stretchPerSpeed;
     x[22] = p.maxStretch;
-    x[23] = p.rainRate;
     if (x[13] === 0) this.pool.shape.fill(0);
     // K = We^½ Re^¼ grows with D (v_n does): tabulate v_n over the particle sizes
     const t = this.splashSpeeds;
@@ -1287,12 +1294,12 @@ export class Simulation {
    * rest at random points: uniform up the slope, ∝ cos(u/R_c) across a bent glass.
    */
   private spawn(): void {
-    if (this.sprayPerStep > 0) {
+    if (this.spawning[1] === 1) {
       // the traffic's spray joins the micro-droplet layer at its mean rate (no draw: the rain's stream is left alone)
       this.budget.sprayVolume += this.sprayPerStep;
       this.budget.mistVolume += this.sprayPerStep;
     }
-    if (!(this.extra[23] > 0) || !(this.impactRatePerArea > 0)) return;
+    if (this.spawning[0] === 0) return;
     const rng = this.rng;
     const n = this.impacts.count(rng);
     // the work budget: at most maxImpacts draws; beyond that each draw stands for ⌊n/m⌋ or
