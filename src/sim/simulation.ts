@@ -1490,15 +1490,8 @@ function primeShapes(): void {
   const base = { carSpeed: 60.5, crosswind: 5.5, rainRate: 20.5, wiperMode: 'high', seed: 7, glassWidth: 0.3, glassHeight: 0.3 } as const;
   const quiet = { capacity: 64, onWarning: () => {} };
   const coated = new Simulation(base, quiet);
-  // large drops that the wind drives into small pinned ones just above them: the neighbour search
-  // and the merge run from the first steps
-  for (let k = 0; k < 20; k++) {
-    const u = -0.14 + 0.014 * k;
-    const v = 0.1 + 0.005 * k;
-    coated.addDrop({ u, v, volume: 2e-8 + 1e-9 * k });
-    coated.addDrop({ u: u + 5e-4, v: v + 4.5e-3, volume: 1e-10 });
-  }
-  for (let k = 0; k < 20; k++) coated.step();
+  for (let k = 0; k < 40; k++) coated.addDrop({ u: -0.14 + 0.007 * k, v: 0.29 - 0.001 * k, volume: 2e-8 + 1e-9 * k });
+  for (let k = 0; k < 12; k++) coated.step();
   // (the contact-angle field off: its tables take 30 ms to build and keep their class)
   const real = new Simulation({ ...base, ...REAL_GLASS, contactAngleSpread: 0, advancingAngle: 40.5, recedingAngle: 8.5, dropShape: 'cap' }, quiet);
   // the water budget's and mist's fields hold doubles sooner or later (a first pearl, a first
