@@ -1,17 +1,22 @@
 /**
  * Seeded random stream (sfc32, Chris Doty-Humphrey's Small Fast Counting generator, 128-bit state,
  * seeded through splitmix32 so any integer seed gives a well-mixed state): fast, identical in Node
- * and every browser. No allocation per call: the state is an Int32Array, and each method runs the
- * generator itself rather than calling another for its bits (see simulation.ts on allocation: a
- * 32-bit result is no small integer, so it is boxed like a float when returned un-inlined).
+ * and every browser. No allocation per call: the state is an Int32Array; nextInt32() and nextInto()
+ * run the generator themselves, and the others call nextInto(), through which no float and no
+ * 32-bit integer passes (see simulation.ts on allocation: a 32-bit result is no small integer, so
+ * it is boxed like a float when returned un-inlined).
  */
 
 /** 2^−32: a uniform float from 32 random bits. */
 const INV_2_32 = 2.3283064365386963e-10;
+/** 2^−33: half a step of them. */
+const HALF_INV_2_32 = 1.1641532182693481e-10;
 
 export class Random {
   /** sfc32 state a, b, c, d. */
   private readonly state = new Int32Array(4);
+  /** next()'s and nextOpen()'s draw. */
+  private readonly scratch = new Float64Array(1);
 
   constructor(seed: number) {
     this.reseed(seed);
@@ -52,21 +57,23 @@ export class Random {
 
   /** Uniform in [0, 1): nextUint32() · 2^−32. */
   next(): number {
-    const st = this.state;
-    const a = st[0];
-    const b = st[1];
-    const c = st[2];
-    const d = st[3];
-    const t = (((a + b) | 0) + d) | 0;
-    st[0] = b ^ (b >>> 9);
-    st[1] = (c + (c << 3)) | 0;
-    st[2] = (((c << 21) | (c >>> 11)) + t) | 0;
-    st[3] = (d + 1) | 0;
-    return (t >>> 0) * INV_2_32;
+    const out = this.scratch;
+    this.nextInto(out, 0);
+    return out[0];
   }
 
   /** Uniform in (0, 1), safe for logarithms: (nextUint32() + ½) · 2^−32. */
   nextOpen(): number {
+    const out = this.scratch;
+    this.nextInto(out, 0);
+    return out[0] + HALF_INV_2_32;
+  }
+
+  /**
+   * next() written into out[index], for a caller the optimiser may not inline a float-returning
+   * call into (a large once-a-step stage): the generator runs here and no float crosses the call.
+   */
+  nextInto(out: Float64Array, index: number): void {
     const st = this.state;
     const a = st[0];
     const b = st[1];
@@ -77,19 +84,15 @@ export class Random {
     st[1] = (c + (c << 3)) | 0;
     st[2] = (((c << 21) | (c >>> 11)) + t) | 0;
     st[3] = (d + 1) | 0;
-    return ((t >>> 0) + 0.5) * INV_2_32;
+    out[index] = (t >>> 0) * INV_2_32;
   }
 
   /**
-   * next() written into out[index], for a caller the optimiser may not inline next() into (a large
-   * once-a-step stage): no float crosses this call, and next() inlines into it.
+   * nextOpen() written into out[index] (as nextInto()): u · 2^−32 + 2^−33 is (u + ½) · 2^−32
+   * exactly, both terms and their sum being representable.
    */
-  nextInto(out: Float64Array, index: number): void {
-    out[index] = this.next();
-  }
-
-  /** nextOpen() written into out[index] (as nextInto()). */
   nextOpenInto(out: Float64Array, index: number): void {
-    out[index] = this.nextOpen();
+    this.nextInto(out, index);
+    out[index] += HALF_INV_2_32;
   }
 }
