@@ -161,12 +161,12 @@ export class DragTable {
   static readonly MANTISSA_BITS = 6;
   static readonly SIZE = 24 * 64 + 1;
   /** C_D at Re = 2^(MIN_EXPONENT + ⌊k/64⌋) (1 + (k mod 64)/64). */
-  private readonly values = new Float64Array(DragTable.SIZE);
+  readonly values = new Float64Array(DragTable.SIZE);
   /** Re as a double and as its two 32-bit words: words[high] holds sign, exponent and top mantissa. */
-  private readonly bits = new Float64Array(1);
-  private readonly words = new Uint32Array(this.bits.buffer);
-  private readonly high: number;
-  private readonly low: number;
+  readonly bits = new Float64Array(1);
+  readonly words = new Uint32Array(this.bits.buffer);
+  readonly high: number;
+  readonly low: number;
 
   constructor() {
     const per = 1 << DragTable.MANTISSA_BITS;
@@ -180,7 +180,12 @@ export class DragTable {
     this.low = 1 - this.high;
   }
 
-  /** C_D(Re) for Re > 0 (Re ≤ 0 has no flow: callers give no drag for it); clamped above 2²⁰. */
+  /**
+   * C_D(Re) for Re > 0 (Re ≤ 0 has no flow: callers give no drag for it); clamped above 2²⁰.
+   * Simulation.integrate() has these lines inline, on the arrays above: when the mechanisms' calls
+   * took the optimiser's inlining budget, this call stayed out of line and boxed its argument and
+   * result (tests/sim/forces.test.ts checks that the step's drag is this lookup's, bit for bit).
+   */
   lookup(re: number): number {
     this.bits[0] = re;
     const high = this.words[this.high];

@@ -827,6 +827,13 @@ export class Simulation {
     const airU = this.airU;
     const airV = this.airV;
     const drag = this.dragTable;
+    const dragValues = drag.values;
+    const dragBits = drag.bits;
+    const dragWords = drag.words;
+    const dragHigh = drag.high;
+    const dragLow = drag.low;
+    const dragFirst = (1023 + DragTable.MIN_EXPONENT) << 6;
+    const dragLast = DragTable.SIZE - 1;
     // the mechanisms beyond the paper; each off leaves the paper's arithmetic as it is
     const x = this.extra;
     const flow = this.airflow;
@@ -899,7 +906,24 @@ export class Simulation {
       const relV = aV - vv;
       const rel = Math.sqrt(relU * relU + relV * relV);
       // D = ½ ρ_a C_D(Re) S V'² along the relative wind, V' = s |V|: linear in V with kDrag, kg/s
-      const kDrag = rel > 0 ? dragFactor[i] * drag.lookup(reynolds(rel * windFactor[i], height[i])) * rel : 0;
+      let kDrag = 0;
+      if (rel > 0) {
+        // C_D(Re): DragTable.lookup(), inline (see there)
+        const re = reynolds(rel * windFactor[i], height[i]);
+        dragBits[0] = re;
+        const high = dragWords[dragHigh];
+        let k = (high >>> 14) - dragFirst;
+        let f = (high & 0x3fff) * (1 / 16384) + dragWords[dragLow] * (1 / 70368744177664);
+        if (k < 0) {
+          k = 0;
+          f = 0;
+        } else if (k >= dragLast) {
+          k = dragLast - 1;
+          f = 1;
+        }
+        const table = dragValues[k] + f * (dragValues[k + 1] - dragValues[k]);
+        kDrag = dragFactor[i] * (re < 0.1 ? 24 / re + 0.52 * re : table) * rel;
+      }
       // driving force on the drop as it moves now, N
       let fu = m * gu + kDrag * relU + eU;
       let fv = m * gv + kDrag * relV + eV;
