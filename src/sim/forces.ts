@@ -182,9 +182,10 @@ export class DragTable {
 
   /**
    * C_D(Re) for Re > 0 (Re ≤ 0 has no flow: callers give no drag for it); clamped above 2²⁰.
-   * Simulation.integrate() has these lines inline, on the arrays above: when the mechanisms' calls
-   * took the optimiser's inlining budget, this call stayed out of line and boxed its argument and
-   * result (tests/sim/forces.test.ts checks that the step's drag is this lookup's, bit for bit).
+   * Simulation.integrate() has these lines inline, on the arrays above, and must be changed with
+   * them: when the mechanisms' calls took the optimiser's inlining budget, this call stayed out of
+   * line and boxed its argument and result. (The paper fixture, tests/sim/mechanisms.test.ts, was
+   * made with this call in the step and still holds bit for bit.)
    */
   lookup(re: number): number {
     this.bits[0] = re;
