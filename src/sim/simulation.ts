@@ -12,11 +12,14 @@
  * drops × 240 steps a second that is the garbage collector's work. So every per-drop quantity
  * lives in the pool's typed arrays; the loops over drops keep their floats in locals and in those
  * arrays; a float crosses a call only into a small leaf function (the forces of forces.ts,
- * Random.next(), DragTable.lookup(), impactAcross()), which the optimising compiler inlines into a
- * hot loop; larger calls take drop indices and read their floats from the arrays or from fields
- * set when the parameters change. Code that runs once a step warms up slowly (it may run in a
- * tier that does not inline) and is kept to few such calls. `npm run bench:sim` reports the bytes
- * allocated per step.
+ * bendSine(), impactAcross()), which the optimising compiler inlines into a hot loop, or through a
+ * typed slot (Random.nextInto(), the mechanisms' …For() calls); the drag table's lookup is written
+ * into the integration, which left it out of line once other calls had used up the inlining
+ * budget. Larger calls take drop indices and read their floats from the arrays or from fields and
+ * slots set when the parameters change, never from the parameters object (its loads are generic
+ * and box what they return). Code that runs once a step warms up slowly (it may run in a tier that
+ * does not inline) and decides from integers when it has nothing to do. `npm run bench:sim`
+ * reports the bytes allocated per step.
  */
 import { AirflowModel } from './airflow';
 import { AIR_DENSITY, GRAVITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';

@@ -23,6 +23,29 @@ describe('wiper', () => {
     expect(off.wiper.strokes).toBe(0);
   });
 
+  it('parked and off, a step changes nothing; a write to an angle or the mode takes effect at the next step', () => {
+    const sim = createSimulation({}, quiet);
+    const w = sim.wiper;
+    const park = sim.params.wiperParkAngle * DEG;
+    for (let k = 0; k < 3; k++) sim.step(); // idle from here: step() returns at once
+    const idle = [w.angle, w.previousAngle, w.angularVelocity, w.strokes, w.pushing];
+    sim.step();
+    expect([w.angle, w.previousAngle, w.angularVelocity, w.strokes, w.pushing]).toEqual(idle);
+    expect(idle).toEqual([park, park, 0, 0, false]);
+    // an angle written from outside (the renderer's tests draw the blade so) is parked again as before
+    w.angle = Math.PI / 3;
+    expect(w.pushing).toBe(true);
+    sim.step();
+    expect([w.angle, w.previousAngle]).toEqual([park, Math.PI / 3]);
+    sim.step();
+    expect([w.angle, w.previousAngle, w.pushing]).toEqual([park, park, false]);
+    // a mode set while idle starts a stroke
+    sim.set('wiperMode', 'high');
+    sim.step();
+    expect(w.angle).toBeGreaterThan(park);
+    expect(w.angularVelocity).toBeGreaterThan(0);
+  });
+
   it('switched off mid-stroke, the blade finishes its cycle and parks', () => {
     const sim = createSimulation({ wiperMode: 'high' }, quiet);
     for (let k = 0; k < 60; k++) sim.step();
