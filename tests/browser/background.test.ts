@@ -127,11 +127,19 @@ function redOverBlue(width = 64, height = 32): HTMLCanvasElement {
   return canvas;
 }
 
+/**
+ * Seeks and resolves once the frame there has been presented: three.js's VideoTexture takes a new
+ * frame on the video's frame callback, and under load `seeked` alone can come before it (the
+ * texture then still held the old frame). A frame that never comes is waited for 2 s.
+ */
 function seek(video: HTMLVideoElement, time: number): Promise<void> {
-  return new Promise((resolve) => {
-    video.addEventListener('seeked', () => resolve(), { once: true });
-    video.currentTime = time;
+  const seeked = new Promise<void>((resolve) => video.addEventListener('seeked', () => resolve(), { once: true }));
+  const presented = new Promise<void>((resolve) => {
+    video.requestVideoFrameCallback(() => resolve());
+    setTimeout(resolve, 2000);
   });
+  video.currentTime = time;
+  return Promise.all([seeked, presented]).then(() => undefined);
 }
 
 describe('RoadSceneSource', () => {
