@@ -80,6 +80,8 @@ export class DropGrid {
    * (the simulation's integration reads every radius anyway); NaN: rebuild() sums them itself.
    */
   readonly radiusSum = new Float64Array([NaN]);
+  /** countCells()'s sum of radii when it sums them itself: see simulation.ts's header on running sums. */
+  private readonly running = new Float64Array(1);
 
   /**
    * Sorts the first `count` drops (centres, radii) into cells over the rectangle of setBounds().
@@ -100,13 +102,14 @@ export class DropGrid {
   private countCells(posU: Float64Array, posV: Float64Array, radius: Float64Array, settled: Uint8Array, count: number): void {
     const width = this.width;
     const height = this.height;
-    let sum = this.radiusSum[0];
+    const running = this.running;
+    running[0] = this.radiusSum[0];
     this.radiusSum[0] = NaN;
-    if (sum !== sum) {
-      sum = 0;
-      for (let i = 0; i < count; i++) sum += radius[i];
+    if (running[0] !== running[0]) {
+      running[0] = 0;
+      for (let i = 0; i < count; i++) running[0] += radius[i];
     }
-    this.smallRadius = Math.max(count > 0 ? (2 * sum) / count : 0, 2e-4);
+    this.smallRadius = Math.max(count > 0 ? (2 * running[0]) / count : 0, 2e-4);
     // no more cells than about two per drop: clearing and prefix-summing empty cells is wasted work
     const cap = Math.min(this.maxCells, Math.max(256, 2 * count));
     let cell = 4 * this.smallRadius;

@@ -18,8 +18,17 @@
  * budget. Larger calls take drop indices and read their floats from the arrays or from fields and
  * slots set when the parameters change, never from the parameters object (its loads are generic
  * and box what they return). Code that runs once a step warms up slowly (it may run in a tier that
- * does not inline) and decides from integers when it has nothing to do. `npm run bench:sim`
- * reports the bytes allocated per step.
+ * does not inline) and decides from integers when it has nothing to do.
+ *
+ * A loop over drops may also run as code compiled while it ran (on-stack replacement), which takes
+ * the locals set before the loop as untyped values: a float that merges one of them with one
+ * computed in the loop (a running sum, `let a = before; if (…) a = computed`) is boxed whenever it
+ * changes, 16 B a drop. Node 20 may run a loop that way for good: once the function's own optimised
+ * code is thrown away, every call enters the loop's code at its back-edge. So running sums live
+ * in slots (`sums`), and such floats are read from slots inside the loop; a running maximum, which
+ * changes a few times a step, stays a local (as slots they slowed the integration). Before that
+ * entry the code runs in the baseline tier, which boxes every float: the merge's loop starts with
+ * a pass that does nothing. `npm run bench:sim` reports the bytes allocated per step.
  */
 import { AirflowModel } from './airflow';
 import { AIR_DENSITY, GRAVITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
@@ -246,8 +255,8 @@ export class Simulation {
   private dt = 1 / 240;
   private sinTilt = 0;
   private cosTilt = 1;
-  private airU = 0;
-  private airV = 0;
+  /** The free-stream air relative to the glass: across (the crosswind) and up, m/s. */
+  private readonly air = new Float64Array(2);
   /** Spray water the glass catches in a step, m³ (spray.ts). */
   private sprayPerStep = 0;
   /** The rain's micro-droplet rates (volume, impacts, coverage) before the spray is added, and the bend's mean cosine. */
@@ -282,6 +291,8 @@ export class Simulation {
   private readonly spawning = new Uint8Array(2);
   /** merge()'s reach of the small drops, raised as merges grow them, m. */
   private readonly reachSlot = new Float64Array(1);
+  /** The step's running sums (see the header): integrate()'s [0] sum of radii, m; cull()'s [1] volume on the glass, m³. */
+  private readonly sums = new Float64Array(2);
   /** deposit()'s particle volume. */
   private readonly dropScratch = new Float64Array(4);
   /** deposit()'s uniforms: [0, 1] the impact point's, [2] the splash fraction's. */
@@ -437,8 +448,8 @@ export class Simulation {
     g.curvatureRadius = p.curvatureRadius;
     this.sinTilt = Math.sin(g.tilt);
     this.cosTilt = Math.cos(g.tilt);
-    this.airU = kmh(p.crosswind);
-    this.airV = kmh(p.carSpeed) * p.airflowFactor;
+    this.air[0] = kmh(p.crosswind);
+    this.air[1] = kmh(p.carSpeed) * p.airflowFactor;
     const u = kmh(p.carSpeed);
     // the flux of PHYSICS.md is that through the centreline's normal; across the bend the normal
     // leans sideways by φ = u/R_c and the closing speed falls as cos φ (glass.ts meanBendCosine)
@@ -827,8 +838,7 @@ export class Simulation {
     const rc = this.glass.curvatureRadius;
     const gCosTilt = GRAVITY * this.cosTilt;
     const gv = -GRAVITY * this.sinTilt;
-    const airU = this.airU;
-    const airV = this.airV;
+    const air = this.air;
     const drag = this.dragTable;
     const dragValues = drag.values;
     const dragBits = drag.bits;
@@ -861,14 +871,15 @@ export class Simulation {
     if (wetOn) wet.input[0] = this.simulatedTime;
     const detach = x[12] === 1;
     const pull = SURFACE_TENSION * Math.PI; // γ π: the gradient force per R_c² ∇cos θ
+    const sums = this.sums;
+    sums[0] = 0;
     let maxR = 0;
-    let radiusSum = 0;
     let maxSweep2 = 0;
     let carried = 0;
     for (let i = 0; i < n; i++) {
       const r = radius[i];
       if (r > maxR) maxR = r;
-      radiusSum += r;
+      sums[0] += r;
       if (wiped[i] === 1) {
         carried = 1;
         continue; // the blade moves it
@@ -883,8 +894,8 @@ export class Simulation {
       let vu = velU[i];
       let vv = velV[i];
       // the air at the drop (aU, aV) and the extra force on it (eU, eV)
-      let aU = airU;
-      let aV = airV;
+      let aU = air[0];
+      let aV = air[1];
       let eU = 0;
       let eV = 0;
       if (flowOn) {
@@ -994,7 +1005,8 @@ export class Simulation {
               // calm / gustRate at least (the margin covers rounding). On wet glass its retention
               // changes with the film: checked every step.
               settled[i] = 3;
-              calmUntil[i] = wetOn ? now : now + (calm / gustRate) * (1 - 1e-6);
+              if (wetOn) calmUntil[i] = now;
+              else calmUntil[i] = now + (calm / gustRate) * (1 - 1e-6);
             }
           }
           continue;
@@ -1038,7 +1050,7 @@ export class Simulation {
       if (sweep2 > maxSweep2) maxSweep2 = sweep2;
     }
     this.largestRadius = maxR;
-    this.grid.radiusSum[0] = radiusSum;
+    this.grid.radiusSum[0] = sums[0];
     this.maxSweep = Math.sqrt(maxSweep2) * dt;
     // every drop not integrated is at rest (pinned) or carried by the blade, which sets its velocity
     this.sweepFromIntegration = carried === 0;
@@ -1108,7 +1120,12 @@ export class Simulation {
     let nextSearcher = 0;
     let nextLate = 0;
     let i = -1;
+    let idle = 1;
     for (;;) {
+      if (idle === 1) {
+        idle = 0; // the empty first pass (see the header)
+        continue;
+      }
       if (listed) {
         // the lower of the two sorted lists' next indices
         if (nextSearcher < searcherCount && (nextLate >= lateCount || searchers[nextSearcher] <= late[nextLate])) {
@@ -1269,8 +1286,8 @@ export class Simulation {
     const onset = CUSP_FACTOR * x[14];
     const tailScale = 2 * x[1] * x[15]; // 2 β R_c / footprint radius
     // pearling.ts's constants from slots: an imported binding is a tagged value to the optimiser,
-    // and `w > MIN_PEARL_WIDTH ? w : MIN_PEARL_WIDTH` would box w for every shedding drop
-    const minWidth = x[16];
+    // and `w > MIN_PEARL_WIDTH ? w : MIN_PEARL_WIDTH` would box w for every shedding drop (and so
+    // would a local set before the loop: the smallest width is read in it)
     const wavelength = x[17];
     const b = this.budget;
     for (let i = 0; i < n; i++) {
@@ -1281,7 +1298,7 @@ export class Simulation {
       if (!(speed > onset)) continue;
       const w = radius[i] * tailScale * (1 - onset / speed);
       tail[i] += ((Math.PI * w * w) / 8) * speed * dt;
-      const wp = w > minWidth ? w : minWidth;
+      const wp = w > x[16] ? w : x[16];
       const vp = ((Math.PI * wp * wp) / 8) * wavelength * wp;
       const backU = -vu / speed;
       const backV = -vv / speed;
@@ -1442,7 +1459,8 @@ export class Simulation {
     const outline = this.extra[13] === 1;
     const cornerSpeed = this.extra[14];
     const cuspSpeed = CUSP_FACTOR * cornerSpeed;
-    let onGlass = 0;
+    const sums = this.sums;
+    sums[1] = 0;
     for (let i = pool.count - 1; i >= 0; i--) {
       if (dead[i] === 1) {
         dead[i] = dead[pool.count - 1];
@@ -1451,7 +1469,7 @@ export class Simulation {
       }
       if (settled[i] === 1 || settled[i] === 3) {
         // has not moved since it was last checked: on the glass, at rest, finite
-        onGlass += volume[i];
+        sums[1] += volume[i];
         continue;
       }
       const u = posU[i];
@@ -1471,10 +1489,10 @@ export class Simulation {
       speed[i] = s;
       stretch[i] = Math.min(1 + stretchPerSpeed * s, maxStretch);
       if (outline) shape[i] = s >= cuspSpeed ? SHAPE_CUSP : s >= cornerSpeed ? SHAPE_CORNER : SHAPE_ROUNDED;
-      onGlass += volume[i];
+      sums[1] += volume[i];
     }
     b.onGlassCount = pool.count;
-    b.onGlassVolume = onGlass;
+    b.onGlassVolume = sums[1];
   }
 }
 

@@ -1,0 +1,31 @@
+/**
+ * The step allocates next to nothing even when V8 runs its loops through on-stack-replacement code.
+ * In Node 20 (V8 11.3) a loop can stay in that state for good once its function's optimised code
+ * has been thrown away: every call then enters the loop's code at its back-edge, and that code
+ * takes the locals set before the loop as untyped values, so a running sum, or a float merged with
+ * one of those locals, was boxed at every drop (simulation.ts's header). A city glass with every
+ * mechanism on read 257 kB per step in 2 of 8 benchmark processes so. `--always-osr` puts every
+ * loop in that state: the step of the code before the fix read 80–183 kB per step at 4.8k drops
+ * in 5 of 6 processes (1.8 kB in one), the fixed one 2.4–3.2 kB (what is left runs before the
+ * loops, in the baseline tier). Two processes, each under 16 kB, 3.4 B a drop.
+ */
+import { execFileSync } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
+import { describe, expect, it } from 'vitest';
+
+const child = fileURLToPath(new URL('./osrStep.ts', import.meta.url));
+
+function stepUnderAlwaysOsr(): { drops: number; bytesPerStep: number } {
+  const out = execFileSync(process.execPath, ['--always-osr', '--max-semi-space-size=64', '--min-semi-space-size=64', '--import', 'tsx', child], { encoding: 'utf8', timeout: 60_000 });
+  return JSON.parse(out.trim().split('\n').pop() ?? '{}') as { drops: number; bytesPerStep: number };
+}
+
+describe('loops run through on-stack replacement', () => {
+  it('box no float per drop', { timeout: 120_000 }, () => {
+    for (let run = 0; run < 2; run++) {
+      const { drops, bytesPerStep } = stepUnderAlwaysOsr();
+      expect(drops).toBeGreaterThan(4000);
+      expect(bytesPerStep).toBeLessThan(16_384);
+    }
+  });
+});
