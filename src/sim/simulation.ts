@@ -25,10 +25,11 @@
  * computed in the loop (a running sum, `let a = before; if (…) a = computed`) is boxed whenever it
  * changes, 16 B a drop. Node 20 may run a loop that way for good: once the function's own optimised
  * code is thrown away, every call enters the loop's code at its back-edge. So running sums live
- * in slots (`sums`), and such floats are read from slots inside the loop; a running maximum, which
- * changes a few times a step, stays a local (as slots they slowed the integration). Before that
- * entry the code runs in the baseline tier, which boxes every float: the merge's loop starts with
- * a pass that does nothing. `npm run bench:sim` reports the bytes allocated per step.
+ * in slots (`sums`), and a local set before the loop that merges with a float is first made a
+ * float in the loop (`+x`, which costs nothing elsewhere); a running maximum, which changes a few
+ * times a step, stays a local (as slots they slowed the integration). Before that entry the code
+ * runs in the baseline tier, which boxes every float: the merge's loop starts with a pass that
+ * does nothing. `npm run bench:sim` reports the bytes allocated per step.
  */
 import { AirflowModel } from './airflow';
 import { AIR_DENSITY, GRAVITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
@@ -255,8 +256,8 @@ export class Simulation {
   private dt = 1 / 240;
   private sinTilt = 0;
   private cosTilt = 1;
-  /** The free-stream air relative to the glass: across (the crosswind) and up, m/s. */
-  private readonly air = new Float64Array(2);
+  private airU = 0;
+  private airV = 0;
   /** Spray water the glass catches in a step, m³ (spray.ts). */
   private sprayPerStep = 0;
   /** The rain's micro-droplet rates (volume, impacts, coverage) before the spray is added, and the bend's mean cosine. */
@@ -448,8 +449,8 @@ export class Simulation {
     g.curvatureRadius = p.curvatureRadius;
     this.sinTilt = Math.sin(g.tilt);
     this.cosTilt = Math.cos(g.tilt);
-    this.air[0] = kmh(p.crosswind);
-    this.air[1] = kmh(p.carSpeed) * p.airflowFactor;
+    this.airU = kmh(p.crosswind);
+    this.airV = kmh(p.carSpeed) * p.airflowFactor;
     const u = kmh(p.carSpeed);
     // the flux of PHYSICS.md is that through the centreline's normal; across the bend the normal
     // leans sideways by φ = u/R_c and the closing speed falls as cos φ (glass.ts meanBendCosine)
@@ -838,7 +839,8 @@ export class Simulation {
     const rc = this.glass.curvatureRadius;
     const gCosTilt = GRAVITY * this.cosTilt;
     const gv = -GRAVITY * this.sinTilt;
-    const air = this.air;
+    const airU = this.airU;
+    const airV = this.airV;
     const drag = this.dragTable;
     const dragValues = drag.values;
     const dragBits = drag.bits;
@@ -894,8 +896,10 @@ export class Simulation {
       let vu = velU[i];
       let vv = velV[i];
       // the air at the drop (aU, aV) and the extra force on it (eU, eV)
-      let aU = air[0];
-      let aV = air[1];
+      // `+`: where the loop runs as on-stack-replacement code, it makes the local a float once, and
+      // the airflow's float merged with it below is not boxed (see the header); elsewhere it is nothing
+      let aU = +airU;
+      let aV = +airV;
       let eU = 0;
       let eV = 0;
       if (flowOn) {
