@@ -3,11 +3,13 @@
  * In Node 20 (V8 11.3) a loop can stay in that state for good once its function's optimised code
  * has been thrown away: every call then enters the loop's code at its back-edge, and that code
  * takes the locals set before the loop as untyped values, so a running sum, or a float merged with
- * one of those locals, was boxed at every drop (simulation.ts's header). A city glass with every
- * mechanism on read 257 kB per step in 2 of 8 benchmark processes so. `--always-osr` puts every
- * loop in that state: the step of the code before the fix read 80–183 kB per step at 4.8k drops
- * in 5 of 6 processes (1.8 kB in one), the fixed one 2.4–3.2 kB (what is left runs before the
- * loops, in the baseline tier). Two processes, each under 16 kB, 3.4 B a drop.
+ * one of those locals, was boxed at every drop (simulation.ts's header). A city glass of 12k drops
+ * with every mechanism on fell into that state in 3 of 8 benchmark processes (a collection ran
+ * during every allocation run) and in 2 of 8 scratch runs under load (257 kB per step).
+ * `--always-osr` puts every loop in that state: the step of the code before the fix read
+ * 80–183 kB per step at 4.8k drops in 5 of 6 processes (1.8 kB in one), the fixed one
+ * 2.4–4.4 kB (what is left runs before the loops, in the baseline tier). Two processes, each
+ * under 16 kB, 3.4 B a drop.
  */
 import { execFileSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
