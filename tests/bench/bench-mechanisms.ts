@@ -3,12 +3,12 @@
  * parked in drizzle, city, highway — each with the paper's model and with REAL_GLASS (every
  * mechanism on), over 10k drops of 0.3–0.9 mm on coated glass and on untreated glass (wet trails
  * act there). One JSON line per case: drops, moving drops, median ms per step, bytes allocated per
- * step. Each case runs in a process of its own, allocation is read from the young generation
- * (isolate.ts, as bench-sim.ts).
+ * step, splashes and detached drops over the 2,400 timed and warm-up steps. Each case runs in a
+ * process of its own, allocation is read from the young generation (isolate.ts, as bench-sim.ts).
  */
 import { fileURLToPath } from 'node:url';
 import { createSimulation, REAL_GLASS, type SimParams, type Simulation } from '../../src/sim';
-import { allocatedBytes, ONE_CASE, runEachInOwnProcess, timeSteps } from './isolate';
+import { allocationFields, ONE_CASE, runEachInOwnProcess, timeSteps } from './isolate';
 
 let seed = 12345; // each case runs in a fresh process, so every fill starts from it
 const rand = (): number => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296);
@@ -43,16 +43,18 @@ async function bench(regime: string, glass: string, model: 'paper' | 'real glass
   fill(sim, 10_000);
   for (let k = 0; k < 2000; k++) sim.step();
   const { median, meanDrops, meanMoving } = timeSteps(sim, 400);
-  const allocSteps = 500;
-  const bytes = await allocatedBytes(sim, allocSteps, 3);
+  // the counts over the fixed steps so far (the allocation runs below vary in number)
+  const splashes = sim.budget.splashCount;
+  const detached = sim.budget.detachedCount;
+  const allocation = await allocationFields(sim, 500, 3);
   console.log(JSON.stringify({
     case: `${regime}, ${glass}, ${model}`,
     drops: Math.round(meanDrops),
     movingDrops: Math.round(meanMoving),
     msPerStep: +median.toFixed(3),
-    bytesPerStep: +(bytes / allocSteps).toFixed(1),
-    splashes: sim.budget.splashCount,
-    detached: sim.budget.detachedCount,
+    ...allocation,
+    splashes,
+    detached,
   }));
 }
 

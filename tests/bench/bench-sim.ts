@@ -15,7 +15,7 @@
 import { Session } from 'node:inspector';
 import { fileURLToPath } from 'node:url';
 import { createSimulation, REAL_GLASS, type Simulation } from '../../src/sim';
-import { allocatedBytes, ONE_CASE, runEachInOwnProcess, timeSteps } from './isolate';
+import { allocationFields, ONE_CASE, runEachInOwnProcess, timeSteps } from './isolate';
 
 
 let seed = 12345;
@@ -115,7 +115,7 @@ async function bench(target: number, scenario: 'typical' | 'allMoving' | keyof t
       for (let k = 0; k < (glass < 20 ? 80 : 20); k++) profiled.step();
     }
   }
-  const bytes = await allocatedBytes(profiled, allocSteps, 3);
+  const allocation = await allocationFields(profiled, allocSteps, 3);
   if (process.env.BENCH_ALLOC_SITES) {
     await post('HeapProfiler.startSampling', { samplingInterval: 32, includeObjectsCollectedByMajorGC: true, includeObjectsCollectedByMinorGC: true });
     for (let k = 0; k < allocSteps; k++) profiled.step();
@@ -129,7 +129,7 @@ async function bench(target: number, scenario: 'typical' | 'allMoving' | keyof t
       msPerStep: +median.toFixed(3),
       p90msPerStep: +p90.toFixed(3),
       nsPerDrop: +((median * 1e6) / meanDrops).toFixed(1),
-      bytesPerStep: +(bytes / allocSteps).toFixed(1),
+      ...allocation,
       mergesPerStep: +(sim.budget.mergedCount / (sim.steps)).toFixed(2),
     }),
   );

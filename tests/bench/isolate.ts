@@ -85,3 +85,16 @@ export async function allocatedBytes(sim: { step(): void }, steps: number, runs 
   if (clean === 0) throw new Error('a garbage collection ran during every allocation run');
   return least;
 }
+
+/**
+ * allocatedBytes() per step as a benchmark line's fields: `bytesPerStep`, or null and the reason
+ * when a collection spoiled every run (the case's other figures are still printed).
+ */
+export async function allocationFields(sim: { step(): void }, steps: number, runs: number): Promise<{ bytesPerStep: number | null; allocationNote?: string }> {
+  try {
+    return { bytesPerStep: +((await allocatedBytes(sim, steps, runs)) / steps).toFixed(1) };
+  } catch (error) {
+    const reason = error instanceof Error ? error.message : String(error);
+    return { bytesPerStep: null, allocationNote: `${reason}: more than the 64 MB semi-space over ${steps} steps (${Math.round(2 ** 26 / steps)} B per step) or a full collection` };
+  }
+}
