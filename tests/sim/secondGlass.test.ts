@@ -5,8 +5,10 @@
  * objects' hidden classes changed under the first glass's optimised code; simulation.ts
  * primeShapes). Allocation is read as the growth of the young generation over runs of steps in
  * which no garbage collection ran (tests/bench/isolate.ts), which changes nothing the compiler sees.
- * (A glass of the paper's model built after a hot one with every mechanism on still loses its
- * optimised step now and then under load, about one run in eight: not covered here.)
+ * (A glass of the paper's model built after a hot one with every mechanism on lost its optimised
+ * step about one run in eight under load, 110–120 kB per step: V8 ran its loops through
+ * on-stack-replacement code, which boxed floats at every drop. osrAllocation.test.ts covers that
+ * state; such a pair now reads 80–566 B per step.)
  */
 import { describe, expect, it } from 'vitest';
 import { createSimulation, type Simulation } from '../../src/sim';
