@@ -1085,7 +1085,8 @@ export class Simulation {
     const dt = this.dt;
     const pool = this.pool;
     const n = pool.count;
-    const { posU, posV, velU, velV, radius, settled } = pool;
+    const { posU, posV, velU, velV, radius, settled, volume, mass, pinned, wiped } = pool;
+    const budget = this.budget;
     const dead = this.dead;
     const small = this.grid.smallRadius;
     // the running reach in a slot: as a local, TurboFan kept it tagged and boxed each raise (16 B)
@@ -1187,7 +1188,29 @@ export class Simulation {
           const far = (ri + radius[j] + bound) * (1 + 1e-9);
           if (du * du + dv * dv >= far * far) continue;
           if (this.meet(i, j)) {
-            const kept = this.coalesce(i, j);
+            // Merge them into the larger (the smaller drop, of higher Laplace pressure, empties into
+            // it). Written into the loop: merges can be so rare (a few a step on a parked glass) that
+            // a function of their own stayed in V8's baseline tier, which boxes every float (40 B a step).
+            const big = volume[i] >= volume[j] ? i : j;
+            const gone = big === i ? j : i;
+            const mb = mass[big];
+            const ms = mass[gone];
+            const mt = mb + ms;
+            posU[big] = (mb * posU[big] + ms * posU[gone]) / mt;
+            posV[big] = (mb * posV[big] + ms * posV[gone]) / mt;
+            velU[big] = (mb * velU[big] + ms * velU[gone]) / mt;
+            velV[big] = (mb * velV[big] + ms * velV[gone]) / mt;
+            volume[big] += volume[gone];
+            pinned[big] = pinned[big] & pinned[gone];
+            wiped[big] = wiped[big] | wiped[gone];
+            settled[big] = 0;
+            budget.mergedCount++;
+            budget.mergedVolume += volume[gone];
+            volume[gone] = 0;
+            dead[gone] = 1;
+            this.refreshDrop(big);
+            if (radius[big] > this.largestRadius) this.largestRadius = radius[big];
+            const kept = big;
             const grown = radius[kept];
             if (grown <= small && grown > reachSlot[0]) reachSlot[0] = grown;
             // j is active now: if no list holds it yet, it searches when its index comes
@@ -1245,33 +1268,6 @@ export class Simulation {
     posU[m] = u0 + t * su;
     posV[m] = v0 + t * sv;
     return true;
-  }
-
-  /** Merges a and b (meet() found them and placed them) into the larger; returns the survivor's index. */
-  private coalesce(a: number, b: number): number {
-    const pool = this.pool;
-    const { posU, posV, velU, velV, volume, mass } = pool;
-    // the smaller drop (higher Laplace pressure) empties into the larger
-    const big = volume[a] >= volume[b] ? a : b;
-    const small = big === a ? b : a;
-    const mb = mass[big];
-    const ms = mass[small];
-    const mt = mb + ms;
-    posU[big] = (mb * posU[big] + ms * posU[small]) / mt;
-    posV[big] = (mb * posV[big] + ms * posV[small]) / mt;
-    velU[big] = (mb * velU[big] + ms * velU[small]) / mt;
-    velV[big] = (mb * velV[big] + ms * velV[small]) / mt;
-    volume[big] += volume[small];
-    pool.pinned[big] = pool.pinned[big] & pool.pinned[small];
-    pool.wiped[big] = pool.wiped[big] | pool.wiped[small];
-    pool.settled[big] = 0;
-    this.budget.mergedCount++;
-    this.budget.mergedVolume += volume[small];
-    volume[small] = 0;
-    this.dead[small] = 1;
-    this.refreshDrop(big);
-    if (pool.radius[big] > this.largestRadius) this.largestRadius = pool.radius[big];
-    return big;
   }
 
   /**

@@ -57,10 +57,14 @@ describe('the step runs the tested functions', () => {
     const sim = createSimulation({ wiperMode: 'high', rainRate: 30, carSpeed: 50, seed: 4 }, { onWarning: (m) => warnings.push(m) });
     for (let k = 0; k < 40; k++) sim.addDrop({ u: -0.4 + 0.02 * k, v: 0.2, volume: microliters(4) });
     for (let k = 0; k < 30; k++) sim.step();
-    // a merge stage that fails half-way: it merges one pair, then throws
-    const target = sim as unknown as { merge: () => void; coalesce: (a: number, b: number) => number };
+    // a merge stage that fails half-way: it merges one pair (as merge() does: 1 empties into 0 and
+    // is marked dead), then throws
+    const target = sim as unknown as { merge: () => void; dead: Uint8Array };
     target.merge = () => {
-      target.coalesce(0, 1);
+      const volume = sim.pool.volume;
+      volume[0] += volume[1];
+      volume[1] = 0;
+      target.dead[1] = 1;
       throw new Error('merge exploded');
     };
     const time = sim.time;
