@@ -1189,29 +1189,28 @@ export class Simulation {
           if (du * du + dv * dv >= far * far) continue;
           if (this.meet(i, j)) {
             // Merge them into the larger (the smaller drop, of higher Laplace pressure, empties into
-            // it). Written into the loop: merges can be so rare (a few a step on a parked glass) that
-            // a function of their own stayed in V8's baseline tier, which boxes every float (40 B a step).
-            const big = volume[i] >= volume[j] ? i : j;
-            const gone = big === i ? j : i;
-            const mb = mass[big];
+            // it). Written into the loop: merges can be so rare (a few a step on a parked glass)
+            // that a function of their own stayed in V8's baseline tier, which boxes every float.
+            const kept = volume[i] >= volume[j] ? i : j;
+            const gone = kept === i ? j : i;
+            const mb = mass[kept];
             const ms = mass[gone];
             const mt = mb + ms;
-            posU[big] = (mb * posU[big] + ms * posU[gone]) / mt;
-            posV[big] = (mb * posV[big] + ms * posV[gone]) / mt;
-            velU[big] = (mb * velU[big] + ms * velU[gone]) / mt;
-            velV[big] = (mb * velV[big] + ms * velV[gone]) / mt;
-            volume[big] += volume[gone];
-            pinned[big] = pinned[big] & pinned[gone];
-            wiped[big] = wiped[big] | wiped[gone];
-            settled[big] = 0;
+            posU[kept] = (mb * posU[kept] + ms * posU[gone]) / mt;
+            posV[kept] = (mb * posV[kept] + ms * posV[gone]) / mt;
+            velU[kept] = (mb * velU[kept] + ms * velU[gone]) / mt;
+            velV[kept] = (mb * velV[kept] + ms * velV[gone]) / mt;
+            volume[kept] += volume[gone];
+            pinned[kept] = pinned[kept] & pinned[gone];
+            wiped[kept] = wiped[kept] | wiped[gone];
+            settled[kept] = 0;
             budget.mergedCount++;
             budget.mergedVolume += volume[gone];
             volume[gone] = 0;
             dead[gone] = 1;
-            this.refreshDrop(big);
-            if (radius[big] > this.largestRadius) this.largestRadius = radius[big];
-            const kept = big;
+            this.refreshDrop(kept);
             const grown = radius[kept];
+            if (grown > this.largestRadius) this.largestRadius = grown;
             if (grown <= small && grown > reachSlot[0]) reachSlot[0] = grown;
             // j is active now: if no list holds it yet, it searches when its index comes
             if (listed && kept > i && !contains(searchers, nextSearcher, searcherCount, kept) && !contains(late, nextLate, lateCount, kept)) {
