@@ -1093,7 +1093,7 @@ export class Simulation {
     const reachSlot = this.reachSlot;
     reachSlot[0] = this.grid.smallReach;
     // the longest distance a drop covered this step: integrated ones, and those the blade carried
-    const maxSweep = Math.max(this.maxSweep, this.wiper.carrySweep);
+    const maxSweep = Math.max(this.maxSweep, this.wiper.carrySweepSlot[0]);
     const grid = this.grid;
     const { cellStart, sorted, cellOf, cols, rows } = grid;
     const invCell = grid.invCellSize;
