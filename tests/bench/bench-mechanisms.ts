@@ -8,10 +8,9 @@
  */
 import { fileURLToPath } from 'node:url';
 import { createSimulation, REAL_GLASS, type SimParams, type Simulation } from '../../src/sim';
-import { allocationFields, ONE_CASE, runEachInOwnProcess, timeSteps } from './isolate';
+import { allocationFields, ONE_CASE, runEachInOwnProcess, seededRandom, timeSteps } from './isolate';
 
-let seed = 12345; // each case runs in a fresh process, so every fill starts from it
-const rand = (): number => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296);
+const rand = seededRandom(12345); // each case runs in a fresh process, so every fill starts from it
 
 function fill(sim: Simulation, target: number): void {
   const w = sim.glass.width;

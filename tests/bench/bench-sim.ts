@@ -14,30 +14,10 @@
  */
 import { Session } from 'node:inspector';
 import { fileURLToPath } from 'node:url';
-import { createSimulation, REAL_GLASS, type Simulation } from '../../src/sim';
-import { allocationFields, ONE_CASE, runEachInOwnProcess, timeSteps } from './isolate';
+import { createSimulation, REAL_GLASS } from '../../src/sim';
+import { allocationFields, fillGlass, ONE_CASE, runEachInOwnProcess, seededRandom, timeSteps } from './isolate';
 
-
-let seed = 12345;
-const rand = (): number => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296);
-
-/**
- * Fills the glass with `target` hemispheres of 0.3–0.9 mm radius on a jittered grid, none touching
- * another (radius capped at 0.4 × the grid pitch, centres jittered by ±0.1 pitch).
- */
-function fill(sim: Simulation, target: number, minRadius = 3e-4, maxRadius = 9e-4): void {
-  const w = sim.glass.width;
-  const h = sim.glass.height;
-  const cols = Math.ceil(Math.sqrt((target * w) / h));
-  const rows = Math.ceil(target / cols);
-  const pitch = Math.min(w / cols, h / rows);
-  for (let k = 0; k < target; k++) {
-    const radius = Math.min(0.4 * pitch, minRadius + (maxRadius - minRadius) * rand());
-    const u = -0.5 * w + ((k % cols) + 0.5) * (w / cols) + (rand() - 0.5) * 0.2 * pitch;
-    const v = (Math.floor(k / cols) + 0.5) * (h / rows) + (rand() - 0.5) * 0.2 * pitch;
-    sim.addDrop({ u, v, volume: (2 / 3) * Math.PI * radius ** 3 });
-  }
-}
+const rand = seededRandom(12345);
 
 /**
  * `typical`: 50 km/h head wind, 10 km/h crosswind and 10 mm/h rain over drops of 0.3–0.9 mm:
@@ -95,8 +75,8 @@ async function bench(target: number, scenario: 'typical' | 'allMoving' | keyof t
         { capacity: Math.ceil(target * 1.2), onWarning: () => {} },
       );
   if (regime) for (let k = 0, n = Math.round(regime.grow / sim.params.timeStep); k < n; k++) sim.step();
-  else if (typical) fill(sim, target);
-  else fill(sim, target, 8e-4, 8e-4);
+  else if (typical) fillGlass(sim, target, rand);
+  else fillGlass(sim, target, rand, 8e-4, 8e-4);
   for (let k = 0; k < 20; k++) sim.step();
   const { median, p90, meanDrops, meanMoving } = timeSteps(sim, regime ? 600 : typical ? (target >= 100_000 ? 200 : 600) : 60);
   // allocation: the compiler's deoptimise/re-optimise rounds first, then a run of steps with no
@@ -111,7 +91,7 @@ async function bench(target: number, scenario: 'typical' | 'allMoving' | keyof t
     // all moving: the glass clears as its drops leave, so the compiler settles over fresh fills
     for (let glass = 0; glass <= 20; glass++) {
       profiled = createSimulation(sim.params, { capacity: Math.ceil(target * 1.2), onWarning: () => {} });
-      fill(profiled, target, 8e-4, 8e-4);
+      fillGlass(profiled, target, rand, 8e-4, 8e-4);
       for (let k = 0; k < (glass < 20 ? 80 : 20); k++) profiled.step();
     }
   }

@@ -11,6 +11,7 @@
 import { spawnSync } from 'node:child_process';
 import { PerformanceObserver } from 'node:perf_hooks';
 import v8 from 'node:v8';
+import type { Simulation } from '../../src/sim';
 
 /** The case a child process runs (BENCH_ONE), or undefined in the parent. */
 export const ONE_CASE = process.env.BENCH_ONE;
@@ -96,5 +97,29 @@ export async function allocationFields(sim: { step(): void }, steps: number, run
   } catch (error) {
     const reason = error instanceof Error ? error.message : String(error);
     return { bytesPerStep: null, allocationNote: `${reason}: more than the 64 MB semi-space over ${steps} steps (${Math.round(2 ** 26 / steps)} B per step) or a full collection` };
+  }
+}
+
+/** A linear congruential generator of uniforms in [0, 1) from `seed`: the benchmarks' fills, the same in every process. */
+export function seededRandom(seed: number): () => number {
+  let state = seed;
+  return () => ((state = (Math.imul(state, 1103515245) + 12345) >>> 0) / 4294967296);
+}
+
+/**
+ * Fills the glass with `target` hemispheres of 0.3–0.9 mm radius on a jittered grid, none touching
+ * another (radius capped at 0.4 × the grid pitch, centres jittered by ±0.1 pitch), drawing from `rand`.
+ */
+export function fillGlass(sim: Simulation, target: number, rand: () => number, minRadius = 3e-4, maxRadius = 9e-4): void {
+  const w = sim.glass.width;
+  const h = sim.glass.height;
+  const cols = Math.ceil(Math.sqrt((target * w) / h));
+  const rows = Math.ceil(target / cols);
+  const pitch = Math.min(w / cols, h / rows);
+  for (let k = 0; k < target; k++) {
+    const radius = Math.min(0.4 * pitch, minRadius + (maxRadius - minRadius) * rand());
+    const u = -0.5 * w + ((k % cols) + 0.5) * (w / cols) + (rand() - 0.5) * 0.2 * pitch;
+    const v = (Math.floor(k / cols) + 0.5) * (h / rows) + (rand() - 0.5) * 0.2 * pitch;
+    sim.addDrop({ u, v, volume: (2 / 3) * Math.PI * radius ** 3 });
   }
 }

@@ -6,10 +6,10 @@
  * one of those locals, was boxed at every drop (simulation.ts's header). A city glass of 12k drops
  * with every mechanism on fell into that state in 3 of 8 benchmark processes (a collection ran
  * during every allocation run) and in 2 of 8 scratch runs under load (257 kB per step).
- * `--always-osr` puts every loop in that state: the step of the code before the fix read
- * 80–183 kB per step at 4.8k drops in 5 of 6 processes (1.8 kB in one), the fixed one
- * 2.4–4.4 kB (what is left runs before the loops, in the baseline tier). Two processes, each
- * under 16 kB, 3.4 B a drop.
+ * `--always-osr` puts every loop in that state in most processes: the step of the code before the
+ * fix read 80–183 kB per step at 4.8k drops in 10 of 15 processes (1.8–3.9 kB in the others), the
+ * fixed one 1.4–4.4 kB (what is left runs before the loops, in the baseline tier). Three
+ * processes, each under 16 kB, 3.4 B a drop: the code before fails about 26 runs in 27.
  */
 import { execFileSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
@@ -24,7 +24,7 @@ function stepUnderAlwaysOsr(): { drops: number; bytesPerStep: number } {
 
 describe('loops run through on-stack replacement', () => {
   it('box no float per drop', { timeout: 120_000 }, () => {
-    for (let run = 0; run < 2; run++) {
+    for (let run = 0; run < 3; run++) {
       const { drops, bytesPerStep } = stepUnderAlwaysOsr();
       expect(drops).toBeGreaterThan(4000);
       expect(bytesPerStep).toBeLessThan(16_384);

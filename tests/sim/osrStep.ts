@@ -12,6 +12,8 @@ const h = sim.glass.height;
 const cols = Math.ceil(Math.sqrt((drops * w) / h));
 const rows = Math.ceil(drops / cols);
 const pitch = Math.min(w / cols, h / rows);
+// a regular grid, not the benchmarks' jittered fillGlass(): on that one the code before the fix
+// happened to stay out of the state (1.2–2.3 kB per step in 4 of 4 processes), on this one it fell in
 for (let k = 0; k < drops; k++) {
   const radius = Math.min(0.4 * pitch, 3e-4 + 6e-4 * ((k * 0.618) % 1));
   sim.addDrop({ u: -0.5 * w + ((k % cols) + 0.5) * (w / cols), v: (Math.floor(k / cols) + 0.5) * (h / rows), volume: (2 / 3) * Math.PI * radius ** 3 });
