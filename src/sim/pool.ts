@@ -17,8 +17,8 @@ export function perDrop<T extends Float64Array | Float32Array | Int32Array | Uin
 
 /**
  * The drop pool: structure of arrays, allocated once at a fixed capacity, with a live `count`.
- * Drops 0 … count−1 are live; a removal swaps the last live drop into the hole, so indices are not
- * stable across steps: use `id` to follow a drop. All quantities SI (m, m/s, m³, s).
+ * Drops 0 … count−1 are live; the simulation removes a drop by moving the last live drop into its
+ * slot, so indices are not stable across steps: use `id` to follow a drop. All quantities SI (m, m/s, m³, s).
  *
  * Renderers read these arrays directly and must never write them.
  */
@@ -154,34 +154,6 @@ export class DropPool {
     this.id[i] = this.nextId++;
     if (this.nextId > 0x7fffffff) this.nextId = 1; // stays a small integer
     return i;
-  }
-
-  /** Removes drop i by moving the last live drop into its slot. */
-  swapRemove(i: number): void {
-    const last = --this.count;
-    if (i === last) return;
-    this.posU[i] = this.posU[last];
-    this.posV[i] = this.posV[last];
-    this.velU[i] = this.velU[last];
-    this.velV[i] = this.velV[last];
-    this.volume[i] = this.volume[last];
-    this.radius[i] = this.radius[last];
-    this.height[i] = this.height[last];
-    this.mass[i] = this.mass[last];
-    this.pinned[i] = this.pinned[last];
-    this.speed[i] = this.speed[last];
-    this.stretch[i] = this.stretch[last];
-    this.born[i] = this.born[last];
-    this.calmUntil[i] = this.calmUntil[last];
-    this.id[i] = this.id[last];
-    this.wiped[i] = this.wiped[last];
-    this.settled[i] = this.settled[last];
-    this.shape[i] = this.shape[last];
-    this.tail[i] = this.tail[last];
-    this.retention[i] = this.retention[last];
-    this.dragFactor[i] = this.dragFactor[last];
-    this.windFactor[i] = this.windFactor[last];
-    this.rolling[i] = this.rolling[last];
   }
 
   clear(): void {
