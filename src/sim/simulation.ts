@@ -28,8 +28,10 @@
  * in slots (`sums`), and a local set before the loop that merges with a float is first made a
  * float in the loop (`+x`, which costs nothing elsewhere); a running maximum, which changes a few
  * times a step, stays a local (as slots they slowed the integration). Before that entry the code
- * runs in the baseline tier, which boxes every float: the merge's loop starts with a pass that
- * does nothing. `npm run bench:sim` reports the bytes allocated per step.
+ * runs in the baseline tier, which boxes every float: merge()'s loop starts with a pass that does
+ * nothing, then a pass that sets its floats in a slot array (`mergeFrame`), so that nothing before
+ * the entry touches a float (it read 144 B a step in that state before). `npm run bench:sim`
+ * reports the bytes allocated per step.
  */
 import { AirflowModel } from './airflow';
 import { AIR_DENSITY, GRAVITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
@@ -292,6 +294,8 @@ export class Simulation {
   private readonly spawning = new Uint8Array(2);
   /** merge()'s reach of the small drops, raised as merges grow them, m. */
   private readonly reachSlot = new Float64Array(1);
+  /** merge()'s floats, set in its loop's setup pass (see the header and merge()). */
+  private readonly mergeFrame = new Float64Array(7);
   /** The step's running sums (see the header): integrate()'s [0] sum of radii, m; cull()'s [1] volume on the glass, m³. */
   private readonly sums = new Float64Array(2);
   /** deposit()'s particle volume. */
@@ -1082,29 +1086,24 @@ export class Simulation {
    * searches reach that far, not the whole smallRadius.
    */
   private merge(): void {
-    const dt = this.dt;
     const pool = this.pool;
     const n = pool.count;
     const { posU, posV, velU, velV, radius, settled, volume, mass, pinned, wiped } = pool;
     const budget = this.budget;
     const dead = this.dead;
-    const small = this.grid.smallRadius;
     // the running reach in a slot: as a local, TurboFan kept it tagged and boxed each raise (16 B)
     const reachSlot = this.reachSlot;
-    reachSlot[0] = this.grid.smallReach;
-    // the longest distance a drop covered this step: integrated ones, and those the blade carried
-    const maxSweep = Math.max(this.maxSweep, this.wiper.carrySweepSlot[0]);
+    // the floats the search needs, set in the loop's setup pass (see the header): [0] dt, [1] the
+    // small drops' radius, [2] the longest distance a drop covered this step (integrated ones, and
+    // those the blade carried), [3] 1 / cell size, [4, 5] the grid's origin, [6] the longest
+    // segment (below)
+    const frame = this.mergeFrame;
     const grid = this.grid;
     const { cellStart, sorted, cellOf, cols, rows } = grid;
-    const invCell = grid.invCellSize;
-    const originU = grid.originU;
-    const originV = grid.originV;
+    const lastCol = cols - 1;
+    const lastRow = rows - 1;
     const maxPairs = this.maxPairTests;
     let pairs = 0;
-    // no drop's segment is longer than `bound` (a merge averages velocities, so it stays one): two
-    // drops whose centres are touch + bound apart or more cannot meet(), which is then skipped.
-    // While the blade pushes nothing, the integration's longest sweep is it: every other drop is pinned.
-    let bound = this.maxSweep;
     // The drops that search are the active ones and the large ones: the grid lists them as it
     // sorts, and a merge that makes a drop further on active adds it (late). When they are most of
     // the drops every drop is looked at instead (the lists cost more than they save then). The
@@ -1112,23 +1111,39 @@ export class Simulation {
     const searchers = grid.searchers;
     const searcherCount = grid.searcherCount;
     const listed = 4 * searcherCount < n;
-    if (!this.sweepFromIntegration || this.wiper.pushing) {
-      let fastest2 = 0;
-      for (let i = 0; i < n; i++) {
-        const s2 = velU[i] * velU[i] + velV[i] * velV[i];
-        if (s2 > fastest2) fastest2 = s2;
-      }
-      bound = Math.sqrt(fastest2) * dt;
-    }
     const late = this.lateSearchers;
     let lateCount = 0;
     let nextSearcher = 0;
     let nextLate = 0;
     let i = -1;
-    let idle = 1;
+    let pass = 0; // 0 the empty first pass, 1 the setup pass, then the drops
     for (;;) {
-      if (idle === 1) {
-        idle = 0; // the empty first pass (see the header)
+      if (pass !== 2) {
+        if (pass === 0) {
+          pass = 1; // the empty first pass (see the header)
+          continue;
+        }
+        pass = 2;
+        const dt = this.dt;
+        frame[0] = dt;
+        frame[1] = grid.smallRadius;
+        frame[2] = Math.max(this.maxSweep, this.wiper.carrySweepSlot[0]);
+        frame[3] = grid.invCellSize;
+        frame[4] = grid.originU;
+        frame[5] = grid.originV;
+        reachSlot[0] = grid.smallReach;
+        // No drop's segment is longer than frame[6] (a merge averages velocities, so it stays one):
+        // two drops whose centres are touch + that apart or more cannot meet(), which is then
+        // skipped. While the blade pushes nothing, the integration's longest sweep is it: every
+        // other drop is pinned.
+        if (!this.sweepFromIntegration || this.wiper.pushing) {
+          let fastest2 = 0;
+          for (let k = 0; k < n; k++) {
+            const s2 = velU[k] * velU[k] + velV[k] * velV[k];
+            if (s2 > fastest2) fastest2 = s2;
+          }
+          frame[6] = Math.sqrt(fastest2) * dt;
+        } else frame[6] = this.maxSweep;
         continue;
       }
       if (listed) {
@@ -1149,7 +1164,14 @@ export class Simulation {
       const st = settled[i];
       const active = st !== 1 && st !== 3; // 3: pinned and unmoved, forces rechecked
       const r = radius[i];
+      const small = frame[1];
       if ((!active && r <= small) || dead[i]) continue;
+      const dt = frame[0];
+      const maxSweep = frame[2];
+      const invCell = frame[3];
+      const originU = frame[4];
+      const originV = frame[5];
+      const bound = frame[6];
       const sweep = Math.sqrt(velU[i] * velU[i] + velV[i] * velV[i]) * dt;
       // small neighbours i can meet are within r + smallReach of its segment (one that meets i
       // along its own, faster path finds i in its own search); a large drop also waits for any
@@ -1168,8 +1190,8 @@ export class Simulation {
       let cy1 = ((Math.max(v0, v1) + reach - originV) * invCell) | 0;
       if (cx0 < 0) cx0 = 0;
       if (cy0 < 0) cy0 = 0;
-      if (cx1 >= cols) cx1 = cols - 1;
-      if (cy1 >= rows) cy1 = rows - 1;
+      if (cx1 > lastCol) cx1 = lastCol;
+      if (cy1 > lastRow) cy1 = lastRow;
       // a row's cells cx0 … cx1 are one run of `sorted` (the grid is sorted by cell): scan it in one loop
       let ui = posU[i];
       let vi = posV[i];

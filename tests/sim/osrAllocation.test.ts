@@ -17,17 +17,28 @@ import { describe, expect, it } from 'vitest';
 
 const child = fileURLToPath(new URL('./osrStep.ts', import.meta.url));
 
-function stepUnderAlwaysOsr(): { drops: number; bytesPerStep: number } {
-  const out = execFileSync(process.execPath, ['--always-osr', '--max-semi-space-size=64', '--min-semi-space-size=64', '--import', 'tsx', child], { encoding: 'utf8', timeout: 60_000 });
+function stepChild(flags: string[], env: Record<string, string> = {}): { drops: number; bytesPerStep: number } {
+  const out = execFileSync(process.execPath, [...flags, '--max-semi-space-size=64', '--min-semi-space-size=64', '--import', 'tsx', child], { encoding: 'utf8', timeout: 60_000, env: { ...process.env, ...env } });
   return JSON.parse(out.trim().split('\n').pop() ?? '{}') as { drops: number; bytesPerStep: number };
 }
 
 describe('loops run through on-stack replacement', () => {
   it('box no float per drop', { timeout: 120_000 }, () => {
     for (let run = 0; run < 3; run++) {
-      const { drops, bytesPerStep } = stepUnderAlwaysOsr();
+      const { drops, bytesPerStep } = stepChild(['--always-osr']);
       expect(drops).toBeGreaterThan(4000);
       expect(bytesPerStep).toBeLessThan(16_384);
+    }
+  });
+
+  // merge()'s own code thrown away, as a deoptimisation racing an OSR compile left it in 2 of 6
+  // bench:mechanisms processes (highway, untreated glass, paper's model): every call runs what
+  // precedes the loop's entry unoptimised, which read 144 B a step while it set the search's floats
+  it('leave nothing to box before the merge loop\'s entry', { timeout: 120_000 }, () => {
+    for (let run = 0; run < 2; run++) {
+      const { drops, bytesPerStep } = stepChild(['--allow-natives-syntax'], { OSR_SCENE: 'highway', OSR_DEOPT: 'merge' });
+      expect(drops).toBeGreaterThan(500);
+      expect(bytesPerStep).toBeLessThan(16);
     }
   });
 });
