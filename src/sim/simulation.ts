@@ -1325,20 +1325,16 @@ export class Simulation {
       const backV = -vv / speed;
       for (let k = 0; k < MAX_PEARLS_PER_STEP && tail[i] >= vp; k++) {
         const before = volume[i];
-        // a drop less than twice a pearl keeps its water (and V − (V − V_p) stays exact)
-        if (vp > 0.5 * before) {
-          tail[i] = 0;
-          break;
-        }
-        const j = pool.claim();
-        if (j < 0) {
-          tail[i] = 0; // the pool is full: the water stays in the drop
-          break;
-        }
+        // no pearl from a drop less than twice one (it keeps its water, and V − (V − V_p) stays
+        // exact) or when the pool is full: the tail is dropped. One store for both outcomes: a
+        // branch first taken long after V8 optimised this loop (the pool filling up) threw that
+        // code away mid-step, and the rest of the loop boxed its floats (330 kB that step)
+        const j = vp > 0.5 * before ? -1 : pool.claim();
+        tail[i] = j < 0 ? 0 : tail[i] - vp;
+        if (j < 0) break;
         const kept = before - vp;
         volume[i] = kept;
         volume[j] = before - kept;
-        tail[i] -= vp;
         dead[j] = 0;
         this.refreshDrop(i);
         this.refreshDrop(j);
@@ -1448,11 +1444,13 @@ export class Simulation {
         }
       }
       const i = pool.claim();
-      if (i < 0) {
-        b.overflowCount += impacts;
-        b.overflowVolume += kept[0];
-        continue;
-      }
+      // a full pool's water, counted on every impact (0 while there is room): a branch taken for
+      // the first time long after V8 optimised deposit() threw that code away, and the baseline
+      // code it ran in then for about 1,500 steps boxed every float (1.3 kB a step, parked in drizzle)
+      const full = i < 0 ? 1 : 0;
+      b.overflowCount += full * impacts;
+      b.overflowVolume += full * kept[0];
+      if (full === 1) continue;
       pool.posU[i] = u;
       pool.posV[i] = v;
       pool.volume[i] = kept[0];

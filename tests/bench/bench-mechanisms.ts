@@ -45,7 +45,10 @@ async function bench(regime: string, glass: string, model: 'paper' | 'real glass
   // the counts over the fixed steps so far (the allocation runs below vary in number)
   const splashes = sim.budget.splashCount;
   const detached = sim.budget.detachedCount;
-  const allocation = await allocationFields(sim, 500, 3);
+  // the least of up to six runs: the compiler still throws code away in the first thousands of
+  // steps when a path first runs (the highway on coated glass with every mechanism on: merge()'s
+  // near step 3,800, 10 MB boxed that run; up to 0.9 B a step in the runs before it)
+  const allocation = await allocationFields(sim, 500, 6);
   console.log(JSON.stringify({
     case: `${regime}, ${glass}, ${model}`,
     drops: Math.round(meanDrops),
