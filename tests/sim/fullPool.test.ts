@@ -4,9 +4,10 @@
  * optimised code away there, and deposit(), called once a step, could stay in the baseline tier
  * for about 1,500 steps, boxing every float of every impact (301–1,385 B per step on this glass in
  * 5 of 6 processes). Both count a full pool without a branch of their own now: 0–1 B per step in
- * 12 of 14 processes, but 129 and 481 B in the other two (and once each in two CI runs), with
- * deposit() still optimised, a state not traced down; so that figure is not asserted here. What is
- * asserted is that a full pool turns impacts and pearls away with the water counted.
+ * 8 processes alone or beside two busy ones, but 129–1,480 B in 3 of 10 beside five busy
+ * processes and 129 and 481 B in two CI runs (deposit() still optimised where it was checked), a
+ * state not traced down; so that figure is not asserted here. What is asserted is that a full pool turns impacts and
+ * pearls away with the water counted.
  */
 import { describe, expect, it } from 'vitest';
 import { createSimulation, REAL_GLASS } from '../../src/sim';
