@@ -59,8 +59,8 @@ export {
   criticalVolume,
   criticalAngle,
   type CapGeometry,
-} from '../sim/forces';
-export { mpLambda, mpDensity, mpInverseCdf, mpMeanDiameter, terminalVelocity, impactIntegral } from '../sim/rain';
+} from '../sim/formulas/forces';
+export { mpLambda, mpDensity, mpInverseCdf, mpMeanDiameter, terminalVelocity, impactIntegral } from '../sim/formulas/rain';
 export {
   slopeDirection,
   bendAngle,
@@ -71,7 +71,7 @@ export {
   onGlass,
   type GlassShape,
   type Vec3,
-} from '../sim/glass';
+} from '../sim/formulas/glass';
 export { windAcceleration, accelerationCurve, zoneBoundaries } from '../sim/experiments';
-export type { DropPool } from '../sim/pool';
-export type { Wiper } from '../sim/wiper';
+export type { DropPool } from '../sim/state/pool';
+export type { Wiper } from '../sim/stages/wiper';

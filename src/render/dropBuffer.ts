@@ -1,5 +1,5 @@
 import { BufferAttribute, BufferGeometry, DataTexture, FloatType, NearestFilter, RGBAFormat, type WebGLRenderer } from 'three';
-import type { DropPool } from '../sim/pool';
+import type { DropPool } from '../sim/state/pool';
 import dropDataChunk from './dropData.glsl?raw';
 import dropShapeChunk from './dropShape.glsl?raw';
 import { chunkAlone } from './shaderIncludes';

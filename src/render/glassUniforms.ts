@@ -1,5 +1,5 @@
 import { Vector2, Vector4 } from 'three';
-import type { GlassShape } from '../sim/glass';
+import type { GlassShape } from '../sim/formulas/glass';
 import glassChunk from './glass.glsl?raw';
 
 /** The GLSL of the glass surface (glassPoint, glassNormal, …); prepend it to a shader that uses them. */

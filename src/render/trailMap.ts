@@ -18,7 +18,7 @@ import {
   type WebGLRenderer,
   UnsignedByteType,
 } from 'three';
-import type { DropPool } from '../sim/pool';
+import type { DropPool } from '../sim/state/pool';
 import type { DropBuffer } from './dropBuffer';
 import type { FullScreenTriangle } from './fullScreenTriangle';
 import type { GlassUniforms } from './glassUniforms';

@@ -1,8 +1,8 @@
 import type { Texture, WebGLRenderer } from 'three';
-import type { DropPool } from '../sim/pool';
-import type { GlassShape } from '../sim/glass';
+import type { DropPool } from '../sim/state/pool';
+import type { GlassShape } from '../sim/formulas/glass';
 
-/** The blade as the renderer reads it (src/sim/wiper.ts `Wiper` satisfies this). Angles in rad from +u towards +v. */
+/** The blade as the renderer reads it (src/sim/stages/wiper.ts `Wiper` satisfies this). Angles in rad from +u towards +v. */
 export interface WiperView {
   readonly pivotU: number;
   readonly pivotV: number;

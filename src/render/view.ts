@@ -1,5 +1,5 @@
 import type { PerspectiveCamera } from 'three';
-import { surfaceFrame, surfacePoint, type GlassShape, type Vec3 } from '../sim/glass';
+import { surfaceFrame, surfacePoint, type GlassShape, type Vec3 } from '../sim/formulas/glass';
 
 export interface ViewOptions {
   /** Vertical field of view, degrees. Default 75 (the paper's camera, §4.5). */

@@ -3,7 +3,7 @@ import type { WetnessView } from './types';
 import { uploadRows } from './textureUpload';
 
 /**
- * The simulation's wet film (src/sim/wetness.ts) as a texture for the glass: one texel per cell,
+ * The simulation's wet film (src/sim/fields/wetness.ts) as a texture for the glass: one texel per cell,
  * R = wetness 0…1 (8 bits, linear filtering), texel (i, j) the cell i across from u = −W/2, j up
  * from v = 0. Refilled from the field and uploaded once per frame while the field is on (into
  * a buffer allocated when the grid changes, never per frame); off, nothing is done.

@@ -1,5 +1,5 @@
 import { BufferGeometry, CustomBlending, DoubleSide, Float32BufferAttribute, GLSL3, Mesh, OneFactor, OneMinusSrcAlphaFactor, ShaderMaterial, SrcAlphaFactor, Vector3, Vector4 } from 'three';
-import type { DropPool } from '../sim/pool';
+import type { DropPool } from '../sim/state/pool';
 import type { LensUniforms } from './composite';
 import type { GlassUniforms } from './glassUniforms';
 import { resolveIncludes } from './shaderIncludes';

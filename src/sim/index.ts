@@ -2,19 +2,19 @@
 export * from './constants';
 export * from './units';
 export * from './params';
-export * from './glass';
-export * from './forces';
-export * from './rain';
-export * from './contactField';
-export * from './airflow';
-export * from './turbulence';
-export * from './splash';
-export * from './wetness';
-export * from './pearling';
-export * from './spray';
+export * from './formulas/glass';
+export * from './formulas/forces';
+export * from './formulas/rain';
+export * from './fields/contactField';
+export * from './fields/airflow';
+export * from './fields/gusts';
+export * from './formulas/splash';
+export * from './fields/wetness';
+export * from './formulas/pearling';
+export * from './formulas/spray';
 export { Random } from './random';
-export { DropPool } from './pool';
-export { Wiper, WIPER_CYCLE_SECONDS } from './wiper';
+export { DropPool } from './state/pool';
+export { Wiper, WIPER_CYCLE_SECONDS } from './stages/wiper';
 export {
   Simulation,
   createSimulation,

@@ -33,23 +33,23 @@
  * the entry touches a float (it read 144 B a step in that state before). `npm run bench:sim`
  * reports the bytes allocated per step.
  */
-import { AirflowModel } from './airflow';
+import { AirflowModel } from './fields/airflow';
 import { AIR_DENSITY, GRAVITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
-import { ContactField } from './contactField';
-import { CAP_MIN_ANGLE, DragTable, reynolds } from './forces';
-import { bendSine, impactAcross, meanBendCosine, type GlassShape } from './glass';
-import { DropGrid } from './grid';
+import { ContactField } from './fields/contactField';
+import { CAP_MIN_ANGLE, DragTable, reynolds } from './formulas/forces';
+import { bendSine, impactAcross, meanBendCosine, type GlassShape } from './formulas/glass';
+import { DropGrid } from './state/grid';
 import { defaultParams, describeValue, PARAM_SPECS, REAL_GLASS, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
-import { DropPool, perDrop } from './pool';
-import { CUSP_FACTOR, criticalCapillaryNumber, MAX_PEARLS_PER_STEP, MIN_PEARL_WIDTH, RAYLEIGH_WAVELENGTH, SHAPE_CORNER, SHAPE_CUSP, SHAPE_ROUNDED } from './pearling';
-import { ImpactSampler, impactIntegral, mpLambda, normalClosingSpeed } from './rain';
+import { DropPool, perDrop } from './state/pool';
+import { CUSP_FACTOR, criticalCapillaryNumber, MAX_PEARLS_PER_STEP, MIN_PEARL_WIDTH, RAYLEIGH_WAVELENGTH, SHAPE_CORNER, SHAPE_CUSP, SHAPE_ROUNDED } from './formulas/pearling';
+import { ImpactSampler, impactIntegral, mpLambda, normalClosingSpeed } from './formulas/rain';
 import { Random } from './random';
-import { ImpactLog, SPLASH_FRACTION_SPAN, SPLASH_MIN_FRACTION, SPLASH_SPREAD, splashNumber } from './splash';
-import { SPRAY_DIAMETER, sprayDeposition } from './spray';
-import { GustField } from './turbulence';
+import { ImpactLog, SPLASH_FRACTION_SPAN, SPLASH_MIN_FRACTION, SPLASH_SPREAD, splashNumber } from './formulas/splash';
+import { SPRAY_DIAMETER, sprayDeposition } from './formulas/spray';
+import { GustField } from './fields/gusts';
 import { DEG, kmh } from './units';
-import { WetnessField } from './wetness';
-import { Wiper } from './wiper';
+import { WetnessField } from './fields/wetness';
+import { Wiper } from './stages/wiper';
 
 /** Water bookkeeping, volumes in m³. added + rained = on glass + removed, always. */
 export interface WaterBudget {

@@ -2,46 +2,38 @@
 // blade, measured in the rendered image.
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { page } from 'vitest/browser';
-import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, Vector3, type WebGLRenderer } from 'three';
+import type { DataTexture, WebGLRenderer } from 'three';
 import { Look, WindshieldRenderer } from '../../src/render';
 import { createSimulation } from '../../src/sim';
 import { StatsReadout } from '../../src/demo/stats';
 import { WindshieldPlayer } from '../../src/widget/player';
 import { SEAM_COLOR, SEAM_HALF_WIDTH, SplitViews } from '../../src/widget/views';
-import { WetnessField } from '../../src/sim/wetness';
-import { addDrop, createTestMicroDroplets, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas, TextureBackground, type TestSim } from './renderHelpers';
+import { WetnessField } from '../../src/sim/fields/wetness';
+import { brightPicture, lumaAt, renderDropMask, screenPixel } from './picture';
+import {
+  addDrop,
+  createRenderRig,
+  createTestMicroDroplets,
+  createTestRenderer,
+  createTestSim,
+  destroyTestRenderer,
+  disposeRenderRig,
+  readCanvas,
+  TextureBackground,
+  type TestSim,
+} from './renderHelpers';
 
 const W = 320;
 const H = 180;
 
-/** A bright picture with a faint checker, sRGB 170–230 from the bottom up. */
-function brightPicture(width = 128, height = 72): DataTexture {
-  const data = new Uint8Array(width * height * 4);
-  for (let y = 0; y < height; y++) {
-    for (let x = 0; x < width; x++) {
-      const k = 4 * (y * width + x);
-      const v = 170 + 60 * (y / (height - 1)) + 10 * (((x >> 2) + (y >> 2)) & 1);
-      data[k] = data[k + 1] = data[k + 2] = Math.round(v);
-      data[k + 3] = 255;
-    }
-  }
-  const texture = new DataTexture(data, width, height, RGBAFormat, UnsignedByteType);
-  texture.colorSpace = SRGBColorSpace;
-  texture.needsUpdate = true;
-  return texture;
-}
+/** The bright picture behind the glass: sRGB 170–230 from the bottom up, a checker 10 levels lighter. */
+const bright = (): DataTexture => brightPicture({ from: 170, to: 230, checker: 10 });
 
-const luma = (p: Uint8Array, k: number): number => 0.2126 * p[4 * k] + 0.7152 * p[4 * k + 1] + 0.0722 * p[4 * k + 2];
-
-/** Screen pixel (origin bottom left) of surface point (u, v) on the test glass (as src/sim/glass.ts), or null off screen. */
+/** Index of the screen pixel (origin bottom left) of surface point (u, v) on the test glass, or null within 2 px of the edge or off screen. */
 function pixelAt(view: WindshieldRenderer, sim: TestSim, u: number, v: number): number | null {
-  const g = sim.glass;
-  const phi = u / g.curvatureRadius;
-  const back = g.curvatureRadius * (1 - Math.cos(phi));
-  const p = new Vector3(g.curvatureRadius * Math.sin(phi), v * Math.sin(g.tilt) - back * Math.cos(g.tilt), v * Math.cos(g.tilt) + back * Math.sin(g.tilt));
-  p.project(view.camera);
-  const x = Math.round((p.x * 0.5 + 0.5) * W - 0.5);
-  const y = Math.round((p.y * 0.5 + 0.5) * H - 0.5);
+  const p = screenPixel(view, sim.glass, u, v, W, H);
+  const x = Math.round(p.x - 0.5);
+  const y = Math.round(p.y - 0.5);
   return x >= 2 && x < W - 2 && y >= 2 && y < H - 2 ? y * W + x : null;
 }
 
@@ -52,18 +44,9 @@ describe('picture details', () => {
   let background: TextureBackground;
 
   beforeEach(() => {
-    renderer = createTestRenderer(W, H);
-    sim = createTestSim(512);
-    view = new WindshieldRenderer(renderer, sim, { microDroplets: { url: null }, trail: { resolution: 256 } });
-    view.settings.mist = false;
-    background = new TextureBackground(brightPicture(), 16 / 9);
-    view.setBackground(background);
+    ({ renderer, sim, view, background } = createRenderRig(W, H, { capacity: 512, picture: bright(), options: { microDroplets: { url: null }, trail: { resolution: 256 } }, mist: false }));
   });
-  afterEach(() => {
-    view.dispose();
-    background.dispose();
-    destroyTestRenderer(renderer);
-  });
+  afterEach(() => disposeRenderRig({ renderer, sim, view, background }));
 
   it('the water the blade carries is a continuous bead along its leading edge that grows with the water collected', async () => {
     view.fov = 15; // ~0.7 mm of glass a pixel
@@ -105,10 +88,10 @@ describe('picture details', () => {
     expect(edge.length).toBeGreaterThan(40);
     const changedArea = (frame: Uint8Array): number => {
       let n = 0;
-      for (let k = 0; k < W * H; k++) if (Math.abs(luma(frame, k) - luma(dry, k)) > 6) n++;
+      for (let k = 0; k < W * H; k++) if (Math.abs(lumaAt(frame, k) - lumaAt(dry, k)) > 6) n++;
       return n;
     };
-    const fractions = frames.map((frame) => edge.filter((k) => Math.abs(luma(frame, k) - luma(dry, k)) > 6).length / edge.length);
+    const fractions = frames.map((frame) => edge.filter((k) => Math.abs(lumaAt(frame, k) - lumaAt(dry, k)) > 6).length / edge.length);
     const areas = frames.map(changedArea);
     // a continuous bead: (nearly) every edge sample differs from the glass without it, drops 3 cm apart
     expect(fractions[0]).toBeGreaterThan(0.9);
@@ -116,13 +99,8 @@ describe('picture details', () => {
     // 6× the water: a bead √6 ≈ 2.4× as wide (its cross-section holds the volume)
     expect(areas[1]).toBeGreaterThan(1.6 * areas[0]);
     // the carried drops are not drawn as lenses of their own
-    view.settings.debugView = 'drops';
-    view.render(0);
-    const mask = readCanvas(renderer);
-    view.settings.debugView = 'none';
-    let covered = 0;
-    for (let k = 0; k < W * H; k++) if (Math.max(mask[4 * k], mask[4 * k + 1], mask[4 * k + 2]) > 60) covered++;
-    expect(covered).toBe(0);
+    const mask = renderDropMask(view, renderer);
+    expect(mask.reduce((sum, m) => sum + m, 0)).toBe(0);
     // dropped at the stroke's end: released, the drops are lenses again and the bead is gone
     for (let i = 0; i < sim.pool.count; i++) sim.pool.wiped[i] = 0;
     view.render(1 / 30);
@@ -169,7 +147,7 @@ describe('picture details', () => {
       for (let p = 0.21; p <= 0.29; p += 0.002) {
         const k = pixelAt(view, sim, u, p);
         if (k === null) continue;
-        sum += Math.abs(luma(a, k) - luma(b, k));
+        sum += Math.abs(lumaAt(a, k) - lumaAt(b, k));
         n++;
       }
       return sum / n;
@@ -189,7 +167,7 @@ describe('picture details', () => {
 describe('the split view', () => {
   it('draws a divider at the seam, and each half clips its own drops there', () => {
     const renderer = createTestRenderer(W, H);
-    const background = new TextureBackground(brightPicture(), 16 / 9);
+    const background = new TextureBackground(bright(), 16 / 9);
     const coated = createSimulation({ rainRate: 0, carSpeed: 0 });
     const untreated = createSimulation({ rainRate: 0, carSpeed: 0 });
     const options = { look: new Look({ mist: false }, () => {}), dropPass: 'lenses' as const, microDropletUrl: null, fov: 20, onMapError: () => {} };

@@ -2,9 +2,10 @@
 // a texture background.
 import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, WebGLRenderer, type Texture } from 'three';
 import type { BackgroundSource } from '../../src/background/types';
-import { DropPool } from '../../src/sim/pool';
+import { DropPool } from '../../src/sim/state/pool';
 import type { WindshieldSim } from '../../src/render/types';
 import { MicroDropletMap } from '../../src/render/microDroplets';
+import { WindshieldRenderer, type WindshieldRendererOptions } from '../../src/render';
 
 export function createTestRenderer(width: number, height: number): WebGLRenderer {
   const canvas = document.createElement('canvas');
@@ -87,6 +88,39 @@ export function createTestPicture(width = 128, height = 72): DataTexture {
   texture.colorSpace = SRGBColorSpace;
   texture.needsUpdate = true;
   return texture;
+}
+
+/** The rig of a renderer test: a canvas, a test glass, its view and the picture behind it. */
+export interface RenderRig {
+  renderer: WebGLRenderer;
+  sim: TestSim;
+  view: WindshieldRenderer;
+  background: TextureBackground;
+}
+
+/**
+ * A `width` × `height` canvas, a test glass of `capacity` drops, a view of it with `options` (the
+ * micro-droplet layer off unless `mist`) and `picture` (a 16:9 TextureBackground, owned) behind it.
+ */
+export function createRenderRig(
+  width: number,
+  height: number,
+  { capacity, picture, options, mist = true }: { capacity: number; picture: DataTexture; options: WindshieldRendererOptions; mist?: boolean },
+): RenderRig {
+  const renderer = createTestRenderer(width, height);
+  const sim = createTestSim(capacity);
+  const view = new WindshieldRenderer(renderer, sim, options);
+  if (!mist) view.settings.mist = false;
+  const background = new TextureBackground(picture, 16 / 9);
+  view.setBackground(background);
+  return { renderer, sim, view, background };
+}
+
+/** Frees what createRenderRig() made (the view and background the rig holds now). */
+export function disposeRenderRig({ renderer, view, background }: RenderRig): void {
+  view.dispose();
+  background.dispose();
+  destroyTestRenderer(renderer);
 }
 
 /** A BackgroundSource around a texture it owns. */

@@ -1,31 +1,18 @@
 // The drops read as water at any size (issue: the first impression): measured in the rendered image.
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { page } from 'vitest/browser';
-import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, Vector3, type WebGLRenderer } from 'three';
-import { WindshieldRenderer } from '../../src/render';
+import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, type WebGLRenderer } from 'three';
+import type { WindshieldRenderer } from '../../src/render';
 import { defaultParams } from '../../src/sim/params';
-import { capGeometry, type CapGeometry } from '../../src/sim/forces';
-import { addDrop, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas, TextureBackground, type TestSim } from './renderHelpers';
+import { capGeometry, type CapGeometry } from '../../src/sim/formulas/forces';
+import { brightPicture, lumaAt, renderDropMask, screenPixel } from './picture';
+import { addDrop, createRenderRig, disposeRenderRig, readCanvas, TextureBackground, type TestSim } from './renderHelpers';
 
 const W = 320;
 const H = 180;
 
-/** A bright overcast picture: sRGB 190–230 from the bottom up, faint texture so the lens has something to show. */
-function brightPicture(width = 128, height = 72): DataTexture {
-  const data = new Uint8Array(width * height * 4);
-  for (let y = 0; y < height; y++) {
-    for (let x = 0; x < width; x++) {
-      const k = 4 * (y * width + x);
-      const v = 190 + 40 * (y / (height - 1)) + 8 * (((x >> 2) + (y >> 2)) & 1);
-      data[k] = data[k + 1] = data[k + 2] = Math.round(v);
-      data[k + 3] = 255;
-    }
-  }
-  const texture = new DataTexture(data, width, height, RGBAFormat, UnsignedByteType);
-  texture.colorSpace = SRGBColorSpace;
-  texture.needsUpdate = true;
-  return texture;
-}
+/** A bright overcast picture: sRGB 190–230 from the bottom up, a faint checker (8 levels) so the lens has something to show. */
+const overcast = (): DataTexture => brightPicture({ from: 190, to: 230, checker: 8 });
 
 /** Vertical red and blue stripes, `period` texels each: to count how a lens scales the picture (the car's interior is grey). */
 function stripes(width = 4096, height = 8, period = 4): DataTexture {
@@ -44,19 +31,6 @@ function stripes(width = 4096, height = 8, period = 4): DataTexture {
   texture.colorSpace = SRGBColorSpace;
   texture.needsUpdate = true;
   return texture;
-}
-
-const luma = (p: Uint8Array, k: number): number => 0.2126 * p[4 * k] + 0.7152 * p[4 * k + 1] + 0.0722 * p[4 * k + 2];
-
-/** Pixels the 'drops' debug view shows covered (coverage × colour; black elsewhere, ~26 around the glass). */
-function dropMask(view: WindshieldRenderer, renderer: WebGLRenderer): Uint8Array {
-  view.settings.debugView = 'drops';
-  view.render(0);
-  const pixels = readCanvas(renderer);
-  view.settings.debugView = 'none';
-  const mask = new Uint8Array(W * H);
-  for (let k = 0; k < mask.length; k++) mask[k] = Math.max(pixels[4 * k], pixels[4 * k + 1], pixels[4 * k + 2]) > 60 ? 1 : 0;
-  return mask;
 }
 
 /** The covered pixels' count and second moments: the long axis over the short one. */
@@ -83,15 +57,8 @@ function shapeOf(mask: Uint8Array): { n: number; aspect: number; length: number 
   return { n, aspect: Math.sqrt((mean + spread) / Math.max(mean - spread, 1e-9)), length: 4 * Math.sqrt(mean + spread) };
 }
 
-/** Screen position (px, origin bottom left) of surface point (u, v) for the test glass (as src/sim/glass.ts). */
-function onScreen(view: WindshieldRenderer, sim: TestSim, u: number, v: number): { x: number; y: number } {
-  const g = sim.glass;
-  const phi = u / g.curvatureRadius;
-  const back = g.curvatureRadius * (1 - Math.cos(phi));
-  const p = new Vector3(g.curvatureRadius * Math.sin(phi), v * Math.sin(g.tilt) - back * Math.cos(g.tilt), v * Math.cos(g.tilt) + back * Math.sin(g.tilt));
-  p.project(view.camera);
-  return { x: (p.x * 0.5 + 0.5) * W, y: (p.y * 0.5 + 0.5) * H };
-}
+/** Screen position (px, origin bottom left) of surface point (u, v) on the test glass. */
+const onScreen = (view: WindshieldRenderer, sim: TestSim, u: number, v: number): { x: number; y: number } => screenPixel(view, sim.glass, u, v, W, H);
 
 describe('legible drops', () => {
   let renderer: WebGLRenderer;
@@ -100,18 +67,9 @@ describe('legible drops', () => {
   let background: TextureBackground;
 
   beforeEach(() => {
-    renderer = createTestRenderer(W, H);
-    sim = createTestSim(512);
-    view = new WindshieldRenderer(renderer, sim, { fov: 75, microDroplets: { url: null }, trail: { resolution: 256 } });
-    view.settings.mist = false;
-    background = new TextureBackground(brightPicture(), 16 / 9);
-    view.setBackground(background);
+    ({ renderer, sim, view, background } = createRenderRig(W, H, { capacity: 512, picture: overcast(), options: { fov: 75, microDroplets: { url: null }, trail: { resolution: 256 } }, mist: false }));
   });
-  afterEach(() => {
-    view.dispose();
-    background.dispose();
-    destroyTestRenderer(renderer);
-  });
+  afterEach(() => disposeRenderRig({ renderer, sim, view, background }));
 
   it('drops are brighter than the glass around them over a bright background (paper §4.3)', async () => {
     // at the sizes drops have in a full view (≤ ~3 px across): a lens gathers light from a wider
@@ -127,7 +85,7 @@ describe('legible drops', () => {
       view.render(1 / 30);
       const picture = readCanvas(renderer);
       await page.screenshot({ element: renderer.domElement, path: `../../test-results/screenshots/legible-bright-${fov}.png` });
-      const mask = dropMask(view, renderer);
+      const mask = renderDropMask(view, renderer);
       // the glass around the drops: pixels within 3 px of a drop but outside every drop
       let inside = 0;
       let insideCount = 0;
@@ -137,14 +95,14 @@ describe('legible drops', () => {
         for (let x = 3; x < W - 3; x++) {
           const k = y * W + x;
           if (mask[k]) {
-            inside += luma(picture, k);
+            inside += lumaAt(picture, k);
             insideCount++;
             continue;
           }
           let near = false;
           for (let dy = -3; dy <= 3 && !near; dy++) for (let dx = -3; dx <= 3 && !near; dx++) near = mask[k + dy * W + dx] === 1;
           if (near) {
-            around += luma(picture, k);
+            around += lumaAt(picture, k);
             aroundCount++;
           }
         }
@@ -173,7 +131,7 @@ describe('legible drops', () => {
       for (let dy = -2; dy <= 2; dy++) {
         for (let dx = -2; dx <= 2; dx++) {
           const k = (Math.round(y) + dy) * W + Math.round(x) + dx;
-          const change = (luma(wet, k) - luma(dry, k)) / luma(dry, k);
+          const change = (lumaAt(wet, k) - lumaAt(dry, k)) / lumaAt(dry, k);
           low = Math.min(low, change);
           high = Math.max(high, change);
         }
@@ -193,7 +151,7 @@ describe('legible drops', () => {
     for (const speed of [0, 0.6, 1.5]) {
       sim.pool.clear();
       addDrop(sim.pool, 0, 0.25, 0.0015, 0, speed, Math.min(1 + stretchPerSpeed * speed, maxStretch));
-      const mask = dropMask(view, renderer);
+      const mask = renderDropMask(view, renderer);
       const { n, aspect } = shapeOf(mask);
       aspects.push(aspect);
       expect(n).toBeGreaterThan(30);
@@ -210,7 +168,7 @@ describe('legible drops', () => {
       sim.pool.clear();
       const i = addDrop(sim.pool, 0, 0.25, 0.0015, 0, 0.6, 1.3); // climbing: its rear is below it on screen
       sim.pool.shape[i] = shape;
-      const mask = dropMask(view, renderer);
+      const mask = renderDropMask(view, renderer);
       const widths = new Int32Array(H);
       for (let k = 0; k < mask.length; k++) widths[Math.floor(k / W)] += mask[k];
       let bottom = H;
@@ -249,7 +207,7 @@ describe('legible drops', () => {
       sim.pool.height[i] = height;
       view.render(1 / 30);
       const wet = readCanvas(renderer);
-      const mask = dropMask(view, renderer);
+      const mask = renderDropMask(view, renderer);
       sim.pool.clear();
       view.render(1 / 30);
       const dry = readCanvas(renderer);
@@ -299,9 +257,9 @@ describe('legible drops', () => {
     const changed = new Uint8Array(W * H);
     let darkest = 255;
     for (let k = 0; k < changed.length; k++) {
-      if (Math.abs(luma(withWiper, k) - luma(without, k)) > 4) {
+      if (Math.abs(lumaAt(withWiper, k) - lumaAt(without, k)) > 4) {
         changed[k] = 1;
-        darkest = Math.min(darkest, luma(withWiper, k));
+        darkest = Math.min(darkest, lumaAt(withWiper, k));
       }
     }
     let edge = 0;
@@ -312,7 +270,7 @@ describe('legible drops', () => {
         if (!changed[k] || (changed[k - 1] && changed[k + 1] && changed[k - W] && changed[k + W])) continue;
         edge++;
         // how far from the glass towards the blade's own dark colour
-        const t = (luma(without, k) - luma(withWiper, k)) / Math.max(luma(without, k) - darkest, 1);
+        const t = (lumaAt(without, k) - lumaAt(withWiper, k)) / Math.max(lumaAt(without, k) - darkest, 1);
         if (t < 0.7) blended++;
       }
     }
@@ -324,11 +282,11 @@ describe('legible drops', () => {
     view.fov = 12;
     const { maxStretch } = defaultParams();
     addDrop(sim.pool, 0, 0.25, 0.0015);
-    const still = shapeOf(dropMask(view, renderer));
+    const still = shapeOf(renderDropMask(view, renderer));
     sim.pool.clear();
     const i = addDrop(sim.pool, 0, 0.25, 0.0015, 0.8, 0.6, maxStretch); // at the blade's speed: stretch at its cap
     sim.pool.wiped[i] = 1;
-    const carried = shapeOf(dropMask(view, renderer));
+    const carried = shapeOf(renderDropMask(view, renderer));
     expect(still.n).toBeGreaterThan(30);
     expect(carried.n).toBe(0); // (tests/browser/renderDetail.test.ts measures the bead)
     expect(view.wiper.carriedVolume).toBeCloseTo(sim.pool.volume[i], 15);

@@ -6,7 +6,7 @@ import { DEMO_FOV, glassPixels } from '../../src/demo/camera';
 import { EYE_DISTANCE } from '../../src/render/settings';
 import { fitFieldOfView, placeWindshieldCamera } from '../../src/render/view';
 import { Simulation } from '../../src/sim';
-import { surfacePoint, type Vec3 } from '../../src/sim/glass';
+import { surfacePoint, type Vec3 } from '../../src/sim/formulas/glass';
 import { presetParams } from '../../src/widget/controller';
 
 /** Screen distance, px, between two glass points (u, v) through `camera` on a `width` × `height` screen. */

@@ -1,10 +1,10 @@
 import { describe, expect, it } from 'vitest';
-import { AirflowModel } from '../../src/sim/airflow';
+import { AirflowModel } from '../../src/sim/fields/airflow';
 import { createSimulation } from '../../src/sim';
-import { ContactField, FIELD_NODES, FIELD_SPACING } from '../../src/sim/contactField';
-import { GUST_MODES, GustField } from '../../src/sim/turbulence';
-import { WetnessField } from '../../src/sim/wetness';
-import { ImpactLog, MUNDO_THRESHOLD, splashFraction, splashNumber, splashSpeed } from '../../src/sim/splash';
+import { ContactField, FIELD_NODES, FIELD_SPACING } from '../../src/sim/fields/contactField';
+import { GUST_MODES, GustField } from '../../src/sim/fields/gusts';
+import { WetnessField } from '../../src/sim/fields/wetness';
+import { ImpactLog, MUNDO_THRESHOLD, splashFraction, splashNumber, splashSpeed } from '../../src/sim/formulas/splash';
 
 const DEG = Math.PI / 180;
 

@@ -19,7 +19,7 @@
  * radius is 4 D, an approximation for the crown's landing ring (secondary droplets leave at
  * 5–20° above the surface; the air at speed carries them further, which is not modelled).
  */
-import { SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
+import { SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from '../constants';
 
 /** Mundo et al.'s splashing threshold K_c. */
 export const MUNDO_THRESHOLD = 57.7;

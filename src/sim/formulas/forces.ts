@@ -5,7 +5,7 @@
  * bit: tests/sim/forces.test.ts), and its integration evaluates reynolds() and DragTable.lookup()
  * per moving drop: the functions the tests check and the validation page plots are the step's.
  */
-import { AIR_DENSITY, AIR_VISCOSITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from './constants';
+import { AIR_DENSITY, AIR_VISCOSITY, SURFACE_TENSION, WATER_DENSITY, WATER_VISCOSITY } from '../constants';
 
 /** Hemisphere radius R (= contact radius = height, m) of a drop of volume V = (2/3) π R³ (m³). */
 export function hemisphereRadius(volume: number): number {

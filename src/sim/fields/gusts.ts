@@ -25,7 +25,7 @@
  * fluctuation is added to the local mean flow with the free stream's σ (not scaled to the local
  * speed near the cowl) and it ignores the boundary layer's own turbulence.
  */
-import { Random } from './random';
+import { Random } from '../random';
 
 /** Waves per component. */
 export const GUST_MODES = 8;

@@ -26,7 +26,7 @@
  * (drops much wider than ℓ average the field out in reality and here do not); the gradient force
  * assumes the field is linear across the drop.
  */
-import { Random } from './random';
+import { Random } from '../random';
 
 /** Lattice nodes per side of the periodic tile (a power of two: indices wrap with a mask). */
 export const FIELD_NODES = 256;

@@ -3,7 +3,7 @@
  * through the tilted glass of a moving car (PHYSICS.md). Diameters in mm (as in the MP law), speeds
  * in m/s, rates in SI.
  */
-import type { Random } from './random';
+import type { Random } from '../random';
 
 /** N0 of Marshall–Palmer, m⁻³ mm⁻¹. */
 export const MP_N0 = 8000;

@@ -7,8 +7,8 @@
  *
  * Angles in radians, measured from +u towards +v about the pivot.
  */
-import type { WiperMode } from './params';
-import type { DropPool } from './pool';
+import type { WiperMode } from '../params';
+import type { DropPool } from '../state/pool';
 
 /** Cycle period of each running mode, s (low ≈ 45, high ≈ 65 cycles per minute). */
 export const WIPER_CYCLE_SECONDS: Readonly<Record<Exclude<WiperMode, 'off'>, number>> = {
