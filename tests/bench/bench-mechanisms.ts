@@ -5,10 +5,12 @@
  * act there). One JSON line per case: drops, moving drops, median ms per step, bytes allocated per
  * step, splashes and detached drops over the 2,400 timed and warm-up steps. Each case runs in a
  * process of its own, allocation is read from the young generation (isolate.ts, as bench-sim.ts).
+ * `--markdown`: then also the results as a markdown table (markdown.ts), for docs/performance.md.
  */
 import { fileURLToPath } from 'node:url';
 import { createSimulation, REAL_GLASS, type SimParams, type Simulation } from '../../src/sim';
 import { allocationFields, ONE_CASE, runEachInOwnProcess, seededRandom, timeSteps } from './isolate';
+import { fixed, grouped, MARKDOWN, markdownTable, printMarkdown } from './markdown';
 
 const rand = seededRandom(12345); // each case runs in a fresh process, so every fill starts from it
 
@@ -63,7 +65,23 @@ async function bench(regime: string, glass: string, model: 'paper' | 'real glass
 const cases: [string, string, 'paper' | 'real glass'][] = [];
 for (const regime of Object.keys(REGIMES)) for (const glass of Object.keys(GLASSES)) for (const model of ['paper', 'real glass'] as const) cases.push([regime, glass, model]);
 if (ONE_CASE === undefined) {
-  if (!runEachInOwnProcess(fileURLToPath(import.meta.url), cases.map((c) => c.join(', ')))) process.exitCode = 1;
+  const results: Record<string, unknown>[] = [];
+  if (!runEachInOwnProcess(fileURLToPath(import.meta.url), cases.map((c) => c.join(', ')), MARKDOWN ? results : undefined)) process.exitCode = 1;
+  if (MARKDOWN) {
+    const table = markdownTable<Record<string, unknown>>(
+      [
+        { title: 'case', cell: (r) => r.case },
+        { title: 'drops', cell: (r) => grouped(r.drops) },
+        { title: 'moving', cell: (r) => grouped(r.movingDrops) },
+        { title: 'ms per step (median)', cell: (r) => fixed(r.msPerStep, 3) },
+        { title: 'bytes allocated per step', cell: (r) => r.bytesPerStep ?? r.allocationNote },
+        { title: 'splashes', cell: (r) => grouped(r.splashes) },
+        { title: 'detached', cell: (r) => grouped(r.detached) },
+      ],
+      results,
+    );
+    printMarkdown(table, 'npm run bench:mechanisms -- --markdown');
+  }
 } else {
   const found = cases.find((c) => c.join(', ') === ONE_CASE);
   if (!found) throw new Error(`bench: no case named "${ONE_CASE}"`);

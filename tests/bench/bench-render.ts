@@ -9,10 +9,12 @@
 //                            --repeat N]
 // --profile adds per-pass timings of ours (each pass run to completion); --capture-background
 // re-renders road.png from the procedural road scene; --screenshots saves each case's last frame.
+// --markdown then also prints the results as a markdown table (markdown.ts), for docs/performance.md.
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { build, preview } from 'vite';
 import { chromium, type Page } from 'playwright-core';
+import { grouped, MARKDOWN, markdownTable, printMarkdown } from './markdown';
 
 type BenchWindow = { benchResult?: Record<string, unknown> | null; benchError?: string };
 
@@ -95,11 +97,15 @@ try {
   console.error(`WebGL renderer: ${renderer}`);
 
   const timeout = seconds + 90;
+  // --markdown: one row per drop count, every round's figures in it
+  const rows: { drops: number; visible: unknown; ours: number[]; theirs: number[]; ratios: number[] }[] = [];
   // --repeat N: N alternating pairs per drop count (ours, theirs, ours, …), and the median ratio;
   // on a machine shared with other work, alternating keeps both sides under the same load
   const repeat = Math.max(1, Math.floor(Number(option('repeat', '1'))) || 1);
   for (const drops of cases) {
     const ratios: number[] = [];
+    const row = { drops, visible: undefined as unknown, ours: [] as number[], theirs: [] as number[], ratios };
+    rows.push(row);
     for (let round = 0; round < repeat; round++) {
       let ours: Record<string, unknown> | null = null;
       let theirs: Record<string, unknown> | null = null;
@@ -107,11 +113,16 @@ try {
         const profile = flag('profile') ? '&profile=1' : '';
         ours = await result(page, `${base}tests/bench/render/render.html?drops=${drops}&seconds=${seconds}&background=${background}${profile}${extraQuery}`, timeout);
         console.log(JSON.stringify(ours));
+        if (ours) {
+          row.ours.push(Number(ours.fps));
+          row.visible = ours.dropsVisible;
+        }
         await shoot(page, `windshield-rain-${drops}`);
       }
       if (impl !== 'windshield-rain') {
         theirs = await result(page, `${base}tests/bench/render/raindrop-fx.html?drops=${drops}&seconds=${seconds}&sizes=${sizes}`, timeout);
         console.log(JSON.stringify(theirs));
+        if (theirs) row.theirs.push(Number(theirs.fps));
         await shoot(page, `raindrop-fx-${drops}`);
       }
       if (ours && theirs) {
@@ -125,6 +136,25 @@ try {
       const median = sorted.length % 2 ? sorted[(sorted.length - 1) / 2] : (sorted[sorted.length / 2 - 1] + sorted[sorted.length / 2]) / 2;
       console.log(JSON.stringify({ drops, medianRatio: +median.toFixed(2), ratios: ratios.map((r) => +r.toFixed(2)), target: 2, pass: median >= 2 }));
     }
+  }
+  if (MARKDOWN) {
+    const fps = (list: number[]): string => (list.length ? list.map((f) => f.toFixed(2)).join(' / ') + ` (≈ ${Math.round(1000 / (list.reduce((a, b) => a + b, 0) / list.length))} ms)` : '–');
+    const median = (list: number[]): string => {
+      if (!list.length) return '–';
+      const sorted = [...list].sort((a, b) => a - b);
+      const m = sorted.length % 2 ? sorted[(sorted.length - 1) / 2] : (sorted[sorted.length / 2 - 1] + sorted[sorted.length / 2]) / 2;
+      return `${list.map((r) => r.toFixed(2)).join(', ')} (**${m.toFixed(2)}**)`;
+    };
+    const table = markdownTable<(typeof rows)[number]>(
+      [
+        { title: 'drops', cell: (r) => (r.visible === undefined ? grouped(r.drops) : `${grouped(r.drops)} (${grouped(r.visible)} visible)`) },
+        { title: 'windshield-rain FPS (ms/frame)', cell: (r) => fps(r.ours) },
+        { title: 'raindrop-fx FPS (ms/frame)', cell: (r) => fps(r.theirs) },
+        { title: 'ratios (median)', cell: (r) => median(r.ratios) },
+      ],
+      rows,
+    );
+    printMarkdown(table, `npm run bench:render -- ${argv.join(' ')}`.trim(), `WebGL: ${renderer}, ${WIDTH}×${HEIGHT}, background ${background}`);
   }
 } finally {
   await browser.close();

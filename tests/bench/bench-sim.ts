@@ -7,6 +7,8 @@
  * sampling heap profiler (which throws the optimised code away, so its bytes are not the figure).
  * BENCH_TYPICAL_ONLY=1: the typical cases only; BENCH_REGIMES_ONLY=1: the regimes only;
  * BENCH_CASE=text: only the cases whose name contains it (e.g. BENCH_CASE='10k allMoving').
+ * `--markdown` (`npm run bench:sim -- --markdown`): then also the results as a markdown table, with
+ * the date, commit, CPU and Node version (markdown.ts), for docs/performance.md.
  *
  * Each case runs in a process of its own (isolate.ts), as an application runs its one scene: in
  * one shared process 10k all moving measured 2.05 ms per step after the other cases, 1.14 ms on
@@ -16,6 +18,7 @@ import { Session } from 'node:inspector';
 import { fileURLToPath } from 'node:url';
 import { createSimulation, REAL_GLASS } from '../../src/sim';
 import { allocationFields, fillGlass, ONE_CASE, runEachInOwnProcess, seededRandom, timeSteps } from './isolate';
+import { fixed, grouped, MARKDOWN, markdownTable, printMarkdown } from './markdown';
 
 const rand = seededRandom(12345);
 
@@ -115,6 +118,22 @@ async function bench(target: number, scenario: 'typical' | 'allMoving' | keyof t
   );
 }
 
+/** --markdown: the JSON lines as the table of docs/performance.md. */
+function simTable(results: Record<string, unknown>[]): string {
+  return markdownTable<Record<string, unknown>>(
+    [
+      { title: 'case', cell: (r) => String(r.case).replace(/^(\d+k) allMoving$/, '$1 all moving') },
+      { title: 'drops', cell: (r) => grouped(r.drops) },
+      { title: 'moving', cell: (r) => grouped(r.movingDrops) },
+      { title: 'ms per step (median)', cell: (r) => fixed(r.msPerStep, 3) },
+      { title: 'p90', cell: (r) => fixed(r.p90msPerStep, 3) },
+      { title: 'ns per drop', cell: (r) => fixed(r.nsPerDrop, 1) },
+      { title: 'bytes allocated per step', cell: (r) => r.bytesPerStep ?? r.allocationNote },
+    ],
+    results,
+  );
+}
+
 /** The cases in the order printed, as the parent process runs them. */
 function caseNames(): string[] {
   const names: string[] = [];
@@ -129,7 +148,9 @@ function caseNames(): string[] {
 
 const one = ONE_CASE;
 if (one === undefined) {
-  if (!runEachInOwnProcess(fileURLToPath(import.meta.url), caseNames())) process.exitCode = 1;
+  const results: Record<string, unknown>[] = [];
+  if (!runEachInOwnProcess(fileURLToPath(import.meta.url), caseNames(), MARKDOWN ? results : undefined)) process.exitCode = 1;
+  if (MARKDOWN) printMarkdown(simTable(results), 'npm run bench:sim -- --markdown');
 } else {
   const typical = /^(\d+)k (typical|allMoving)$/.exec(one);
   if (REGIMES[one]) await bench(0, one);

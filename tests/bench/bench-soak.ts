@@ -8,8 +8,10 @@
  * wall ms per step (mean and 99th percentile) and the heap in use. Then one line for the hostile
  * link of the work budget (5 × 5 m vertical glass, 400 km/h, 500 mm/h, 1/30 s steps, 1 s frames):
  * steps and wall ms per update(). Checks run every simulated second. Takes a few minutes.
+ * `--markdown`: then also both as markdown tables (markdown.ts), for docs/performance.md.
  */
 import { createSimulation, type SimParams } from '../../src/sim';
+import { grouped, MARKDOWN, markdownTable, printMarkdown } from './markdown';
 
 const argv = process.argv.slice(2);
 const option = (name: string, fallback: string): string => {
@@ -34,6 +36,7 @@ const stepTimes = new Float64Array(window * stepsPerSecond);
 let worstError = 0;
 let nonFinite = 0;
 const started = performance.now();
+const windows: Record<string, number>[] = [];
 for (let w = 0; w < (minutes * 60) / window; w++) {
   let maxDrops = 0;
   let k = 0;
@@ -54,19 +57,19 @@ for (let w = 0; w < (minutes * 60) / window; w++) {
   }
   const sorted = Array.from(stepTimes.subarray(0, k)).sort((a, b) => a - b);
   const mean = sorted.reduce((s, x) => s + x, 0) / k;
-  console.log(
-    JSON.stringify({
-      simulatedMinutes: ((w + 1) * window) / 60,
-      maxDrops,
-      capacity: sim.pool.capacity,
-      worstBudgetError: +worstError.toExponential(2),
-      nonFiniteValues: nonFinite,
-      msPerStep: +mean.toFixed(4),
-      p99msPerStep: +sorted[Math.floor(k * 0.99)].toFixed(4),
-      heapMB: +(process.memoryUsage().heapUsed / 2 ** 20).toFixed(1),
-      wallSeconds: +((performance.now() - started) / 1000).toFixed(1),
-    }),
-  );
+  const line = {
+    simulatedMinutes: ((w + 1) * window) / 60,
+    maxDrops,
+    capacity: sim.pool.capacity,
+    worstBudgetError: +worstError.toExponential(2),
+    nonFiniteValues: nonFinite,
+    msPerStep: +mean.toFixed(4),
+    p99msPerStep: +sorted[Math.floor(k * 0.99)].toFixed(4),
+    heapMB: +(process.memoryUsage().heapUsed / 2 ** 20).toFixed(1),
+    wallSeconds: +((performance.now() - started) / 1000).toFixed(1),
+  };
+  windows.push(line);
+  console.log(JSON.stringify(line));
 }
 console.log(JSON.stringify({ warnings: warnings.length, first: warnings.slice(0, 3) }));
 
@@ -83,13 +86,40 @@ for (let f = 0; f < 20; f++) {
   frames.push(performance.now() - t0);
 }
 frames.sort((a, b) => a - b);
-console.log(
-  JSON.stringify({
-    case: 'hostile link, 20 frames of 1 s',
-    stepsPerFrame: steps / 20,
-    medianMsPerUpdate: +frames[10].toFixed(1),
-    maxMsPerUpdate: +frames[19].toFixed(1),
-    droppedSeconds: +hostile.droppedSeconds.toFixed(2),
-    lumpedImpacts: hostile.budget.lumpedCount,
-  }),
-);
+const hostileLine = {
+  case: 'hostile link, 20 frames of 1 s',
+  stepsPerFrame: steps / 20,
+  medianMsPerUpdate: +frames[10].toFixed(1),
+  maxMsPerUpdate: +frames[19].toFixed(1),
+  droppedSeconds: +hostile.droppedSeconds.toFixed(2),
+  lumpedImpacts: hostile.budget.lumpedCount,
+};
+console.log(JSON.stringify(hostileLine));
+
+if (MARKDOWN) {
+  const soak = markdownTable<Record<string, number>>(
+    [
+      { title: 'simulated minutes', cell: (r) => r.simulatedMinutes },
+      { title: 'most drops (capacity)', cell: (r) => `${grouped(r.maxDrops)} (${grouped(r.capacity)})` },
+      { title: 'worst budget error', cell: (r) => r.worstBudgetError },
+      { title: 'non-finite values', cell: (r) => r.nonFiniteValues },
+      { title: 'ms per step (mean)', cell: (r) => r.msPerStep },
+      { title: 'p99', cell: (r) => r.p99msPerStep },
+      { title: 'heap MB', cell: (r) => r.heapMB },
+    ],
+    windows,
+  );
+  const link = markdownTable<typeof hostileLine>(
+    [
+      { title: 'hostile link', cell: (r) => r.case },
+      { title: 'steps per frame', cell: (r) => r.stepsPerFrame },
+      { title: 'ms per update (median)', cell: (r) => r.medianMsPerUpdate },
+      { title: 'max', cell: (r) => r.maxMsPerUpdate },
+      { title: 'seconds dropped', cell: (r) => r.droppedSeconds },
+      { title: 'impacts folded', cell: (r) => grouped(r.lumpedImpacts) },
+    ],
+    [hostileLine],
+  );
+  const setup = `${params.rainRate} mm/h, ${params.carSpeed} km/h, wiper ${params.wiperMode}, ${stepsPerSecond} steps/s, ${warnings.length} warnings`;
+  printMarkdown(`${soak}\n\n${link}`, `npm run bench:soak -- ${argv.join(' ')}`.trim(), setup);
+}

@@ -16,14 +16,30 @@ import type { Simulation } from '../../src/sim';
 /** The case a child process runs (BENCH_ONE), or undefined in the parent. */
 export const ONE_CASE = process.env.BENCH_ONE;
 
-/** In the parent: runs `file` once per case, each in a child process; false if one failed. */
-export function runEachInOwnProcess(file: string, names: string[]): boolean {
+/**
+ * In the parent: runs `file` once per case, each in a child process; false if one failed. With
+ * `results`, each child's JSON lines (its stdout, echoed as it ends) are also parsed into it.
+ */
+export function runEachInOwnProcess(file: string, names: string[], results?: Record<string, unknown>[]): boolean {
   let ok = true;
   for (const name of names) {
     const child = spawnSync(process.execPath, [...process.execArgv, '--max-semi-space-size=64', '--min-semi-space-size=64', file], {
       env: { ...process.env, BENCH_ONE: name },
-      stdio: 'inherit',
+      stdio: results ? ['inherit', 'pipe', 'inherit'] : 'inherit',
+      maxBuffer: 64 * 1024 * 1024,
     });
+    if (results && child.stdout) {
+      const out = child.stdout.toString();
+      process.stdout.write(out);
+      for (const line of out.split('\n')) {
+        if (!line.startsWith('{')) continue;
+        try {
+          results.push(JSON.parse(line) as Record<string, unknown>);
+        } catch {
+          // not a result line
+        }
+      }
+    }
     if (child.status !== 0) {
       console.error(`bench: the case "${name}" failed (exit ${child.status ?? child.signal})`);
       ok = false;
