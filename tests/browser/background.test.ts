@@ -20,6 +20,7 @@ import { VideoSource, WebcamSource } from '../../src/background/videoSource';
 import { CanvasSource, ImageSource } from '../../src/background/imageSource';
 import { createBackground } from '../../src/background/fallback';
 import roadWebm from '../fixtures/road.webm?url';
+import { lumaAt, lumaDeviation } from './picture';
 
 let renderer: WebGLRenderer;
 
@@ -73,16 +74,12 @@ function probeAt(pixels: Uint8Array, u: number, v: number): [number, number, num
   return [pixels[i], pixels[i + 1], pixels[i + 2]];
 }
 
-function luma(pixels: Uint8Array, i: number): number {
-  return 0.2126 * pixels[i] + 0.7152 * pixels[i + 1] + 0.0722 * pixels[i + 2];
-}
-
 /** Mean luma of rows [from, to) counted from the top of the picture. */
 function meanLuma(pixels: Uint8Array, width: number, height: number, from: number, to: number): number {
   let sum = 0;
   for (let row = from; row < to; row++) {
     const y = height - 1 - row;
-    for (let x = 0; x < width; x++) sum += luma(pixels, (y * width + x) * 4);
+    for (let x = 0; x < width; x++) sum += lumaAt(pixels, y * width + x);
   }
   return sum / ((to - from) * width);
 }
@@ -158,7 +155,7 @@ describe('RoadSceneSource', () => {
     // lane paint: somewhere in the lower rows a pixel far brighter than the asphalt around it
     let brightest = 0;
     for (let row = 60; row < 90; row++) {
-      for (let x = 0; x < 160; x++) brightest = Math.max(brightest, luma(pixels, ((89 - row) * 160 + x) * 4));
+      for (let x = 0; x < 160; x++) brightest = Math.max(brightest, lumaAt(pixels, (89 - row) * 160 + x));
     }
     expect(brightest).toBeGreaterThan(roadSurface + 45);
 
@@ -265,15 +262,7 @@ describe('RoadSceneSource', () => {
     const sky = meanLuma(pixels, 1024, 512, 0, 80);
     const roadSurface = meanLuma(pixels, 1024, 512, 400, 512);
     expect(sky).toBeGreaterThan(roadSurface + 30);
-    let sum = 0;
-    let sumSquares = 0;
-    for (let i = 0; i < pixels.length; i += 4) {
-      const y = luma(pixels, i);
-      sum += y;
-      sumSquares += y * y;
-    }
-    const n = pixels.length / 4;
-    expect(Math.sqrt(sumSquares / n - (sum / n) ** 2)).toBeGreaterThan(15);
+    expect(lumaDeviation(pixels)).toBeGreaterThan(15);
     expect(errors).not.toHaveBeenCalled();
     await page.viewport(1024, 512);
     const canvas = showPixels(pixels, 1024, 512);

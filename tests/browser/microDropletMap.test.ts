@@ -4,17 +4,13 @@
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { defineWindshieldElement, type WindshieldRainElement } from '../../src/lib';
 import { MicroDropletMap, defaultMicroDropletUrl } from '../../src/render/microDroplets';
-
-const mounted: HTMLElement[] = [];
+import { cleanup, mountWindshield } from './widgetHelpers';
 
 beforeAll(() => {
   defineWindshieldElement();
 });
 
-afterEach(async () => {
-  for (const element of mounted.splice(0)) element.remove();
-  await Promise.resolve();
-});
+afterEach(cleanup);
 
 /** Whether the page asked for `url` (the resource timing entries name every fetched address). */
 const requested = (url: string): boolean =>
@@ -51,14 +47,8 @@ describe('MicroDropletMap.load()', () => {
 
 describe('<windshield-rain micro-droplet-url>', () => {
   function mount(attributes: Record<string, string>): { element: WindshieldRainElement; messages: string[] } {
-    const element = document.createElement('windshield-rain');
-    element.style.width = '160px';
-    element.style.height = '90px';
-    for (const [name, value] of Object.entries({ settle: '0', ...attributes })) element.setAttribute(name, value);
     const messages: string[] = [];
-    element.addEventListener('windshield-message', (event) => messages.push((event as CustomEvent<{ message: string }>).detail.message));
-    document.body.append(element);
-    mounted.push(element);
+    const element = mountWindshield(attributes, { width: 160, height: 90, messages });
     return { element, messages };
   }
 

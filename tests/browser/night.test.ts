@@ -16,6 +16,7 @@ import {
   destroyTestRenderer,
   readCanvas,
 } from './renderHelpers';
+import { dropMask, lumaAt } from './picture';
 
 const WIDTH = 320;
 const HEIGHT = 180;
@@ -48,16 +49,12 @@ function nightPicture(lights: Array<[number, number]>): DataTexture {
   return texture;
 }
 
-const luma = (p: Uint8Array, k: number): number => 0.2126 * p[4 * k] + 0.7152 * p[4 * k + 1] + 0.0722 * p[4 * k + 2];
-
 /** Pixel indices the 'drops' debug view shows covered, split into the canvas's left and right halves. */
 function dropPixels(debugDrops: Uint8Array): { left: number[]; right: number[] } {
   const left: number[] = [];
   const right: number[] = [];
-  for (let k = 0; k < WIDTH * HEIGHT; k++) {
-    if (Math.max(debugDrops[4 * k], debugDrops[4 * k + 1], debugDrops[4 * k + 2]) <= 60) continue;
-    (k % WIDTH < WIDTH / 2 ? left : right).push(k);
-  }
+  const mask = dropMask(debugDrops);
+  for (let k = 0; k < WIDTH * HEIGHT; k++) if (mask[k]) (k % WIDTH < WIDTH / 2 ? left : right).push(k);
   return { left, right };
 }
 
@@ -79,7 +76,7 @@ function ring(pixels: Uint8Array, cx: number, cy: number, d: number): number {
     for (let x = Math.floor(cx - d - 1); x <= cx + d + 1; x++) {
       const r = Math.hypot(x + 0.5 - cx, y + 0.5 - cy);
       if (Math.abs(r - d) > 0.5 || x < 0 || y < 0 || x >= WIDTH || y >= HEIGHT) continue;
-      sum += luma(pixels, y * WIDTH + x);
+      sum += lumaAt(pixels, y * WIDTH + x);
       n++;
     }
   }
@@ -185,7 +182,7 @@ describe('night: the HDR path', () => {
       const x = (k % WIDTH) + 0.5;
       const y = Math.floor(k / WIDTH) + 0.5;
       if (covered[k] || Math.hypot(x - ax, y - ay) < 30 || Math.hypot(x - open[0], y - open[1]) < 30) continue;
-      dryLevels.push(luma(lit, k));
+      dryLevels.push(lumaAt(lit, k));
     }
     dryLevels.sort((a, b) => a - b);
     const roadLevel = dryLevels[Math.floor(dryLevels.length / 2)];
@@ -196,13 +193,13 @@ describe('night: the HDR path', () => {
       const radius = Math.sqrt(pixels.length / Math.PI);
       let max = 0;
       for (const k of pixels) {
-        if (Math.hypot((k % WIDTH) + 0.5 - cx, Math.floor(k / WIDTH) + 0.5 - cy) <= 0.6 * radius) max = Math.max(max, luma(lit, k));
+        if (Math.hypot((k % WIDTH) + 0.5 - cx, Math.floor(k / WIDTH) + 0.5 - cy) <= 0.6 * radius) max = Math.max(max, lumaAt(lit, k));
       }
       return max;
     };
     const overLight = centreMax(drops.left, ax, ay);
     const overRoad = centreMax(drops.right, bx, by);
-    const brightPoints = drops.left.filter((k) => luma(lit, k) > roadLevel + 100).length;
+    const brightPoints = drops.left.filter((k) => lumaAt(lit, k) > roadLevel + 100).length;
     expect(overLight).toBeGreaterThan(roadLevel + 150);
     expect(brightPoints).toBeGreaterThan(0);
     // a point, not the whole drop: the drop minifies the light
@@ -213,12 +210,12 @@ describe('night: the HDR path', () => {
     // --- bloom: the open light's halo falls off over some pixels with bloom, none without. The
     // light on screen: the brightest dry pixel (the glass shifts and tilts the picture a little).
     let brightest = -1;
-    for (let k = 0; k < WIDTH * HEIGHT; k++) if (!covered[k] && (brightest < 0 || luma(lit, k) > luma(lit, brightest))) brightest = k;
+    for (let k = 0; k < WIDTH * HEIGHT; k++) if (!covered[k] && (brightest < 0 || lumaAt(lit, k) > lumaAt(lit, brightest))) brightest = k;
     const openOnScreen: [number, number] = [(brightest % WIDTH) + 0.5, Math.floor(brightest / WIDTH) + 0.5];
     expect(Math.hypot(openOnScreen[0] - open[0], openOnScreen[1] - open[1])).toBeLessThan(25);
     open[0] = openOnScreen[0];
     open[1] = openOnScreen[1];
-    expect(luma(lit, brightest)).toBeGreaterThan(240);
+    expect(lumaAt(lit, brightest)).toBeGreaterThan(240);
     const reachOff = haloReach(lit, open[0], open[1], roadLevel);
     Object.assign(view.settings, { bloomStrength: 0.6, bloomThreshold: 1, bloomRadius: 0.1 });
     const bloomed = frame();

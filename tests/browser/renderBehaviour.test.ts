@@ -1,17 +1,20 @@
 // What the layers do: drops change the image only where they are, moving drops clear a trail that
 // rain refills, the wiper clears its swept sector, and the drops refract the video.
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { DataUtils, Vector3, VideoTexture, SRGBColorSpace, type WebGLRenderer } from 'three';
+import { DataUtils, VideoTexture, SRGBColorSpace, type WebGLRenderer } from 'three';
 import { WindshieldRenderer } from '../../src/render';
 import type { BackgroundSource } from '../../src/background/types';
 import videoUrl from '../fixtures/road.webm?url';
+import { screenPixel } from './picture';
 import {
   addDrop,
+  createRenderRig,
   createTestMicroDroplets,
   createTestPicture,
   createTestRenderer,
   createTestSim,
   destroyTestRenderer,
+  disposeRenderRig,
   readCanvas,
   TextureBackground,
   type TestSim,
@@ -22,17 +25,9 @@ const H = 108;
 
 /** Screen position (px, origin bottom left) and radius (px) of drop i. */
 function dropOnScreen(view: WindshieldRenderer, sim: TestSim, i: number): { x: number; y: number; r: number } {
-  const g = sim.glass;
-  // glass point of (u, v), as src/sim/glass.ts
-  const u = sim.pool.posU[i];
-  const v = sim.pool.posV[i];
-  const phi = u / g.curvatureRadius;
-  const back = g.curvatureRadius * (1 - Math.cos(phi));
-  const p = new Vector3(g.curvatureRadius * Math.sin(phi), v * Math.sin(g.tilt) - back * Math.cos(g.tilt), v * Math.cos(g.tilt) + back * Math.sin(g.tilt));
-  const distance = p.distanceTo(view.camera.position);
-  p.project(view.camera);
+  const { x, y, distance } = screenPixel(view, sim.glass, sim.pool.posU[i], sim.pool.posV[i], W, H);
   const pixelsPerMetre = H / (2 * distance * Math.tan((view.camera.fov * Math.PI) / 360));
-  return { x: (p.x * 0.5 + 0.5) * W, y: (p.y * 0.5 + 0.5) * H, r: sim.pool.radius[i] * sim.pool.stretch[i] * 1.6 * pixelsPerMetre };
+  return { x, y, r: sim.pool.radius[i] * sim.pool.stretch[i] * 1.6 * pixelsPerMetre };
 }
 
 /** Trail density at surface point (u, v). */
@@ -51,17 +46,9 @@ describe('renderer behaviour', () => {
   let background: TextureBackground;
 
   beforeEach(() => {
-    renderer = createTestRenderer(W, H);
-    sim = createTestSim(64);
-    view = new WindshieldRenderer(renderer, sim, { fov: 75, microDroplets: { url: null }, trail: { resolution: 1024 } });
-    background = new TextureBackground(createTestPicture(), 16 / 9);
-    view.setBackground(background);
+    ({ renderer, sim, view, background } = createRenderRig(W, H, { capacity: 64, picture: createTestPicture(), options: { fov: 75, microDroplets: { url: null }, trail: { resolution: 1024 } } }));
   });
-  afterEach(() => {
-    view.dispose();
-    background.dispose();
-    destroyTestRenderer(renderer);
-  });
+  afterEach(() => disposeRenderRig({ renderer, sim, view, background }));
 
   it('drops change the image where they are and nowhere else', () => {
     view.fov = 10; // a 4 mm drop is several pixels wide

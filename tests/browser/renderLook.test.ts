@@ -4,6 +4,7 @@ import { page } from 'vitest/browser';
 import { RoadSceneSource } from '../../src/background/roadScene';
 import { WindshieldRenderer } from '../../src/render';
 import { createSimulation, type Simulation } from '../../src/sim';
+import { dropMask, lumaDeviation } from './picture';
 import { createTestMicroDroplets, createTestRenderer, destroyTestRenderer, readCanvas } from './renderHelpers';
 
 const WIDTH = 640;
@@ -21,31 +22,6 @@ function scatterDrops(sim: Simulation, count: number, seed = 7): void {
 
 async function shoot(renderer: { domElement: HTMLCanvasElement }, name: string): Promise<void> {
   await page.screenshot({ element: renderer.domElement, path: `../../test-results/screenshots/${name}.png` });
-}
-
-const luma = (p: Uint8Array, i: number): number => 0.2126 * p[i] + 0.7152 * p[i + 1] + 0.0722 * p[i + 2];
-
-/** Standard deviation of the luma over the picture, 0–255: a broken frame is often one flat colour. */
-function lumaDeviation(pixels: Uint8Array): number {
-  let sum = 0;
-  let squares = 0;
-  for (let i = 0; i < pixels.length; i += 4) {
-    const y = luma(pixels, i);
-    sum += y;
-    squares += y * y;
-  }
-  const n = pixels.length / 4;
-  return Math.sqrt(Math.max(squares / n - (sum / n) ** 2, 0));
-}
-
-/**
- * Pixels the 'drops' debug view shows covered by a drop: coverage × (½ + ½ normal, thickness),
- * black where there is none (the dark grey around the glass is ~26).
- */
-function dropMask(debugDrops: Uint8Array): Uint8Array {
-  const mask = new Uint8Array(debugDrops.length / 4);
-  for (let k = 0; k < mask.length; k++) mask[k] = Math.max(debugDrops[4 * k], debugDrops[4 * k + 1], debugDrops[4 * k + 2]) > 60 ? 1 : 0;
-  return mask;
 }
 
 /** Mean absolute RGB difference of two frames over the pixels where `mask` is `where`. */

@@ -3,40 +3,22 @@
 // draw without bound, and a canvas whose context dies without an event (moved into an iframe that
 // is then removed).
 import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
-import { createWindshield, defineWindshieldElement, type WindshieldController, type WindshieldRainElement } from '../../src/lib';
+import { createWindshield, defineWindshieldElement, type WindshieldController, type WindshieldOptions, type WindshieldRainElement } from '../../src/lib';
 import { WindshieldRenderer } from '../../src/render';
 import { MAX_DRAWS_PER_CALL } from '../../src/widget/player';
-
-const cleanups: Array<() => void> = [];
+import { cleanup, framesAbove, onCleanup, openWindshield, sleep } from './widgetHelpers';
 
 beforeAll(() => {
   defineWindshieldElement();
 });
 
-afterEach(() => {
-  for (const cleanup of cleanups.splice(0).reverse()) cleanup();
+afterEach(async () => {
+  await cleanup();
   vi.restoreAllMocks();
 });
 
-function open(options: Parameters<typeof createWindshield>[1] = {}): { windshield: WindshieldController; messages: string[]; box: HTMLDivElement } {
-  const box = document.createElement('div');
-  box.style.width = '96px';
-  box.style.height = '48px';
-  document.body.append(box);
-  const messages: string[] = [];
-  const windshield = createWindshield(box, { onMessage: (m) => messages.push(m), settle: 0, ...options });
-  cleanups.push(() => {
-    windshield.dispose();
-    box.remove();
-  });
-  return { windshield, messages, box };
-}
-
-async function framesAbove(target: { stats(): { frames: number } }, count: number): Promise<void> {
-  await expect.poll(() => target.stats().frames, { timeout: 60_000, interval: 50 }).toBeGreaterThan(count);
-}
-
-const sleep = (ms: number): Promise<void> => new Promise((done) => setTimeout(done, ms));
+/** A small windshield (SwiftShader is slow) whose messages are collected. */
+const open = (options: WindshieldOptions = {}): ReturnType<typeof openWindshield> => openWindshield(options, { width: 96, height: 48 });
 
 describe('params', () => {
   it('is read-only in fact: an assignment, a definition or a delete changes nothing, says so and never throws', () => {
@@ -112,7 +94,7 @@ describe('hostile objects', () => {
     box0.style.height = '48px';
     document.body.append(box0);
     const windshield = createWindshield(box0, options as never);
-    cleanups.push(() => {
+    onCleanup(() => {
       windshield.dispose();
       box0.remove();
     });
@@ -122,10 +104,10 @@ describe('hostile objects', () => {
     await framesAbove(windshield, 0);
     const box = document.createElement('div');
     document.body.append(box);
-    cleanups.push(() => box.remove());
+    onCleanup(() => box.remove());
     let proxied: WindshieldController | null = null;
     expect(() => (proxied = createWindshield(box, throwing as never))).not.toThrow();
-    cleanups.push(() => proxied?.dispose());
+    onCleanup(() => proxied?.dispose());
     expect(proxied!.params.rainRate).toBe(8); // the default scene
     expect(() => windshield.setBackground(throwing as never)).not.toThrow();
   });
@@ -206,7 +188,7 @@ describe('a canvas whose context dies without an event', () => {
     element.style.height = '48px';
     element.setAttribute('settle', '0');
     document.body.append(element);
-    cleanups.push(() => element.remove());
+    onCleanup(() => element.remove());
     await framesAbove(element, 1);
     const sim = element.controller.simulation;
     const canvas = element.shadowRoot!.querySelector('canvas')!;

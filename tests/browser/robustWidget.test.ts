@@ -11,54 +11,25 @@ import {
   RoadSceneSource,
   createWindshield,
   defineWindshieldElement,
-  type WindshieldController,
+  type WindshieldOptions,
   type WindshieldRainElement,
 } from '../../src/lib';
 import { WindshieldPlayer, bindGui } from '../../src/widget';
-
-const cleanups: Array<() => void> = [];
+import { cleanup, framesAbove, mountWindshield, onCleanup, openWindshield, sleep } from './widgetHelpers';
 
 beforeAll(() => {
   defineWindshieldElement();
 });
 
 afterEach(async () => {
-  for (const cleanup of cleanups.splice(0).reverse()) cleanup();
-  await Promise.resolve();
+  await cleanup();
   vi.restoreAllMocks();
 });
 
 /** A small windshield (SwiftShader is slow) whose messages are collected. */
-function open(options: Parameters<typeof createWindshield>[1] = {}): { windshield: WindshieldController; messages: string[]; box: HTMLDivElement } {
-  const box = document.createElement('div');
-  box.style.width = '160px';
-  box.style.height = '80px';
-  document.body.append(box);
-  const messages: string[] = [];
-  const windshield = createWindshield(box, { onMessage: (m) => messages.push(m), settle: 0, ...options });
-  cleanups.push(() => {
-    windshield.dispose();
-    box.remove();
-  });
-  return { windshield, messages, box };
-}
+const open = (options: WindshieldOptions = {}): ReturnType<typeof openWindshield> => openWindshield(options, { width: 160, height: 80 });
 
-function mount(attributes: Record<string, string> = {}): WindshieldRainElement {
-  const element = document.createElement('windshield-rain');
-  element.style.width = '160px';
-  element.style.height = '80px';
-  // no settling unless a test asks (20 simulated seconds each are seconds of software WebGL)
-  for (const [name, value] of Object.entries({ settle: '0', ...attributes })) element.setAttribute(name, value);
-  document.body.append(element);
-  cleanups.push(() => element.remove());
-  return element;
-}
-
-async function framesAbove(target: { stats(): { frames: number } }, count: number): Promise<void> {
-  await expect.poll(() => target.stats().frames, { timeout: 60_000, interval: 50 }).toBeGreaterThan(count);
-}
-
-const sleep = (ms: number): Promise<void> => new Promise((done) => setTimeout(done, ms));
+const mount = (attributes: Record<string, string> = {}): WindshieldRainElement => mountWindshield(attributes, { width: 160, height: 80 });
 
 function redPicture(): string {
   const canvas = document.createElement('canvas');
@@ -577,7 +548,7 @@ describe('the lil-gui panel', () => {
     const box = document.createElement('div');
     document.body.append(box);
     const binding = bindGui(player, { full: true, gui: { container: box } });
-    cleanups.push(() => {
+    onCleanup(() => {
       binding.destroy();
       box.remove();
     });

@@ -3,34 +3,19 @@
 import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { createWindshield, defineWindshieldElement, type WindshieldRainElement } from '../../src/lib';
 import { rendererUsers } from '../../src/widget/sharedRenderer';
-
-const mounted: HTMLElement[] = [];
+import { cleanup, framesAbove, mountWindshield, onCleanup } from './widgetHelpers';
 
 beforeAll(() => {
   defineWindshieldElement();
 });
 
 afterEach(async () => {
-  for (const element of mounted.splice(0)) element.remove();
-  await Promise.resolve();
+  await cleanup();
   vi.restoreAllMocks();
 });
 
 /** A small element (SwiftShader is slow) with the given attributes, in the document. */
-function mount(attributes: Record<string, string> = {}, parent: HTMLElement = document.body): WindshieldRainElement {
-  const element = document.createElement('windshield-rain');
-  element.style.width = '240px';
-  element.style.height = '120px';
-  // no settling unless a test asks (20 simulated seconds each are seconds of software WebGL)
-  for (const [name, value] of Object.entries({ settle: '0', ...attributes })) element.setAttribute(name, value);
-  parent.append(element);
-  mounted.push(element);
-  return element;
-}
-
-async function framesAbove(element: { stats(): { frames: number } }, count: number): Promise<void> {
-  await expect.poll(() => element.stats().frames, { timeout: 60_000, interval: 50 }).toBeGreaterThan(count);
-}
+const mount = (attributes: Record<string, string> = {}): WindshieldRainElement => mountWindshield(attributes, { width: 240, height: 120 });
 
 const nextFrame = (): Promise<void> => new Promise((done) => requestAnimationFrame(() => done()));
 
@@ -138,7 +123,7 @@ describe('<windshield-rain> lifecycle', () => {
     const drops = sim.pool.count;
     const other = document.createElement('div');
     document.body.append(other);
-    mounted.push(other);
+    onCleanup(() => other.remove());
     other.append(element); // disconnect + connect in one task
     await Promise.resolve();
     await nextFrame();
@@ -288,7 +273,7 @@ describe('<windshield-rain> lifecycle', () => {
     settled.style.width = '240px';
     settled.style.height = '120px';
     document.body.append(settled);
-    mounted.push(settled);
+    onCleanup(() => settled.remove());
     const dry = mount({ settle: '0' });
     const bad = mount({ settle: '-3' });
     expect(settled.settle).toBe(20);
@@ -350,7 +335,7 @@ describe('createWindshield()', () => {
     box.style.width = '200px';
     box.style.height = '100px';
     document.body.append(box);
-    mounted.push(box);
+    onCleanup(() => box.remove());
     const windshield = createWindshield(box, { params: { rainRate: 20, carSpeed: 80 }, settle: 0 });
     expect(windshield.params.rainRate).toBe(20);
     expect(windshield.set('recedingAngle', 150).ok).toBe(false); // above θa: rejected, kept

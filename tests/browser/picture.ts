@@ -1,0 +1,79 @@
+// What the renderer tests measure in a rendered picture: its luma, the drops' footprint in the
+// 'drops' debug view, where a point of the glass lands on screen, and the bright picture behind
+// the glass that several of them use.
+import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, Vector3, type WebGLRenderer } from 'three';
+import type { WindshieldRenderer } from '../../src/render';
+import { surfacePoint, type GlassShape } from '../../src/sim';
+import { readCanvas } from './renderHelpers';
+
+/**
+ * A bright grey picture with a faint checker (4 texels a square): sRGB `from` at the bottom row
+ * rising to `to` at the top, the checker's light squares `checker` levels above that.
+ */
+export function brightPicture({ from, to, checker, width = 128, height = 72 }: { from: number; to: number; checker: number; width?: number; height?: number }): DataTexture {
+  const data = new Uint8Array(width * height * 4);
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const k = 4 * (y * width + x);
+      const v = from + (to - from) * (y / (height - 1)) + checker * (((x >> 2) + (y >> 2)) & 1);
+      data[k] = data[k + 1] = data[k + 2] = Math.round(v);
+      data[k + 3] = 255;
+    }
+  }
+  const texture = new DataTexture(data, width, height, RGBAFormat, UnsignedByteType);
+  texture.colorSpace = SRGBColorSpace;
+  texture.needsUpdate = true;
+  return texture;
+}
+
+/** Luma (Rec. 709 weights on the stored sRGB bytes, 0–255) of pixel `pixel` of RGBA8 `pixels`: the pixel's index, not its byte offset. */
+export function lumaAt(pixels: Uint8Array, pixel: number): number {
+  return 0.2126 * pixels[4 * pixel] + 0.7152 * pixels[4 * pixel + 1] + 0.0722 * pixels[4 * pixel + 2];
+}
+
+/** Standard deviation of the luma over the picture, 0–255: a broken frame is often one flat colour. */
+export function lumaDeviation(pixels: Uint8Array): number {
+  let sum = 0;
+  let squares = 0;
+  const n = pixels.length / 4;
+  for (let k = 0; k < n; k++) {
+    const y = lumaAt(pixels, k);
+    sum += y;
+    squares += y * y;
+  }
+  return Math.sqrt(Math.max(squares / n - (sum / n) ** 2, 0));
+}
+
+/**
+ * Pixels the 'drops' debug view (`debugDrops`, as readCanvas() returns it) shows covered by a
+ * drop, 1 a pixel: coverage × (½ + ½ normal, thickness), black where there is none (the dark grey
+ * around the glass is ~26).
+ */
+export function dropMask(debugDrops: Uint8Array): Uint8Array {
+  const mask = new Uint8Array(debugDrops.length / 4);
+  for (let k = 0; k < mask.length; k++) mask[k] = Math.max(debugDrops[4 * k], debugDrops[4 * k + 1], debugDrops[4 * k + 2]) > 60 ? 1 : 0;
+  return mask;
+}
+
+/** Draws the 'drops' debug view of the glass as it is now, and its dropMask(); the view is left showing the picture again. */
+export function renderDropMask(view: WindshieldRenderer, renderer: WebGLRenderer): Uint8Array {
+  view.settings.debugView = 'drops';
+  view.render(0);
+  const pixels = readCanvas(renderer);
+  view.settings.debugView = 'none';
+  return dropMask(pixels);
+}
+
+const point = new Vector3();
+
+/**
+ * Where surface point (u, v) of `glass` lands on a `width` × `height` screen through the view's
+ * camera as it was last drawn: x and y in pixels from the bottom-left corner (pixel (i, j) spans
+ * i … i + 1), and the point's distance from the eye (m).
+ */
+export function screenPixel(view: WindshieldRenderer, glass: GlassShape, u: number, v: number, width: number, height: number): { x: number; y: number; distance: number } {
+  surfacePoint(glass, u, v, point);
+  const distance = point.distanceTo(view.camera.position);
+  point.project(view.camera);
+  return { x: (point.x * 0.5 + 0.5) * width, y: (point.y * 0.5 + 0.5) * height, distance };
+}
