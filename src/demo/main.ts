@@ -12,7 +12,7 @@ import type { BackgroundSpec } from '../background';
 import { DEMO_FOV, DEMO_SETTLE } from './camera';
 import { StatsReadout } from './stats';
 import { Toasts } from './toast';
-import { readSceneState, writeSceneState } from './urlState';
+import { readSceneState, writeSceneState } from '../widget/sceneState';
 import { GUI_CSS } from '../widget/styles';
 import { addDemoPanel } from '../record/demoPanel';
 

@@ -9,7 +9,7 @@ import { RecordControl } from './recordControl';
 import { RenderPanel } from './renderPanel';
 import { sceneFileText } from './sceneFile';
 import { addUserPresets, type UserPresets } from './userPresets';
-import type { SceneState } from '../demo/urlState';
+import type { SceneState } from '../widget/sceneState';
 
 export interface DemoPanel {
   readonly record: RecordControl;

@@ -7,7 +7,7 @@
 import type { SimParams } from '../sim';
 import { describeValue } from '../sim/describe';
 import { LOOK_NAMES, defaultWindshieldSettings, validateLook, type WindshieldSettings } from '../render';
-import { readSceneState, type SceneState } from '../demo/urlState';
+import { readSceneState, type SceneState } from '../widget/sceneState';
 import { presetLook } from '../widget/presets';
 
 export const SCENE_FILE_FORMAT = 'windshield-rain-scene';

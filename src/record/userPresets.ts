@@ -10,7 +10,7 @@ import type GUI from 'lil-gui';
 import type { Controller } from 'lil-gui';
 import { downloadBlob, recordingFileName } from '../widget/recorder';
 import { readSceneFile } from './sceneFile';
-import type { SceneState } from '../demo/urlState';
+import type { SceneState } from '../widget/sceneState';
 
 export interface UserPresetOptions {
   /** The scene in force, as scene-file text (sceneFileText). */

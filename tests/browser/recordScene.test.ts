@@ -6,7 +6,7 @@ import { LOOK_NAMES, defaultWindshieldSettings } from '../../src/render';
 import { baseSceneParams, presetLook } from '../../src/widget/presets';
 import { readSceneFile, sceneFileText } from '../../src/record/sceneFile';
 import { addUserPresets } from '../../src/record/userPresets';
-import type { SceneState } from '../../src/demo/urlState';
+import type { SceneState } from '../../src/widget/sceneState';
 
 /** Storage in memory with the Storage interface. */
 class MemoryStorage implements Storage {

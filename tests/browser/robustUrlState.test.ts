@@ -1,7 +1,7 @@
 // The demo's link reader fed garbage: every bad value is reported once and left out, nothing is
 // taken that the player would have to guess at, and a written link reads back to the same scene.
 import { describe, expect, it } from 'vitest';
-import { MAX_LINK_WARNINGS, readSceneState, writeSceneState } from '../../src/demo/urlState';
+import { MAX_LINK_WARNINGS, readSceneState, writeSceneState } from '../../src/widget/sceneState';
 import { defaultWindshieldSettings } from '../../src/render';
 import { baseSceneParams } from '../../src/widget/presets';
 

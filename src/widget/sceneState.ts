@@ -2,13 +2,14 @@
  * The scene in the query string: only what differs from the base scene, so a link is short and
  * reopens the scene as it was. Keys are the parameter names of PARAM_SPECS, the look settings,
  * `split`, `bg` (road, night, webcam, or a video/picture URL) and, on input only, `preset` and `glass`
- * (a glass preset: its angles and drop shape; angles given in the link win).
+ * (a glass preset: its angles and drop shape; angles given in the link win). The demo keeps it in
+ * its address bar; the record page reads and writes it in scene files.
  */
 import { GLASS_PRESETS, PARAM_NAMES, PARAM_SPECS, type GlassPresetName, type ParamName, type SimParams } from '../sim';
 import { LOOK_NAMES, LOOK_SPECS, defaultWindshieldSettings, isLookName, type WindshieldSettings } from '../render';
 import { clip, parseDecimal } from '../sim/describe';
-import { glassParams } from '../widget/params';
-import { SCENE_PRESETS, baseSceneParams, type ScenePresetName } from '../widget/presets';
+import { glassParams } from './params';
+import { SCENE_PRESETS, baseSceneParams, type ScenePresetName } from './presets';
 import type { BackgroundSpec } from '../background';
 
 /** Messages a link's unreadable entries get at most; the rest are counted in one more. */
