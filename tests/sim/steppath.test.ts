@@ -59,12 +59,12 @@ describe('the step runs the tested functions', () => {
     for (let k = 0; k < 30; k++) sim.step();
     // a merge stage that fails half-way: it merges one pair (as merge() does: 1 empties into 0 and
     // is marked dead), then throws
-    const target = sim as unknown as { merge: () => void; dead: Uint8Array };
-    target.merge = () => {
+    const target = sim as unknown as { stages: { merge: { run: () => void } }; frame: { dead: Uint8Array } };
+    target.stages.merge.run = () => {
       const volume = sim.pool.volume;
       volume[0] += volume[1];
       volume[1] = 0;
-      target.dead[1] = 1;
+      target.frame.dead[1] = 1;
       throw new Error('merge exploded');
     };
     const time = sim.time;

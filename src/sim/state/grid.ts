@@ -1,4 +1,4 @@
-import { perDrop } from './pool';
+import { GUST_WATCH, perDrop, SETTLED } from './pool';
 
 /**
  * Uniform grid over the glass's (u, v) rectangle for neighbour queries, built each step by counting
@@ -41,7 +41,7 @@ export class DropGrid {
   /**
    * The drops of the last build that search for neighbours, in index order (searcherCount of
    * them): every drop larger than smallRadius, and every drop not at rest as last checked (its
-   * `settled` flag neither 1 nor 3, the simulation's flags for a pinned drop that has not moved).
+   * state neither SETTLED nor GUST_WATCH, a pinned drop that has not moved).
    */
   readonly searchers: Int32Array;
   searcherCount = 0;
@@ -133,7 +133,7 @@ export class DropGrid {
     for (let i = 0; i < count; i++) {
       const r = radius[i];
       const st = settled[i];
-      if (r > small || (st !== 1 && st !== 3)) searchers[searching++] = i;
+      if (r > small || (st !== SETTLED && st !== GUST_WATCH)) searchers[searching++] = i;
       if (r <= small && r > reach) reach = r;
       // the drop's cell: truncation is floor for the non-negative offsets, clamped below
       let cx = ((posU[i] - u0) * inv) | 0;

@@ -1,3 +1,13 @@
+/** Drop states (`DropPool.settled`). */
+/** Integrated every step and searching for neighbours (also any drop something just touched). */
+export const MOVING = 0;
+/** Pinned, searched once since, and untouched: skipped by the integration and the neighbour search. */
+export const SETTLED = 1;
+/** Pinned in this step's integration: it searches once, then the clean-up makes it SETTLED. */
+export const PINNED_UNSEARCHED = 2;
+/** Pinned where a gust may still depin it: skipped until `calmUntil`, then integrated again. */
+export const GUST_WATCH = 3;
+
 let staggered = 0;
 
 /**
@@ -53,7 +63,7 @@ export class DropPool {
    */
   readonly born: Float64Array;
   /**
-   * For a drop pinned where a gust may still depin it (settled 3): the simulated time before which
+   * For a drop pinned where a gust may still depin it (GUST_WATCH): the simulated time before which
    * no gust can, s; its forces are rechecked from then on.
    */
   readonly calmUntil: Float64Array;
@@ -64,8 +74,10 @@ export class DropPool {
   /** 1 while a wiper blade carries the drop. */
   readonly wiped: Uint8Array;
   /**
-   * 1 for a pinned drop whose balance was checked under the current parameters and that nothing
-   * has touched since: it stays pinned, so the step skips its forces and neighbour search.
+   * Where the step may skip the drop (the four states below): MOVING is integrated and searches for
+   * neighbours; PINNED_UNSEARCHED was pinned this step and searches once; SETTLED has not moved
+   * since and skips both; GUST_WATCH is pinned where a gust may still depin it, and is integrated
+   * again once `calmUntil` has passed.
    */
   readonly settled: Uint8Array;
   /**
@@ -148,7 +160,7 @@ export class DropPool {
     this.born[i] = this.clock[0];
     this.calmUntil[i] = 0;
     this.wiped[i] = 0;
-    this.settled[i] = 0;
+    this.settled[i] = MOVING;
     this.shape[i] = 0;
     this.tail[i] = 0;
     this.id[i] = this.nextId++;

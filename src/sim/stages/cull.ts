@@ -1,0 +1,121 @@
+/**
+ * The clean-up: removes merged-away and departed drops (and any with a non-finite state), sets the
+ * render fields (speed, stretch, outline) and recounts the water on the glass.
+ * Hot path: docs/hot-path.md (H4, H6).
+ */
+import type { WaterBudget } from '../budget';
+import { CUSP_FACTOR, SHAPE_CORNER, SHAPE_CUSP, SHAPE_ROUNDED } from '../formulas/pearling';
+import type { GlassShape } from '../formulas/glass';
+import type { SimParams } from '../params';
+import { VOLUME_ON_GLASS, type StepFrame } from '../state/frame';
+import { GUST_WATCH, PINNED_UNSEARCHED, SETTLED, type DropPool } from '../state/pool';
+
+// the stage's constants (configure() fills them)
+const STRETCH_PER_SPEED = 0; // s/m
+const MAX_STRETCH = 1;
+const OUTLINE = 2; // outlines are drawn (pearling on)
+const CORNER_SPEED = 3; // U_c, m/s
+const CUSP_SPEED = 4; // 2 U_c, m/s
+const SIZE = 5;
+
+export class CullStage {
+  private readonly c = new Float64Array(SIZE);
+
+  constructor(
+    private readonly pool: DropPool,
+    private readonly frame: StepFrame,
+    private readonly glass: GlassShape,
+    private readonly budget: WaterBudget,
+    private readonly warn: (message: string) => void,
+  ) {}
+
+  /** `cornerSpeed`: U_c, m/s (PearlStage.cornerSpeed). */
+  configure(p: SimParams, cornerSpeed: number): void {
+    const c = this.c;
+    c[STRETCH_PER_SPEED] = p.stretchPerSpeed;
+    c[MAX_STRETCH] = p.maxStretch;
+    c[OUTLINE] = p.pearling === 'on' ? 1 : 0;
+    c[CORNER_SPEED] = cornerSpeed;
+    c[CUSP_SPEED] = CUSP_FACTOR * cornerSpeed;
+  }
+
+  /**
+   * A drop goes by moving the last live drop (one already visited) into its slot. That copy is
+   * written here, in the loop over the drops, not made a call: on a glass at rest a drop goes a few
+   * times a step, too seldom for V8 to inline a call there or to optimise a function of its own for
+   * thousands of steps, and unoptimised code boxes every float it copies (16 B each, 29 B a step
+   * parked in drizzle). Done later in a pass of its own, the copy would miss the cache lines this
+   * loop has just read (0.2 ms a step at 100k drops).
+   */
+  run(): void {
+    const pool = this.pool;
+    const g = this.glass;
+    const b = this.budget;
+    const halfW = 0.5 * g.width;
+    const h = g.height;
+    const c = this.c;
+    const stretchPerSpeed = c[STRETCH_PER_SPEED];
+    const maxStretch = c[MAX_STRETCH];
+    const { posU, posV, velU, velV, volume, radius, height, mass, pinned, speed, stretch, born, calmUntil, id, wiped, settled, shape, tail, retention, dragFactor, windFactor, rolling } = pool;
+    const dead = this.frame.dead;
+    // the outline of running drops (pearling.ts): a corner above U_c, a cusp above 2 U_c
+    const outline = c[OUTLINE] === 1;
+    const cornerSpeed = c[CORNER_SPEED];
+    const cuspSpeed = c[CUSP_SPEED];
+    const sums = this.frame.sums;
+    sums[VOLUME_ON_GLASS] = 0;
+    for (let i = pool.count - 1; i >= 0; i--) {
+      if (dead[i] === 0) {
+        if (settled[i] === SETTLED || settled[i] === GUST_WATCH) {
+          // has not moved since it was last checked: on the glass, at rest, finite
+          sums[VOLUME_ON_GLASS] += volume[i];
+          continue;
+        }
+        const u = posU[i];
+        const v = posV[i];
+        const finite = Number.isFinite(u + v + velU[i] + velV[i] + volume[i]);
+        if (finite && u >= -halfW && u <= halfW && v >= 0 && v <= h) {
+          if (settled[i] === PINNED_UNSEARCHED) settled[i] = SETTLED; // searched once while pinned: nothing new can touch it
+          const s = Math.sqrt(velU[i] * velU[i] + velV[i] * velV[i]);
+          speed[i] = s;
+          stretch[i] = Math.min(1 + stretchPerSpeed * s, maxStretch);
+          if (outline) shape[i] = s >= cuspSpeed ? SHAPE_CUSP : s >= cornerSpeed ? SHAPE_CORNER : SHAPE_ROUNDED;
+          sums[VOLUME_ON_GLASS] += volume[i];
+          continue;
+        }
+        b.removedCount++;
+        b.removedVolume += Number.isFinite(volume[i]) ? volume[i] : 0;
+        if (wiped[i]) b.wipedOffCount++;
+        if (!finite) this.warn(`drop ${id[i]} had a non-finite state and was removed`);
+      }
+      const last = --pool.count;
+      dead[i] = dead[last];
+      if (i === last) continue;
+      // every per-drop array of the pool (removal.test.ts checks that none is left out)
+      posU[i] = posU[last];
+      posV[i] = posV[last];
+      velU[i] = velU[last];
+      velV[i] = velV[last];
+      volume[i] = volume[last];
+      radius[i] = radius[last];
+      height[i] = height[last];
+      mass[i] = mass[last];
+      pinned[i] = pinned[last];
+      speed[i] = speed[last];
+      stretch[i] = stretch[last];
+      born[i] = born[last];
+      calmUntil[i] = calmUntil[last];
+      id[i] = id[last];
+      wiped[i] = wiped[last];
+      settled[i] = settled[last];
+      shape[i] = shape[last];
+      tail[i] = tail[last];
+      retention[i] = retention[last];
+      dragFactor[i] = dragFactor[last];
+      windFactor[i] = windFactor[last];
+      rolling[i] = rolling[last];
+    }
+    b.onGlassCount = pool.count;
+    b.onGlassVolume = sums[VOLUME_ON_GLASS];
+  }
+}

@@ -1,0 +1,107 @@
+/**
+ * Pearling (formulas/pearling.ts): a drop running faster than the cusp's onset U_p = 2 U_c draws a
+ * tail of width w = 2R_c β (1 − U_p/U) that takes its water at Q = (π w²/8) U; each
+ * V_p = (π w²/8) 4.51 w of it (w at least MIN_PEARL_WIDTH) becomes a pearl at rest just behind the
+ * drop, clear of it. Runs after the merge stage, so a pearl first meets its drop's next segment,
+ * which leads away. Hot path: docs/hot-path.md (H2, H6).
+ */
+import { SURFACE_TENSION, WATER_VISCOSITY } from '../constants';
+import type { WaterBudget } from '../budget';
+import { CUSP_FACTOR, criticalCapillaryNumber, MAX_PEARLS_PER_STEP, MIN_PEARL_WIDTH, RAYLEIGH_WAVELENGTH } from '../formulas/pearling';
+import type { SimParams } from '../params';
+import type { StepFrame } from '../state/frame';
+import { MOVING, type DropPool } from '../state/pool';
+import type { ContactAngles, DropShape } from '../state/shape';
+import { contactRatio } from './integrate';
+
+// the stage's constants (configure() fills them)
+const ON = 0; // pearling on (1/0)
+const CORNER_SPEED = 1; // U_c = Ca_c γ/μ_w: a corner above it, m/s
+const ONSET = 2; // U_p = 2 U_c: the cusp sheds above it, m/s
+const TAIL_SCALE = 3; // 2 β R_c / footprint radius
+const MIN_WIDTH = 4; // the narrowest pearl's width, m
+const WAVELENGTH = 5; // the pearl spacing over the width
+const SIZE = 6;
+
+export class PearlStage {
+  private readonly c = new Float64Array(SIZE);
+
+  constructor(
+    private readonly pool: DropPool,
+    private readonly frame: StepFrame,
+    private readonly shape: DropShape,
+    private readonly budget: WaterBudget,
+  ) {}
+
+  configure(p: SimParams, angles: ContactAngles): void {
+    const c = this.c;
+    c[ON] = p.pearling === 'on' ? 1 : 0;
+    c[CORNER_SPEED] = (criticalCapillaryNumber(angles.receding, p.pearlingLogRatio) * SURFACE_TENSION) / WATER_VISCOSITY;
+    c[ONSET] = CUSP_FACTOR * c[CORNER_SPEED];
+    c[TAIL_SCALE] = 2 * contactRatio(p, angles) * p.pearlingTailWidth;
+    c[MIN_WIDTH] = MIN_PEARL_WIDTH;
+    c[WAVELENGTH] = RAYLEIGH_WAVELENGTH;
+    if (c[ON] === 0) this.pool.shape.fill(0);
+  }
+
+  get enabled(): boolean {
+    return this.c[ON] === 1;
+  }
+
+  /** The speed above which a running drop's rear is a corner, m/s (the clean-up's outline). */
+  get cornerSpeed(): number {
+    return this.c[CORNER_SPEED];
+  }
+
+  run(): void {
+    const c = this.c;
+    if (c[ON] === 0) return;
+    const dt = this.frame.dt;
+    const pool = this.pool;
+    const n = pool.count;
+    const { posU, posV, velU, velV, volume, radius, settled, wiped, tail } = pool;
+    const dead = this.frame.dead;
+    const onset = c[ONSET];
+    const tailScale = c[TAIL_SCALE];
+    // the widths from slots (H2): `w > MIN_PEARL_WIDTH ? w : MIN_PEARL_WIDTH` on an imported
+    // binding, or on a local set before the loop, boxed w for every shedding drop
+    const wavelength = c[WAVELENGTH];
+    const b = this.budget;
+    for (let i = 0; i < n; i++) {
+      if (settled[i] !== MOVING || dead[i] === 1 || wiped[i] === 1) continue;
+      const vu = velU[i];
+      const vv = velV[i];
+      const speed = Math.sqrt(vu * vu + vv * vv);
+      if (!(speed > onset)) continue;
+      const w = radius[i] * tailScale * (1 - onset / speed);
+      tail[i] += ((Math.PI * w * w) / 8) * speed * dt;
+      const wp = w > c[MIN_WIDTH] ? w : c[MIN_WIDTH];
+      const vp = ((Math.PI * wp * wp) / 8) * wavelength * wp;
+      const backU = -vu / speed;
+      const backV = -vv / speed;
+      for (let k = 0; k < MAX_PEARLS_PER_STEP && tail[i] >= vp; k++) {
+        const before = volume[i];
+        // no pearl from a drop less than twice one (it keeps its water, and V − (V − V_p) stays
+        // exact) or when the pool is full: the tail is dropped. One store for both outcomes: a
+        // branch first taken long after V8 optimised this loop (the pool filling up) threw that
+        // code away mid-step, and the rest of the loop boxed its floats (330 kB that step)
+        const j = vp > 0.5 * before ? -1 : pool.claim();
+        tail[i] = j < 0 ? 0 : tail[i] - vp;
+        if (j < 0) break;
+        const kept = before - vp;
+        volume[i] = kept;
+        volume[j] = before - kept;
+        dead[j] = 0;
+        this.shape.refresh(pool, i);
+        this.shape.refresh(pool, j);
+        // the k-th pearl of the step a wavelength further back, each just clear of the drop
+        const gap = (radius[i] + radius[j]) * (1 + 1e-6) + k * wavelength * wp;
+        posU[j] = posU[i] + backU * gap;
+        posV[j] = posV[i] + backV * gap;
+        b.pearlCount++;
+        b.pearlVolume += volume[j];
+      }
+      if (tail[i] > vp) tail[i] = vp; // beyond the step's most pearls: the rest waits
+    }
+  }
+}
