@@ -25,8 +25,6 @@ export class MergeStage {
   private readonly lateSearchers: Int32Array;
   /** The reach of the small drops, raised as merges grow them, m. */
   private readonly reachSlot = new Float64Array(1);
-  /** The search's floats, set in its loop's setup pass. */
-  private readonly mergeFrame = new Float64Array(7);
   private warnedPairs = false;
 
   constructor(
@@ -59,23 +57,38 @@ export class MergeStage {
 
   private coalesceTouching(): void {
     const pool = this.pool;
-    const frameOut = this.frame;
+    const frame = this.frame;
     const n = pool.count;
     const { posU, posV, velU, velV, radius, settled, volume, mass, pinned, wiped } = pool;
     const budget = this.budget;
-    const dead = frameOut.dead;
-    // the running reach in a slot: as a local, TurboFan kept it tagged and boxed each raise (16 B)
-    const reachSlot = this.reachSlot;
-    // the floats the search needs, set in the loop's setup pass (see the header): [0] dt, [1] the
-    // small drops' radius, [2] the longest distance a drop covered this step (integrated ones, and
-    // those the blade carried), [3] 1 / cell size, [4, 5] the grid's origin, [6] the longest
-    // segment (below)
-    const frame = this.mergeFrame;
+    const dead = frame.dead;
     const grid = this.grid;
     const { cellStart, sorted, cellOf, cols, rows } = grid;
     const lastCol = cols - 1;
     const lastRow = rows - 1;
     const maxPairs = this.maxPairTests;
+    const dt = frame.dt;
+    const small = grid.smallRadius;
+    // the longest distance a drop covered this step: integrated ones, and those the blade carried
+    const maxSweep = Math.max(frame.maxSweep, this.wiper.carrySweep);
+    const invCell = grid.invCellSize;
+    const originU = grid.originU;
+    const originV = grid.originV;
+    // the running reach in a slot: as a local, TurboFan kept it tagged and boxed each raise (H4)
+    const reachSlot = this.reachSlot;
+    reachSlot[0] = grid.smallReach;
+    // No drop's segment is longer than `bound` (a merge averages velocities, so it stays one): two
+    // drops whose centres are touch + that apart or more cannot meet(), which is then skipped.
+    // While the blade pushes nothing, the integration's longest sweep is it: every other drop is pinned.
+    let bound = frame.maxSweep;
+    if (!frame.sweepFromIntegration || this.wiper.pushing) {
+      let fastest2 = 0;
+      for (let k = 0; k < n; k++) {
+        const s2 = velU[k] * velU[k] + velV[k] * velV[k];
+        if (s2 > fastest2) fastest2 = s2;
+      }
+      bound = Math.sqrt(fastest2) * dt;
+    }
     let pairs = 0;
     // The drops that search are the active ones and the large ones: the grid lists them as it
     // sorts, and a merge that makes a drop further on active adds it (late). When they are most of
@@ -89,36 +102,7 @@ export class MergeStage {
     let nextSearcher = 0;
     let nextLate = 0;
     let i = -1;
-    let pass = 0; // 0 the empty first pass, 1 the setup pass, then the drops
     for (;;) {
-      if (pass !== 2) {
-        if (pass === 0) {
-          pass = 1; // the empty first pass (see the header)
-          continue;
-        }
-        pass = 2;
-        const dt = frameOut.dt;
-        frame[0] = dt;
-        frame[1] = grid.smallRadius;
-        frame[2] = Math.max(frameOut.maxSweep, this.wiper.carrySweepSlot[0]);
-        frame[3] = grid.invCellSize;
-        frame[4] = grid.originU;
-        frame[5] = grid.originV;
-        reachSlot[0] = grid.smallReach;
-        // No drop's segment is longer than frame[6] (a merge averages velocities, so it stays one):
-        // two drops whose centres are touch + that apart or more cannot meet(), which is then
-        // skipped. While the blade pushes nothing, the integration's longest sweep is it: every
-        // other drop is pinned.
-        if (!frameOut.sweepFromIntegration || this.wiper.pushing) {
-          let fastest2 = 0;
-          for (let k = 0; k < n; k++) {
-            const s2 = velU[k] * velU[k] + velV[k] * velV[k];
-            if (s2 > fastest2) fastest2 = s2;
-          }
-          frame[6] = Math.sqrt(fastest2) * dt;
-        } else frame[6] = frameOut.maxSweep;
-        continue;
-      }
       if (listed) {
         // the lower of the two sorted lists' next indices
         if (nextSearcher < searcherCount && (nextLate >= lateCount || searchers[nextSearcher] <= late[nextLate])) {
@@ -137,14 +121,7 @@ export class MergeStage {
       const st = settled[i];
       const active = st !== SETTLED && st !== GUST_WATCH;
       const r = radius[i];
-      const small = frame[1];
       if ((!active && r <= small) || dead[i]) continue;
-      const dt = frame[0];
-      const maxSweep = frame[2];
-      const invCell = frame[3];
-      const originU = frame[4];
-      const originV = frame[5];
-      const bound = frame[6];
       const sweep = Math.sqrt(velU[i] * velU[i] + velV[i] * velV[i]) * dt;
       // small neighbours i can meet are within r + smallReach of its segment (one that meets i
       // along its own, faster path finds i in its own search); a large drop also waits for any
@@ -205,7 +182,7 @@ export class MergeStage {
             dead[gone] = 1;
             this.shape.refresh(pool, kept);
             const grown = radius[kept];
-            if (grown > frameOut.largestRadius) frameOut.largestRadius = grown;
+            if (grown > frame.largestRadius) frame.largestRadius = grown;
             if (grown <= small && grown > reachSlot[0]) reachSlot[0] = grown;
             // j is active now: if no list holds it yet, it searches when its index comes
             if (listed && kept > i && !contains(searchers, nextSearcher, searcherCount, kept) && !contains(late, nextLate, lateCount, kept)) {
@@ -227,7 +204,7 @@ export class MergeStage {
         pairs += last - first + 1 + end - start; // the cells visited and the drops in them
       }
     }
-    frameOut.pairTests += pairs;
+    frame.pairTests += pairs;
   }
 
   private pairBudgetReached(pairs: number): void {

@@ -32,11 +32,8 @@ export class Wiper {
   stepSeconds = 1 / 240;
   /** Drops the blade carried in the last carry() (a merge may have absorbed some since). */
   carried = 0;
-  /**
-   * [0] carrySweep as the last carry() left it, m: the step reads it from this slot, not through
-   * the getter, which its merge stage called out of line (a float returned so is boxed, 16 B a step).
-   */
-  readonly carrySweepSlot = new Float64Array(1);
+  /** Distance the blade's tip covered in the last carry() while it carried drops, m (0 when it carried none). */
+  carrySweep = 0;
 
   private angleValue = 0;
   private previousValue = 0;
@@ -101,11 +98,6 @@ export class Wiper {
     return this.angle !== this.previousAngle || this.carried > 0;
   }
 
-  /** Distance the blade's tip covered in the last carry() while it carried drops, m (0 when it carried none). */
-  get carrySweep(): number {
-    return this.carrySweepSlot[0];
-  }
-
   configure(mode: WiperMode, pivotU: number, pivotV: number, inner: number, length: number, park: number, sweep: number, interval: number): void {
     this.mode = mode;
     this.pivotU = pivotU;
@@ -125,7 +117,7 @@ export class Wiper {
     this.angularVelocity = 0;
     this.strokes = 0;
     this.carried = 0;
-    this.carrySweepSlot[0] = 0;
+    this.carrySweep = 0;
     this.consumeSweep();
   }
 
@@ -196,7 +188,7 @@ export class Wiper {
       // parked or at a reversal: the blade sheds what it carried
       if (this.carried > 0) for (let i = 0; i < n; i++) if (wiped[i] === 1) release(pool, i);
       this.carried = 0;
-      this.carrySweepSlot[0] = 0;
+      this.carrySweep = 0;
       return;
     }
     let carriedNow = 0;
@@ -241,7 +233,7 @@ export class Wiper {
       carriedNow++;
     }
     this.carried = carriedNow;
-    this.carrySweepSlot[0] = carriedNow > 0 ? span * rOut : 0;
+    this.carrySweep = carriedNow > 0 ? span * rOut : 0;
   }
 }
 
