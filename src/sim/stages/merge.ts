@@ -59,8 +59,7 @@ export class MergeStage {
     const pool = this.pool;
     const frame = this.frame;
     const n = pool.count;
-    const { posU, posV, velU, velV, radius, settled, volume, mass, pinned, wiped } = pool;
-    const budget = this.budget;
+    const { posU, posV, velU, velV, radius, settled } = pool;
     const dead = frame.dead;
     const grid = this.grid;
     const { cellStart, sorted, cellOf, cols, rows } = grid;
@@ -160,27 +159,7 @@ export class MergeStage {
           const far = (ri + radius[j] + bound) * (1 + 1e-9);
           if (du * du + dv * dv >= far * far) continue;
           if (this.meet(i, j)) {
-            // Merge them into the larger (the smaller drop, of higher Laplace pressure, empties into
-            // it). Written into the loop: merges can be so rare (a few a step on a parked glass)
-            // that a function of their own stayed in V8's baseline tier, which boxes every float.
-            const kept = volume[i] >= volume[j] ? i : j;
-            const gone = kept === i ? j : i;
-            const mb = mass[kept];
-            const ms = mass[gone];
-            const mt = mb + ms;
-            posU[kept] = (mb * posU[kept] + ms * posU[gone]) / mt;
-            posV[kept] = (mb * posV[kept] + ms * posV[gone]) / mt;
-            velU[kept] = (mb * velU[kept] + ms * velU[gone]) / mt;
-            velV[kept] = (mb * velV[kept] + ms * velV[gone]) / mt;
-            volume[kept] += volume[gone];
-            pinned[kept] = pinned[kept] & pinned[gone];
-            wiped[kept] = wiped[kept] | wiped[gone];
-            settled[kept] = MOVING;
-            budget.mergedCount++;
-            budget.mergedVolume += volume[gone];
-            volume[gone] = 0;
-            dead[gone] = 1;
-            this.shape.refresh(pool, kept);
+            const kept = this.coalesce(i, j);
             const grown = radius[kept];
             if (grown > frame.largestRadius) frame.largestRadius = grown;
             if (grown <= small && grown > reachSlot[0]) reachSlot[0] = grown;
@@ -205,6 +184,34 @@ export class MergeStage {
       }
     }
     frame.pairTests += pairs;
+  }
+
+  /**
+   * Merges drops a and b into the larger (the smaller, of higher Laplace pressure, empties into
+   * it): volume and momentum conserved, the centre at the centre of mass. Returns the one kept.
+   */
+  private coalesce(a: number, b: number): number {
+    const pool = this.pool;
+    const { posU, posV, velU, velV, volume, mass, pinned, wiped, settled } = pool;
+    const kept = volume[a] >= volume[b] ? a : b;
+    const gone = kept === a ? b : a;
+    const mb = mass[kept];
+    const ms = mass[gone];
+    const mt = mb + ms;
+    posU[kept] = (mb * posU[kept] + ms * posU[gone]) / mt;
+    posV[kept] = (mb * posV[kept] + ms * posV[gone]) / mt;
+    velU[kept] = (mb * velU[kept] + ms * velU[gone]) / mt;
+    velV[kept] = (mb * velV[kept] + ms * velV[gone]) / mt;
+    volume[kept] += volume[gone];
+    pinned[kept] = pinned[kept] & pinned[gone];
+    wiped[kept] = wiped[kept] | wiped[gone];
+    settled[kept] = MOVING;
+    this.budget.mergedCount++;
+    this.budget.mergedVolume += volume[gone];
+    volume[gone] = 0;
+    this.frame.dead[gone] = 1;
+    this.shape.refresh(pool, kept);
+    return kept;
   }
 
   private pairBudgetReached(pairs: number): void {
