@@ -71,7 +71,7 @@ export default defineConfig(({ mode }) => {
       build: {
         ...packageBuild({ emptyOutDir: true }),
         lib: {
-          entry: { index: resolve(root, 'src/lib.ts'), sim: resolve(root, 'src/entries/sim.ts'), element: resolve(root, 'src/entries/element.ts') },
+          entry: { index: resolve(root, 'src/entries/index.ts'), sim: resolve(root, 'src/entries/sim.ts'), element: resolve(root, 'src/entries/element.ts') },
           formats: ['es', 'cjs'],
           fileName: (format, name) => `${name}.${format === 'es' ? 'js' : 'cjs'}`,
         },

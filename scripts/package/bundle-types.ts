@@ -16,7 +16,7 @@ const out = resolve(root, 'dist/lib');
 
 const bundle = await rollup({
   input: {
-    index: resolve(types, 'lib.d.ts'),
+    index: resolve(types, 'entries/index.d.ts'),
     sim: resolve(types, 'entries/sim.d.ts'),
     element: resolve(types, 'entries/element.d.ts'),
   },

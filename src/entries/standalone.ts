@@ -7,4 +7,4 @@ import { defineWindshieldElement } from '../widget/element';
 
 defineWindshieldElement();
 
-export * from '../lib';
+export * from './index';

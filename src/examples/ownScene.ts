@@ -1,6 +1,6 @@
 import type { PerspectiveCamera, Scene } from 'three';
 import { WebGLRenderer } from 'three';
-import { SceneSource, WindshieldRenderer, createSimulation, followCanvasSize } from '../lib';
+import { SceneSource, WindshieldRenderer, createSimulation, followCanvasSize } from '../entries';
 
 /** Rain on the windshield in front of your own three.js world, seen from your driver's camera. */
 export function rainOverMyWorld(canvas: HTMLCanvasElement, world: Scene, driverCamera: PerspectiveCamera): () => void {

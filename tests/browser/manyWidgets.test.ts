@@ -3,7 +3,7 @@
 // context loss and restore brings every one back.
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { page } from 'vitest/browser';
-import { defineWindshieldElement, type WindshieldRainElement } from '../../src/lib';
+import { defineWindshieldElement, type WindshieldRainElement } from '../../src/entries';
 import { rendererUsers } from '../../src/widget/sharedRenderer';
 
 const COUNT = 30;

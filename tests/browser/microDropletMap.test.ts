@@ -2,7 +2,7 @@
 // controller and the element's `micro-droplet-url` attribute, and a map that does not load reported
 // once through the message path (as a broken video is), with the glass kept as it was.
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
-import { defineWindshieldElement, type WindshieldRainElement } from '../../src/lib';
+import { defineWindshieldElement, type WindshieldRainElement } from '../../src/entries';
 import { MicroDropletMap, defaultMicroDropletUrl } from '../../src/render/microDroplets';
 import { cleanup, mountWindshield } from './widgetHelpers';
 

@@ -3,7 +3,7 @@
 // draw without bound, and a canvas whose context dies without an event (moved into an iframe that
 // is then removed).
 import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
-import { createWindshield, defineWindshieldElement, type WindshieldController, type WindshieldOptions, type WindshieldRainElement } from '../../src/lib';
+import { createWindshield, defineWindshieldElement, type WindshieldController, type WindshieldOptions, type WindshieldRainElement } from '../../src/entries';
 import { WindshieldRenderer } from '../../src/render';
 import { MAX_DRAWS_PER_CALL } from '../../src/widget/player';
 import { cleanup, framesAbove, onCleanup, openWindshield, sleep } from './widgetHelpers';

@@ -13,7 +13,7 @@ import {
   defineWindshieldElement,
   type WindshieldOptions,
   type WindshieldRainElement,
-} from '../../src/lib';
+} from '../../src/entries';
 import { WindshieldPlayer, bindGui } from '../../src/widget';
 import { cleanup, framesAbove, mountWindshield, onCleanup, openWindshield, sleep } from './widgetHelpers';
 

@@ -1,7 +1,7 @@
 // <windshield-rain> and createWindshield() in real Chromium (software WebGL2): live attributes,
 // validation, the lifecycle (moves, removal, context loss) and several on one page.
 import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
-import { createWindshield, defineWindshieldElement, type WindshieldRainElement } from '../../src/lib';
+import { createWindshield, defineWindshieldElement, type WindshieldRainElement } from '../../src/entries';
 import { rendererUsers } from '../../src/widget/sharedRenderer';
 import { cleanup, framesAbove, mountWindshield, onCleanup } from './widgetHelpers';
 

@@ -3,7 +3,7 @@
  * `windshield-rain/element` for the tag, or call defineWindshieldElement()). The headless
  * simulation alone is `windshield-rain/sim`.
  */
-export * from './entries/sim';
+export * from './sim';
 export {
   createWindshield,
   WindshieldController,
@@ -13,12 +13,12 @@ export {
   type WindshieldValues,
   type WindshieldValueName,
   type BackgroundChoice,
-} from './widget/controller';
-export { WindshieldRainElement, defineWindshieldElement, WINDSHIELD_TAG } from './widget/element';
-export { type WindshieldPlayer, type PlayerOptions, type PlayerStats } from './widget/player';
-export { LOOK_SPECS, LOOK_NAMES, DEBUG_VIEWS, DROP_PASSES, TONE_MAPPINGS, type Look, type LookName, type LookSpec, type ToneMapping } from './render/settings';
-export type { Recording, RecordingStatus, RecordOptions, RecordFormat, RecordCodec, RecordMethod } from './widget/recorder';
-export { SCENE_PRESETS, SCENE_LOOK_NAMES, type ScenePreset, type ScenePresetName, type SceneLookName } from './widget/presets';
+} from '../widget/controller';
+export { WindshieldRainElement, defineWindshieldElement, WINDSHIELD_TAG } from '../widget/element';
+export { type WindshieldPlayer, type PlayerOptions, type PlayerStats } from '../widget/player';
+export { LOOK_SPECS, LOOK_NAMES, DEBUG_VIEWS, DROP_PASSES, TONE_MAPPINGS, type Look, type LookName, type LookSpec, type ToneMapping } from '../render/settings';
+export type { Recording, RecordingStatus, RecordOptions, RecordFormat, RecordCodec, RecordMethod } from '../widget/recorder';
+export { SCENE_PRESETS, SCENE_LOOK_NAMES, type ScenePreset, type ScenePresetName, type SceneLookName } from '../widget/presets';
 export {
   WindshieldRenderer,
   defaultWindshieldSettings,
@@ -36,7 +36,7 @@ export {
   type Resizable,
   type CanvasSizeOptions,
   type ViewOptions,
-} from './render';
+} from '../render';
 export {
   RoadSceneSource,
   VideoSource,
@@ -62,7 +62,7 @@ export {
   type TextureSourceOptions,
   type CanvasSourceOptions,
   type ImageSourceOptions,
-} from './background';
-export type { LoadStatus } from './background/loadStatus';
-export type { WindshieldRainAttributes } from './entries/jsx';
+} from '../background';
+export type { LoadStatus } from '../background/loadStatus';
+export type { WindshieldRainAttributes } from './jsx';
 
