@@ -18,12 +18,14 @@ export const WIPER_CYCLE_SECONDS: Readonly<Record<Exclude<WiperMode, 'off'>, num
 };
 
 export class Wiper {
-  private modeValue: WiperMode = 'off';
+  /** Running mode (configure() sets it). */
+  mode: WiperMode = 'off';
   pivotU = 0;
   pivotV = 0;
   innerRadius = 0;
   outerRadius = 0;
-  private parkValue = 0;
+  /** Parked blade angle from +u, rad. */
+  parkAngle = 0;
   sweep = 0;
   interval = 0;
   /** Strokes completed (a cycle is two). */
@@ -35,15 +37,10 @@ export class Wiper {
   /** Distance the blade's tip covered in the last carry() while it carried drops, m (0 when it carried none). */
   carrySweep = 0;
 
-  private angleValue = 0;
-  private previousValue = 0;
-  /**
-   * 1 while the wiper is off and parked where the last two steps left it, so that step() has
-   * nothing to do: an integer, read before any float. Until V8 optimises the step (about 1,500
-   * steps in Node 20) its baseline code boxes every float it reads, 16 B each; a glass without a
-   * wiper should cost nothing. Any write to the mode or an angle clears it.
-   */
-  private still = 0;
+  /** Current blade angle, rad. */
+  angle = 0;
+  /** Blade angle before the last step, rad. */
+  previousAngle = 0;
   /** Angular velocity over the last step, rad/s (sign = direction). */
   angularVelocity = 0;
   /** Smallest and largest angle swept since the last consumeSweep() (NaN when none). */
@@ -54,39 +51,6 @@ export class Wiper {
   /** Seconds left of the intermittent pause. */
   private pauseLeft = 0;
 
-  /** Running mode (configure() sets it). */
-  get mode(): WiperMode {
-    return this.modeValue;
-  }
-  set mode(mode: WiperMode) {
-    this.modeValue = mode;
-    this.still = 0;
-  }
-  /** Parked blade angle from +u, rad. */
-  get parkAngle(): number {
-    return this.parkValue;
-  }
-  set parkAngle(angle: number) {
-    this.parkValue = angle;
-    this.still = 0;
-  }
-  /** Current blade angle, rad. */
-  get angle(): number {
-    return this.angleValue;
-  }
-  set angle(angle: number) {
-    this.angleValue = angle;
-    this.still = 0;
-  }
-  /** Blade angle before the last step, rad. */
-  get previousAngle(): number {
-    return this.previousValue;
-  }
-  set previousAngle(angle: number) {
-    this.previousValue = angle;
-    this.still = 0;
-  }
-
   /** True while the blade moves. */
   get active(): boolean {
     return this.angularVelocity !== 0;
@@ -94,7 +58,6 @@ export class Wiper {
 
   /** Does carry() have work: the blade moved in the last step, or it holds drops to shed? */
   get pushing(): boolean {
-    if (this.still === 1) return this.carried > 0;
     return this.angle !== this.previousAngle || this.carried > 0;
   }
 
@@ -137,7 +100,6 @@ export class Wiper {
 
   /** Advances the blade by one step of `stepSeconds`. */
   step(): void {
-    if (this.still === 1) return; // off and parked: this step would leave everything as it is
     const dt = this.stepSeconds;
     const previous = this.angle;
     this.previousAngle = previous;
@@ -146,7 +108,6 @@ export class Wiper {
       if (this.mode === 'off') {
         this.angularVelocity = 0;
         this.angle = this.parkAngle;
-        if (previous === this.angle) this.still = 1;
         return;
       }
       if (this.mode === 'intermittent' && this.pauseLeft > 0) {
