@@ -28,15 +28,14 @@ const SPLASH_THRESHOLD = 1; // K_c
 const MIST_DIAMETER = 2; // mm: smaller impacts feed the mist
 const SPRAY_PER_STEP = 3; // spray water the glass catches in a step, m³
 const SIZE = 4;
-// what the step has, 1 or 0 (integers, read before any float)
-const RAINING = 0;
-const SPRAYING = 1;
 
 export class RainStage {
   /** Recent splashes and where their mist landed, for the renderer's mist layer. */
   readonly splashes = new ImpactLog(1024);
   private readonly c = new Float64Array(SIZE);
-  private readonly spawning = new Uint8Array(2);
+  /** Whether the step has rain impacts to draw, and spray to add. */
+  private raining = false;
+  private spraying = false;
   private readonly impacts = new ImpactSampler();
   /** A batch of the step's impact diameters, mm. */
   private readonly impactDiameters = new Float64Array(256);
@@ -77,7 +76,7 @@ export class RainStage {
     // leans sideways by φ = u/R_c and the closing speed falls as cos φ (glass.ts meanBendCosine)
     const bend = meanBendCosine(g);
     const impactRatePerArea = bend * impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, p.dropDiameterMax);
-    this.spawning[RAINING] = p.rainRate > 0 && impactRatePerArea > 0 ? 1 : 0;
+    this.raining = p.rainRate > 0 && impactRatePerArea > 0;
     const impactsPerStep = impactRatePerArea * g.width * g.height * p.timeStep;
     this.impacts.configure(mpLambda(Math.max(p.rainRate, 1e-9)), p.dropDiameterMin, p.dropDiameterMax, u, g.tilt, impactsPerStep);
     const mistTop = Math.min(p.mistDiameter, p.dropDiameterMax);
@@ -132,17 +131,17 @@ export class RainStage {
     this.mist.impactRate = rain[1] + sprayDrops;
     this.mist.coverageRate = rain[2] + sprayDrops * Math.PI * (SPRAY_DIAMETER / Math.cbrt(4)) ** 2;
     this.c[SPRAY_PER_STEP] = spray * g.width * g.height * p.timeStep;
-    this.spawning[SPRAYING] = this.c[SPRAY_PER_STEP] > 0 ? 1 : 0;
+    this.spraying = this.c[SPRAY_PER_STEP] > 0;
   }
 
   /** Spray, then this step's rain impacts. */
   run(): void {
-    if (this.spawning[SPRAYING] === 1) {
+    if (this.spraying) {
       // the traffic's spray joins the micro-droplet layer at its mean rate (no draw: the rain's stream is left alone)
       this.budget.sprayVolume += this.c[SPRAY_PER_STEP];
       this.budget.mistVolume += this.c[SPRAY_PER_STEP];
     }
-    if (this.spawning[RAINING] === 0) return;
+    if (!this.raining) return;
     const rng = this.rng;
     const n = this.impacts.count(rng);
     // the work budget: at most maxImpacts draws; beyond that each draw stands for ⌊n/m⌋ or
