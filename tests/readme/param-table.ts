@@ -1,4 +1,4 @@
-/** Prints the README's parameter table from PARAM_SPECS (`npx tsx tests/readme/param-table.ts`). */
+/** Prints the parameter table of docs/parameters.md from PARAM_SPECS (`npx tsx tests/readme/param-table.ts`). */
 import { PARAM_NAMES, PARAM_SPECS } from '../../src/sim/params';
 
 export function paramTableRows(): string[] {
