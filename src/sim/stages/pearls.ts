@@ -82,12 +82,13 @@ export class PearlStage {
       for (let k = 0; k < MAX_PEARLS_PER_STEP && tail[i] >= vp; k++) {
         const before = volume[i];
         // no pearl from a drop less than twice one (it keeps its water, and V − (V − V_p) stays
-        // exact) or when the pool is full: the tail is dropped. One store for both outcomes: a
-        // branch first taken long after V8 optimised this loop (the pool filling up) threw that
-        // code away mid-step, and the rest of the loop boxed its floats (330 kB that step)
+        // exact), nor when the pool is full: the tail is dropped
         const j = vp > 0.5 * before ? -1 : pool.claim();
-        tail[i] = j < 0 ? 0 : tail[i] - vp;
-        if (j < 0) break;
+        if (j < 0) {
+          tail[i] = 0;
+          break;
+        }
+        tail[i] -= vp;
         const kept = before - vp;
         volume[i] = kept;
         volume[j] = before - kept;

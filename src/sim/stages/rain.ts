@@ -226,13 +226,11 @@ export class RainStage {
         }
       }
       const i = pool.claim();
-      // a full pool's water, counted on every impact (0 while there is room): a branch taken for
-      // the first time long after V8 optimised deposit() threw that code away, and the baseline
-      // code it ran in then for about 1,500 steps boxed every float (1.3 kB a step, parked in drizzle)
-      const full = i < 0 ? 1 : 0;
-      b.overflowCount += full * impacts;
-      b.overflowVolume += full * kept[0];
-      if (full === 1) continue;
+      if (i < 0) {
+        b.overflowCount += impacts;
+        b.overflowVolume += kept[0];
+        continue;
+      }
       pool.posU[i] = u;
       pool.posV[i] = v;
       pool.volume[i] = kept[0];
