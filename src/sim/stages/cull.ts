@@ -39,14 +39,7 @@ export class CullStage {
     c[CUSP_SPEED] = CUSP_FACTOR * cornerSpeed;
   }
 
-  /**
-   * A drop goes by moving the last live drop (one already visited) into its slot. That copy is
-   * written here, in the loop over the drops, not made a call: on a glass at rest a drop goes a few
-   * times a step, too seldom for V8 to inline a call there or to optimise a function of its own for
-   * thousands of steps, and unoptimised code boxes every float it copies (16 B each, 29 B a step
-   * parked in drizzle). Done later in a pass of its own, the copy would miss the cache lines this
-   * loop has just read (0.2 ms a step at 100k drops).
-   */
+  /** Drops leave by swap-remove, so the loop runs from the last drop down: the one moved in is already visited. */
   run(): void {
     const pool = this.pool;
     const g = this.glass;
@@ -56,7 +49,7 @@ export class CullStage {
     const c = this.c;
     const stretchPerSpeed = c[STRETCH_PER_SPEED];
     const maxStretch = c[MAX_STRETCH];
-    const { posU, posV, velU, velV, volume, radius, height, mass, pinned, speed, stretch, born, calmUntil, id, wiped, settled, shape, tail, retention, dragFactor, windFactor, rolling } = pool;
+    const { posU, posV, velU, velV, volume, speed, stretch, id, wiped, settled, shape } = pool;
     const dead = this.frame.dead;
     // the outline of running drops (pearling.ts): a corner above U_c, a cusp above 2 U_c
     const outline = c[OUTLINE] === 1;
@@ -88,32 +81,9 @@ export class CullStage {
         if (wiped[i]) b.wipedOffCount++;
         if (!finite) this.warn(`drop ${id[i]} had a non-finite state and was removed`);
       }
-      const last = --pool.count;
-      dead[i] = dead[last];
-      if (i === last) continue;
-      // every per-drop array of the pool (removal.test.ts checks that none is left out)
-      posU[i] = posU[last];
-      posV[i] = posV[last];
-      velU[i] = velU[last];
-      velV[i] = velV[last];
-      volume[i] = volume[last];
-      radius[i] = radius[last];
-      height[i] = height[last];
-      mass[i] = mass[last];
-      pinned[i] = pinned[last];
-      speed[i] = speed[last];
-      stretch[i] = stretch[last];
-      born[i] = born[last];
-      calmUntil[i] = calmUntil[last];
-      id[i] = id[last];
-      wiped[i] = wiped[last];
-      settled[i] = settled[last];
-      shape[i] = shape[last];
-      tail[i] = tail[last];
-      retention[i] = retention[last];
-      dragFactor[i] = dragFactor[last];
-      windFactor[i] = windFactor[last];
-      rolling[i] = rolling[last];
+      // the last live drop (already visited) moves into slot i
+      dead[i] = dead[pool.count - 1];
+      pool.swapRemove(i);
     }
     b.onGlassCount = pool.count;
     b.onGlassVolume = sums[VOLUME_ON_GLASS];

@@ -168,6 +168,34 @@ export class DropPool {
     return i;
   }
 
+  /** Removes drop i: the last live drop moves into its slot, every per-drop array with it (tests/sim/removal.test.ts). */
+  swapRemove(i: number): void {
+    const last = --this.count;
+    if (i === last) return;
+    this.posU[i] = this.posU[last];
+    this.posV[i] = this.posV[last];
+    this.velU[i] = this.velU[last];
+    this.velV[i] = this.velV[last];
+    this.volume[i] = this.volume[last];
+    this.radius[i] = this.radius[last];
+    this.height[i] = this.height[last];
+    this.mass[i] = this.mass[last];
+    this.pinned[i] = this.pinned[last];
+    this.speed[i] = this.speed[last];
+    this.stretch[i] = this.stretch[last];
+    this.born[i] = this.born[last];
+    this.calmUntil[i] = this.calmUntil[last];
+    this.id[i] = this.id[last];
+    this.wiped[i] = this.wiped[last];
+    this.settled[i] = this.settled[last];
+    this.shape[i] = this.shape[last];
+    this.tail[i] = this.tail[last];
+    this.retention[i] = this.retention[last];
+    this.dragFactor[i] = this.dragFactor[last];
+    this.windFactor[i] = this.windFactor[last];
+    this.rolling[i] = this.rolling[last];
+  }
+
   clear(): void {
     this.count = 0;
   }
