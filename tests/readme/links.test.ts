@@ -1,7 +1,7 @@
 import { existsSync, statSync } from 'node:fs';
 import { dirname, relative, resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { headingAnchors, linkTargets, markdownFiles, readDoc, root } from './markdown';
+import { headingAnchors, linkTargets, markdownFiles, readDoc, root, withoutCode } from './markdown';
 
 /** A link that leaves the repository (a web address, mail) or is only an anchor on the same page. */
 const external = (target: string): boolean => /^[a-z][a-z0-9+.-]*:/i.test(target);
@@ -32,6 +32,17 @@ describe('links in the README and docs/', () => {
         }
       }
       expect(broken).toEqual([]);
+    });
+  }
+
+  // the dated notes in docs/notes/ may go stale honestly; the README and the docs may not
+  for (const file of files.filter((f) => !f.startsWith('docs/notes/'))) {
+    it(`every repository path ${file} names in code (\`src/…\`, \`tests/…\`, \`scripts/…\`, \`docs/…\`) exists`, () => {
+      const text = withoutCode(readDoc(file));
+      const missing = [...text.matchAll(/`((?:src|tests|scripts|docs|\.ci)\/[\w./-]+)`/g)]
+        .map((m) => m[1])
+        .filter((path) => !existsSync(resolve(root, path)));
+      expect(missing).toEqual([]);
     });
   }
 });
