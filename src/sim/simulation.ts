@@ -14,7 +14,8 @@ import { describeValue } from './describe';
 import { Fields } from './fields/fields';
 import type { GlassShape } from './formulas/glass';
 import { errorText, readOptions, type SimulationOptions } from './options';
-import { defaultParams, PARAM_SPECS, validateParam, validateParams, type ParamName, type SimParams, type ValidationResult } from './params';
+import { checkBatch } from './paramBatch';
+import { defaultParams, PARAM_SPECS, type ParamName, type SimParams, type ValidationResult } from './params';
 import { primeShapes } from './prime';
 import { Random } from './random';
 import { CullStage } from './stages/cull';
@@ -26,40 +27,13 @@ import { Wiper } from './stages/wiper';
 import { StepFrame } from './state/frame';
 import { DropPool } from './state/pool';
 import { contactAngles, DropShape } from './state/shape';
+import { readDrop, type AddDropOptions, type DropState } from './drops';
 import { DEG } from './units';
+
+export { MAX_DROP_SPEED, type AddDropOptions, type DropState } from './drops';
 
 export type { MistRate, WaterBudget } from './budget';
 export type { SimulationOptions } from './options';
-
-/** One drop as a plain object (the pool arrays are the fast path). */
-export interface DropState {
-  id: number;
-  u: number;
-  v: number;
-  velocityU: number;
-  velocityV: number;
-  volume: number;
-  radius: number;
-  pinned: boolean;
-}
-
-export interface AddDropOptions {
-  /** Across the glass, m, in [−W/2, W/2]. */
-  u: number;
-  /** Up the slope from the bottom edge, m, in [0, H]. */
-  v: number;
-  /** Volume, m³ (use `microliters()`). */
-  volume: number;
-  /** Initial velocity, m/s (default 0: at rest). */
-  velocityU?: number;
-  velocityV?: number;
-}
-
-/**
- * Fastest drop addDrop() accepts, m/s: above the fastest air the parameters allow (400 km/h ×
- * airflowFactor 2 up the glass and 200 km/h across, 229 m/s), which is what drives a drop.
- */
-export const MAX_DROP_SPEED = 250;
 
 export type SetResult = ValidationResult;
 const SET_OK: SetResult = Object.freeze({ ok: true });
@@ -135,7 +109,7 @@ export class Simulation {
     if (params !== undefined && params !== null && typeof params !== 'object') {
       this.warn(`createSimulation: the parameters must be an object, got ${describeValue(params)}; using the defaults`);
     } else if (params) {
-      this.applyBatch(params);
+      checkBatch(this.current, params, this.warn); // derived below, with the stages
     }
     this.rng = new Random(this.current.seed);
     this.splashRng = new Random(splashSeed(this.current.seed));
@@ -191,12 +165,6 @@ export class Simulation {
     return this.applyBatch(batch)[name];
   }
 
-  /** A rejection message with the value kept, for a known parameter (an unknown one keeps nothing). */
-  private keeping(message: string, name: string): string {
-    if (!Object.prototype.hasOwnProperty.call(this.current, name)) return message;
-    return `${message}; keeping ${describeValue((this.current as unknown as Record<string, unknown>)[name])}`;
-  }
-
   /**
    * Sets several parameters at once. Each value is checked on its own, then the cross rules
    * (θ_r ≤ θ_a, Dmin < Dmax, curvature) on the whole result, so `{ advancingAngle: 40,
@@ -211,53 +179,12 @@ export class Simulation {
   }
 
   private applyBatch(values: Partial<SimParams> | Record<string, unknown>): Record<string, SetResult> {
-    const out: Record<string, SetResult> = {};
-    if (values === null || typeof values !== 'object') {
-      this.warn(`setParams: expected an object of parameters, got ${describeValue(values)}; nothing changed`);
-      return out;
-    }
-    let names: string[];
-    try {
-      names = Object.keys(values);
-    } catch (error) {
-      this.warn(`setParams: the parameters could not be read (${errorText(error)}); nothing changed`);
-      return out;
-    }
-    const candidate = { ...this.current } as unknown as Record<string, unknown>;
-    const accepted: string[] = [];
-    for (const name of names) {
-      let value: unknown;
-      let r: SetResult;
-      try {
-        value = (values as Record<string, unknown>)[name];
-        r = validateParam(name, value);
-      } catch (error) {
-        r = { ok: false, message: `${describeValue(name)} could not be read (${errorText(error)})` };
-      }
-      Object.defineProperty(out, name, { value: r, enumerable: true, configurable: true, writable: true });
-      if (!r.ok) {
-        this.warn(this.keeping(r.message, name));
-        continue;
-      }
-      candidate[name] = value;
-      accepted.push(name);
-    }
-    if (accepted.length === 0) return out;
-    const cross = validateParams(candidate as unknown as SimParams);
-    if (!cross.ok) {
-      const was = (n: string): string => describeValue((this.current as unknown as Record<string, unknown>)[n]);
-      // a batch of one (set()) names only the value kept; a larger batch names each
-      this.warn(`${cross.message}; keeping ${accepted.length === 1 ? was(accepted[0]) : accepted.map((n) => `${n} = ${was(n)}`).join(', ')}`);
-      for (const name of accepted) out[name] = cross;
-      return out;
-    }
-    const reseed = accepted.includes('seed') && candidate.seed !== this.current.seed;
-    Object.assign(this.current, candidate);
-    if (this.rng) {
+    const { results, changed, reseed } = checkBatch(this.current, values, this.warn);
+    if (changed) {
       if (reseed) this.reseedStreams();
       this.derive();
     }
-    return out;
+    return results;
   }
 
   private reseedStreams(): void {
@@ -322,31 +249,9 @@ export class Simulation {
    * is scaled down to it (with a warning).
    */
   addDrop(options: AddDropOptions): number {
-    let u: unknown, v: unknown, volume: unknown, velocityU: unknown, velocityV: unknown;
-    try {
-      if (options === null || typeof options !== 'object') throw new TypeError(`expected { u, v, volume }, got ${describeValue(options)}`);
-      ({ u, v, volume, velocityU, velocityV } = options);
-    } catch (error) {
-      this.warn(`addDrop: ${errorText(error)}; no drop added`);
-      return -1;
-    }
-    let vu = velocityU ?? 0;
-    let vv = velocityV ?? 0;
-    if (!isFiniteNumber(u) || !isFiniteNumber(v) || !isFiniteNumber(volume) || !isFiniteNumber(vu) || !isFiniteNumber(vv) || !(volume > 0)) {
-      this.warn(`addDrop: u, v, volume and velocity must be finite numbers and volume > 0 (got u=${describeValue(u)}, v=${describeValue(v)}, volume=${describeValue(volume)}, velocity=(${describeValue(vu)}, ${describeValue(vv)}))`);
-      return -1;
-    }
-    const speed = Math.hypot(vu, vv);
-    if (speed > MAX_DROP_SPEED) {
-      this.warn(`addDrop: velocity (${vu}, ${vv}) m/s is faster than ${MAX_DROP_SPEED} m/s; scaled down to that speed`);
-      vu *= MAX_DROP_SPEED / speed;
-      vv *= MAX_DROP_SPEED / speed;
-    }
-    const g = this.glass;
-    if (u < -0.5 * g.width || u > 0.5 * g.width || v < 0 || v > g.height) {
-      this.warn(`addDrop: (${u}, ${v}) m is off the glass [${-0.5 * g.width}, ${0.5 * g.width}] × [0, ${g.height}]`);
-      return -1;
-    }
+    const drop = readDrop(options, this.glass, this.warn);
+    if (drop === null) return -1;
+    const { u, v, volume, velocityU: vu, velocityV: vv } = drop;
     this.pool.clock[0] = this.simulatedTime;
     const i = this.pool.push(u, v, vu, vv, volume);
     if (i < 0) {
@@ -494,7 +399,4 @@ export function createSimulation(params: Partial<SimParams> | null = {}, options
   return new Simulation(params, options);
 }
 
-function isFiniteNumber(x: unknown): x is number {
-  return typeof x === 'number' && Number.isFinite(x);
-}
 
