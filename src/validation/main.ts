@@ -6,7 +6,7 @@
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import './validation.css';
-import { GLASS_LABELS } from '../widget/params';
+import { GLASS_LABELS } from '../widget/glassPresets';
 import { CAPILLARY_LENGTH, GLASS_PRESETS, hemisphereVolume, toMicroliters, type GlassPresetName } from '../sim';
 import {
   airflowProfiles,

@@ -2,12 +2,15 @@
  * What a player shows behind the glass: the background asked for (kept while no canvas is
  * attached), the source showing it (a FallbackSwitch: the road stands in for a failed video or
  * picture), and its clock. The backdrop is the source's one owner: it advances it once per frame,
- * however many renderers sample its texture (both halves of the split view).
+ * however many renderers sample its texture (both halves of the split view), and it hands the
+ * road scene's traffic to the glasses as their spray source.
  */
 import type { WebGLRenderer } from 'three';
 import { RoadSceneSource, createBackground, type BackgroundSpec, type FallbackSwitch } from '../background';
 import { backgroundSpecProblem } from '../background/fallback';
-import { backgroundFromUrl } from './backgroundUrl';
+import { nearestCarAhead } from '../background/road/traffic';
+import type { Simulation } from '../sim';
+import { backgroundFromUrl } from '../background/spec';
 
 export interface RoadSize {
   width: number;
@@ -20,6 +23,8 @@ export class Backdrop {
   private source: FallbackSwitch | null = null;
   private lastTexture: unknown = null;
   private lastReady = false;
+  /** The car ahead found last: distance, m, and frontal area, m² (nearestCarAhead()). */
+  private readonly carAhead = new Float64Array(2);
 
   /** `spec`: the background asked for at start (checked like show()'s). */
   constructor(
@@ -70,6 +75,21 @@ export class Backdrop {
   /** Advances the source by `dt` seconds at the car's `speed`, m/s: once per frame. */
   update(renderer: WebGLRenderer, dt: number, speed: number): void {
     this.source?.update(renderer, dt, speed);
+  }
+
+  /**
+   * Once a frame, after the source moved: while the road scene with its cars is shown, its nearest
+   * car ahead in our lane is the glasses' scene traffic (the twin's only while split; see
+   * Simulation.setSceneTraffic(): it sprays while the user's `trafficDistance` is 0, and a distance
+   * the user sets wins). Another background, or the road without traffic: none. Allocates nothing.
+   */
+  feedTraffic(sim: Simulation, twin: Simulation | null): void {
+    const source = this.source?.current;
+    const road = source instanceof RoadSceneSource && source.showsTraffic ? source : null;
+    const ahead = road !== null && Number.isFinite(road.travel) && nearestCarAhead(road.travel, this.carAhead);
+    const distance = ahead ? this.carAhead[0] : 0;
+    sim.setSceneTraffic(distance, this.carAhead[1]);
+    if (twin !== null) twin.setSceneTraffic(distance, this.carAhead[1]);
   }
 
   /** True when the texture to sample or its readiness changed since the last call. */

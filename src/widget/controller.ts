@@ -12,7 +12,7 @@ import { PLAYER_OPTION_KEYS, SCENE_SETTLE, SCENE_SETTLE_BUDGET, copyOptions, rea
 import { SCENE_PRESETS, baseSceneParams, presetBackground, presetLook, type ScenePresetName } from './presets';
 import type { CanvasRecorder, Recording, RecordingStatus, RecordOptions } from './recorder';
 
-export { backgroundFromUrl } from './backgroundUrl';
+export { backgroundFromUrl } from '../background/spec';
 
 /** Options of {@link createWindshield}. */
 export interface WindshieldOptions extends PlayerOptions {

@@ -17,7 +17,7 @@ import { WindshieldController, backgroundFromUrl } from './controller';
 import { LOOK_SPECS, type LookName } from '../render/settings';
 import { describeValue, parseDecimal } from '../sim/describe';
 import { bindGui, type GuiBinding } from './gui';
-import { glassPresetOf } from './params';
+import { glassPresetOf } from './glassPresets';
 import { WindshieldPlayer, type PlayerStats } from './player';
 import { MAX_SETTLE, SCENE_SETTLE, SCENE_SETTLE_BUDGET } from './playerOptions';
 import { baseSceneParams } from './presets';

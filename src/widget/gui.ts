@@ -7,7 +7,7 @@ import GUI, { type Controller } from 'lil-gui';
 import { GLASS_PRESETS, PARAM_NAMES, PARAM_SPECS, WIPER_MODES, type GlassPresetName, type NumberSpec, type ParamName } from '../sim';
 import { LOOK_NAMES, LOOK_SPECS, type LookName, type LookSpec } from '../render/settings';
 import { describeValue, parseDecimal } from '../sim/describe';
-import { GLASS_LABELS, glassPresetOf } from './params';
+import { GLASS_LABELS, glassPresetOf } from './glassPresets';
 import type { WindshieldPlayer } from './player';
 
 /** Slider ranges narrower than the validation ranges, where the full range would make a slider useless. */

@@ -3,7 +3,7 @@
  * keep them useful. A handler that throws or is not a function never takes the caller down; the
  * rejections of a panel's intermediate keystrokes can be held back (quietly()); and while time
  * runs, a simulation warning that recurs every step is said once per REPEAT_MS, not 24 times a
- * frame.
+ * frame. A user's callback (onFrame, onChange, …) that throws is logged once.
  */
 import { describeValue } from '../sim/describe';
 
@@ -15,6 +15,7 @@ const REMEMBERED = 64;
 export class Messages {
   private readonly handler: ((message: string) => void) | null;
   private handlerFailed = false;
+  private callbackFailed = false;
   private quiet = false;
   private running = 0;
   private readonly repeated = new Map<string, number>();
@@ -60,6 +61,13 @@ export class Messages {
       this.repeated.set(key, now);
     }
     this.say(text);
+  }
+
+  /** The user's callback `name` threw `error`: logged the first time any callback throws; the caller goes on. */
+  callbackThrew(name: string, error: unknown): void {
+    if (this.callbackFailed) return;
+    this.callbackFailed = true;
+    console.error(`[windshield] the ${name} callback threw (logged once)`, error);
   }
 
   /** Runs `fn` with rejections and warnings held back. */

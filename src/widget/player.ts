@@ -2,48 +2,34 @@
  * The windshield on one canvas, shared by the demo page and the <windshield-rain> element: the
  * requestAnimationFrame loop and its statistics, and the lifecycle: GPU resources come and go with
  * attach()/release(), observers with connect()/disconnect(), so the simulation outlives both.
- * What it runs lives beside it: the two glasses of the split view (twin.ts) and their renderers
- * (views.ts), what a name set goes to (values.ts), the background and its clock (backdrop.ts), the
- * look (render/settings.ts), the options (playerOptions.ts), where messages go (messages.ts), what
- * stops the loop (loopGate.ts) and its figures (frameStats.ts).
+ * What it runs lives beside it: the two glasses of the split view (twin.ts), their renderers
+ * (views.ts) and the canvas and shared renderer they draw on (screen.ts), what a name set goes to (values.ts), the background and its clock (backdrop.ts), the
+ * look (render/settings.ts), the options (playerOptions.ts), where messages go (messages.ts), the
+ * settle of a fresh glass (settle.ts), what stops the loop (loopGate.ts) and its figures
+ * (frameStats.ts).
  */
 import type { WebGLRenderer } from 'three';
 import type { BackgroundSpec, FallbackSwitch } from '../background';
 import { Look, followCanvasSize, type WindshieldSettings } from '../render';
 import type { SetResult, SimParams, Simulation } from '../sim';
 import { describeValue, errorText } from '../sim/describe';
-import { Backdrop, type RoadSize } from './backdrop';
+import { Backdrop } from './backdrop';
 import { FrameStats, type PlayerStats } from './frameStats';
 import { LoopGate } from './loopGate';
 import { Messages } from './messages';
-import { MAX_SETTLE, checkOptions, messageHandler, type CheckedOptions, type PlayerOptions } from './playerOptions';
-import { SceneTraffic } from './sceneTraffic';
+import { MAX_SETTLE, checkAdvance, checkOptions, checkSteps, messageHandler, type CheckedOptions, type PlayerOptions } from './playerOptions';
+import { Settling } from './settle';
 import { SplitTwin } from './twin';
-import { acquireRenderer, fitRenderer, releaseRenderer } from './sharedRenderer';
+import { Screen } from './screen';
 import { SceneValues } from './values';
-import { SplitViews } from './views';
 
 export type { PlayerOptions } from './playerOptions';
 export type { PlayerStats } from './frameStats';
 
-/** Most fixed steps one step() or advance() call takes (10 simulated minutes at 1/240 s). */
-const MAX_STEPS_PER_CALL = 240 * 600;
-/** Simulated seconds between trail-map passes while settling (the drops' paths are drawn as straight capsules this long). */
-const SETTLE_FRAME = 1 / 10;
-/** Simulated seconds at the end of settling that run the trail map's passes (several of its memory times in the default scene). */
-const SETTLE_TRAIL = 6;
-/** Simulated seconds between the trail map's refill passes while settling (full-map passes; the drops' paths still every SETTLE_FRAME). */
-const SETTLE_REFILL = 0.5;
 /** Wall-clock milliseconds of settling one animation frame may take before it yields to the page. */
 const SETTLE_SLICE_MS = 40;
 /** Most frames one advance() call draws; more are merged into longer frames (the steps stay the same). */
 export const MAX_DRAWS_PER_CALL = 120;
-/**
- * Animation frames a lost context may go without its webglcontextlost event before it is taken
- * for dead (a canvas whose document went away, such as a removed iframe's) and replaced.
- */
-const DEAD_CONTEXT_FRAMES = 30;
-
 /**
  * Runs a windshield on a canvas. Create it, attach() a canvas (joins the page's one WebGL renderer,
  * see sharedRenderer.ts: each frame is drawn there and copied onto the canvas), connect() to start
@@ -65,45 +51,29 @@ export class WindshieldPlayer {
   onCanvasReplaced: ((canvas: HTMLCanvasElement) => void) | null = null;
 
   private readonly messages: Messages;
+  private readonly say = (text: string): void => this.messages.say(text);
   private readonly options: CheckedOptions;
   private readonly glasses: SplitTwin;
   private readonly look: Look;
   private readonly values: SceneValues;
   private readonly backdrop: Backdrop;
-  /** The road scene's car ahead as the glasses' traffic spray (sceneTraffic.ts). */
-  private readonly traffic = new SceneTraffic();
   private readonly gate: LoopGate;
-  private callbackReported = false;
+  private readonly settler: Settling;
   private isPaused: boolean;
   private disposed = false;
-  private lostFrames = 0;
-
-  private canvas: HTMLCanvasElement | null = null;
-  /** The canvas's 2D context: each frame is copied there from the shared renderer. */
-  private surface: CanvasRenderingContext2D | null = null;
-  private renderer: WebGLRenderer | null = null;
-  /** Drawing-buffer pixels per CSS pixel of this canvas (devicePixelRatio, capped). */
-  private pixelRatio = 1;
-  private views: SplitViews | null = null;
+  /** The canvas, the page's renderer and the glasses' renderers (screen.ts). */
+  private readonly screen: Screen;
   private stopResize: (() => void) | null = null;
 
   private lastTime = -1;
   private dirty = true;
-  /** Fixed steps of settling left (see settle()); -1 while a settle is due but not yet begun. */
-  private settleSteps = -1;
-  /** Wall-clock time (performance.now(), ms) the settle under way began. */
-  private settleBegan = 0;
   private errorReported = false;
-  // a map that does not load is said once (its message names the address), not once per renderer or rebuild
-  private mapFailureSaid = '';
-  private width = 1;
-  private height = 1;
 
   private readonly loopStats = new FrameStats();
 
   constructor(options: PlayerOptions = {}) {
     this.messages = new Messages(messageHandler(options));
-    const say = (text: string): void => this.messages.say(text);
+    const say = this.say;
     const checked = checkOptions(options, say);
     this.options = checked;
     this.glasses = new SplitTwin(checked.capacity, (text) => this.messages.warn(text), checked.split);
@@ -114,8 +84,9 @@ export class WindshieldPlayer {
     this.values = new SceneValues(this.glasses, this.look, this.messages);
     if (checked.params !== undefined) this.values.setParams(checked.params);
     this.isPaused = checked.paused;
-    if (checked.settle <= 0) this.settleSteps = 0;
+    this.settler = new Settling(checked.settle, this.messages);
     this.backdrop = new Backdrop(checked.background, say);
+    this.screen = new Screen({ lost: () => this.gate.block('context'), restored: () => this.onContextRestored(), say });
     this.gate = new LoopGate(
       (time) => {
         try {
@@ -180,14 +151,8 @@ export class WindshieldPlayer {
     try {
       this.onChange?.(name);
     } catch (error) {
-      this.reportCallback('onChange', error);
+      this.messages.callbackThrew('onChange', error);
     }
-  }
-
-  private reportCallback(name: string, error: unknown): void {
-    if (this.callbackReported) return;
-    this.callbackReported = true;
-    console.error(`[windshield] the ${name} callback threw (logged once)`, error);
   }
 
   /** Labels of the two halves of the split view. */
@@ -227,8 +192,8 @@ export class WindshieldPlayer {
    * stepped this way before it has settled is taken as the caller's: it is not settled any more.
    */
   step(count = 1): void {
-    const n = this.stepCount('step', count);
-    this.settleSteps = 0;
+    const n = checkSteps('step', count, this.say);
+    this.settler.finish();
     this.messages.beginRun();
     try {
       this.glasses.step(n);
@@ -241,7 +206,7 @@ export class WindshieldPlayer {
   /** Empties both glasses and restarts the rain's random stream; the next frame shows them settled again. */
   reset(): void {
     this.glasses.reset();
-    this.views?.resetTrail();
+    this.screen.views?.resetTrail();
     this.resettle();
     this.dirty = true;
   }
@@ -262,74 +227,32 @@ export class WindshieldPlayer {
       return;
     }
     this.options.settle = seconds;
-    if (seconds === 0) this.settleSteps = 0;
-    else if (this.settleSteps === -1 || (this.settleSteps === 0 && this.sim.time === 0 && this.loopStats.frames === 0)) this.settleSteps = -1;
+    this.settler.retime(seconds, this.sim.time === 0 && this.loopStats.frames === 0);
   }
 
   /** True until a fresh (or reset) glass has been rained on for the `settle` option's seconds. */
   get settling(): boolean {
-    return this.settleSteps !== 0;
+    return !this.settler.done;
   }
 
   private resettle(): void {
-    this.settleSteps = this.options.settle > 0 ? -1 : 0;
+    this.settler.restart(this.options.settle);
   }
 
   /**
    * Rains on a fresh glass for the `settle` option's simulated seconds before anything of it is
-   * shown, without drawing the glass. The trail map forgets its past within a few seconds (rain
-   * refills it, drops clear it), so only the last SETTLE_TRAIL seconds run its passes (the running
-   * product's own, every SETTLE_FRAME); before them the simulation alone steps, sampling how fast
-   * its moving drops clear the mist over the SETTLE_TRAIL seconds before, and the trail map starts
-   * from the steady density that gives (TrailMap.prime). Stops after `budgetMs` of wall-clock time
-   * (the loop goes on in the next animation frame); returns true once settled. Needs the
-   * renderers: false while detached.
+   * shown (settle.ts), for at most `budgetMs` of wall-clock time this call; returns true once
+   * settled. Needs the renderers: false while detached.
    */
   private settle(budgetMs: number): boolean {
-    if (this.settleSteps === 0) return true;
-    const views = this.views;
-    const renderer = this.renderer;
+    if (this.settler.done) return true;
+    const { views, renderer } = this.screen;
     if (views === null || renderer === null || renderer.getContext().isContextLost()) return false;
-    const dt = this.sim.params.timeStep;
-    const perFrame = Math.max(1, Math.round(SETTLE_FRAME / dt));
-    const trailSteps = Math.round(SETTLE_TRAIL / dt);
     // the glass settles under the spray of the road's car ahead, as it will run (draw() feeds it later)
-    this.traffic.feed(this.backdrop.current?.current, this.sim, this.glasses.split ? this.twin : null);
-    const t0 = performance.now();
-    if (this.settleSteps < 0) {
-      this.settleSteps = Math.min(MAX_STEPS_PER_CALL, Math.max(1, Math.round(this.options.settle / dt)));
-      this.settleBegan = t0;
-    }
-    this.messages.beginRun();
-    try {
-      while (this.settleSteps > 0) {
-        const rainOnly = this.settleSteps > trailSteps;
-        const n = Math.min(perFrame, rainOnly ? this.settleSteps - trailSteps : this.settleSteps);
-        this.glasses.step(n);
-        this.settleSteps -= n;
-        if (rainOnly) {
-          if (this.settleSteps <= 2 * trailSteps) views.sampleSweep();
-          if (this.settleSteps === trailSteps) views.primeTrail();
-        } else {
-          views.updateTrail(n * dt, SETTLE_REFILL);
-        }
-        if (performance.now() - t0 >= budgetMs) break;
-      }
-    } finally {
-      this.messages.endRun();
-    }
-    const budget = this.options.settleBudget;
-    if (this.settleSteps > 0 && budgetMs !== Infinity && budget > 0 && performance.now() - this.settleBegan >= budget) {
-      // out of start-up time (a slow machine): show the glass as it is, its trail map at the
-      // steady density of the drops so far rather than fresh mist
-      if (this.settleSteps > trailSteps) {
-        views.sampleSweep();
-        views.primeTrail();
-      }
-      this.settleSteps = 0;
-    }
+    this.backdrop.feedTraffic(this.sim, this.glasses.split ? this.twin : null);
+    const settled = this.settler.run(this.glasses, views, this.sim.params.timeStep, this.options.settle, budgetMs, this.options.settleBudget);
     this.dirty = true;
-    return this.settleSteps === 0;
+    return settled;
   }
 
   get split(): boolean {
@@ -348,7 +271,7 @@ export class WindshieldPlayer {
     if (split === this.split) return;
     this.glasses.setSplit(split);
     if (split) this.resettle(); // turning it on empties both glasses
-    if (this.renderer !== null) this.buildViews();
+    if (this.screen.renderer !== null) this.buildViews();
     this.dirty = true;
     this.changed('split');
   }
@@ -365,7 +288,7 @@ export class WindshieldPlayer {
     }
     if (url === this.options.microDropletUrl) return;
     this.options.microDropletUrl = url;
-    this.views?.setMicroDropletUrl(url);
+    this.screen.views?.setMicroDropletUrl(url);
   }
 
   /**
@@ -373,7 +296,7 @@ export class WindshieldPlayer {
    * backgroundFromUrl); a malformed spec or a failure falls back to the road, with a message.
    */
   setBackground(spec: BackgroundSpec | string): void {
-    this.backdrop.show(spec, this.roadSize(), this.isPaused);
+    this.backdrop.show(spec, this.screen.roadSize(this.options.roadMaxWidth), this.isPaused);
     this.dirty = true;
     this.changed('background');
   }
@@ -390,12 +313,12 @@ export class WindshieldPlayer {
 
   /** The WebGL renderer, shared by every windshield on the page (null while no canvas is attached). */
   get webgl(): WebGLRenderer | null {
-    return this.renderer;
+    return this.screen.renderer;
   }
 
   /** The canvas the windshield is shown on (null while none is attached). */
   get canvasElement(): HTMLCanvasElement | null {
-    return this.canvas;
+    return this.screen.canvas;
   }
 
   /** Marks the picture as stale, so a paused player redraws it (after changing `settings` directly). */
@@ -430,8 +353,8 @@ export class WindshieldPlayer {
       this.messages.say('attach: this windshield was disposed; nothing is drawn.');
       return;
     }
-    if (this.renderer !== null) {
-      if (this.canvas === canvas) return;
+    if (this.screen.renderer !== null) {
+      if (this.screen.canvas === canvas) return;
       this.release();
     }
     if (!(canvas instanceof HTMLCanvasElement)) {
@@ -439,27 +362,18 @@ export class WindshieldPlayer {
       return;
     }
     try {
-      const surface = canvas.getContext('2d', { alpha: false });
-      if (surface === null) throw new Error('the canvas gives no 2D context to show the WebGL picture in; it may hold another context already');
-      this.canvas = canvas;
-      this.surface = surface;
-      this.pixelRatio = Math.min(globalThis.devicePixelRatio || 1, this.options.maxPixelRatio);
-      const renderer = acquireRenderer(this, this.onRendererReplaced);
-      this.renderer = renderer;
-      renderer.domElement.addEventListener('webglcontextlost', this.onContextLost);
-      renderer.domElement.addEventListener('webglcontextrestored', this.onContextRestored);
+      const renderer = this.screen.open(canvas, this.options.maxPixelRatio);
       // joining while the page's context is lost: wait for its restore with the others
       if (renderer.getContext().isContextLost()) this.gate.block('context');
-      this.backdrop.attach(this.roadSize(), (text) => {
+      this.backdrop.attach(this.screen.roadSize(this.options.roadMaxWidth), (text) => {
         this.dirty = true;
         this.messages.say(text);
       });
       this.buildViews();
     } catch (error) {
       // no WebGL2 (or a GPU that fails us): undo what was made; the simulation stays as it is
-      if (this.renderer !== null) this.release();
-      this.canvas = null;
-      this.surface = null;
+      if (this.screen.renderer !== null) this.release();
+      this.screen.close();
       this.messages.say(`The windshield cannot be drawn here: WebGL2 is unavailable or failed (${errorText(error)}).`);
       return;
     }
@@ -474,17 +388,11 @@ export class WindshieldPlayer {
    */
   release(): void {
     this.gate.block('detached');
-    const renderer = this.renderer;
-    if (renderer === null) return;
+    if (this.screen.renderer === null) return;
     this.disconnect();
-    this.disposeViews();
+    this.screen.disposeViews();
     this.backdrop.release();
-    renderer.domElement.removeEventListener('webglcontextlost', this.onContextLost);
-    renderer.domElement.removeEventListener('webglcontextrestored', this.onContextRestored);
-    releaseRenderer(this);
-    this.renderer = null;
-    this.canvas = null;
-    this.surface = null;
+    this.screen.close();
     this.gate.clear('context');
   }
 
@@ -493,10 +401,9 @@ export class WindshieldPlayer {
    * canvas is off-screen (IntersectionObserver) or the tab is hidden. attach() first.
    */
   connect(): void {
-    const canvas = this.canvas;
-    const renderer = this.renderer;
+    const { canvas, renderer } = this.screen;
     if (canvas === null || renderer === null || this.stopResize !== null) return;
-    const ratio = { setPixelRatio: (r: number) => (this.pixelRatio = r) };
+    const ratio = { setPixelRatio: (r: number) => (this.screen.pixelRatio = r) };
     this.stopResize = followCanvasSize(canvas, ratio, this, { maxPixelRatio: this.options.maxPixelRatio });
     this.gate.observe(canvas);
     this.gate.unblock('disconnected');
@@ -522,20 +429,8 @@ export class WindshieldPlayer {
 
   /** Sizes the drawing buffer and the screen-space targets, CSS pixels (followCanvasSize calls it). */
   setSize(width: number, height: number): void {
-    this.width = width;
-    this.height = height;
-    const canvas = this.canvas;
-    if (canvas !== null) {
-      const w = Math.floor(width * this.pixelRatio);
-      const h = Math.floor(height * this.pixelRatio);
-      if (canvas.width !== w || canvas.height !== h) {
-        canvas.width = w;
-        canvas.height = h;
-      }
-    }
-    if (this.renderer !== null) fitRenderer(this.renderer, width, height, this.pixelRatio);
-    this.views?.setSize(width, height);
-    this.backdrop.fitRoad(this.roadSize());
+    this.screen.setSize(width, height);
+    this.backdrop.fitRoad(this.screen.roadSize(this.options.roadMaxWidth));
     this.dirty = true;
   }
 
@@ -546,16 +441,9 @@ export class WindshieldPlayer {
    */
   advance(seconds: number, frameSeconds = 1 / 30): void {
     const dt = this.sim.params.timeStep;
-    if (typeof frameSeconds !== 'number' || !Number.isFinite(frameSeconds) || frameSeconds <= 0) {
-      this.messages.say(`advance: the frame length ${describeValue(frameSeconds)} is not a positive number of seconds; nothing done`);
-      return;
-    }
-    if (typeof seconds !== 'number' || !Number.isFinite(seconds) || seconds < 0) {
-      this.messages.say(`advance: ${describeValue(seconds)} is not a finite number of seconds ≥ 0; nothing done`);
-      return;
-    }
+    if (!checkAdvance(seconds, frameSeconds, this.say)) return;
     let perFrame = Math.max(1, Math.round(frameSeconds / dt));
-    let remaining = this.stepCount('advance', Math.round(seconds / dt));
+    let remaining = checkSteps('advance', Math.round(seconds / dt), this.say);
     this.settle(Infinity);
     if (Math.ceil(remaining / perFrame) > MAX_DRAWS_PER_CALL) {
       perFrame = Math.ceil(remaining / MAX_DRAWS_PER_CALL);
@@ -582,20 +470,6 @@ export class WindshieldPlayer {
     this.settle(Infinity);
     this.draw(dt);
     this.frameDrawn();
-  }
-
-  /** A count of fixed steps from a caller: a whole number, at most MAX_STEPS_PER_CALL; 0 (reported) if unusable. */
-  private stepCount(what: string, count: unknown): number {
-    if (typeof count !== 'number' || !Number.isFinite(count) || count < 0) {
-      this.messages.say(`${what}: ${describeValue(count)} is not a finite number of steps ≥ 0; nothing done`);
-      return 0;
-    }
-    const n = Math.floor(count);
-    if (n > MAX_STEPS_PER_CALL) {
-      this.messages.say(`${what}: ${n} steps is more than ${MAX_STEPS_PER_CALL} at once; taking ${MAX_STEPS_PER_CALL}`);
-      return MAX_STEPS_PER_CALL;
-    }
-    return n;
   }
 
   // --- loop ---------------------------------------------------------------------------------
@@ -635,48 +509,39 @@ export class WindshieldPlayer {
     try {
       this.onFrame(this);
     } catch (error) {
-      this.reportCallback('onFrame', error);
+      this.messages.callbackThrew('onFrame', error);
     }
   }
 
   /** Advances the background once and renders both halves (or the one), `dt` simulated seconds on. */
   private draw(dt: number): void {
-    const renderer = this.renderer;
-    const views = this.views;
-    const surface = this.surface;
-    if (renderer === null || views === null || surface === null || this.gate.has('context') || renderer.getContext().isContextLost()) return;
+    const screen = this.screen;
+    if (this.gate.has('context') || !screen.drawable) return;
     const t0 = performance.now();
-    // the page's renderer at this canvas's size (the widgets draw in turn, each at its own)
-    fitRenderer(renderer, this.width, this.height, this.pixelRatio);
+    screen.fit();
     try {
       // a failing video or image falls back to the road inside; should the road itself fail, the
       // glass is still drawn (over its last picture) and the error reported once
-      this.backdrop.update(renderer, dt, this.sim.params.carSpeed / 3.6);
-      this.traffic.feed(this.backdrop.current?.current, this.sim, this.glasses.split ? this.twin : null); // its car ahead sprays
+      this.backdrop.update(screen.renderer!, dt, this.sim.params.carSpeed / 3.6);
+      this.backdrop.feedTraffic(this.sim, this.glasses.split ? this.twin : null); // its car ahead sprays
     } catch (error) {
       this.reportError(error);
     }
-    views.render(dt);
-    // the frame onto this canvas, in the same task (the drawing buffer is only whole until then)
-    surface.drawImage(renderer.domElement, 0, 0);
+    screen.views!.render(dt);
+    screen.show();
     this.loopStats.drawn(performance.now() - t0);
     this.dirty = false;
   }
 
   /**
-   * True while the canvas's 2D context is lost without its event: after DEAD_CONTEXT_FRAMES such
-   * frames the canvas is taken for dead (it never gets its context back) and replaced by a fresh
-   * one, same attributes, same place, where everything is rebuilt; the simulation goes on.
+   * True while the canvas's 2D context is lost without its event: once it is taken for dead
+   * (Screen.lostFrame()) the canvas is replaced by a fresh one, same attributes, same place, where
+   * everything is rebuilt; the simulation goes on.
    */
   private contextDied(): boolean {
-    const canvas = this.canvas;
-    const surface = this.surface as (CanvasRenderingContext2D & { isContextLost?: () => boolean }) | null;
-    if (canvas === null || surface === null || this.gate.has('context') || surface.isContextLost?.() !== true) {
-      this.lostFrames = 0;
-      return false;
-    }
-    if (++this.lostFrames < DEAD_CONTEXT_FRAMES) return true;
-    this.lostFrames = 0;
+    const state = this.screen.lostFrame(this.gate.has('context'));
+    if (state !== 'dead') return state === 'lost';
+    const canvas = this.screen.canvas!;
     const fresh = canvas.cloneNode(false) as HTMLCanvasElement;
     canvas.replaceWith(fresh);
     this.release();
@@ -686,7 +551,7 @@ export class WindshieldPlayer {
     try {
       this.onCanvasReplaced?.(fresh);
     } catch (error) {
-      this.reportCallback('onCanvasReplaced', error);
+      this.messages.callbackThrew('onCanvasReplaced', error);
     }
     return true;
   }
@@ -701,61 +566,19 @@ export class WindshieldPlayer {
   // --- GPU resources ------------------------------------------------------------------------
 
   private buildViews(): void {
-    this.disposeViews();
-    const options = {
-      look: this.look,
-      dropPass: this.options.dropPass,
-      microDropletUrl: this.options.microDropletUrl,
-      fov: this.options.fov,
-      onMapError: (text: string) => this.mapFailed(text),
-    };
-    this.views = new SplitViews(this.renderer!, this.sim, this.twin, options, this.split, this.backdrop.current, this.width, this.height);
+    const { dropPass, microDropletUrl, fov } = this.options;
+    const views = this.screen.buildViews(this.sim, this.twin, { look: this.look, dropPass, microDropletUrl, fov }, this.split, this.backdrop.current);
     // rebuilt under a glass that has been raining (a context restore, the split view turned off):
     // its trail map starts at the steady density of the drops as they are, not fully misted,
     // which the first climbing drops would cut into stripes (a settle still to come primes it itself)
-    if (this.settleSteps === 0 && this.sim.time > 0) {
-      this.views.sampleSweep();
-      this.views.primeTrail();
+    if (this.settler.done && this.sim.time > 0) {
+      views.sampleSweep();
+      views.primeTrail();
     }
   }
 
-  private mapFailed(text: string): void {
-    if (text === this.mapFailureSaid) return;
-    this.mapFailureSaid = text;
-    this.messages.say(text);
-  }
-
-  private disposeViews(): void {
-    this.views?.dispose();
-    this.views = null;
-  }
-
-  /** The road scene's target for this canvas: the fitted field of view magnifies the picture about 1.5×, so it is rendered that much finer. */
-  private roadSize(): RoadSize {
-    const ratio = this.pixelRatio;
-    const width = Math.min(this.options.roadMaxWidth, Math.max(256, Math.ceil((1.5 * this.width * ratio) / 64) * 64));
-    return { width, height: width / 2, samples: width > 512 ? 4 : 2 };
-  }
-
-  private readonly onContextLost = (event: Event): void => {
-    // keep the canvas restorable; the loop stops, and the simulation with it, until it is back
-    event.preventDefault();
-    this.gate.block('context');
-  };
-
-  /** The page's context was lost and every windshield moves to a fresh renderer: rebuild here. */
-  private readonly onRendererReplaced = (renderer: WebGLRenderer): void => {
-    const old = this.renderer;
-    if (old === null) return;
-    old.domElement.removeEventListener('webglcontextlost', this.onContextLost);
-    old.domElement.removeEventListener('webglcontextrestored', this.onContextRestored);
-    this.renderer = renderer;
-    renderer.domElement.addEventListener('webglcontextlost', this.onContextLost);
-    renderer.domElement.addEventListener('webglcontextrestored', this.onContextRestored);
-    this.onContextRestored();
-  };
-
-  private readonly onContextRestored = (): void => {
+  /** The page's context is back, or every windshield moved to a fresh renderer (Screen). */
+  private onContextRestored(): void {
     // three.js has re-initialised its state; every texture and target is uploaded again on use.
     // The renderers' own targets (trail map, normals) are rebuilt from scratch, the road redrawn.
     try {
@@ -766,5 +589,5 @@ export class WindshieldPlayer {
       this.reportError(error);
     }
     this.gate.unblock('context');
-  };
+  }
 }

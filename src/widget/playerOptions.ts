@@ -84,6 +84,8 @@ export const SCENE_SETTLE_BUDGET = 3000;
 export const MAX_SETTLE = 600;
 /** Largest pool a player accepts (two of them: the glass and its twin). */
 const MAX_CAPACITY = 1 << 20;
+/** Most fixed steps one step() or advance() call, or one settle, takes (10 simulated minutes at 1/240 s). */
+export const MAX_STEPS_PER_CALL = 240 * 600;
 
 /** Reads `key` of `options`; a read that throws is reported and reads as undefined. */
 export function readOption(options: object, key: string, say: (message: string) => void): unknown {
@@ -151,6 +153,33 @@ export function checkOptions(options: unknown, say: (message: string) => void): 
     settings: read('settings'),
     background: read('background'),
   };
+}
+
+/** A count of fixed steps from a caller of `what`: a whole number, at most MAX_STEPS_PER_CALL; 0 (reported) if unusable. */
+export function checkSteps(what: string, count: unknown, say: (message: string) => void): number {
+  if (typeof count !== 'number' || !Number.isFinite(count) || count < 0) {
+    say(`${what}: ${describeValue(count)} is not a finite number of steps ≥ 0; nothing done`);
+    return 0;
+  }
+  const n = Math.floor(count);
+  if (n > MAX_STEPS_PER_CALL) {
+    say(`${what}: ${n} steps is more than ${MAX_STEPS_PER_CALL} at once; taking ${MAX_STEPS_PER_CALL}`);
+    return MAX_STEPS_PER_CALL;
+  }
+  return n;
+}
+
+/** True if advance() may run `seconds` in frames of `frameSeconds`; false, with a message, if not. */
+export function checkAdvance(seconds: unknown, frameSeconds: unknown, say: (message: string) => void): boolean {
+  if (typeof frameSeconds !== 'number' || !Number.isFinite(frameSeconds) || frameSeconds <= 0) {
+    say(`advance: the frame length ${describeValue(frameSeconds)} is not a positive number of seconds; nothing done`);
+    return false;
+  }
+  if (typeof seconds !== 'number' || !Number.isFinite(seconds) || seconds < 0) {
+    say(`advance: ${describeValue(seconds)} is not a finite number of seconds ≥ 0; nothing done`);
+    return false;
+  }
+  return true;
 }
 
 /**

@@ -6,7 +6,7 @@ import type { BackgroundSpec } from '../background/fallback';
 import type { RoadLighting } from '../background/road/layout';
 import { LOOK_SPECS, type WindshieldSettings } from '../render/settings';
 import { REAL_GLASS, defaultParams, type SimParams } from '../sim';
-import { glassParams } from './params';
+import { glassParams } from './glassPresets';
 
 /**
  * The scene a page opens on: 8 mm/h rain, 60 km/h, FAS-coated glass, wiper off, with the

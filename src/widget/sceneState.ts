@@ -8,7 +8,7 @@
 import { GLASS_PRESETS, PARAM_NAMES, PARAM_SPECS, type GlassPresetName, type ParamName, type SimParams } from '../sim';
 import { LOOK_NAMES, LOOK_SPECS, defaultWindshieldSettings, isLookName, type WindshieldSettings } from '../render';
 import { clip, parseDecimal } from '../sim/describe';
-import { glassParams } from './params';
+import { glassParams } from './glassPresets';
 import { SCENE_PRESETS, baseSceneParams, type ScenePresetName } from './presets';
 import type { BackgroundSpec } from '../background';
 

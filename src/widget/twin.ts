@@ -4,7 +4,7 @@
  * (GLASS_ONLY); the twin is stepped only while the split view is on.
  */
 import { PARAM_NAMES, createSimulation, type SetResult, type SimParams, type Simulation } from '../sim';
-import { glassLabel, glassParams } from './params';
+import { glassLabel, glassParams } from './glassPresets';
 
 /** Parameters that differ between the two halves of the split view; everything else is mirrored. */
 const GLASS_ONLY = new Set<string>(['advancingAngle', 'recedingAngle', 'dropShape']);

@@ -9,7 +9,7 @@ import { isLookName } from '../render';
 import { GLASS_PRESETS, PARAM_SPECS, type GlassPresetName, type ParamName, type SetResult } from '../sim';
 import { describeValue } from '../sim/describe';
 import type { Messages } from './messages';
-import { glassParams, glassPresetOf, unknownSetting } from './params';
+import { glassParams, glassPresetOf, unknownSetting } from './glassPresets';
 import { readEntries } from './playerOptions';
 import type { SplitTwin } from './twin';
 

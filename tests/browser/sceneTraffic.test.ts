@@ -4,7 +4,7 @@ import { expect, it } from 'vitest';
 import { RoadSceneSource } from '../../src/background';
 import { kmh, meanBendCosine, sprayDeposition } from '../../src/sim';
 import { WindshieldPlayer } from '../../src/widget/player';
-import { nearestCarAhead } from '../../src/widget/sceneTraffic';
+import { nearestCarAhead } from '../../src/background/road/traffic';
 
 it('the nearest car ahead sets the spray and it follows the car; a distance the user sets wins; another background: none', () => {
   const canvas = document.createElement('canvas');

@@ -172,17 +172,31 @@ export function delineator(): BufferGeometry {
   ]);
 }
 
+/**
+ * The parts of carBody(), m: width (x), height (y), length (z) and centre; the car's centre is at
+ * x = z = 0 on the ground, its rear towards +z. The wheels stand at ±x, ±z.
+ */
+export const CAR_PARTS = {
+  body: { width: 1.8, height: 0.75, length: 4.4, y: 0.62, z: 0 },
+  cabin: { width: 1.55, height: 0.55, length: 2.3, y: 1.27, z: 0.35 },
+  rearWindow: { width: 1.3, height: 0.42, length: 0.04, y: 1.29, z: 1.51 },
+  bumper: { width: 1.82, height: 0.18, length: 0.1, y: 0.32, z: 2.2 },
+  wheel: { width: 0.3, height: 0.62, length: 0.7, x: 0.78, y: 0.31, z: 1.35 },
+} as const;
+
 /** A generic hatchback seen from behind; the rear is at z = +2.2. */
 export function carBody(): BufferGeometry {
+  const { body, cabin, rearWindow, bumper, wheel } = CAR_PARTS;
+  const part = (p: { width: number; height: number; length: number; y: number; z: number }, hex: string, x = 0, z = p.z) => box(p.width, p.height, p.length, x, p.y, z, hex);
   return merge([
-    box(1.8, 0.75, 4.4, 0, 0.62, 0, '#ffffff'),
-    box(1.55, 0.55, 2.3, 0, 1.27, 0.35, '#ffffff'),
-    box(1.3, 0.42, 0.04, 0, 1.29, 1.51, '#101418'), // rear window
-    box(1.82, 0.18, 0.1, 0, 0.32, 2.2, '#222222'), // bumper
-    box(0.3, 0.62, 0.7, -0.78, 0.31, 1.35, '#111111'), // wheels
-    box(0.3, 0.62, 0.7, 0.78, 0.31, 1.35, '#111111'),
-    box(0.3, 0.62, 0.7, -0.78, 0.31, -1.35, '#111111'),
-    box(0.3, 0.62, 0.7, 0.78, 0.31, -1.35, '#111111'),
+    part(body, '#ffffff'),
+    part(cabin, '#ffffff'),
+    part(rearWindow, '#101418'),
+    part(bumper, '#222222'),
+    part(wheel, '#111111', -wheel.x, wheel.z),
+    part(wheel, '#111111', wheel.x, wheel.z),
+    part(wheel, '#111111', -wheel.x, -wheel.z),
+    part(wheel, '#111111', wheel.x, -wheel.z),
   ]);
 }
 

@@ -16,7 +16,7 @@ import {
   type Vector4,
 } from 'three';
 import { CAR_COLOURS, CAR_DRIFT, CARS, LIGHT_COUNT, NIGHT_TAIL_LAMP, TAIL_LAMP, type Car } from './layout';
-import { carBody } from './props';
+import { CAR_PARTS, carBody } from './props';
 import { createGlowTexture } from './textures';
 
 // Per-frame scratch (no allocation in place()).
@@ -41,6 +41,44 @@ export function carPosition(car: Car, travel: number, out: Vector3): Vector3 {
     0,
     car.z + CAR_DRIFT.along * Math.sin(travel / 97 + car.phase * 1.7),
   );
+}
+
+/** Our lane: the right one, centred at 1.8 m, 3.6 m wide (layout.ts: the driver sits at EYE_X, left of its centre). */
+const LANE_CENTRE = 1.8;
+const LANE_HALF_WIDTH = 1.8;
+/** From a car's centre to the back of its rear bumper, m (carBody()). */
+const CAR_REAR = CAR_PARTS.bumper.z + CAR_PARTS.bumper.length / 2;
+/**
+ * A car's frontal area at scaleY 1, m² (carBody()): the body, the cabin, and the two wheels'
+ * height below the body, scaled by the car's scaleY.
+ */
+const CAR_FRONTAL_AREA = (() => {
+  const { body, cabin, wheel } = CAR_PARTS;
+  return body.width * body.height + cabin.width * cabin.height + 2 * wheel.width * (body.y - body.height / 2);
+})();
+
+const scratchAhead = new Vector3();
+
+/**
+ * The nearest car ahead in our lane after `travel` m: writes its distance (m, from the eye at z = 0
+ * to its rear) and frontal area (m²) into out[0], out[1]; false (out untouched) when none is
+ * ahead. The road scene's traffic as the simulation's spray source (Backdrop.feedTraffic()).
+ * Allocates nothing.
+ */
+export function nearestCarAhead(travel: number, out: Float64Array): boolean {
+  let best = Infinity;
+  for (let i = 0; i < CARS.length; i++) {
+    const car = CARS[i];
+    carPosition(car, travel, scratchAhead);
+    if (Math.abs(scratchAhead.x - LANE_CENTRE) >= LANE_HALF_WIDTH) continue;
+    const distance = -(scratchAhead.z + CAR_REAR);
+    if (distance > 0 && distance < best) {
+      best = distance;
+      out[0] = distance;
+      out[1] = CAR_FRONTAL_AREA * car.scaleY;
+    }
+  }
+  return best < Infinity;
 }
 
 /**

@@ -1,7 +1,7 @@
 /**
- * Parameter helpers shared by the demo, the widget and the validation page: the glass presets as
- * parameter sets, their names, and what to say about a name that is not a setting. (Several
- * values at once: Simulation.setParams, which checks the cross rules on the batch as a whole.)
+ * The glass presets as the widget, the demo and the validation page use them: as parameter sets,
+ * by their names and labels; and what to say about a name that is not a setting. (Several values
+ * at once: Simulation.setParams, which checks the cross rules on the batch as a whole.)
  */
 import { LOOK_NAMES } from '../render/settings';
 import { GLASS_PRESETS, PARAM_NAMES, type GlassPresetName, type SimParams } from '../sim';

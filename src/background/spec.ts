@@ -1,4 +1,4 @@
-import type { BackgroundSpec } from '../background';
+import type { BackgroundSpec } from './fallback';
 
 const IMAGE_EXTENSION = /\.(png|jpe?g|webp|gif|avif|bmp|svg)(?:[?#]|$)/i;
 
