@@ -4,8 +4,9 @@ import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import { resolve } from 'node:path';
 
-// Two projects: the pure simulation runs in Node; GPU code runs in real Chromium
-// (Debian's build renders WebGL2 in software through SwiftShader).
+// Three projects: the pure simulation runs in Node; GPU code runs in real Chromium (Debian's build
+// renders WebGL2 in software through SwiftShader); `alloc` holds the checks of V8's allocation
+// behaviour (npm run test:alloc, not part of npm test: they depend on the engine and on load).
 const chromiumPath = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 
 export default defineConfig({
@@ -16,8 +17,18 @@ export default defineConfig({
           name: 'node',
           environment: 'node',
           include: ['tests/**/*.test.ts'],
-          exclude: ['tests/browser/**'],
+          exclude: ['tests/browser/**', 'tests/alloc/**'],
           testTimeout: 60_000,
+        },
+      },
+      {
+        test: {
+          name: 'alloc',
+          environment: 'node',
+          include: ['tests/alloc/**/*.test.ts'],
+          testTimeout: 240_000,
+          // one child process at a time: the counts are read beside as little load as possible
+          fileParallelism: false,
         },
       },
       {

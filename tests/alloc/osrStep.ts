@@ -1,16 +1,12 @@
 /**
- * Child of osrAllocation.test.ts: a glass stepped, then the bytes its step allocates. Prints one
- * JSON line. By default a city glass with every mechanism on (run under --always-osr);
- * OSR_SCENE=highway: the paper's model at 120 km/h. OSR_DEOPT=name,…: after the warm-up, the
- * optimised code of those Simulation methods is thrown away (needs --allow-natives-syntax), which
- * in Node 20 leaves their loops in on-stack-replacement code for good, and the glass steps on
- * before it is measured.
+ * Child of osrAllocation.test.ts: a city glass with every mechanism on (run under --always-osr),
+ * stepped, then the bytes its step allocates. Prints one JSON line.
  */
 import { createSimulation, REAL_GLASS } from '../../src/sim';
 import { allocatedBytes } from '../bench/isolate';
 
 const drops = Number(process.env.OSR_DROPS ?? 4000);
-const scene = process.env.OSR_SCENE === 'highway' ? { carSpeed: 120, crosswind: 10, rainRate: 20 } : { carSpeed: 50, crosswind: 5, rainRate: 10, ...REAL_GLASS };
+const scene = { carSpeed: 50, crosswind: 5, rainRate: 10, ...REAL_GLASS };
 const sim = createSimulation({ seed: 1, ...scene }, { capacity: Math.ceil(drops * 1.2), onWarning: () => {} });
 const w = sim.glass.width;
 const h = sim.glass.height;
@@ -24,12 +20,6 @@ for (let k = 0; k < drops; k++) {
   sim.addDrop({ u: -0.5 * w + ((k % cols) + 0.5) * (w / cols), v: (Math.floor(k / cols) + 0.5) * (h / rows), volume: (2 / 3) * Math.PI * radius ** 3 });
 }
 for (let k = 0; k < Number(process.env.OSR_WARM ?? 600); k++) sim.step();
-if (process.env.OSR_DEOPT) {
-  const deoptimize = new Function('f', '%DeoptimizeFunction(f)') as (f: unknown) => void;
-  const methods = Object.getPrototypeOf(sim) as Record<string, unknown>;
-  for (const name of process.env.OSR_DEOPT.split(',')) deoptimize(methods[name]);
-  for (let k = 0; k < 1500; k++) sim.step();
-}
 const steps = 100;
 const bytes = await allocatedBytes(sim, steps, 3);
 console.log(JSON.stringify({ drops: sim.pool.count, bytesPerStep: bytes / steps }));

@@ -1,11 +1,7 @@
 /**
- * The rain stage allocates nothing per step once V8 has optimised it. It used to box a float for
- * every impact it drew: deposit() read the mist diameter from the parameters object, which many
- * hidden classes pass through, so the load was a generic one that returns a new heap number
- * (about 1 kB per step at 10 mm/h over 10k drops, 2.5 kB at 30 mm/h). The step reads its
- * parameters from typed slots now. Allocation is the young generation's growth over runs of steps
- * with no collection in them (tests/bench/isolate.ts), after enough steps that V8 has optimised
- * the code that runs once a step (about 1,500 in Node 20; before that its baseline code boxes).
+ * V8-tier check (npm run test:alloc): the rain stage boxes no float per impact once V8 has
+ * optimised it (docs/hot-path.md H2: its constants come from its config array, never from the
+ * parameters object, whose generic loads box).
  */
 import { describe, expect, it } from 'vitest';
 import { createSimulation } from '../../src/sim';

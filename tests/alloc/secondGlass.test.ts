@@ -1,14 +1,6 @@
 /**
- * A simulation built after another one has run hot steps as well as the first: no allocation per
- * step, its loops still optimised. In Node 20 (V8 11.3) the second glass of a process used to lose
- * its optimised step for good and allocate 150–290 kB per step with 10k moving drops (the
- * objects' hidden classes changed under the first glass's optimised code; simulation.ts
- * primeShapes). Allocation is read as the growth of the young generation over runs of steps in
- * which no garbage collection ran (tests/bench/isolate.ts), which changes nothing the compiler sees.
- * (A glass of the paper's model built after a hot one with every mechanism on lost its optimised
- * step about one run in eight under load, 110–120 kB per step: V8 ran its loops through
- * on-stack-replacement code, which boxed floats at every drop. osrAllocation.test.ts covers that
- * state; such a pair now reads 80–566 B per step.)
+ * V8-tier check (npm run test:alloc): a simulation built after another one has run hot steps as
+ * well as the first, its loops still optimised (src/sim/prime.ts says why Node 20 needs priming).
  */
 import { describe, expect, it } from 'vitest';
 import { createSimulation, type Simulation } from '../../src/sim';

@@ -1,13 +1,6 @@
 /**
- * A pool that fills up long after the step was optimised. The rain's deposit() and the pearls'
- * shedPearls() each had a branch for a full pool that ran for the first time then; V8 threw the
- * optimised code away there, and deposit(), called once a step, could stay in the baseline tier
- * for about 1,500 steps, boxing every float of every impact (301–1,385 B per step on this glass in
- * 5 of 6 processes). Both count a full pool without a branch of their own now: 0–1 B per step in
- * 8 processes alone or beside two busy ones, but 129–1,480 B in 3 of 10 beside five busy
- * processes and 129 and 481 B in two CI runs (deposit() still optimised where it was checked), a
- * state not traced down; so that figure is not asserted here. What is asserted is that a full pool turns impacts and
- * pearls away with the water counted.
+ * A pool that fills up long after the start: the rain and the pearls turn impacts and pearls away
+ * with their water counted, and the budget still balances.
  */
 import { describe, expect, it } from 'vitest';
 import { createSimulation, REAL_GLASS } from '../../src/sim';
