@@ -278,7 +278,8 @@ describe('callbacks and sources that throw', () => {
     const { windshield, messages } = open({ params: { rainRate: 20 } });
     await framesAbove(windshield, 0);
     const started = performance.now();
-    const integrate = vi.spyOn(windshield.simulation as unknown as { integrate(): void }, 'integrate').mockImplementation(() => {
+    const stages = (windshield.simulation as unknown as { stages: { integrate: { run(): void } } }).stages;
+    const integrate = vi.spyOn(stages.integrate, 'run').mockImplementation(() => {
       throw new Error('integration broke');
     });
     await expect.poll(() => integrate.mock.calls.length, { timeout: 30_000 }).toBeGreaterThan(48);
