@@ -3,11 +3,14 @@ import {
   coxFunction,
   createSimulation,
   criticalCapillaryNumber,
+  dropOutline,
   MIN_PEARL_WIDTH,
   pearlVolume,
   SHAPE_CORNER,
   SHAPE_CUSP,
   SHAPE_ROUNDED,
+  tailVolumeRate,
+  tailWidth,
   type SimParams,
 } from '../../src/sim';
 
@@ -33,6 +36,9 @@ function simpsonG(theta: number): number {
 }
 const U_CORNER = ((simpsonG(40 * DEG) / 13.8) * GAMMA) / MU; // 0.197 m/s
 const U_CUSP = 2 * U_CORNER;
+/** The capillary number Ca = μ_w U / γ of a speed, and the corner's Ca_c. */
+const ca = (speed: number): number => (MU * speed) / GAMMA;
+const CA_CORNER = ca(U_CORNER);
 
 function launch(speed: number, params: Partial<SimParams> = {}, volume = 20 * UL) {
   const sim = createSimulation({ ...LEVEL, ...params }, { onWarning: () => {} });
@@ -57,6 +63,7 @@ describe('pearling thresholds (Podgorski, Flesselles & Limat 2001; Cox–Voinov)
       const sim = launch(speed);
       sim.step();
       expect(sim.pool.shape[0]).toBe(outline);
+      expect(dropOutline(ca(speed), CA_CORNER)).toBe(outline);
     }
     for (const factor of [0.5, 1.5, 1.9, 1.97]) {
       const sim = launch(factor * U_CORNER);
@@ -83,9 +90,9 @@ describe('pearls', () => {
         sim.step();
         const i = sim.indexOf(1);
         const speed = Math.hypot(sim.pool.velU[i], sim.pool.velV[i]);
-        const w = speed > U_CUSP ? 2 * 0.1 * sim.pool.radius[i] * (1 - U_CUSP / speed) : 0;
+        const w = tailWidth(ca(speed), CA_CORNER, sim.pool.radius[i], 0.1); // β = 0.1, the default
         expect(u).toBeGreaterThan(0);
-        expected += ((Math.PI * w * w) / 8) * speed * sim.params.timeStep;
+        expected += tailVolumeRate(speed, w) * sim.params.timeStep;
       }
       counts.push(sim.budget.pearlCount);
       // shed = drawn − what the tail holds still (less than one pearl; pearl sizes follow the width)

@@ -67,11 +67,6 @@ export function dropOutline(ca: number, critical: number): number {
   return ca >= CUSP_FACTOR * critical ? SHAPE_CUSP : ca >= critical ? SHAPE_CORNER : SHAPE_ROUNDED;
 }
 
-/** Half-angle φ of the rear corner, rad: asin(Ca_c / Ca), π/2 (no corner) below Ca_c. */
-export function cornerHalfAngle(ca: number, critical: number): number {
-  return ca > critical ? Math.asin(critical / ca) : 0.5 * Math.PI;
-}
-
 /** Width of the cusp's tail, m: 2R_c β (1 − Ca_p/Ca) above the pearling onset Ca_p = 2 Ca_c, else 0. */
 export function tailWidth(ca: number, critical: number, contactRadius: number, beta: number): number {
   const onset = CUSP_FACTOR * critical;

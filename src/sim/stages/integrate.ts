@@ -33,11 +33,10 @@ const DETACH = 10; // detachment from the convex glass
 const INV_HYSTERESIS = 11; // 1/(cos θ_r − cos θ_a), 0 when that is 0
 const CONTACT_RATIO = 12; // contact radius over footprint radius
 const WET_PULL = 13; // γ (1 − cos θ_s): the wet film's pull per unit of its integral, N/m
-const WET_LOSS = 14; // 1 − f_wet: how much of the retention a wet film takes away
-const GUST_REACH = 15; // the largest gust |δ|, m/s
-const GUST_RATE = 16; // the fastest change of the gust at a point, m/s²
-const LINE_SLOPE = 17; // the contact field's lineSlope, 1/m (0 off)
-const SIZE = 18;
+const GUST_REACH = 14; // the largest gust |δ|, m/s
+const GUST_RATE = 15; // the fastest change of the gust at a point, m/s²
+const LINE_SLOPE = 16; // the contact field's lineSlope, 1/m (0 off)
+const SIZE = 17;
 
 export class IntegrateStage {
   private readonly c = new Float64Array(SIZE);
@@ -68,7 +67,6 @@ export class IntegrateStage {
     c[INV_HYSTERESIS] = hysteresis > 0 ? 1 / hysteresis : 0;
     c[CONTACT_RATIO] = contactRatio(p, angles);
     c[WET_PULL] = SURFACE_TENSION * (1 - Math.cos(angles.staticAngle));
-    c[WET_LOSS] = 1 - p.wetRetention;
     c[GUST_REACH] = Math.SQRT2 * gusts.bound;
     c[GUST_RATE] = gusts.rate;
     c[LINE_SLOPE] = contact.enabled ? contact.lineSlope : 0;
@@ -218,7 +216,7 @@ export class IntegrateStage {
         field.hysteresisFor(posU, posV, i);
         fRet = retention[i] * field.result[0] * c[INV_HYSTERESIS];
       }
-      if (wetOn) fRet *= 1 - wet.result[0] * c[WET_LOSS]; // WetnessField.retentionFactor(w), written out (twin-tested)
+      if (wetOn) fRet *= wet.retentionFactor(wet.result[0]);
       if (atRest) {
         // hysteresis pins the drop until gravity + drag exceed the retention force (N)
         const f = Math.sqrt(fu * fu + fv * fv);
