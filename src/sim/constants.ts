@@ -1,4 +1,4 @@
-/** Physical constants at 20 °C and 1 atm (SI units), from shared PHYSICS.md. */
+/** Physical constants at 20 °C and 1 atm (SI units), from docs/physics.md. */
 export const SURFACE_TENSION = 0.0728; // γ, N/m
 export const WATER_DENSITY = 998.2; // ρ_w, kg/m³
 export const WATER_VISCOSITY = 1.002e-3; // μ_w, Pa·s

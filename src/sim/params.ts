@@ -1,6 +1,6 @@
 /**
  * The one flat parameter object of the simulation, its documented defaults and units, the glass
- * presets of PHYSICS.md, and validation. Parameters are in the units a user thinks in (km/h, mm/h,
+ * presets of docs/physics.md, and validation. Parameters are in the units a user thinks in (km/h, mm/h,
  * degrees, mm); the simulation converts them to SI once when they change, never per step.
  */
 import { describeValue } from './describe';
@@ -241,7 +241,7 @@ export function defaultParams(): SimParams {
   return p as unknown as SimParams;
 }
 
-/** Glass presets (PHYSICS.md): typical advancing / receding contact angles, degrees. */
+/** Glass presets (docs/physics.md): typical advancing / receding contact angles, degrees. */
 export interface GlassPreset {
   label: string;
   advancingAngle: number;

@@ -3,8 +3,8 @@
  * seeded through splitmix32 so any integer seed gives a well-mixed state): fast, identical in Node
  * and every browser. No allocation per call: the state is an Int32Array; nextInt32() and nextInto()
  * run the generator themselves, and the others call nextInto(), through which no float and no
- * 32-bit integer passes (see simulation.ts on allocation: a 32-bit result is no small integer, so
- * it is boxed like a float when returned un-inlined).
+ * 32-bit integer passes (docs/hot-path.md H3: a 32-bit result is no small integer, so it is boxed
+ * like a float when returned un-inlined).
  */
 
 /** 2^−32: a uniform float from 32 random bits. */

@@ -7,7 +7,7 @@
  * Brochard-Wyart & Quéré, Capillarity and Wetting Phenomena, 2004, §5), on untreated glass
  * (θ_r 5–20°), not on repellent coatings (θ_r ≥ 70°). So a moving drop sets the wetness of the
  * cells under its contact circle to 1 when θ_r is below `wetRecedingLimit` (30° default: between
- * the two families of PHYSICS.md's presets), and writes nothing otherwise.
+ * the two families of docs/physics.md's presets), and writes nothing otherwise.
  *
  * Drying. w(t) = exp(−(t − t_w)/τ) after the last wetting at t_w, τ the drying time: a film of
  * thickness h evaporating at E (m/s) lasts h/E; a micrometre film at E ≈ 3e-8 m/s (humid air in

@@ -103,7 +103,7 @@ export function dragForce(relativeSpeed: number, radius: number, delta: number, 
 }
 
 /**
- * Contact-angle-hysteresis retention force (paper eq. 2 corrected in PHYSICS.md, N):
+ * Contact-angle-hysteresis retention force (paper eq. 2 corrected in docs/physics.md, N):
  * F = k γ w (cos θ_r − cos θ_a), w = 2R the contact-line width. Angles in radians.
  */
 export function retentionForce(radius: number, advancing: number, receding: number, k: number): number {
@@ -149,9 +149,8 @@ export function criticalAngle(volume: number, advancing: number, receding: numbe
  * bits, the exponent and the top six bits of the mantissa, which is an index spaced evenly in
  * log2 Re with no logarithm (with Math.log10 here and Math.sin for the bend, the integration of
  * 10k moving drops took 0.93 ms; with neither, 0.36 ms).
- * Both branches are computed inline and chosen by one conditional expression: a float returned
- * from a call the optimiser does not inline (dragCoefficient() has three pow()s) is boxed, 16 B per
- * moving drop per step (`npm run bench:sim`).
+ * Both branches are computed inline and chosen by one conditional expression (docs/hot-path.md H3:
+ * dragCoefficient() has three pow()s and is not inlined).
  */
 export class DragTable {
   /** log2 of the first sample's Re. */
@@ -182,10 +181,8 @@ export class DragTable {
 
   /**
    * C_D(Re) for Re > 0 (Re ≤ 0 has no flow: callers give no drag for it); clamped above 2²⁰.
-   * Simulation.integrate() has these lines inline, on the arrays above, and must be changed with
-   * them: when the mechanisms' calls took the optimiser's inlining budget, this call stayed out of
-   * line and boxed its argument and result. (The paper fixture, tests/sim/mechanisms.test.ts, was
-   * made with this call in the step and still holds bit for bit.)
+   * The integrate stage has these lines written out, on the arrays above (docs/hot-path.md H3);
+   * tests/sim/inlineTwins.test.ts holds that copy to this function.
    */
   lookup(re: number): number {
     this.bits[0] = re;

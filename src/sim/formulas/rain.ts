@@ -1,6 +1,6 @@
 /**
  * Rain (paper §3.8): Marshall–Palmer drop sizes, Gunn–Kinzer terminal speeds and the impact flux
- * through the tilted glass of a moving car (PHYSICS.md). Diameters in mm (as in the MP law), speeds
+ * through the tilted glass of a moving car (docs/physics.md). Diameters in mm (as in the MP law), speeds
  * in m/s, rates in SI.
  */
 import type { Random } from '../random';
@@ -18,7 +18,7 @@ export function mpDensity(diameter: number, rainRate: number): number {
   return MP_N0 * Math.exp(-mpLambda(rainRate) * diameter);
 }
 
-/** Inverse-CDF sample of D on [Dmin, Dmax] from u ∈ (0, 1) (PHYSICS.md), mm. */
+/** Inverse-CDF sample of D on [Dmin, Dmax] from u ∈ (0, 1) (docs/physics.md), mm. */
 export function mpInverseCdf(u: number, lambda: number, dMin: number, dMax: number): number {
   const eMin = Math.exp(-lambda * dMin);
   const eMax = Math.exp(-lambda * dMax);
@@ -94,8 +94,7 @@ export function impactIntegral(
  * probability v_n(D)/v_n(Dmax), so sizes follow N(D) v_n(D). v_n is tabulated at 1024 even steps
  * over [Dmin, Dmax] when configured (piecewise-linear like the Gunn–Kinzer data it comes from).
  * count() draws how many impacts a step gets and fill() their diameters into an array, taking no
- * float argument and returning none: the simulation's rain stage calls them every step (see
- * simulation.ts on allocation).
+ * float argument and returning none: the rain stage calls them every step (docs/hot-path.md H3).
  */
 export class ImpactSampler {
   private lambda = 1;

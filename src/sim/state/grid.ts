@@ -54,7 +54,7 @@ export class DropGrid {
     this.searchers = perDrop(Int32Array, capacity);
     // Run every loop once on two points, so the optimising compiler has type feedback for all of
     // them: a simulation that starts empty would otherwise get code that deoptimises the first
-    // time drops appear (see simulation.ts on allocation).
+    // time drops appear.
     if (capacity >= 2) {
       const u = new Float64Array([0.1, 0.9]);
       this.build(u, u, u, new Uint8Array([0, 1]), 2, 0, 0, 1, 1);
@@ -80,7 +80,7 @@ export class DropGrid {
    * (the simulation's integration reads every radius anyway); NaN: rebuild() sums them itself.
    */
   readonly radiusSum = new Float64Array([NaN]);
-  /** countCells()'s sum of radii when it sums them itself: see simulation.ts's header on running sums. */
+  /** countCells()'s sum of radii when it sums them itself (a running sum in a slot: docs/hot-path.md H4). */
   private readonly running = new Float64Array(1);
 
   /**

@@ -143,8 +143,8 @@ export class DropPool {
 
   /**
    * Appends a drop at rest at the origin with a fresh id and returns its index (−1 when full); the
-   * caller writes its position and volume into the arrays. Takes no floating-point arguments (see
-   * simulation.ts on allocation).
+   * caller writes its position and volume into the arrays. Takes no floating-point arguments
+   * (docs/hot-path.md H3).
    */
   claim(): number {
     if (this.count >= this.capacity) return -1;
