@@ -15,7 +15,7 @@ import {
   type WindshieldRainElement,
 } from '../../src/entries';
 import { WindshieldPlayer, bindGui } from '../../src/widget';
-import { cleanup, framesAbove, mountWindshield, onCleanup, openWindshield, sleep } from './widgetHelpers';
+import { cleanup, framesAbove, mountWindshield, onCleanup, openWindshield, sleep } from '../helpers/widgetHelpers';
 
 beforeAll(() => {
   defineWindshieldElement();

@@ -4,8 +4,8 @@ import { page } from 'vitest/browser';
 import { RoadSceneSource } from '../../src/background/roadScene';
 import { WindshieldRenderer } from '../../src/render';
 import { createSimulation, type Simulation } from '../../src/sim';
-import { dropMask, lumaDeviation } from './picture';
-import { createTestMicroDroplets, createTestRenderer, destroyTestRenderer, readCanvas } from './renderHelpers';
+import { dropMask, lumaDeviation } from '../helpers/picture';
+import { createTestMicroDroplets, createTestRenderer, destroyTestRenderer, readCanvas } from '../helpers/renderHelpers';
 
 const WIDTH = 640;
 const HEIGHT = 360;

@@ -20,7 +20,7 @@ import {
 } from 'three';
 import { SceneSource, TextureSource } from '../../src/background';
 import { WindshieldRenderer } from '../../src/render';
-import { createTestMicroDroplets, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas } from './renderHelpers';
+import { createTestMicroDroplets, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas } from '../helpers/renderHelpers';
 
 const W = 160;
 const H = 96;

@@ -20,7 +20,7 @@ import { VideoSource, WebcamSource } from '../../src/background/videoSource';
 import { CanvasSource, ImageSource } from '../../src/background/imageSource';
 import { createBackground } from '../../src/background/fallback';
 import roadWebm from '../fixtures/road.webm?url';
-import { lumaAt, lumaDeviation } from './picture';
+import { lumaAt, lumaDeviation } from '../helpers/picture';
 
 let renderer: WebGLRenderer;
 

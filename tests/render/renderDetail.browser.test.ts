@@ -9,7 +9,7 @@ import { StatsReadout } from '../../src/demo/stats';
 import { WindshieldPlayer } from '../../src/widget/player';
 import { SEAM_COLOR, SEAM_HALF_WIDTH, SplitViews } from '../../src/widget/views';
 import { WetnessField } from '../../src/sim/fields/wetness';
-import { brightPicture, lumaAt, renderDropMask, screenPixel } from './picture';
+import { brightPicture, lumaAt, renderDropMask, screenPixel } from '../helpers/picture';
 import {
   addDrop,
   createRenderRig,
@@ -21,7 +21,7 @@ import {
   readCanvas,
   TextureBackground,
   type TestSim,
-} from './renderHelpers';
+} from '../helpers/renderHelpers';
 
 const W = 320;
 const H = 180;

@@ -5,8 +5,8 @@ import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, type WebGLRe
 import type { WindshieldRenderer } from '../../src/render';
 import { defaultParams } from '../../src/sim/params';
 import { capGeometry, type CapGeometry } from '../../src/sim/formulas/forces';
-import { brightPicture, lumaAt, renderDropMask, screenPixel } from './picture';
-import { addDrop, createRenderRig, disposeRenderRig, readCanvas, TextureBackground, type TestSim } from './renderHelpers';
+import { brightPicture, lumaAt, renderDropMask, screenPixel } from '../helpers/picture';
+import { addDrop, createRenderRig, disposeRenderRig, readCanvas, TextureBackground, type TestSim } from '../helpers/renderHelpers';
 
 const W = 320;
 const H = 180;
@@ -288,7 +288,7 @@ describe('legible drops', () => {
     sim.pool.wiped[i] = 1;
     const carried = shapeOf(renderDropMask(view, renderer));
     expect(still.n).toBeGreaterThan(30);
-    expect(carried.n).toBe(0); // (tests/browser/renderDetail.test.ts measures the bead)
+    expect(carried.n).toBe(0); // (tests/render/renderDetail.browser.test.ts measures the bead)
     expect(view.wiper.carriedVolume).toBeCloseTo(sim.pool.volume[i], 15);
   });
 });

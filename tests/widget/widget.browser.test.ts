@@ -3,7 +3,7 @@
 import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { createWindshield, defineWindshieldElement, type WindshieldRainElement } from '../../src/entries';
 import { rendererUsers } from '../../src/widget/sharedRenderer';
-import { cleanup, framesAbove, mountWindshield, onCleanup } from './widgetHelpers';
+import { cleanup, framesAbove, mountWindshield, onCleanup } from '../helpers/widgetHelpers';
 
 beforeAll(() => {
   defineWindshieldElement();

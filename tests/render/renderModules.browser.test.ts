@@ -17,7 +17,7 @@ import {
   WiperMesh,
   placeWindshieldCamera,
 } from '../../src/render';
-import { addDrop, createTestMicroDroplets, createTestPicture, createTestRenderer, createTestSim, destroyTestRenderer, TextureBackground } from './renderHelpers';
+import { addDrop, createTestMicroDroplets, createTestPicture, createTestRenderer, createTestSim, destroyTestRenderer, TextureBackground } from '../helpers/renderHelpers';
 
 function memory(renderer: WebGLRenderer): { geometries: number; textures: number } {
   return { geometries: renderer.info.memory.geometries, textures: renderer.info.memory.textures };

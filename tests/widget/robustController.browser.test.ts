@@ -6,7 +6,7 @@ import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { createWindshield, defineWindshieldElement, type WindshieldController, type WindshieldOptions, type WindshieldRainElement } from '../../src/entries';
 import { WindshieldRenderer } from '../../src/render';
 import { MAX_DRAWS_PER_CALL } from '../../src/widget/player';
-import { cleanup, framesAbove, onCleanup, openWindshield, sleep } from './widgetHelpers';
+import { cleanup, framesAbove, onCleanup, openWindshield, sleep } from '../helpers/widgetHelpers';
 
 beforeAll(() => {
   defineWindshieldElement();

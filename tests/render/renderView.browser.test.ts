@@ -3,7 +3,7 @@
 // glass to its edges instead of a small window framed by the car's dark interior.
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { WindshieldRenderer, fitFieldOfView } from '../../src/render';
-import { createTestPicture, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas, TextureBackground } from './renderHelpers';
+import { createTestPicture, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas, TextureBackground } from '../helpers/renderHelpers';
 
 /** Share of the canvas drawn as the car's interior around the glass (every channel below 32/255; the picture behind the glass is never that dark). */
 function interiorShare(pixels: Uint8Array): number {

@@ -7,7 +7,7 @@ import { WindshieldRenderer } from '../../src/render/windshieldRenderer';
 import { Simulation } from '../../src/sim';
 import { presetParams } from '../../src/widget/controller';
 import { WindshieldPlayer } from '../../src/widget/player';
-import { addDrop, createTestRenderer, createTestSim, destroyTestRenderer } from './renderHelpers';
+import { addDrop, createTestRenderer, createTestSim, destroyTestRenderer } from '../helpers/renderHelpers';
 
 const W = 160;
 const H = 90;

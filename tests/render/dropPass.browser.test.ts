@@ -5,7 +5,7 @@ import { page } from 'vitest/browser';
 import { type WebGLRenderer } from 'three';
 import { WindshieldRenderer, type DropPass } from '../../src/render';
 import { createWindshield } from '../../src/widget';
-import { addDrop, createTestPicture, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas, TextureBackground } from './renderHelpers';
+import { addDrop, createTestPicture, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas, TextureBackground } from '../helpers/renderHelpers';
 
 const W = 320;
 const H = 180;

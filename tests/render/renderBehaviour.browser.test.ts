@@ -5,7 +5,7 @@ import { DataUtils, VideoTexture, SRGBColorSpace, type WebGLRenderer } from 'thr
 import { WindshieldRenderer } from '../../src/render';
 import type { BackgroundSource } from '../../src/background/types';
 import videoUrl from '../fixtures/road.webm?url';
-import { screenPixel } from './picture';
+import { screenPixel } from '../helpers/picture';
 import {
   addDrop,
   createRenderRig,
@@ -18,7 +18,7 @@ import {
   readCanvas,
   TextureBackground,
   type TestSim,
-} from './renderHelpers';
+} from '../helpers/renderHelpers';
 
 const W = 192;
 const H = 108;

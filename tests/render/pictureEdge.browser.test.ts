@@ -8,7 +8,7 @@ import { commands } from 'vitest/browser';
 import { DataTexture, LinearFilter, LinearMipmapLinearFilter, RGBAFormat, SRGBColorSpace, UnsignedByteType, Vector3, type WebGLRenderer } from 'three';
 import { WindshieldRenderer } from '../../src/render';
 import { surfacePoint, type Vec3 } from '../../src/sim';
-import { addDrop, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas, TextureBackground } from './renderHelpers';
+import { addDrop, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas, TextureBackground } from '../helpers/renderHelpers';
 
 const W = 160;
 const H = 120;

@@ -15,8 +15,8 @@ import {
   createTestSim,
   destroyTestRenderer,
   readCanvas,
-} from './renderHelpers';
-import { dropMask, lumaAt } from './picture';
+} from '../helpers/renderHelpers';
+import { dropMask, lumaAt } from '../helpers/picture';
 
 const WIDTH = 320;
 const HEIGHT = 180;

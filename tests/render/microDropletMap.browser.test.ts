@@ -4,7 +4,7 @@
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { defineWindshieldElement, type WindshieldRainElement } from '../../src/entries';
 import { MicroDropletMap, defaultMicroDropletUrl } from '../../src/render/microDroplets';
-import { cleanup, mountWindshield } from './widgetHelpers';
+import { cleanup, mountWindshield } from '../helpers/widgetHelpers';
 
 beforeAll(() => {
   defineWindshieldElement();
