@@ -38,7 +38,7 @@ interface SamplingNode {
 function printSites(node: SamplingNode & { callFrame: { functionName: string; lineNumber: number } }, stack: string[]): void {
   const name = `${node.callFrame.functionName}@${node.callFrame.url.split('/').pop()}`;
   const here = [...stack, name];
-  if (node.selfSize > 0 && here.some((f) => f.includes('simulation.ts'))) console.error(node.selfSize, here.slice(-3).join(' < '));
+  if (node.selfSize > 0 && here.some((f) => /@(simulation|integrate|merge|pearls|rain|cull|wiper|pool|grid|shape)\.ts/.test(f))) console.error(node.selfSize, here.slice(-3).join(' < '));
   for (const child of node.children) printSites(child as never, here);
 }
 
