@@ -16,6 +16,7 @@ export {
   PARAM_SPECS,
   PARAM_NAMES,
   GLASS_PRESETS,
+  REAL_GLASS,
   WIPER_MODES,
   DROP_SHAPES,
   defaultParams,
@@ -73,5 +74,5 @@ export {
   type Vec3,
 } from '../sim/formulas/glass';
 export { windAcceleration, accelerationCurve, zoneBoundaries } from '../sim/experiments';
-export type { DropPool } from '../sim/state/pool';
+export { GUST_WATCH, MOVING, PINNED_UNSEARCHED, SETTLED, type DropPool } from '../sim/state/pool';
 export type { Wiper } from '../sim/stages/wiper';

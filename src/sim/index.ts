@@ -13,7 +13,7 @@ export * from './fields/wetness';
 export * from './formulas/pearling';
 export * from './formulas/spray';
 export { Random } from './random';
-export { DropPool } from './state/pool';
+export { DropPool, GUST_WATCH, MOVING, PINNED_UNSEARCHED, SETTLED } from './state/pool';
 export { Wiper, WIPER_CYCLE_SECONDS } from './stages/wiper';
 export {
   Simulation,
