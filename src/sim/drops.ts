@@ -34,8 +34,15 @@ export interface AddDropOptions {
 export const MAX_DROP_SPEED = 250;
 
 /**
+ * Largest drop addDrop() accepts, m³ (10 mL: a hemisphere 17 mm across its radius, six capillary
+ * lengths; anything larger is a puddle, not a drop). A larger volume is scaled down to it.
+ */
+export const MAX_DROP_VOLUME = 1e-5;
+
+/**
  * The drop `options` describe, checked: null (with a warning) when it is not an object of finite
- * numbers with volume > 0 on the glass; a velocity faster than MAX_DROP_SPEED is scaled down to it.
+ * numbers with volume > 0 on the glass; a velocity faster than MAX_DROP_SPEED, or a volume larger
+ * than MAX_DROP_VOLUME, is scaled down to it (with a warning).
  */
 export function readDrop(options: AddDropOptions, g: GlassShape, warn: (message: string) => void): Required<AddDropOptions> | null {
   let u: unknown, v: unknown, volume: unknown, velocityU: unknown, velocityV: unknown;
@@ -58,11 +65,16 @@ export function readDrop(options: AddDropOptions, g: GlassShape, warn: (message:
     vu *= MAX_DROP_SPEED / speed;
     vv *= MAX_DROP_SPEED / speed;
   }
+  let vol = volume;
+  if (vol > MAX_DROP_VOLUME) {
+    warn(`addDrop: volume ${vol} m³ is larger than ${MAX_DROP_VOLUME} m³ (10 mL); scaled down to that volume`);
+    vol = MAX_DROP_VOLUME;
+  }
   if (u < -0.5 * g.width || u > 0.5 * g.width || v < 0 || v > g.height) {
     warn(`addDrop: (${u}, ${v}) m is off the glass [${-0.5 * g.width}, ${0.5 * g.width}] × [0, ${g.height}]`);
     return null;
   }
-  return { u, v, volume, velocityU: vu, velocityV: vv };
+  return { u, v, volume: vol, velocityU: vu, velocityV: vv };
 }
 
 function isFiniteNumber(x: unknown): x is number {

@@ -19,6 +19,7 @@ export {
   Simulation,
   createSimulation,
   MAX_DROP_SPEED,
+  MAX_DROP_VOLUME,
   type WaterBudget,
   type MistRate,
   type DropState,

@@ -30,7 +30,7 @@ import { contactAngles, DropShape } from './state/shape';
 import { readDrop, type AddDropOptions, type DropState } from './drops';
 import { DEG } from './units';
 
-export { MAX_DROP_SPEED, type AddDropOptions, type DropState } from './drops';
+export { MAX_DROP_SPEED, MAX_DROP_VOLUME, type AddDropOptions, type DropState } from './drops';
 
 export type { MistRate, WaterBudget } from './budget';
 export type { SimulationOptions } from './options';

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { MAX_DROP_SPEED, createSimulation, microliters, type SimParams, type Simulation } from '../../src/sim';
+import { MAX_DROP_SPEED, MAX_DROP_VOLUME, createSimulation, microliters, type SimParams, type Simulation } from '../../src/sim';
 
 const balance = (sim: Simulation): number => {
   const b = sim.budget;
@@ -182,6 +182,21 @@ describe('velocities in addDrop are bounded, and what is culled is counted (issu
     for (let k = 0; k < 10; k++) sim.step();
     expect(sim.pool.count).toBe(0); // it left the glass
     expect(sim.budget.removedCount).toBe(1);
+    expect(balance(sim)).toBeLessThan(1e-12);
+  });
+
+  it('a drop of an absurd volume is scaled down to MAX_DROP_VOLUME with a warning, and stays finite', () => {
+    const warnings: string[] = [];
+    const sim = createSimulation({ rainRate: 0 }, { onWarning: (m) => warnings.push(m) });
+    const id = sim.addDrop({ u: 0, v: 0.25, volume: 1e300 });
+    expect(id).toBeGreaterThan(0);
+    expect(warnings.at(-1)).toBe('addDrop: volume 1e+300 m³ is larger than 0.00001 m³ (10 mL); scaled down to that volume');
+    const i = sim.indexOf(id);
+    expect(sim.pool.volume[i]).toBe(MAX_DROP_VOLUME);
+    expect(Number.isFinite(sim.pool.radius[i])).toBe(true);
+    expect(sim.pool.radius[i]).toBeLessThan(0.02); // a 10 mL hemisphere: 16.8 mm
+    expect(sim.budget.addedVolume).toBe(MAX_DROP_VOLUME); // the budget counts what went onto the glass
+    for (let k = 0; k < 240; k++) sim.step();
     expect(balance(sim)).toBeLessThan(1e-12);
   });
 
