@@ -139,7 +139,13 @@ footer.append(validation, embed, keys);
 gui.$children.append(footer);
 
 const controller = new DemoController(player, binding);
-addDemoPanel(gui, controller, { onMessage: message, onApplied: () => binding.refresh(), background: () => new URLSearchParams(writeSceneState(player.params, player.settings, false, player.backgroundRequest)).get('bg') ?? undefined });
+addDemoPanel(gui, controller, {
+  onMessage: message,
+  onApplied: () => binding.refresh(),
+  background: () => new URLSearchParams(writeSceneState(player.params, player.settings, false, player.backgroundRequest)).get('bg') ?? undefined,
+  // a scene file or stored preset naming the camera asks first, as a link does
+  askCamera: (question, accept) => toasts.ask(question, 'Use the camera', accept),
+});
 // like the widget: visitors who ask for reduced motion start paused, and press space to play
 if (globalThis.matchMedia?.('(prefers-reduced-motion: reduce)').matches) {
   player.pause();

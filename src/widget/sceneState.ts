@@ -15,6 +15,8 @@ import type { BackgroundSpec } from '../background';
 /** Messages a link's unreadable entries get at most; the rest are counted in one more. */
 export const MAX_LINK_WARNINGS = 20;
 
+const PARAM_NAME_SET: ReadonlySet<string> = new Set(PARAM_NAMES);
+
 export interface SceneState {
   params: Partial<SimParams>;
   look: Partial<WindshieldSettings>;
@@ -25,65 +27,95 @@ export interface SceneState {
 }
 
 /**
+ * A scene's messages, capped: the first few go through, the rest are counted, and `done()` says
+ * the count in one more message, named by where the entries came from ('Link', 'Scene file').
+ */
+export interface SceneMessages {
+  warn(message: string): void;
+  /** Says how many messages were held back, once, if any were. */
+  done(): void;
+}
+
+/** `report` capped at MAX_LINK_WARNINGS messages, then one count: "Link: 12 more unreadable entries ignored." */
+export function cappedMessages(report: (message: string) => void, source = 'Link', max = MAX_LINK_WARNINGS): SceneMessages {
+  let said = 0;
+  let unsaid = 0;
+  return {
+    warn(message: string): void {
+      if (said < max) {
+        said++;
+        report(message);
+      } else unsaid++;
+    },
+    done(): void {
+      if (unsaid > 0) report(`${source}: ${unsaid} more unreadable ${unsaid === 1 ? 'entry' : 'entries'} ignored.`);
+      unsaid = 0;
+    },
+  };
+}
+
+/**
  * Reads the query string; every value that cannot be read is reported through `warn` and left out
  * (values are only parsed here: the player checks their ranges and reports what it rejects).
  * Numbers are plain decimals (no hex, no Infinity); keywords are read in any case.
  */
 export function readSceneState(search: string, report: (message: string) => void): SceneState {
   // a link of thousands of bad entries gets a screenful of messages, then one count
-  let said = 0;
-  let unsaid = 0;
-  const warn = (message: string): void => {
-    if (said < MAX_LINK_WARNINGS) {
-      said++;
-      report(message);
-    } else unsaid++;
-  };
-  const query = new URLSearchParams(search);
+  const messages = cappedMessages(report, 'Link');
+  const state = readSceneEntries(new URLSearchParams(search), messages.warn, 'Link');
+  messages.done();
+  return state;
+}
+
+/**
+ * The scene in `[key, text]` entries, as a link holds them (readSceneState) or a scene file
+ * gives them (readSceneFile): one pass, each entry read once, later entries winning. Every message
+ * starts with `source` and goes to `warn` (cap it with cappedMessages); quoted text is clipped.
+ */
+export function readSceneEntries(entries: Iterable<readonly [string, string]>, warn: (message: string) => void, source = 'Link'): SceneState {
   const state: SceneState = { params: {}, look: {} };
   const params = state.params as Record<string, unknown>;
   const look = state.look as Record<string, unknown>;
   let glass: Partial<SimParams> | null = null;
   const quoted = (raw: string): string => JSON.stringify(clip(raw));
-  for (const [key, raw] of query) {
+  for (const [key, raw] of entries) {
     const value = raw.trim();
-    if ((PARAM_NAMES as string[]).includes(key)) {
+    if (PARAM_NAME_SET.has(key)) {
       const spec = PARAM_SPECS[key as ParamName];
       if (spec.kind === 'number') {
         const number = parseDecimal(value);
-        if (!Number.isFinite(number)) warn(`Link: ${key}=${quoted(raw)} is not a number; ignored.`);
+        if (!Number.isFinite(number)) warn(`${source}: ${key}=${quoted(raw)} is not a number; ignored.`);
         else params[key] = number;
       } else params[key] = value.toLowerCase(); // checked by the simulation
     } else if (isLookName(key)) {
       const kind = LOOK_SPECS[key].kind;
       if (kind === 'flag') {
         const flag = readFlag(value);
-        if (flag === null) warn(`Link: ${key}=${quoted(raw)} is not true or false; ignored.`);
+        if (flag === null) warn(`${source}: ${key}=${quoted(raw)} is not true or false; ignored.`);
         else look[key] = flag;
       } else if (kind === 'choice') look[key] = value.toLowerCase(); // checked by the player
       else {
         const number = parseDecimal(value);
-        if (!Number.isFinite(number)) warn(`Link: ${key}=${quoted(raw)} is not a number; ignored.`);
+        if (!Number.isFinite(number)) warn(`${source}: ${key}=${quoted(raw)} is not a number; ignored.`);
         else look[key] = number;
       }
     } else if (key === 'glass') {
       const name = value.toLowerCase();
       if (Object.prototype.hasOwnProperty.call(GLASS_PRESETS, name)) glass = glassParams(name as GlassPresetName);
-      else warn(`Link: glass=${quoted(raw)} is not one of ${Object.keys(GLASS_PRESETS).join(', ')}; ignored.`);
+      else warn(`${source}: glass=${quoted(raw)} is not one of ${Object.keys(GLASS_PRESETS).join(', ')}; ignored.`);
     } else if (key === 'split') {
       const flag = readFlag(value);
-      if (flag === null) warn(`Link: split=${quoted(raw)} is not true or false; ignored.`);
+      if (flag === null) warn(`${source}: split=${quoted(raw)} is not true or false; ignored.`);
       else state.split = flag;
     } else if (key === 'bg') {
       state.background = value;
     } else if (key === 'preset') {
       if (Object.prototype.hasOwnProperty.call(SCENE_PRESETS, value)) state.preset = value as ScenePresetName;
-      else warn(`Link: preset=${quoted(raw)} is not one of ${Object.keys(SCENE_PRESETS).join(', ')}; ignored.`);
+      else warn(`${source}: preset=${quoted(raw)} is not one of ${Object.keys(SCENE_PRESETS).join(', ')}; ignored.`);
     } else {
-      warn(`Link: unknown setting ${quoted(key)}; ignored.`);
+      warn(`${source}: unknown setting ${quoted(key)}; ignored.`);
     }
   }
-  if (unsaid > 0) report(`Link: ${unsaid} more unreadable ${unsaid === 1 ? 'entry' : 'entries'} ignored.`);
   // a glass preset fills in the angles and shape the link does not give itself
   if (glass !== null) state.params = { ...glass, ...state.params };
   return state;
