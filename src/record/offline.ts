@@ -38,6 +38,11 @@ export interface OfflineRenderOptions {
   height?: number;
   /** Simulated seconds of rain before the first frame (the glass is wet from frame 0). Default 5. */
   warmup?: number;
+  /**
+   * The most seconds simulated between two frames (default 10, at most 600): a longer gap in the
+   * input's frame times (a cut, a pause, a damaged file) rains for this long only, with a warning.
+   */
+  maxGap?: number;
   format?: RecordFormat;
   codec?: RecordCodec;
   /** Bits per second of the output; default ~0.2 bit per pixel per frame. */
@@ -53,6 +58,8 @@ export interface OfflineRenderOptions {
   onProgress?: (progress: OfflineProgress) => void;
   /** Aborting cancels the render: the promise rejects with an AbortError, nothing is kept. */
   signal?: AbortSignal;
+  /** Called with each warning (a bad scene entry, a shortened gap); default the console. */
+  onWarning?: (message: string) => void;
 }
 
 export interface OfflineProgress {
@@ -127,6 +134,8 @@ export interface OfflineResult {
   /** Frames per second after the first frame (the steady speed). */
   fps: number;
   scene: ResolvedScene;
+  /** What the render itself reported (gaps between frames shortened to maxGap); the scene's own are in scene.warnings. */
+  warnings: string[];
 }
 
 /** A background whose texture is a 2D canvas that the caller draws each decoded frame into. */
@@ -184,6 +193,108 @@ class BorrowedWiper implements WiperView {
 
 function abortError(): Error {
   return new DOMException('The render was cancelled', 'AbortError');
+}
+
+/** The most seconds simulated between two frames unless `maxGap` says otherwise. */
+export const DEFAULT_MAX_GAP = 10;
+/** The largest `maxGap` (and `warmup`) accepted, s. */
+export const MAX_SIMULATED_GAP = 600;
+/** Slices of simulation (each at most maxFrameDelta) between two yields to the event loop. */
+const SLICES_PER_YIELD = 5;
+
+/**
+ * Resolves in a later task, so that input, a Cancel click and the abort it sends run in between
+ * (a message, not a timer: timers of a hidden tab are throttled to one a second).
+ */
+export function yieldToEventLoop(): Promise<void> {
+  if (typeof MessageChannel !== 'function') return new Promise((done) => setTimeout(done, 0));
+  return new Promise((done) => {
+    const channel = new MessageChannel();
+    channel.port1.onmessage = () => {
+      channel.port1.close();
+      done();
+    };
+    channel.port2.postMessage(null);
+  });
+}
+
+/** What stepping needs of the simulation: its update and the clamps that update applies. */
+export interface SteppedSimulation {
+  readonly params: { readonly maxFrameDelta: number; readonly maxSubsteps: number; readonly timeStep: number };
+  update(frameSeconds: number): number;
+}
+
+/**
+ * Steps `sim` by `seconds` exactly, in slices within the update's clamps (maxFrameDelta,
+ * maxSubsteps × timeStep), yielding to the event loop every few slices; rejects with an
+ * AbortError as soon as `signal` is aborted (read before every slice), the steps so far kept.
+ * A bad or negative `seconds` steps nothing. Resolves with the time simulated (steps × step).
+ */
+export async function advanceSimulation(sim: SteppedSimulation, seconds: number, signal?: AbortSignal, yieldNow: () => Promise<void> = yieldToEventLoop): Promise<number> {
+  const slice = Math.min(sim.params.maxFrameDelta, sim.params.maxSubsteps * sim.params.timeStep) * 0.999;
+  let left = Number.isFinite(seconds) ? seconds : 0;
+  let simulated = 0;
+  let slices = 0;
+  while (left > 1e-12) {
+    if (signal?.aborted) throw abortError();
+    const dt = Math.min(left, slice);
+    simulated += sim.update(dt) * sim.params.timeStep;
+    left -= dt;
+    if (++slices % SLICES_PER_YIELD === 0 && left > 1e-12) await yieldNow();
+  }
+  if (signal?.aborted) throw abortError();
+  return simulated;
+}
+
+/**
+ * The simulation's clock across the frames of a video: each frame steps it by the time since the
+ * previous frame, a gap above `maxGap` shortened to `maxGap` (reported the first time; `finish()`
+ * counts the rest), so that a frame at 100,000 s costs as much as one at 10 s; a step yields to
+ * the event loop and reads the abort signal as it goes (advanceSimulation).
+ */
+export class FrameClock {
+  /** Gaps shortened so far. */
+  shortened = 0;
+  private last = NaN;
+
+  constructor(
+    private readonly sim: SteppedSimulation,
+    private readonly options: { maxGap: number; signal?: AbortSignal; warn: (message: string) => void; yieldNow?: () => Promise<void> },
+  ) {}
+
+  /** Simulates `seconds` of rain before the first frame, calling `render` every 0.1 s of it (the trails build up). */
+  async warmup(seconds: number, render: (simulated: number) => void): Promise<void> {
+    if (!(seconds > 0)) return;
+    const frames = Math.ceil(seconds / 0.1);
+    for (let k = 0; k < frames; k++) {
+      render(await advanceSimulation(this.sim, seconds / frames, this.options.signal, this.options.yieldNow));
+      if (k % SLICES_PER_YIELD === SLICES_PER_YIELD - 1) await (this.options.yieldNow ?? yieldToEventLoop)();
+    }
+  }
+
+  /** Steps to frame `index` at `timestamp` (s; the first frame steps nothing); resolves with the time simulated. */
+  async toFrame(index: number, timestamp: number): Promise<number> {
+    const previous = this.last;
+    if (Number.isFinite(timestamp)) this.last = timestamp;
+    if (index === 0 || !Number.isFinite(previous) || !Number.isFinite(timestamp)) return advanceSimulation(this.sim, 0, this.options.signal);
+    const gap = timestamp - previous;
+    const { maxGap } = this.options;
+    if (gap > maxGap) {
+      if (this.shortened++ === 0) {
+        this.options.warn(`frame ${index} at ${round(timestamp)} s comes ${round(gap)} s after the previous one; the rain of a gap is simulated for at most ${maxGap} s (maxGap), so this one was shortened to ${maxGap} s`);
+      }
+    }
+    return advanceSimulation(this.sim, Math.min(gap, maxGap), this.options.signal, this.options.yieldNow);
+  }
+
+  /** After the last frame: the count of the gaps shortened after the first (none: nothing said). */
+  finish(): void {
+    if (this.shortened > 1) this.options.warn(`${this.shortened} gaps between frames were longer than ${this.options.maxGap} s (maxGap); each was simulated as ${this.options.maxGap} s`);
+  }
+}
+
+function round(seconds: number): string {
+  return String(Number(seconds.toFixed(3)));
 }
 
 function checkSize(name: string, value: number | undefined, fallback: number): number {
@@ -263,6 +374,14 @@ export async function renderOffline(options: OfflineRenderOptions): Promise<Offl
   }
   const signal = options.signal;
   if (signal?.aborted) throw abortError();
+  const warn = (message: string): void => {
+    try {
+      if (options.onWarning) options.onWarning(message);
+      else console.warn(`windshield-rain: ${message}`);
+    } catch {
+      console.warn(`windshield-rain: ${message}`);
+    }
+  };
   const mb = await import('mediabunny');
   const source =
     typeof options.input === 'string'
@@ -292,15 +411,17 @@ export async function renderOffline(options: OfflineRenderOptions): Promise<Offl
     const width = checkSize('width', options.width, inWidth);
     const height = checkSize('height', options.height, options.width !== undefined && options.height === undefined ? (options.width * inHeight) / inWidth : inHeight);
     const warmup = options.warmup ?? 5;
-    if (!(Number.isFinite(warmup) && warmup >= 0 && warmup <= 600)) throw new RangeError(`warmup ${String(options.warmup)} must be seconds in [0, 600]`);
+    if (!(Number.isFinite(warmup) && warmup >= 0 && warmup <= MAX_SIMULATED_GAP)) throw new RangeError(`warmup ${String(options.warmup)} must be seconds in [0, ${MAX_SIMULATED_GAP}]`);
+    const maxGap = options.maxGap ?? DEFAULT_MAX_GAP;
+    if (!(Number.isFinite(maxGap) && maxGap > 0 && maxGap <= MAX_SIMULATED_GAP)) throw new RangeError(`maxGap ${String(options.maxGap)} must be seconds in (0, ${MAX_SIMULATED_GAP}]`);
     const maxFrames = options.maxFrames ?? Infinity;
     if (!(maxFrames >= 1)) throw new RangeError(`maxFrames ${String(options.maxFrames)} must be at least 1`);
     const stats = await track.computePacketStats().catch(() => null);
     const total = stats ? Math.min(stats.packetCount, maxFrames) : Number.isFinite(maxFrames) ? maxFrames : null;
 
     const scene = resolveScene(options.scene);
-    for (const warning of scene.warnings) console.warn(`windshield-rain: ${warning}`);
-    const sim = createSimulation(scene.params, { onWarning: (m) => console.warn(`windshield-rain: ${m}`) });
+    for (const warning of scene.warnings) warn(warning);
+    const sim = createSimulation(scene.params, { onWarning: warn });
 
     const canvas = new OffscreenCanvas(width, height);
     renderer = new WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true, powerPreference: 'high-performance' });
@@ -353,19 +474,15 @@ export async function renderOffline(options: OfflineRenderOptions): Promise<Offl
     const timestamps: number[] = [];
     const started = performance.now();
     let firstDone = started;
-    let lastTime = NaN;
-    let simulated = 0;
-    /** Steps the simulation by `seconds` exactly (in slices the update's clamps allow). */
-    const advance = (seconds: number): void => {
-      const slice = Math.min(sim.params.maxFrameDelta, sim.params.maxSubsteps * sim.params.timeStep) * 0.999;
-      let left = seconds;
-      simulated = 0;
-      while (left > 1e-12) {
-        const dt = Math.min(left, slice);
-        simulated += sim.update(dt) * sim.params.timeStep;
-        left -= dt;
-      }
-    };
+    const renderWarnings: string[] = [];
+    const clock = new FrameClock(sim, {
+      maxGap,
+      signal,
+      warn: (message) => {
+        renderWarnings.push(message);
+        warn(message);
+      },
+    });
     const readRgba = (): Uint8Array => {
       gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, rgba!);
       return flipRows(rgba!, width, height, 4);
@@ -382,17 +499,16 @@ export async function renderOffline(options: OfflineRenderOptions): Promise<Offl
         if (signal?.aborted) throw abortError();
         sample.draw(background.context, 0, 0, inWidth, inHeight);
         background.show();
-        if (index === 0 && warmup > 0) {
+        if (index === 0) {
           // the rain of the warm-up, rendered (trails build up) but not kept
-          const frames = Math.ceil(warmup / 0.1);
-          for (let k = 0; k < frames; k++) {
-            advance(warmup / frames);
-            renderer.setRenderTarget(null);
-            view.render(simulated);
-          }
+          const [screen, shown] = [renderer, view];
+          await clock.warmup(warmup, (simulated) => {
+            screen.setRenderTarget(null);
+            shown.render(simulated);
+          });
         }
-        advance(index === 0 ? 0 : sample.timestamp - lastTime);
-        lastTime = sample.timestamp;
+        // the time since the previous frame, at most maxGap, yielding and reading the signal as it goes
+        const simulated = await clock.toFrame(index, sample.timestamp);
         renderer.setRenderTarget(null);
         view.render(simulated);
         const duration = sample.duration > 0 ? sample.duration : 0;
@@ -448,12 +564,13 @@ export async function renderOffline(options: OfflineRenderOptions): Promise<Offl
     }
     if (signal?.aborted) throw abortError();
     if (index === 0) throw new Error('The input video has no frames');
+    clock.finish();
     await output.finalize();
     const mimeType = await output.getMimeType();
     const end = performance.now();
     const seconds = (end - started) / 1000;
     const fps = index > 1 ? (index - 1) / ((end - firstDone) / 1000) : index / seconds;
-    return { video: new Blob([target.buffer!], { type: mimeType }), mimeType, frames: index, timestamps, width, height, seconds, fps, scene };
+    return { video: new Blob([target.buffer!], { type: mimeType }), mimeType, frames: index, timestamps, width, height, seconds, fps, scene, warnings: renderWarnings };
   } catch (error) {
     if (output !== null && output.state !== 'finalized' && output.state !== 'canceled') await output.cancel().catch(() => {});
     throw error;

@@ -1,7 +1,8 @@
 /**
  * The demo's "render a video" panel: pick a video, an output size and a seed; every frame goes
  * through the windshield with the scene on screen (renderOffline), with a progress bar (frames,
- * frames per second, time left), cancel, and the file offered for download. Ground truth for
+ * frames per second, time left), cancel, and the file offered for download; what the render warns
+ * about (a gap between frames shortened, a bad scene entry) shows under the bar. Ground truth for
  * datasets is the batch command's job (`npm run render -- --ground-truth`): it writes files.
  */
 import { downloadBlob, recordingFileName } from '../widget/recorder';
@@ -89,6 +90,10 @@ export class RenderPanel {
     this.cancel.disabled = false;
     this.bar.value = 0;
     this.readout.textContent = 'starting…';
+    // warnings of this render: the first few, each clipped, shown after the progress
+    const notes: string[] = [];
+    let more = 0;
+    const withNotes = (text: string): string => (notes.length ? `${text} — ${notes.join(' · ')}${more ? ` (and ${more} more, in the console)` : ''}` : text);
     try {
       const { renderOffline } = await import('./offline');
       const result = await renderOffline({
@@ -97,14 +102,19 @@ export class RenderPanel {
         width: match ? Number(match[1]) : undefined,
         height: match ? Number(match[2]) : undefined,
         signal: this.controller.signal,
+        onWarning: (message) => {
+          console.warn(`windshield-rain: ${message}`);
+          if (notes.length < 3) notes.push(message.length > 200 ? `${message.slice(0, 199)}…` : message);
+          else more++;
+        },
         onProgress: (p) => {
           if (p.total) this.bar.value = p.done / p.total;
-          this.readout.textContent = `frame ${p.done}${p.total ? ` of ${p.total}` : ''} · ${p.fps.toFixed(1)} fps · ${Number.isFinite(p.remaining) ? `${formatElapsed(p.remaining)} left` : ''}`;
+          this.readout.textContent = withNotes(`frame ${p.done}${p.total ? ` of ${p.total}` : ''} · ${p.fps.toFixed(1)} fps · ${Number.isFinite(p.remaining) ? `${formatElapsed(p.remaining)} left` : ''}`);
         },
       });
       const extension = result.mimeType.includes('mp4') ? 'mp4' : 'webm';
       downloadBlob(result.video, recordingFileName(extension, 'windshield-rain-render'));
-      this.readout.textContent = `${result.frames} frames at ${result.width} × ${result.height} in ${formatElapsed(result.seconds)} (${result.fps.toFixed(1)} fps)`;
+      this.readout.textContent = withNotes(`${result.frames} frames at ${result.width} × ${result.height} in ${formatElapsed(result.seconds)} (${result.fps.toFixed(1)} fps)`);
       this.bar.value = 1;
     } catch (error) {
       this.readout.textContent = (error as Error).name === 'AbortError' ? 'Cancelled.' : `Render failed: ${(error as Error).message}`;
