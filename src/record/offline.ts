@@ -27,7 +27,7 @@ import type { BackgroundSource } from '../background/types';
 import { WindshieldRenderer, defaultMicroDropletUrl, MicroDropletMap, type WindshieldSim, type WiperView } from '../render';
 import { DropPool, createSimulation, surfaceFrame, surfacePoint, type Simulation, type Vec3 } from '../sim';
 import { defaultBitrate, type RecordCodec, type RecordFormat } from '../widget/recorder';
-import { resolveScene, type OfflineScene, type ResolvedScene } from './scene';
+import { offlineFrameSize, resolveScene, type OfflineScene, type ResolvedScene } from './scene';
 
 export interface OfflineRenderOptions {
   /** The video: a File/Blob, an ArrayBuffer, or a URL (fetched with range requests). */
@@ -297,14 +297,6 @@ function round(seconds: number): string {
   return String(Number(seconds.toFixed(3)));
 }
 
-function checkSize(name: string, value: number | undefined, fallback: number): number {
-  if (value === undefined) return Math.max(16, Math.min(4096, Math.round(fallback / 2) * 2));
-  if (!Number.isInteger(value) || value < 16 || value > 4096 || value % 2 !== 0) {
-    throw new RangeError(`${name} ${String(value)} must be an even whole number of pixels in [16, 4096]`);
-  }
-  return value;
-}
-
 const point: Vec3 = { x: 0, y: 0, z: 0 };
 const tangentU: Vec3 = { x: 0, y: 0, z: 0 };
 const tangentV: Vec3 = { x: 0, y: 0, z: 0 };
@@ -408,8 +400,11 @@ export async function renderOffline(options: OfflineRenderOptions): Promise<Offl
     if (!(await track.canDecode())) throw new Error(`This browser cannot decode the input's ${track.codec ?? 'unknown'} video`);
     const inWidth = track.displayWidth;
     const inHeight = track.displayHeight;
-    const width = checkSize('width', options.width, inWidth);
-    const height = checkSize('height', options.height, options.width !== undefined && options.height === undefined ? (options.width * inHeight) / inWidth : inHeight);
+    // the input's frames drawn at most 4096² (a 16384² video would exceed the texture size), the output sized from them
+    const size = offlineFrameSize(inWidth, inHeight, options.width, options.height);
+    if (!size.ok) throw new RangeError(size.message);
+    const { width, height, backgroundWidth, backgroundHeight } = size;
+    for (const warning of size.warnings) warn(warning);
     const warmup = options.warmup ?? 5;
     if (!(Number.isFinite(warmup) && warmup >= 0 && warmup <= MAX_SIMULATED_GAP)) throw new RangeError(`warmup ${String(options.warmup)} must be seconds in [0, ${MAX_SIMULATED_GAP}]`);
     const maxGap = options.maxGap ?? DEFAULT_MAX_GAP;
@@ -442,7 +437,7 @@ export async function renderOffline(options: OfflineRenderOptions): Promise<Offl
     const microDroplets = mist ? { texture: mist } : { url: null };
     view = new WindshieldRenderer(renderer, sim, { settings: { ...scene.look }, dropPass: scene.dropPass, microDroplets, fov: scene.fov });
     view.setSize(width, height);
-    background = new FrameBackground(inWidth, inHeight);
+    background = new FrameBackground(backgroundWidth, backgroundHeight);
     view.setBackground(background);
 
     const groundTruth = options.groundTruth === true;
@@ -474,7 +469,7 @@ export async function renderOffline(options: OfflineRenderOptions): Promise<Offl
     const timestamps: number[] = [];
     const started = performance.now();
     let firstDone = started;
-    const renderWarnings: string[] = [];
+    const renderWarnings: string[] = [...size.warnings];
     const clock = new FrameClock(sim, {
       maxGap,
       signal,
@@ -497,7 +492,7 @@ export async function renderOffline(options: OfflineRenderOptions): Promise<Offl
       }
       try {
         if (signal?.aborted) throw abortError();
-        sample.draw(background.context, 0, 0, inWidth, inHeight);
+        sample.draw(background.context, 0, 0, backgroundWidth, backgroundHeight);
         background.show();
         if (index === 0) {
           // the rain of the warm-up, rendered (trails build up) but not kept
