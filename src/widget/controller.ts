@@ -56,6 +56,8 @@ export class WindshieldController {
   private ownedCanvas: HTMLCanvasElement | null;
   private readonly final: boolean;
   private disposed = false;
+  /** record() is loading or starting its recorder (it awaits; a second call must not pass meanwhile). */
+  private recordStarting = false;
   private readonly saidDisposed = new Set<string>();
   private recorder: CanvasRecorder | null = null;
   private restoreFrameHook: (() => void) | null = null;
@@ -234,12 +236,24 @@ export class WindshieldController {
    */
   async record(options: Omit<RecordOptions, 'capture'> = {}): Promise<void> {
     if (this.disposed) throw new Error('Recording is not available: this windshield was disposed');
-    if (this.recorder?.recording) throw new Error('already recording');
+    // a second call while the first one still loads or starts its recorder is refused too
+    if (this.recorder?.recording || this.recordStarting) throw new Error('already recording');
     const canvas = this.player.canvasElement;
     if (!canvas) throw new Error('Recording is not available: no canvas is attached');
-    const { CanvasRecorder } = await import('./recorder');
-    const recorder = new CanvasRecorder(canvas, { ...options, capture: 'manual' });
-    await recorder.start();
+    this.recordStarting = true;
+    let recorder: import('./recorder').CanvasRecorder;
+    try {
+      const { CanvasRecorder } = await import('./recorder');
+      recorder = new CanvasRecorder(canvas, { ...options, capture: 'manual' });
+      await recorder.start();
+    } finally {
+      this.recordStarting = false;
+    }
+    if (this.disposed) {
+      // disposed while the recorder started: nothing may keep encoding
+      await recorder.cancel();
+      throw new Error('Recording is not available: this windshield was disposed');
+    }
     this.recorder = recorder;
     // the picture of a WebGL canvas is only there right after it is drawn: capture then
     const previous = this.player.onFrame;

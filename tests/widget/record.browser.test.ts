@@ -170,4 +170,34 @@ describe('controller.record()', () => {
       box.remove();
     }
   });
+
+  it('two record() calls at once: the second is refused while the first starts, and dispose() mid-start leaves no recorder running', async () => {
+    const { createWindshield } = await import('../../src/widget');
+    const box = document.createElement('div');
+    box.style.width = '160px';
+    box.style.height = '80px';
+    document.body.appendChild(box);
+    const controller = createWindshield(box, { params: { rainRate: 30 }, settle: 0 });
+    try {
+      await expect.poll(() => controller.stats().frames, { timeout: 60_000, interval: 100 }).toBeGreaterThan(1);
+      const first = controller.record({ format: 'webm' });
+      const second = controller.record({ format: 'webm' });
+      await expect(second).rejects.toThrow('already recording');
+      await first;
+      expect(controller.recordingStatus.state).toBe('recording');
+      await expect.poll(() => controller.recordingStatus.frames, { timeout: 60_000, interval: 100 }).toBeGreaterThanOrEqual(1);
+      const recording = await controller.stop();
+      expect(recording.frames).toBeGreaterThanOrEqual(1);
+      expect(controller.recordingStatus.state).toBe('idle');
+      await expect(controller.stop()).rejects.toThrow('not recording');
+      // disposed while the recorder is still starting: the call rejects and nothing records
+      const late = controller.record({ format: 'webm' });
+      controller.dispose();
+      await expect(late).rejects.toThrow(/disposed/);
+      expect(controller.recordingStatus.state).toBe('idle');
+    } finally {
+      controller.dispose();
+      box.remove();
+    }
+  });
 });
