@@ -5,10 +5,17 @@ import {
   NoColorSpace,
   RGBAFormat,
   RepeatWrapping,
+  Texture,
   TextureLoader,
   UnsignedByteType,
-  type Texture,
 } from 'three';
+
+/**
+ * Largest side of the micro-droplet map as uploaded, px: the backgrounds' cap (MAX_PICTURE_SIZE in
+ * src/background/imageSource.ts, which this layer cannot import). The shipped map is 512²; a
+ * bigger one is scaled down to fit before upload, off the main thread.
+ */
+export const MAX_MAP_SIZE = 4096;
 
 export interface MicroDropletOptions {
   /**
@@ -22,6 +29,8 @@ export interface MicroDropletOptions {
   tileSize?: number;
   /** Called when the map fails to load (the dry fallback stays). */
   onError?: (message: string) => void;
+  /** Largest width or height uploaded, px, at most (and by default) {@link MAX_MAP_SIZE}: a bigger map is scaled down to fit. */
+  maxSize?: number;
 }
 
 /**
@@ -54,12 +63,15 @@ export class MicroDropletMap {
   private loaded: Texture | null = null;
   private disposed = false;
   private readonly onError: ((message: string) => void) | undefined;
+  private readonly maxSize: number;
   // bumped by every load(): an answer for an address no longer asked for is dropped
   private request = 0;
 
   constructor(options: MicroDropletOptions = {}) {
     this.tileSize = options.tileSize ?? 0.1;
     this.onError = options.onError;
+    const maxSize = options.maxSize;
+    this.maxSize = typeof maxSize === 'number' && maxSize >= 1 && maxSize <= MAX_MAP_SIZE ? Math.floor(maxSize) : MAX_MAP_SIZE;
     // 'no mist': flat normal, zero thickness, zero coverage
     this.fallback = new DataTexture(new Uint8Array([128, 128, 0, 0]), 1, 1, RGBAFormat, UnsignedByteType);
     this.fallback.wrapS = this.fallback.wrapT = RepeatWrapping;
@@ -79,20 +91,36 @@ export class MicroDropletMap {
       this.use(null);
       return;
     }
-    new TextureLoader().load(
-      address,
+    const current = (): boolean => !this.disposed && request === this.request;
+    const failed = (why: string): void => {
+      if (current()) this.onError?.(`micro-droplet map ${address} did not load${why}; the glass shows no mist`);
+    };
+    if (typeof createImageBitmap !== 'function' || typeof fetch !== 'function') {
+      // no off-thread decoding here: an image element, uploaded as it is
+      new TextureLoader().load(
+        address,
+        (texture) => {
+          if (!current()) {
+            texture.dispose();
+            return;
+          }
+          MicroDropletMap.configure(texture);
+          this.use(texture);
+        },
+        undefined,
+        () => failed(''),
+      );
+      return;
+    }
+    loadMicroDropletTexture(address, this.maxSize).then(
       (texture) => {
-        if (this.disposed || request !== this.request) {
+        if (!current()) {
           texture.dispose();
           return;
         }
-        MicroDropletMap.configure(texture);
         this.use(texture);
       },
-      undefined,
-      () => {
-        if (!this.disposed && request === this.request) this.onError?.(`micro-droplet map ${address} did not load; the glass shows no mist`);
-      },
+      (error: unknown) => failed(error instanceof MapTooLarge ? ` (${error.message})` : ''),
     );
   }
 
@@ -125,4 +153,47 @@ export class MicroDropletMap {
     this.loaded?.dispose();
     this.loaded = null;
   }
+}
+
+/** A map that could not be scaled down to the cap here. */
+class MapTooLarge extends Error {}
+
+/**
+ * Fetches and decodes the micro-droplet map at `url` off the main thread (createImageBitmap), scaled
+ * down to fit `maxSize` px (default {@link MAX_MAP_SIZE}) where it is larger, and gives it as a
+ * texture configured for the layer (MicroDropletMap.configure) whose disposal closes the bitmap.
+ * Raw data as stored: no premultiplied alpha (A is the coverage), no colour conversion; rows
+ * flipped as an image element's would be (WebGL ignores flipY for bitmaps). Rejects when the map
+ * does not load or cannot be decoded.
+ */
+export async function loadMicroDropletTexture(url: string, maxSize = MAX_MAP_SIZE): Promise<Texture> {
+  const response = await fetch(url);
+  if (!response.ok) throw new Error(`HTTP ${response.status}`);
+  const blob = await response.blob();
+  const raw = { premultiplyAlpha: 'none', colorSpaceConversion: 'none' } as const;
+  let bitmap = await createImageBitmap(blob, { ...raw, imageOrientation: 'flipY' });
+  const { width, height } = bitmap;
+  if (Math.max(width, height) > maxSize) {
+    const scale = maxSize / Math.max(width, height);
+    const w = Math.max(1, Math.round(width * scale));
+    const h = Math.max(1, Math.round(height * scale));
+    let scaled: ImageBitmap | null = null;
+    try {
+      scaled = await createImageBitmap(bitmap, { ...raw, resizeWidth: w, resizeHeight: h, resizeQuality: 'high' });
+    } catch {
+      scaled = null;
+    }
+    bitmap.close();
+    if (scaled === null || scaled.width !== w || scaled.height !== h) {
+      // a browser that cannot resize a bitmap: the map is not uploaded at a size the GPU may refuse
+      scaled?.close();
+      throw new MapTooLarge(`${width} × ${height} px is larger than ${maxSize} px and this browser cannot scale it down`);
+    }
+    bitmap = scaled;
+  }
+  const texture = new Texture(bitmap);
+  texture.flipY = false;
+  MicroDropletMap.configure(texture);
+  texture.addEventListener('dispose', () => bitmap.close());
+  return texture;
 }

@@ -10,6 +10,7 @@ import { RoadSceneSource, createBackground, type BackgroundSpec, type FallbackSw
 import { backgroundSpecProblem } from '../background/fallback';
 import { nearestCarAhead } from '../background/road/traffic';
 import type { Simulation } from '../sim';
+import { errorText } from '../sim/describe';
 import { backgroundFromUrl } from '../background/spec';
 
 export interface RoadSize {
@@ -53,7 +54,14 @@ export class Backdrop {
   show(spec: unknown, road: RoadSize, paused: boolean): void {
     this.spec = this.check(spec);
     if (this.source === null) return;
-    this.source.show(this.spec);
+    try {
+      this.source.show(this.spec);
+    } catch (error) {
+      // whatever the source met on its way in: the road, said once, and the player runs on
+      this.say(`The background could not be shown (${errorText(error)}). Showing the road scene instead.`);
+      this.spec = { kind: 'road' };
+      this.source.show(this.spec);
+    }
     this.fitRoad(road);
     this.syncVideo(paused);
   }
@@ -121,14 +129,44 @@ export class Backdrop {
     else if (video.paused) void video.play().catch(() => {});
   }
 
-  /** `spec` if it can be tried; else the road scene, with a message. */
+  /** `spec` if it can be tried; else the road scene, with a message. Never throws, whatever `spec` is. */
   private check(spec: unknown): BackgroundSpec {
-    const request = typeof spec === 'string' ? backgroundFromUrl(spec) : plainSpec(spec);
-    const problem = request === null ? 'The background spec could not be read.' : backgroundSpecProblem(request);
+    let problem: string | null;
+    let request: unknown = null;
+    try {
+      request = typeof spec === 'string' ? backgroundFromUrl(spec) : plainSpec(spec);
+      problem = request === null ? 'The background spec could not be read.' : (canvasProblem(request) ?? backgroundSpecProblem(request));
+    } catch {
+      // a Proxy's trap or a getter deeper in (an address's toString, a file's prototype) threw
+      problem = 'The background spec could not be read.';
+    }
     if (problem === null) return request as BackgroundSpec;
     this.say(`${problem} Showing the road scene instead.`);
     return { kind: 'road' };
   }
+}
+
+/**
+ * What is wrong with the canvas of a canvas spec that backgroundSpecProblem() cannot see: a Proxy
+ * (of a canvas or not) passes or throws at `instanceof`, and would throw later, in a frame, where
+ * WebGL refuses it. The platform's own width getter tells a real canvas from anything else
+ * without running a trap. Null for a real canvas or another kind.
+ */
+function canvasProblem(spec: unknown): string | null {
+  const { kind, canvas } = spec as { kind?: unknown; canvas?: unknown };
+  if (kind !== 'canvas' || canvas === undefined) return null;
+  const brands = [typeof HTMLCanvasElement !== 'undefined' ? HTMLCanvasElement : null, typeof OffscreenCanvas !== 'undefined' ? OffscreenCanvas : null];
+  for (const brand of brands) {
+    const width = brand === null ? undefined : Object.getOwnPropertyDescriptor(brand.prototype, 'width')?.get;
+    if (width === undefined) continue;
+    try {
+      width.call(canvas);
+      return null;
+    } catch {
+      // not this kind of canvas
+    }
+  }
+  return 'The canvas given is not a canvas element or OffscreenCanvas (it could not be read).';
 }
 
 /**

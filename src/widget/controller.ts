@@ -244,7 +244,9 @@ export class WindshieldController {
     let recorder: import('./recorder').CanvasRecorder;
     try {
       const { CanvasRecorder } = await import('./recorder');
-      recorder = new CanvasRecorder(canvas, { ...options, capture: 'manual' });
+      // each option read once, without throwing: one whose getter throws is said and its default used
+      const given = copyOptions(options, (text) => this.player.report(`record: ${text}`), RECORD_OPTION_KEYS);
+      recorder = new CanvasRecorder(canvas, { ...given, capture: 'manual' });
       await recorder.start();
     } finally {
       this.recordStarting = false;
@@ -301,6 +303,9 @@ export class WindshieldController {
   }
 }
 
+/** What record() reads of its options (`capture` is always 'manual' here). */
+const RECORD_OPTION_KEYS = ['format', 'codec', 'frameRate', 'bitrate'] as const satisfies ReadonlyArray<keyof RecordOptions>;
+
 const DISPOSED = (method: string): string => `${method}: this windshield was disposed; nothing done.`;
 
 /** A read-only view of the player's parameters in force: reads are live, writes are refused with a message. */
@@ -321,6 +326,17 @@ function readOnlyParams(player: WindshieldPlayer): Readonly<SimParams> {
     deleteProperty: (_target, key) => refuse(key),
     setPrototypeOf: () => true,
   });
+}
+
+/**
+ * The caller's look settings as a plain object, each read once without throwing: one whose getter
+ * throws is reported and left out (its preset or default value stays); anything but an object is
+ * reported and the scene's look used.
+ */
+function lookEntries(settings: unknown, say: (message: string) => void): Record<string, unknown> {
+  if (settings === undefined) return {};
+  const entries = readEntries(settings, 'settings', "an object of look settings such as { brightness: 1.2 }; using the scene's look", say);
+  return entries === null ? {} : Object.fromEntries(entries);
 }
 
 /**
@@ -364,7 +380,7 @@ export function createWindshield(target: HTMLElement, options: WindshieldOptions
     params: presetParams(preset),
     split: given.split ?? 'split' in SCENE_PRESETS[preset],
     // the preset's scene look and road, under what the caller gives
-    settings: { ...presetLook(preset), ...(given.settings as object | undefined) },
+    settings: { ...presetLook(preset), ...lookEntries(given.settings, (text) => early.push(text)) },
     background: given.background ?? presetBackground(preset, null) ?? undefined,
   } as PlayerOptions);
   for (const text of early) player.report(text);

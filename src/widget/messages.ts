@@ -19,6 +19,8 @@ export class Messages {
   private quiet = false;
   private running = 0;
   private readonly repeated = new Map<string, number>();
+  /** The kinds of work-budget warning logged so far. */
+  private readonly budgetSaid = new Set<string>();
 
   /** `handler`: the onMessage option as given (anything that is not a function is reported, and the console used). */
   constructor(handler: unknown) {
@@ -49,8 +51,17 @@ export class Messages {
     if (!this.quiet) this.say(text);
   }
 
-  /** A simulation warning: held back inside quietly(), said once per REPEAT_MS while time runs. */
+  /**
+   * A simulation warning: held back inside quietly(), said once per REPEAT_MS while time runs. A
+   * work-budget warning (a slow machine: the simulation drops time, lumps rain, defers merging) is
+   * for the page's developer, not its visitors: it goes to the console, once per kind, never to
+   * onMessage.
+   */
   warn(text: string): void {
+    if (isWorkBudget(text)) {
+      this.budgetNote(text);
+      return;
+    }
     if (this.quiet) return;
     if (this.running > 0) {
       const key = text.replace(/-?\d+(?:\.\d+)?(?:e[-+]?\d+)?/gi, '#'); // the same text, numbers aside
@@ -61,6 +72,14 @@ export class Messages {
       this.repeated.set(key, now);
     }
     this.say(text);
+  }
+
+  /** Logs a work-budget warning once per kind (what precedes its first colon: update, merge, rain). */
+  private budgetNote(text: string): void {
+    const kind = text.slice(0, Math.max(0, text.indexOf(':')));
+    if (this.budgetSaid.has(kind)) return;
+    this.budgetSaid.add(kind);
+    console.warn(`[windshield] ${text} (for developers: the widget shows nothing and degrades quietly)`);
   }
 
   /** The user's callback `name` threw `error`: logged the first time any callback throws; the caller goes on. */
@@ -89,4 +108,12 @@ export class Messages {
   endRun(): void {
     this.running--;
   }
+}
+
+/**
+ * True for the simulation's work-budget warnings (src/sim: update()'s frame budget, the merge
+ * stage's neighbour tests, the rain's impacts per step): each says "work budget".
+ */
+export function isWorkBudget(text: string): boolean {
+  return text.includes('work budget');
 }
