@@ -181,13 +181,24 @@ async function writeOutput(req: IncomingMessage, res: ServerResponse, encodedNam
       if (settled) return;
       settled = true;
       req.unpipe(file);
-      file.destroy();
-      unlink(part).catch(() => {});
       log(`writing ${name} failed: ${message}`);
       // the rest of an oversized body is read and dropped, so that the page gets the answer
       if (drain) req.resume();
-      answer(res, status, `writing ${name} failed: ${message}`, true);
-      done();
+      // the answer waits until the temporary file is closed and gone: one still opening when the
+      // write failed would otherwise be created after its unlink, and left behind
+      const removed = (): void => {
+        unlink(part)
+          .catch(() => {})
+          .finally(() => {
+            answer(res, status, `writing ${name} failed: ${message}`, true);
+            done();
+          });
+      };
+      if (file.closed) removed();
+      else {
+        file.once('close', removed);
+        file.destroy();
+      }
     };
     req.on('data', (chunk: Buffer) => {
       received += chunk.length;
