@@ -70,6 +70,12 @@ export class ImageSource implements LoadableSource {
       return;
     }
     this.name = displayName(input);
+    if (typeof createImageBitmap === 'function' && typeof fetch === 'function') void this.decodeOffThread(input);
+    else this.loadElement(input);
+  }
+
+  /** An address or a file through an image element: decoded, and scaled if need be, on the main thread. */
+  private loadElement(input: string | Blob): void {
     const image = new Image();
     image.decoding = 'async';
     let url: string;
@@ -82,6 +88,55 @@ export class ImageSource implements LoadableSource {
     }
     this.adoptElement(image, typeof input === 'string' ? url : null);
     image.src = url;
+  }
+
+  /**
+   * An address or a file fetched and decoded by createImageBitmap, off the main thread, then scaled
+   * down where it exceeds maxSize: a 16384² picture no longer blocks the page for seconds. What
+   * createImageBitmap cannot decode (SVG, in Chromium) goes through an image element instead, which
+   * also names the failure when nothing can decode it.
+   */
+  private async decodeOffThread(input: string | Blob): Promise<void> {
+    let blob: Blob;
+    if (typeof input === 'string') {
+      try {
+        // as an image element with crossOrigin 'anonymous' would ask
+        const response = await fetch(input, { mode: 'cors', credentials: 'same-origin' });
+        if (!response.ok) throw new Error(`HTTP ${response.status}`);
+        blob = await response.blob();
+      } catch {
+        if (!this.disposed) this.fail(await diagnoseUrl(input, 'image'));
+        return;
+      }
+    } else {
+      blob = input;
+    }
+    if (this.disposed) return;
+    let bitmap: ImageBitmap;
+    try {
+      bitmap = await createImageBitmap(blob, { imageOrientation: 'flipY', premultiplyAlpha: 'none' });
+    } catch {
+      if (!this.disposed) this.loadElement(input);
+      return;
+    }
+    if (this.disposed || this.status.failed) {
+      bitmap.close();
+      return;
+    }
+    if (bitmap.width === 0 || bitmap.height === 0) {
+      bitmap.close();
+      this.fail(`Image ${this.name} is empty or could not be decoded.`);
+      return;
+    }
+    if (Math.max(bitmap.width, bitmap.height) > this.maxSize) {
+      // already flipped: the scaled copy keeps these rows
+      await this.adoptScaled(bitmap, bitmap.width, bitmap.height, false);
+      bitmap.close();
+      return;
+    }
+    this.ownedBitmap = bitmap;
+    this.texture.flipY = false;
+    this.show(bitmap, bitmap.width, bitmap.height);
   }
 
   get loaded(): Promise<void> {
@@ -169,13 +224,13 @@ export class ImageSource implements LoadableSource {
    * bitmaps) before upload: decoding and scaling run off the main thread where the browser can;
    * where createImageBitmap cannot resize, a canvas does it.
    */
-  private async adoptScaled(picture: HTMLImageElement | ImageBitmap, width: number, height: number): Promise<void> {
+  private async adoptScaled(picture: HTMLImageElement | ImageBitmap, width: number, height: number, flip = true): Promise<void> {
     const scale = this.maxSize / Math.max(width, height);
     const w = Math.max(1, Math.round(width * scale));
     const h = Math.max(1, Math.round(height * scale));
     let scaled: ImageBitmap | null = null;
     try {
-      scaled = await createImageBitmap(picture, { resizeWidth: w, resizeHeight: h, resizeQuality: 'high', imageOrientation: 'flipY' });
+      scaled = await createImageBitmap(picture, { resizeWidth: w, resizeHeight: h, resizeQuality: 'high', imageOrientation: flip ? 'flipY' : 'from-image' });
       if (scaled.width !== w || scaled.height !== h) {
         scaled.close();
         scaled = null;
@@ -187,8 +242,10 @@ export class ImageSource implements LoadableSource {
       try {
         const canvas = new OffscreenCanvas(w, h);
         const context = canvas.getContext('2d')!;
-        context.translate(0, h);
-        context.scale(1, -1);
+        if (flip) {
+          context.translate(0, h);
+          context.scale(1, -1);
+        }
         context.drawImage(picture, 0, 0, w, h);
         scaled = canvas.transferToImageBitmap();
       } catch {

@@ -16,7 +16,6 @@ import {
   NearestFilter,
   RGBAFormat,
   SRGBColorSpace,
-  TextureLoader,
   UnsignedByteType,
   Vector3,
   WebGLRenderTarget,
@@ -24,7 +23,7 @@ import {
   type Texture,
 } from 'three';
 import type { BackgroundSource } from '../background/types';
-import { WindshieldRenderer, defaultMicroDropletUrl, MicroDropletMap, type WindshieldSim, type WiperView } from '../render';
+import { WindshieldRenderer, defaultMicroDropletUrl, loadMicroDropletTexture, type WindshieldSim, type WiperView } from '../render';
 import { DropPool, createSimulation, surfaceFrame, surfacePoint, type Simulation, type Vec3 } from '../sim';
 import { defaultBitrate, type RecordCodec, type RecordFormat } from '../widget/recorder';
 import { offlineFrameSize, resolveScene, type OfflineScene, type ResolvedScene } from './scene';
@@ -355,12 +354,38 @@ function flipRows<T extends Uint8Array | Float32Array>(data: T, width: number, h
   return out;
 }
 
+const OPTION_NAMES = [
+  'input', 'scene', 'width', 'height', 'warmup', 'maxGap', 'format', 'codec', 'bitrate', 'maxFrames',
+  'groundTruth', 'microDropletUrl', 'onFrame', 'onProgress', 'signal', 'onWarning',
+] as const;
+
+/**
+ * The options read once into a plain object, so that a getter or Proxy trap that throws is named in
+ * the rejection (and read once, not again mid-render); the scene itself is read by resolveScene,
+ * which leaves bad entries out.
+ */
+function readOptions(given: OfflineRenderOptions): OfflineRenderOptions {
+  if (typeof given !== 'object' || given === null) throw new TypeError(`renderOffline needs an options object with an input, not ${given === null ? 'null' : typeof given}`);
+  const copy: Record<string, unknown> = {};
+  for (const name of OPTION_NAMES) {
+    try {
+      const value = (given as unknown as Record<string, unknown>)[name];
+      if (value !== undefined) copy[name] = value;
+    } catch (error) {
+      const why = error instanceof Error ? error.message : String(error);
+      throw new TypeError(`renderOffline options.${name} could not be read (${why.slice(0, 120)})`);
+    }
+  }
+  return copy as unknown as OfflineRenderOptions;
+}
+
 /**
  * Renders `options.input` through the windshield. Resolves with the encoded video when every frame
  * is done; rejects with a clear message for an unreadable input, a bad size, or a browser without
  * WebCodecs, and with an AbortError when cancelled.
  */
-export async function renderOffline(options: OfflineRenderOptions): Promise<OfflineResult> {
+export async function renderOffline(given: OfflineRenderOptions): Promise<OfflineResult> {
+  const options = readOptions(given);
   if (typeof VideoDecoder !== 'function' || typeof VideoEncoder !== 'function') {
     throw new Error('Offline rendering needs WebCodecs (VideoDecoder and VideoEncoder): Chrome, Edge, Safari 16.4+ or Firefox 130+, in a secure context');
   }
@@ -428,10 +453,11 @@ export async function renderOffline(options: OfflineRenderOptions): Promise<Offl
     const mistUrl = options.microDropletUrl === undefined ? defaultMicroDropletUrl() : options.microDropletUrl;
     if (mistUrl) {
       try {
-        mist = await new TextureLoader().loadAsync(mistUrl);
-        MicroDropletMap.configure(mist);
-      } catch {
-        console.warn(`windshield-rain: micro-droplet map ${mistUrl} did not load; rendering without micro-droplets`);
+        // decoded off the main thread and capped like the widget's map (MAX_MAP_SIZE)
+        mist = await loadMicroDropletTexture(mistUrl);
+      } catch (error) {
+        const why = error instanceof Error && error.message ? ` (${error.message})` : '';
+        console.warn(`windshield-rain: micro-droplet map ${mistUrl} did not load${why}; rendering without micro-droplets`);
       }
     }
     const microDroplets = mist ? { texture: mist } : { url: null };

@@ -22,7 +22,7 @@ export {
 } from './settings';
 export { followCanvasSize, type Resizable, type CanvasSizeOptions } from './canvasSize';
 export type { BackgroundSource, WindshieldSim, WiperView, MistView, WetnessView } from './types';
-export { MicroDropletMap, defaultMicroDropletUrl, type MicroDropletOptions } from './microDroplets';
+export { MicroDropletMap, defaultMicroDropletUrl, loadMicroDropletTexture, type MicroDropletOptions } from './microDroplets';
 export { DropBuffer, DROP_DATA_GLSL, DROP_QUAD_GLSL } from './dropBuffer';
 export { DropNormalMap } from './dropNormalMap';
 export { TrailMap, type TrailMapOptions } from './trailMap';
