@@ -15,7 +15,6 @@ import {
   OrthographicCamera,
   PerspectiveCamera,
   PlaneGeometry,
-  Quaternion,
   Scene,
   ShaderMaterial,
   Sphere,
@@ -38,7 +37,6 @@ import {
   ASPHALT_LEFT,
   ASPHALT_RIGHT,
   CARS,
-  CHUNK_LENGTH,
   DAYLIGHT,
   DEFAULT_FOG_DENSITY,
   DEFAULT_FOV,
@@ -61,8 +59,8 @@ import {
   TRAVEL_WRAP,
   VISIBLE_DISTANCE,
 } from './road/layout';
-import { bake, box, broadleaf, conifer, delineator, hills, lampPost, merge, streakStrips, utilityPole } from './road/props';
-import { createGroundNoiseTexture, createNoise, createRandom } from './road/textures';
+import { merge, streakStrips } from './road/props';
+import { acquireRoadStatics, releaseRoadStatics, type RoadStatics } from './road/statics';
 import { NightLights } from './road/nightLights';
 import { Traffic } from './road/traffic';
 import flatVertex from './road/flat.vert?raw';
@@ -100,15 +98,11 @@ export interface RoadSceneOptions {
 }
 
 // Per-frame scratch (no allocation in update()).
-const scratchPosition = new Vector3();
-const scratchScale = new Vector3();
-const scratchQuaternion = new Quaternion();
 const scratchMatrix = new Matrix4();
 const scratchSphere = new Sphere();
 // slots of RoadSceneSource.cullScratch
 const OFFSET = 0;
 const NEAREST_X = 1;
-const yAxis = new Vector3(0, 1, 0);
 const readbackCamera = new OrthographicCamera(-1, 1, 1, -1, -1, 1);
 
 /**
@@ -125,9 +119,6 @@ interface RepeatingRow {
   /** Each chunk's bounding box in row coordinates: min x, y, z, max x, y, z. */
   boxes: Float32Array;
 }
-
-/** Emits one object of a row's period: x, z within the period (m), scale, yaw (rad), tint. */
-type Emit = (x: number, z: number, scale: number, yaw: number, tint?: number) => void;
 
 /**
  * The default background: a procedural rainy road seen from the driver's seat, rendered with
@@ -164,8 +155,8 @@ export class RoadSceneSource implements BackgroundSource {
   private readonly textures: Texture[] = [];
   private readonly rows: RepeatingRow[] = [];
   private readonly cullFrustum = new Frustum();
-  /** The hills' ridge per vertex, left to right: direction (rad from straight ahead), distance from the eye and height, m. */
-  private readonly hillRidge: number[] = [];
+  /** The noise, hills, beam and rows, shared with every road scene of this seed (road/statics.ts). */
+  private readonly statics: RoadStatics;
   /** The culling's floats: [row offset along z, m; nearest x of a box from the eye, m]. */
   private readonly cullScratch = new Float64Array(2);
   private readonly state = new RendererStateGuard();
@@ -185,7 +176,7 @@ export class RoadSceneSource implements BackgroundSource {
     const width = options.width ?? 1024;
     const height = options.height ?? 512;
     const mipmaps = options.mipmaps ?? true;
-    const random = createRandom(options.seed ?? 1);
+    this.statics = acquireRoadStatics(options.seed ?? 1);
     this.lighting = options.lighting === 'night' ? 'night' : 'day';
     const night = this.lighting === 'night';
     this.skyZenith = night ? new Color(...NIGHT_SKY.zenith) : new Color(SKY_ZENITH);
@@ -228,8 +219,8 @@ export class RoadSceneSource implements BackgroundSource {
 
     const lit = this.own(flatLitMaterial(night));
     this.skyCacheMesh = this.addSky();
-    this.groundMaterial = this.addGround(random, night);
-    this.addRoadside(random, lit, night);
+    this.groundMaterial = this.addGround(night);
+    this.addRoadside(lit, night);
     this.traffic = (options.traffic ?? true) ? this.addTraffic(lit, night) : null;
     if (night) {
       this.nightLights = new NightLights();
@@ -339,6 +330,7 @@ export class RoadSceneSource implements BackgroundSource {
     for (const texture of this.textures) texture.dispose();
     this.traffic?.dispose();
     this.nightLights?.dispose();
+    releaseRoadStatics(this.statics);
     this.scene.clear();
   }
 
@@ -388,8 +380,8 @@ export class RoadSceneSource implements BackgroundSource {
    * Road, shoulders and grass in one procedural plane (ground.frag); returns the material whose
    * uniforms all the ground's strips share.
    */
-  private addGround(random: () => number, night: boolean): ShaderMaterial {
-    const noise = this.own(createGroundNoiseTexture(createNoise(random)));
+  private addGround(night: boolean): ShaderMaterial {
+    const noise = this.statics.noise;
     const groundMaterial = this.own(
       new ShaderMaterial({
         uniforms: UniformsUtils.merge([
@@ -452,8 +444,8 @@ export class RoadSceneSource implements BackgroundSource {
     return night ? { CAR_COUNT: CARS.length, NIGHT: '', ...strip } : { CAR_COUNT: CARS.length, ...strip };
   }
 
-  /** The hills on the horizon, the median's guard rail and lamp posts, poles, delineators and woods. */
-  private addRoadside(random: () => number, lit: ShaderMaterial, night: boolean): void {
+  /** The hills on the horizon, the median's guard rail and lamp posts, poles, delineators and woods (all from the statics). */
+  private addRoadside(lit: ShaderMaterial, night: boolean): void {
     // unlit hills, fogged almost to the sky colour: the strip has no normals, so the colour is
     // the hemisphere light's midpoint, per pixel shaded only for the fog
     const hillColour = new Color('#2f3a30').multiply(
@@ -462,36 +454,11 @@ export class RoadSceneSource implements BackgroundSource {
         : new Color(HEMISPHERE.sky).add(new Color(HEMISPHERE.ground)).multiplyScalar(HEMISPHERE.intensity / 2 / Math.PI),
     );
     const hillMaterial = this.own(new MeshBasicMaterial({ color: hillColour }));
-    this.scene.add(new Mesh(this.own(hills(random, this.hillRidge)), hillMaterial));
-
-    // median guard rail: a continuous beam (uniform along z, so it needs no scrolling) on posts
-    const beam = new Mesh(this.own(merge([box(0.06, 0.32, VISIBLE_DISTANCE + 20, 0, 0, 0, '#9ea3a6')])), lit);
+    this.scene.add(new Mesh(this.statics.hills, hillMaterial));
+    const beam = new Mesh(this.statics.beam, lit);
     beam.position.set(-5.25, 0.72, -VISIBLE_DISTANCE / 2 + 5);
     this.scene.add(beam);
-    this.addRow(merge([box(0.1, 0.75, 0.14, 0, 0.375, 0, '#7f8487')]), lit, 4, (emit) => {
-      emit(-5.35, 0, 1, 0);
-    });
-
-    this.addRow(lampPost(), lit, LAMP_PERIOD, (emit) => emit(STREET_LAMP.x, 0, 1, 0));
-    this.addRow(utilityPole(), lit, 45, (emit) => emit(13, 20, 1, 0.05));
-    this.addRow(delineator(), lit, 25, (emit) => emit(6.9, 0, 1, 0));
-
-    // woods: a few trees near the verge, dense tree lines further out, on both sides
-    const conifers: Array<[number, number, number, number]> = [];
-    const broadleaves: Array<[number, number, number, number]> = [];
-    const woodsPeriod = 60;
-    const plant = (x: number, z: number, scale: number): void => {
-      (random() < 0.65 ? conifers : broadleaves).push([x, z, scale, random() * Math.PI * 2]);
-    };
-    for (let i = 0; i < 40; i++) plant(17 + 35 * random() ** 1.5, random() * woodsPeriod, 0.9 + 0.7 * random());
-    for (let i = 0; i < 3; i++) plant(10 + 4 * random(), random() * woodsPeriod, 0.6 + 0.3 * random());
-    for (let i = 0; i < 30; i++) plant(-18 - 35 * random() ** 1.5, random() * woodsPeriod, 0.9 + 0.7 * random());
-    for (let i = 0; i < 2; i++) plant(-12 - 3 * random(), random() * woodsPeriod, 0.6 + 0.3 * random());
-    const tint = (emit: Emit, trees: Array<[number, number, number, number]>) => {
-      for (const [x, z, scale, yaw] of trees) emit(x, z, scale, yaw, 0.75 + 0.4 * random());
-    };
-    this.addRow(conifer(), lit, woodsPeriod, (emit) => tint(emit, conifers));
-    this.addRow(broadleaf(), lit, woodsPeriod, (emit) => tint(emit, broadleaves));
+    this.addRows(lit);
   }
 
   /** The cars ahead, tail lights on. */
@@ -511,61 +478,17 @@ export class RoadSceneSource implements BackgroundSource {
     return resource;
   }
 
-  /**
-   * Builds a row. `layout` emits one period's objects (x, z in [0, period), uniform scale, yaw,
-   * optional brightness tint); the pattern is repeated enough times that, shifted by any offset in
-   * [0, period), it covers the road from behind the camera to the fog. The copies are baked into
-   * static meshes, one per side of the road and CHUNK_LENGTH m of it, not drawn as instances:
-   * SwiftShader runs an instanced draw as one draw per instance, each a small batch on one thread,
-   * where one large draw is shared by all its threads (the woods' wall time about halves).
-   */
-  private addRow(
-    geometry: BufferGeometry,
-    material: Material,
-    period: number,
-    layout: (emit: Emit) => void,
-  ): void {
-    const pattern: Array<[number, number, number, number, number]> = [];
-    layout((x, z, scale, yaw, tintValue = 1) => pattern.push([x, z % period, scale, yaw, tintValue]));
-    const copies = Math.ceil(VISIBLE_DISTANCE / period) + 2;
-    // chunks: each side of the road apart, CHUNK_LENGTH m of it, so that culling them is tight
-    const groups = new Map<number, { transforms: Matrix4[]; tints: number[] }>();
-    for (let copy = 0; copy < copies; copy++) {
-      for (const [x, z, scale, yaw, tintValue] of pattern) {
-        // copy 0 starts one period behind the camera; z in the pattern counts away from it
-        scratchPosition.set(x, 0, period - z - copy * period);
-        scratchQuaternion.setFromAxisAngle(yAxis, yaw);
-        scratchScale.setScalar(scale);
-        const key = 2 * Math.floor((period - scratchPosition.z) / CHUNK_LENGTH) + (x < EYE_X ? 0 : 1);
-        let group = groups.get(key);
-        if (group === undefined) groups.set(key, (group = { transforms: [], tints: [] }));
-        group.transforms.push(new Matrix4().compose(scratchPosition, scratchQuaternion, scratchScale));
-        group.tints.push(tintValue);
-      }
+  /** The statics' rows as this scene's meshes (drawn with `material`, culled in scroll()). */
+  private addRows(material: Material): void {
+    for (const { period, geometries, centres, radii, boxes } of this.statics.rows) {
+      const chunks = geometries.map((geometry) => {
+        const chunk = new Mesh(geometry, material);
+        chunk.frustumCulled = false; // culled in scroll(), with the fog's cut-off
+        this.scene.add(chunk);
+        return chunk;
+      });
+      this.rows.push({ chunks, period, centres, radii, boxes });
     }
-    const row: RepeatingRow = {
-      chunks: [],
-      period,
-      centres: new Float32Array(groups.size * 3),
-      radii: new Float32Array(groups.size),
-      boxes: new Float32Array(groups.size * 6),
-    };
-    for (const key of [...groups.keys()].sort((a, b) => a - b)) {
-      const { transforms, tints } = groups.get(key)!;
-      const chunk = new Mesh(this.own(bake(geometry, transforms, tints)), material);
-      chunk.geometry.computeBoundingSphere();
-      chunk.geometry.computeBoundingBox();
-      chunk.geometry.boundingBox!.min.toArray(row.boxes, row.chunks.length * 6);
-      chunk.geometry.boundingBox!.max.toArray(row.boxes, row.chunks.length * 6 + 3);
-      const bound = chunk.geometry.boundingSphere!;
-      bound.center.toArray(row.centres, row.chunks.length * 3);
-      row.radii[row.chunks.length] = bound.radius;
-      chunk.frustumCulled = false; // culled in scroll(), with the fog's cut-off
-      row.chunks.push(chunk);
-      this.scene.add(chunk);
-    }
-    geometry.dispose();
-    this.rows.push(row);
   }
 
   /** Moves every row, the road texture and the traffic to the current travelled distance. */
@@ -621,7 +544,7 @@ export class RoadSceneSource implements BackgroundSource {
     const from = Math.min(Math.atan2(minX - EYE_X, -maxZ), Math.atan2(minX - EYE_X, -minZ));
     const to = Math.max(Math.atan2(maxX - EYE_X, -maxZ), Math.atan2(maxX - EYE_X, -minZ));
     const elevation = (top - EYE_HEIGHT) / nearest; // the box's highest, as a tangent
-    const ridge = this.hillRidge;
+    const ridge = this.statics.hillRidge;
     const vertices = ridge.length / 3;
     for (let k = 0; k < vertices; k++) {
       // the vertices inside [from, to] and the one either side of it
