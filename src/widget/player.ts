@@ -12,6 +12,7 @@ import type { WebGLRenderer } from 'three';
 import type { BackgroundSpec, FallbackSwitch } from '../background';
 import { Look, followCanvasSize, type WindshieldSettings } from '../render';
 import type { SetResult, SimParams, Simulation } from '../sim';
+import { emptyBudget } from '../sim/budget';
 import { describeValue, errorText } from '../sim/describe';
 import { Backdrop } from './backdrop';
 import { FrameStats, type PlayerStats } from './frameStats';
@@ -39,8 +40,6 @@ export const MAX_DRAWS_PER_CALL = 120;
 export class WindshieldPlayer {
   /** The simulation of the glass in force (the right half of the split view). */
   readonly sim: Simulation;
-  /** The same rain on untreated glass: the left half of the split view (stepped only then). */
-  readonly twin: Simulation;
   /** The look; change fields directly (a bad value goes back to the last good one, with a message), or through set(). */
   readonly settings: WindshieldSettings;
   /** Called after each drawn frame (overlays, stats readouts). An exception it throws is logged once; the loop goes on. */
@@ -78,7 +77,6 @@ export class WindshieldPlayer {
     this.options = checked;
     this.glasses = new SplitTwin(checked.capacity, (text) => this.messages.warn(text), checked.split);
     this.sim = this.glasses.sim;
-    this.twin = this.glasses.twin;
     this.look = new Look(checked.settings as Partial<WindshieldSettings> | undefined, say);
     this.settings = this.look.settings;
     this.values = new SceneValues(this.glasses, this.look, this.messages);
@@ -326,6 +324,11 @@ export class WindshieldPlayer {
     this.dirty = true;
   }
 
+  /** The same rain on untreated glass: the left half of the split view (made when first asked for, stepped only while split). */
+  get twin(): Simulation {
+    return this.glasses.twin;
+  }
+
   stats(): PlayerStats {
     return {
       fps: this.loopStats.fps,
@@ -336,7 +339,7 @@ export class WindshieldPlayer {
       frames: this.loopStats.frames,
       time: this.sim.time,
       budget: { ...this.sim.budget },
-      twinBudget: { ...this.twin.budget },
+      twinBudget: { ...(this.glasses.twinIfMade?.budget ?? emptyBudget()) },
     };
   }
 
@@ -567,7 +570,7 @@ export class WindshieldPlayer {
 
   private buildViews(): void {
     const { dropPass, microDropletUrl, fov } = this.options;
-    const views = this.screen.buildViews(this.sim, this.twin, { look: this.look, dropPass, microDropletUrl, fov }, this.split, this.backdrop.current);
+    const views = this.screen.buildViews(this.sim, () => this.twin, { look: this.look, dropPass, microDropletUrl, fov }, this.split, this.backdrop.current);
     // rebuilt under a glass that has been raining (a context restore, the split view turned off):
     // its trail map starts at the steady density of the drops as they are, not fully misted,
     // which the first climbing drops would cut into stripes (a settle still to come primes it itself)

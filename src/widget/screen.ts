@@ -74,7 +74,7 @@ export class Screen {
   }
 
   /** Builds the glasses' renderers anew, at this screen's size, over `background`. */
-  buildViews(sim: Simulation, twin: Simulation, options: Omit<ViewOptions, 'onMapError'>, split: boolean, background: BackgroundSource | null): SplitViews {
+  buildViews(sim: Simulation, twin: () => Simulation, options: Omit<ViewOptions, 'onMapError'>, split: boolean, background: BackgroundSource | null): SplitViews {
     this.disposeViews();
     const onMapError = (text: string): void => {
       if (text === this.mapFailureSaid) return;

@@ -12,16 +12,43 @@ const GLASS_ONLY = new Set<string>(['advancingAngle', 'recedingAngle', 'dropShap
 export class SplitTwin {
   /** The glass in force (the right half of the split view). */
   readonly sim: Simulation;
-  /** The same rain on untreated glass: the left half (stepped only while split). */
-  readonly twin: Simulation;
+  private made: Simulation | null = null;
   private isSplit: boolean;
 
-  constructor(capacity: number, onWarning: (message: string) => void, split: boolean) {
+  constructor(
+    private readonly capacity: number,
+    onWarning: (message: string) => void,
+    split: boolean,
+  ) {
     this.sim = createSimulation({}, { capacity, onWarning });
-    // the twin's warnings would repeat the main glass's
-    this.twin = createSimulation({}, { capacity, onWarning: () => {} });
-    this.twin.setParams(glassParams('untreated'));
     this.isSplit = split;
+  }
+
+  /**
+   * The same rain on untreated glass: the left half (stepped only while split). Made when first
+   * asked for, with every shared parameter of the glass in force: a pool of `capacity` drops (about
+   * 4 MB by default) that a windshield never split does not pay for.
+   */
+  get twin(): Simulation {
+    if (this.made === null) {
+      // the twin's warnings would repeat the main glass's
+      const twin = createSimulation({}, { capacity: this.capacity, onWarning: () => {} });
+      twin.setParams({ ...this.shared(), ...glassParams('untreated') });
+      this.made = twin;
+    }
+    return this.made;
+  }
+
+  /** The twin if it has been made (nothing is allocated to ask). */
+  get twinIfMade(): Simulation | null {
+    return this.made;
+  }
+
+  /** The glass in force's parameters that the twin mirrors. */
+  private shared(): Record<string, unknown> {
+    const mirrored: Record<string, unknown> = {};
+    for (const name of PARAM_NAMES) if (!GLASS_ONLY.has(name)) mirrored[name] = this.sim.params[name];
+    return mirrored;
   }
 
   get split(): boolean {
@@ -33,16 +60,14 @@ export class SplitTwin {
     if (split === this.isSplit) return;
     this.isSplit = split;
     if (!split) return;
-    const mirrored: Record<string, unknown> = {};
-    for (const name of PARAM_NAMES) if (!GLASS_ONLY.has(name)) mirrored[name] = this.sim.params[name];
-    this.twin.setParams(mirrored);
+    this.twin.setParams(this.shared());
     this.reset();
   }
 
   /** One parameter, on the glass in force and (unless it is a glass property) on the twin. */
   set(name: string, value: unknown): SetResult {
     const result = this.sim.set(name, value);
-    if (result.ok && !GLASS_ONLY.has(name)) this.twin.set(name, value);
+    if (result.ok && !GLASS_ONLY.has(name)) this.made?.set(name, value);
     return result;
   }
 
@@ -53,7 +78,7 @@ export class SplitTwin {
     for (const name of Object.keys(results)) {
       if (results[name].ok && !GLASS_ONLY.has(name)) mirrored[name] = this.sim.params[name as keyof SimParams];
     }
-    this.twin.setParams(mirrored);
+    this.made?.setParams(mirrored);
     return results;
   }
 
@@ -75,7 +100,7 @@ export class SplitTwin {
   /** Empties both glasses and restarts the rain's random stream. */
   reset(): void {
     this.sim.reset();
-    this.twin.reset();
+    this.made?.reset();
   }
 
   /** Labels of the two halves. */

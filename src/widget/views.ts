@@ -33,7 +33,8 @@ export class SplitViews {
   constructor(
     private readonly renderer: WebGLRenderer,
     private readonly glass: Simulation,
-    private readonly twin: Simulation,
+    /** The untreated twin, asked for only when the split view is drawn (SplitTwin makes it then). */
+    private readonly twin: () => Simulation,
     private readonly options: ViewOptions,
     split: boolean,
     background: BackgroundSource | null,
@@ -41,7 +42,7 @@ export class SplitViews {
     height: number,
   ) {
     this.main = this.view(glass, background);
-    if (split) this.untreated = this.view(twin, background);
+    if (split) this.untreated = this.view(twin(), background);
     this.setSize(width, height);
   }
 

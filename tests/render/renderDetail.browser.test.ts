@@ -171,7 +171,7 @@ describe('the split view', () => {
     const coated = createSimulation({ rainRate: 0, carSpeed: 0 });
     const untreated = createSimulation({ rainRate: 0, carSpeed: 0 });
     const options = { look: new Look({ mist: false }, () => {}), dropPass: 'lenses' as const, microDropletUrl: null, fov: 20, onMapError: () => {} };
-    const views = new SplitViews(renderer, coated, untreated, options, true, background, W, H);
+    const views = new SplitViews(renderer, coated, () => untreated, options, true, background, W, H);
     const frame = (): Uint8Array => {
       views.render(0);
       return readCanvas(renderer);
