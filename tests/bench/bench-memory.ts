@@ -32,7 +32,9 @@ async function heap(cdp: CDPSession): Promise<{ used: number; backing: number }>
 async function add(page: Page, count: number, split: boolean): Promise<void> {
   await page.evaluate(
     async ({ count, split }) => {
-      const { createWindshield } = await import('/src/entries/index.ts');
+      // the dev server's module path (a string, so that TypeScript does not resolve it from disk)
+      const entry: string = '/src/entries/index.ts';
+      const { createWindshield } = (await import(/* @vite-ignore */ entry)) as typeof import('../../src/entries/index');
       const made: Array<{ stats(): { frames: number } }> = ((window as unknown as { made?: [] }).made ??= []);
       for (let i = 0; i < count; i++) {
         const box = document.createElement('div');
