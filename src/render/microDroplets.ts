@@ -61,6 +61,9 @@ export class MicroDropletMap {
 
   private readonly fallback: DataTexture;
   private loaded: Texture | null = null;
+  /** The page's shared copy behind `loaded`, and the one on its way (the latest load()). */
+  private held: SharedMap | null = null;
+  private pending: SharedMap | null = null;
   private disposed = false;
   private readonly onError: ((message: string) => void) | undefined;
   private readonly maxSize: number;
@@ -87,6 +90,8 @@ export class MicroDropletMap {
   load(url: string | null | undefined): void {
     const address = url === undefined ? defaultMicroDropletUrl() : url;
     const request = ++this.request;
+    this.pending?.release(); // superseded: its answer is dropped
+    this.pending = null;
     if (!address) {
       this.use(null);
       return;
@@ -105,30 +110,39 @@ export class MicroDropletMap {
             return;
           }
           MicroDropletMap.configure(texture);
-          this.use(texture);
+          this.use(texture, null);
         },
         undefined,
         () => failed(''),
       );
       return;
     }
-    loadMicroDropletTexture(address, this.maxSize).then(
+    const shared = acquireMap(address, this.maxSize);
+    this.pending = shared;
+    shared.texture.then(
       (texture) => {
-        if (!current()) {
-          texture.dispose();
-          return;
-        }
-        this.use(texture);
+        if (!current()) return;
+        this.pending = null;
+        this.use(texture, shared);
       },
-      (error: unknown) => failed(error instanceof MapTooLarge ? ` (${error.message})` : ''),
+      (error: unknown) => {
+        if (!current()) return;
+        this.pending = null;
+        shared.release();
+        failed(error instanceof MapTooLarge ? ` (${error.message})` : '');
+      },
     );
   }
 
-  private use(texture: Texture | null): void {
+  /** Shows `texture` (from `shared`, or this map's own where null) and gives back the one before. */
+  private use(texture: Texture | null, shared: SharedMap | null = null): void {
     const previous = this.loaded;
+    const previousShared = this.held;
     if (this.texture === previous || this.texture === this.fallback) this.texture = texture ?? this.fallback;
     this.loaded = texture;
-    previous?.dispose();
+    this.held = shared;
+    if (previousShared !== null) previousShared.release();
+    else previous?.dispose();
   }
 
   /** Repeat-wrapped, mipmapped, raw data (no colour space): what the layer needs of its map. */
@@ -148,11 +162,62 @@ export class MicroDropletMap {
   }
 
   dispose(): void {
+    if (this.disposed) return;
     this.disposed = true;
     this.fallback.dispose();
-    this.loaded?.dispose();
+    this.pending?.release();
+    this.pending = null;
+    if (this.held !== null) this.held.release();
+    else this.loaded?.dispose();
+    this.held = null;
     this.loaded = null;
   }
+}
+
+/** One user's hold on a page-wide copy of a map (acquireMap); release() is idempotent. */
+interface SharedMap {
+  readonly texture: Promise<Texture>;
+  release(): void;
+}
+
+/**
+ * The maps loaded on this page, by cap and address: every windshield (they draw with one shared
+ * renderer) uses one fetch, one decode and one texture per map; the last release disposes it.
+ */
+const sharedMaps = new Map<string, { texture: Promise<Texture>; users: number }>();
+
+function acquireMap(url: string, maxSize: number): SharedMap {
+  const key = `${maxSize} ${url}`;
+  let entry = sharedMaps.get(key);
+  if (entry === undefined) {
+    const made = { texture: loadMicroDropletTexture(url, maxSize), users: 0 };
+    // a failed load is forgotten, so that the next load() asks again
+    made.texture.catch(() => {
+      if (sharedMaps.get(key) === made) sharedMaps.delete(key);
+    });
+    sharedMaps.set(key, (entry = made));
+  }
+  const held = entry;
+  held.users++;
+  let released = false;
+  return {
+    texture: held.texture,
+    release: () => {
+      if (released) return;
+      released = true;
+      if (--held.users > 0) return;
+      if (sharedMaps.get(key) === held) sharedMaps.delete(key);
+      held.texture.then(
+        (texture) => texture.dispose(),
+        () => {},
+      );
+    },
+  };
+}
+
+/** How many maps the page holds now (tests). */
+export function heldMicroDropletMaps(): number {
+  return sharedMaps.size;
 }
 
 /** A map that could not be scaled down to the cap here. */

@@ -14,7 +14,7 @@ export interface ViewOptions {
   microDropletUrl: string | null | undefined;
   /** Vertical field of view, degrees, or 'fit' (see PlayerOptions.fov). */
   fov: number | 'fit';
-  /** Told when the micro-droplet map does not load (each renderer loads its own copy). */
+  /** Told when the micro-droplet map does not load (by each renderer: they share one copy of the page). */
   onMapError: (message: string) => void;
 }
 
