@@ -18,6 +18,13 @@ export interface SimulationOptions {
    */
   workPerUpdate?: number;
   /**
+   * What update() does with a frame whose steps would pass workPerUpdate: 'drop' (default) steps
+   * to the budget and drops the rest of the frame's time (slow motion); 'coarsen' first takes
+   * longer steps, up to 1/120 s, so time keeps up (the widget's choice), and drops only beyond
+   * that. step() always takes the timeStep parameter.
+   */
+  overBudget?: 'drop' | 'coarsen';
+  /**
    * Work budget: most neighbour tests (grid cells visited and drops tested) the merge stage makes
    * per step (default 500 000). Beyond it the stage stops for the step; drops still touching merge
    * in the next one.
@@ -42,6 +49,7 @@ export interface Options {
   impactsPerStep: number;
   workPerUpdate: number;
   pairTestsPerStep: number;
+  overBudget: 'drop' | 'coarsen';
   warn: (message: string) => void;
   problems: string[];
 }
@@ -91,7 +99,14 @@ export function readOptions(options: unknown): Options {
         impactsPerStep: count('impactsPerStep', 1 << 20),
         workPerUpdate: count('workPerUpdate', 1 << 30),
         pairTestsPerStep: count('pairTestsPerStep', 1 << 30),
+        overBudget: overBudgetOf(read('overBudget'), problems),
       }
-    : { ...DEFAULTS };
+    : { ...DEFAULTS, overBudget: 'drop' as const };
   return { ...out, warn, problems };
+}
+
+function overBudgetOf(value: unknown, problems: string[]): 'drop' | 'coarsen' {
+  if (value === undefined || value === 'drop' || value === 'coarsen') return value ?? 'drop';
+  problems.push(`createSimulation: option overBudget must be 'drop' or 'coarsen', got ${describeValue(value)}; using 'drop'`);
+  return 'drop';
 }

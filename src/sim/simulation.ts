@@ -14,6 +14,7 @@ import { describeValue } from './describe';
 import { Fields } from './fields/fields';
 import type { GlassShape } from './formulas/glass';
 import { errorText, readOptions, type SimulationOptions } from './options';
+import { StepPacer } from './pacer';
 import { checkBatch } from './paramBatch';
 import { defaultParams, PARAM_SPECS, type ParamName, type SimParams, type ValidationResult } from './params';
 import { primeShapes } from './prime';
@@ -92,12 +93,17 @@ export class Simulation {
   private simulatedTime = 0;
   /** Frame time not yet stepped, s. */
   private accumulator = 0;
+  /** update()'s step length over the work budget (overBudget 'coarsen'). */
+  private readonly pacer: StepPacer;
+  /** Work per step of update()'s last frame, drop updates (the pacer's estimate for the next). */
+  private workPerStep = 0;
 
   constructor(params: Partial<SimParams> | null = {}, options: SimulationOptions | null = {}) {
     primeShapes((p, o) => new Simulation(p, o));
     const opts = readOptions(options);
     this.warn = opts.warn;
     this.workBudget = opts.workPerUpdate;
+    this.pacer = new StepPacer(opts.overBudget === 'coarsen');
     for (const message of opts.problems) this.warn(message);
     this.pool = new DropPool(opts.capacity);
     this.frame = new StepFrame(opts.capacity);
@@ -141,6 +147,11 @@ export class Simulation {
   /** Simulated seconds update() dropped because a frame reached the work budget (SimulationOptions.workPerUpdate). */
   get droppedSeconds(): number {
     return this.droppedTime;
+  }
+
+  /** The step update() takes, s: the timeStep parameter, or a multiple of it while coarsened over the work budget (SimulationOptions.overBudget). */
+  get updateStep(): number {
+    return this.current.timeStep * this.pacer.multiple;
   }
 
   /**
@@ -201,6 +212,7 @@ export class Simulation {
     g.height = p.glassHeight;
     g.curvatureRadius = p.curvatureRadius;
     this.frame.dt = p.timeStep;
+    this.pacer.reset();
     const angles = contactAngles(p);
     const s = this.stages;
     s.rain.configure(p);
@@ -298,6 +310,7 @@ export class Simulation {
     this.frame.largestRadius = 0;
     this.frame.maxSweep = 0;
     this.droppedTime = 0;
+    this.pacer.reset();
     this.reseedStreams();
     this.wiper.reset();
     this.wetness.clear();
@@ -306,8 +319,9 @@ export class Simulation {
 
   /**
    * Advances by a frame's duration (s): fixed steps from an accumulator, at most maxSubsteps per
-   * call; a delta above maxFrameDelta is clamped and a bad one (NaN, negative) counts as 0.
-   * Returns the number of steps taken.
+   * call; a delta above maxFrameDelta is clamped and a bad one (NaN, negative) counts as 0. A
+   * frame past the work budget drops the rest of its time, or (overBudget 'coarsen') first takes
+   * longer steps (updateStep). Returns the number of steps taken.
    */
   update(frameSeconds: number): number {
     const p = this.current;
@@ -318,6 +332,8 @@ export class Simulation {
     }
     if (delta > p.maxFrameDelta) delta = p.maxFrameDelta;
     this.accumulator += delta * p.timeScale;
+    const multiple = this.pacer.choose(this.accumulator, p.timeStep, Math.max(this.workPerStep, this.pool.count), this.workBudget);
+    if (multiple > 1) this.setStepLength(p.timeStep * multiple);
     const threshold = this.frame.dt * (1 - 1e-9); // absorbs round-off so equal totals give equal steps
     let n = 0;
     let work = 0;
@@ -338,9 +354,18 @@ export class Simulation {
       this.accumulator -= this.frame.dt;
       n++;
     }
+    if (n > 0) this.workPerStep = work / n;
+    if (multiple > 1) this.setStepLength(p.timeStep); // step() outside update() takes the parameter's step
     if (this.accumulator >= threshold) this.accumulator = 0; // over the substep cap: drop the rest
     if (this.accumulator < 0) this.accumulator = 0;
     return n;
+  }
+
+  /** The step the stages take (frame.dt), with what is counted per step: the wiper's advance, the rain's mean impacts and spray. */
+  private setStepLength(seconds: number): void {
+    this.frame.dt = seconds;
+    this.wiper.stepSeconds = seconds;
+    this.stages.rain.stepLengthChanged();
   }
 
   /**

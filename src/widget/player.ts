@@ -489,6 +489,7 @@ export class WindshieldPlayer {
     if (!this.isPaused) {
       const t0 = performance.now();
       let steps = 0;
+      const before = this.sim.time;
       this.messages.beginRun();
       try {
         steps = this.glasses.update(dt);
@@ -496,7 +497,7 @@ export class WindshieldPlayer {
         this.messages.endRun();
       }
       this.loopStats.simulated(performance.now() - t0);
-      simulated = steps * this.sim.params.timeStep;
+      simulated = this.sim.time - before; // steps of the timeStep parameter, or longer ones over the work budget
       if (steps > 0 || !this.backdrop.still) this.dirty = true;
     }
     if (this.backdrop.changed()) this.dirty = true;

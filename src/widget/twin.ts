@@ -20,7 +20,7 @@ export class SplitTwin {
     onWarning: (message: string) => void,
     split: boolean,
   ) {
-    this.sim = createSimulation({}, { capacity, onWarning });
+    this.sim = createSimulation({}, { capacity, onWarning, overBudget: 'coarsen' });
     this.isSplit = split;
   }
 
@@ -32,7 +32,7 @@ export class SplitTwin {
   get twin(): Simulation {
     if (this.made === null) {
       // the twin's warnings would repeat the main glass's
-      const twin = createSimulation({}, { capacity: this.capacity, onWarning: () => {} });
+      const twin = createSimulation({}, { capacity: this.capacity, onWarning: () => {}, overBudget: 'coarsen' });
       twin.setParams({ ...this.shared(), ...glassParams('untreated') });
       this.made = twin;
     }

@@ -51,6 +51,9 @@ export class RainStage {
   readonly scene = new Float64Array([0, 2.5]);
   private warnedLumping = false;
   private params!: SimParams;
+  /** Rain impacts on the whole glass per second, and the spray water it catches, m³/s (a step's: × frame.dt). */
+  private impactsPerSecond = 0;
+  private sprayPerSecond = 0;
 
   constructor(
     private readonly pool: DropPool,
@@ -77,8 +80,8 @@ export class RainStage {
     const bend = meanBendCosine(g);
     const impactRatePerArea = bend * impactIntegral(p.rainRate, u, g.tilt, p.dropDiameterMin, p.dropDiameterMax);
     this.raining = p.rainRate > 0 && impactRatePerArea > 0;
-    const impactsPerStep = impactRatePerArea * g.width * g.height * p.timeStep;
-    this.impacts.configure(mpLambda(Math.max(p.rainRate, 1e-9)), p.dropDiameterMin, p.dropDiameterMax, u, g.tilt, impactsPerStep);
+    this.impactsPerSecond = impactRatePerArea * g.width * g.height;
+    this.impacts.configure(mpLambda(Math.max(p.rainRate, 1e-9)), p.dropDiameterMin, p.dropDiameterMax, u, g.tilt, this.impactsPerSecond * this.frame.dt);
     const mistTop = Math.min(p.mistDiameter, p.dropDiameterMax);
     const r3 = Math.cbrt(4); // raindrop of diameter D → hemisphere radius D / ∛4
     const mist = this.mist;
@@ -130,8 +133,16 @@ export class RainStage {
     this.mist.volumeRate = rain[0] + spray;
     this.mist.impactRate = rain[1] + sprayDrops;
     this.mist.coverageRate = rain[2] + sprayDrops * Math.PI * (SPRAY_DIAMETER / Math.cbrt(4)) ** 2;
-    this.c[SPRAY_PER_STEP] = spray * g.width * g.height * p.timeStep;
+    this.sprayPerSecond = spray * g.width * g.height;
+    this.c[SPRAY_PER_STEP] = this.sprayPerSecond * this.frame.dt;
     this.spraying = this.c[SPRAY_PER_STEP] > 0;
+  }
+
+  /** A new step length (frame.dt, set before): the impacts' mean and the spray per step follow; nothing else is recomputed. */
+  stepLengthChanged(): void {
+    const p = this.params;
+    this.impacts.configure(mpLambda(Math.max(p.rainRate, 1e-9)), p.dropDiameterMin, p.dropDiameterMax, kmh(p.carSpeed), this.glass.tilt, this.impactsPerSecond * this.frame.dt);
+    this.c[SPRAY_PER_STEP] = this.sprayPerSecond * this.frame.dt;
   }
 
   /** Spray, then this step's rain impacts. */
