@@ -26,6 +26,8 @@ for (const [name, path] of [['index', 'index.html'], ['embed', 'src/pages/embed.
 // resolves against the module's own address when nothing bundles it.
 const MAP_SOURCE = "new URL('../assets/microdroplets.webp', import.meta.url)";
 const MAP_FILE = 'microdroplets.webp';
+/** The standalone build's encoder chunk (src/widget/recorder.ts names it in its message). */
+const RECORD_MODULE_FILE = 'windshield-rain-record.js';
 const MAP_PLACEHOLDER = '__WINDSHIELD_RAIN_MAP_URL__()';
 function shipMicroDropletMap(): Plugin {
   return {
@@ -90,7 +92,14 @@ export default defineConfig(({ mode }) => {
         ...packageBuild({ emptyOutDir: false }),
         minify: true, // the file a page loads as is
         lib: { entry: resolve(root, 'src/entries/standalone.ts'), formats: ['es'], fileName: () => 'windshield-rain.js' },
-        rolldownOptions: { output: { assetFileNames: '[name][extname]', minify: true } },
+        rolldownOptions: {
+          output: {
+            assetFileNames: '[name][extname]',
+            minify: true,
+            // the one other file, loaded when recording starts, under a name the README can list
+            chunkFileNames: (chunk) => (chunk.moduleIds.some((id) => id.includes('/node_modules/mediabunny/')) ? RECORD_MODULE_FILE : '[name]-[hash].js'),
+          },
+        },
       },
     };
   }

@@ -10,7 +10,7 @@ import { describeValue } from '../sim/describe';
 import { WindshieldPlayer, type PlayerOptions, type PlayerStats } from './player';
 import { PLAYER_OPTION_KEYS, SCENE_SETTLE, SCENE_SETTLE_BUDGET, copyOptions, readEntries } from './playerOptions';
 import { SCENE_PRESETS, baseSceneParams, presetBackground, presetLook, type ScenePresetName } from './presets';
-import type { CanvasRecorder, Recording, RecordingStatus, RecordOptions } from './recorder';
+import { CanvasRecorder, type Recording, type RecordingStatus, type RecordOptions } from './recorder';
 
 export { backgroundFromUrl } from '../background/spec';
 
@@ -232,7 +232,7 @@ export class WindshieldController {
   /**
    * Starts recording what the canvas shows, each frame as it is drawn (WebM/VP9 by default,
    * `format: 'mp4'` for H.264; see CanvasRecorder). Rejects, saying why, where the browser cannot
-   * record or a recording runs already. The recorder's code loads on the first call.
+   * record or a recording runs already. The encoder's code (mediabunny) loads on the first call.
    */
   async record(options: Omit<RecordOptions, 'capture'> = {}): Promise<void> {
     if (this.disposed) throw new Error('Recording is not available: this windshield was disposed');
@@ -241,9 +241,8 @@ export class WindshieldController {
     const canvas = this.player.canvasElement;
     if (!canvas) throw new Error('Recording is not available: no canvas is attached');
     this.recordStarting = true;
-    let recorder: import('./recorder').CanvasRecorder;
+    let recorder: CanvasRecorder;
     try {
-      const { CanvasRecorder } = await import('./recorder');
       // each option read once, without throwing: one whose getter throws is said and its default used
       const given = copyOptions(options, (text) => this.player.report(`record: ${text}`), RECORD_OPTION_KEYS);
       recorder = new CanvasRecorder(canvas, { ...given, capture: 'manual' });

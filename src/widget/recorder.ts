@@ -92,6 +92,22 @@ export function defaultBitrate(width: number, height: number, frameRate: number)
 
 type Mediabunny = typeof import('mediabunny');
 
+/** The standalone build's second file: the encoder, under a name that does not change between builds (vite.config.ts). */
+export const RECORD_MODULE_FILE = 'windshield-rain-record.js';
+
+/**
+ * mediabunny, loaded when recording first starts (a page that never records never loads it). A
+ * failed load says which module it wanted: beside the standalone file, windshield-rain-record.js.
+ */
+async function loadEncoder(): Promise<Mediabunny> {
+  try {
+    return await import('mediabunny');
+  } catch (error) {
+    const detail = error instanceof Error ? error.message : String(error);
+    throw new Error(`Recording is not available: its encoder module did not load (${detail}). With the standalone windshield-rain.js, copy ${RECORD_MODULE_FILE} from the package's dist/lib beside it`);
+  }
+}
+
 /**
  * One recording at a time of one canvas. start() → frames (sampled by itself or by capture()) →
  * stop() gives the file. Errors of the encoder end the recording: stop() then rejects with them.
@@ -163,7 +179,7 @@ export class CanvasRecorder {
     const height = this.canvas.height;
     const bitrate = this.options.bitrate ?? defaultBitrate(width, height, this.options.frameRate);
     if (support.method === 'webcodecs') {
-      const mb: Mediabunny = await import('mediabunny');
+      const mb = await loadEncoder();
       const format = this.options.format;
       const wanted = this.options.codec ? [this.options.codec, ...CODECS[format]] : CODECS[format];
       const codecs = format === 'webm' ? wanted.filter((c) => WEBM_CODECS.includes(c)) : wanted;

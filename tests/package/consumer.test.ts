@@ -20,6 +20,7 @@ import { gzipSync } from 'node:zlib';
 import { chromium, type Browser, type Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { WindshieldRainElement } from '../../src/widget/element';
+import { RECORD_MODULE_FILE } from '../../src/widget/recorder';
 import { baseSceneParams } from '../../src/widget/presets';
 
 const run = promisify(execFile);
@@ -27,11 +28,15 @@ const root = resolve(import.meta.dirname, '../..');
 const fixtures = resolve(import.meta.dirname, 'fixtures');
 const readme = readFileSync(resolve(root, 'README.md'), 'utf8');
 const MINUTES = 60_000;
+/** What the README says to copy next to a plain page: the standalone file, the map and the recorder's encoder. */
+const STANDALONE_FILES = ['windshield-rain.js', 'microdroplets.webp', RECORD_MODULE_FILE];
+/** The newest three.js the peer range admits, installed as `three-latest` (the registry's latest when last bumped; `npm run check:three` compares). */
+const latestThree = JSON.parse(readFileSync(resolve(root, 'node_modules/three-latest/package.json'), 'utf8')) as { version: string };
 
-/** The code block between `<!-- name:start -->` and `<!-- name:end -->` in the README. */
-function readmeBlock(name: string): string {
-  const block = new RegExp(`<!-- ${name}:start -->\\s*\`\`\`\\w*\\n([\\s\\S]*?)\`\`\`\\s*<!-- ${name}:end -->`).exec(readme);
-  if (!block) throw new Error(`README has no ${name} block`);
+/** The code block between `<!-- name:start -->` and `<!-- name:end -->` in a markdown text (the README by default). */
+function readmeBlock(name: string, text = readme, where = 'README'): string {
+  const block = new RegExp(`<!-- ${name}:start -->\\s*\`\`\`\\w*\\n([\\s\\S]*?)\`\`\`\\s*<!-- ${name}:end -->`).exec(text);
+  if (!block) throw new Error(`${where} has no ${name} block`);
   return block[1];
 }
 
@@ -166,6 +171,10 @@ beforeAll(async () => {
   tarball = join(work, packed[0].filename);
 
   for (const name of ['app', 'sim-only', 'three-r170']) cpSync(join(fixtures, name), join(work, name), { recursive: true });
+  // the same import-map page with the newest three the peer range admits
+  cpSync(join(fixtures, 'three-r170'), join(work, 'three-latest'), { recursive: true });
+  const mapPage = join(work, 'three-latest/index.html');
+  writeFileSync(mapPage, readFileSync(mapPage, 'utf8').replaceAll('../modules/three/', '../modules/three-latest/'));
   writeFileSync(join(work, 'package.json'), JSON.stringify({ name: 'consumer', private: true, type: 'module' }));
   // the tarball alone (its peers are linked below instead of downloaded)
   await sh('npm', ['install', '--offline', '--legacy-peer-deps', '--no-audit', '--no-fund', '--ignore-scripts', tarball], work);
@@ -176,9 +185,14 @@ beforeAll(async () => {
   // the README's examples, as printed
   writeFileSync(join(work, 'app/src/main.ts'), readmeBlock('install-bundler'));
   writeFileSync(join(work, 'app/src/own.ts'), readmeBlock('own-scene'));
+  // docs/recording.md's recorder example, type-checked with the app (a module of its own)
+  writeFileSync(join(work, 'app/src/record.ts'), readmeBlock('record-canvas', readFileSync(resolve(root, 'docs/recording.md'), 'utf8'), 'docs/recording.md'));
   mkdirSync(join(work, 'static'));
   writeFileSync(join(work, 'static/index.html'), readmeBlock('install-html'));
-  for (const file of ['windshield-rain.js', 'microdroplets.webp']) cpSync(join(work, 'node_modules/windshield-rain/dist/lib', file), join(work, 'static', file));
+  for (const file of STANDALONE_FILES) cpSync(join(work, 'node_modules/windshield-rain/dist/lib', file), join(work, 'static', file));
+  // the same page with the two files a page that never records needs
+  mkdirSync(join(work, 'static-no-record'));
+  for (const file of ['index.html', 'windshield-rain.js', 'microdroplets.webp']) cpSync(join(work, 'static', file), join(work, 'static-no-record', file));
   writeFileSync(join(work, 'install-node.mjs'), readmeBlock('install-node'));
   writeFileSync(join(work, 'sim-api.mjs'), readmeBlock('example'));
 
@@ -188,9 +202,12 @@ beforeAll(async () => {
   base = await serve({
     '/sub/app/': join(work, 'app/dist'),
     '/static/': join(work, 'static'),
+    '/static-no-record/': join(work, 'static-no-record'),
     '/sim-only/': join(work, 'sim-only/dist'),
     '/r170/': join(work, 'three-r170'),
     '/modules/three/': resolve(root, 'node_modules/three-r170'),
+    '/latest/': join(work, 'three-latest'),
+    '/modules/three-latest/': resolve(root, 'node_modules/three-latest'),
     '/modules/lil-gui/': resolve(root, 'node_modules/lil-gui'),
     '/modules/windshield-rain/': join(work, 'node_modules/windshield-rain'),
   });
@@ -229,12 +246,55 @@ describe('the packed package, installed into fresh apps', () => {
     await page.close();
   }, 8 * MINUTES);
 
+  it(`the plain page records 2 s with the files the README lists (${STANDALONE_FILES.join(', ')}); without the encoder's file record() names it`, async () => {
+    const recordTwoSeconds = (page: Page) =>
+      page.evaluate(async () => {
+        const element = document.querySelector('windshield-rain') as HTMLElement & { controller: { record(): Promise<void>; stop(): Promise<{ blob: Blob; duration: number; frames: number; mimeType: string }> } };
+        try {
+          await element.controller.record();
+        } catch (error) {
+          return { error: (error as Error).message };
+        }
+        await new Promise((done) => setTimeout(done, 2000));
+        const file = await element.controller.stop();
+        return { bytes: file.blob.size, duration: file.duration, frames: file.frames, mimeType: file.mimeType };
+      });
+    const { page, problems } = await open('/static/');
+    await page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: 3 * MINUTES });
+    await expectAnimates(page, 'windshield-rain');
+    const file = await recordTwoSeconds(page);
+    expect(file).toMatchObject({ mimeType: expect.stringMatching(/^video\/webm/) });
+    expect((file as { duration: number }).duration).toBeGreaterThan(1.5);
+    expect((file as { frames: number }).frames).toBeGreaterThan(2);
+    expect((file as { bytes: number }).bytes).toBeGreaterThan(1000);
+    expect(served.some((r) => r.path === `/static/${RECORD_MODULE_FILE}` && r.status === 200)).toBe(true);
+    expect(problems).toEqual([]);
+    await page.close();
+
+    const bare = await open('/static-no-record/');
+    await bare.page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: 3 * MINUTES });
+    await expectAnimates(bare.page, 'windshield-rain');
+    const refused = (await recordTwoSeconds(bare.page)) as { error?: string };
+    expect(refused.error).toContain(RECORD_MODULE_FILE);
+    expect(refused.error).toContain(`/static-no-record/${RECORD_MODULE_FILE}`); // where it looked
+    await bare.page.close();
+  }, 8 * MINUTES);
+
   it('the ES modules with three 0.170.0 (the low end of the peer range) through an import map', async () => {
     const { page, problems } = await open('/r170/');
     await page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: 3 * MINUTES });
     await expectAnimates(page, 'windshield-rain');
     expect(await page.evaluate(() => (window as unknown as { threeRevision?: string }).threeRevision)).toBe('170');
     expectMapServed('/modules/windshield-rain/');
+    expect(problems).toEqual([]);
+    await page.close();
+  }, 4 * MINUTES);
+
+  it('the ES modules with the newest three the peer range admits, through the same import map', async () => {
+    const { page, problems } = await open('/latest/');
+    await page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: 3 * MINUTES });
+    await expectAnimates(page, 'windshield-rain');
+    expect(await page.evaluate(() => (window as unknown as { threeRevision?: string }).threeRevision)).toBe(latestThree.version.split('.')[1]);
     expect(problems).toEqual([]);
     await page.close();
   }, 4 * MINUTES);
@@ -307,7 +367,7 @@ describe('the packed package, installed into fresh apps', () => {
   it('the tarball holds only what a user needs, and the sizes stay within budget', async () => {
     const listing = (await sh('tar', ['-tzf', tarball], work)).trim().split('\n').map((f) => f.replace(/^package\//, '')).sort();
     for (const file of listing) expect(file).toMatch(/^(package\.json|README\.md|LICENSE|CHANGELOG\.md|custom-elements\.json|dist\/lib\/[\w.-]+\.(js|cjs|d\.ts|d\.cts|webp))$/);
-    for (const file of ['LICENSE', 'CHANGELOG.md', 'custom-elements.json', 'dist/lib/windshield-rain.js', 'dist/lib/microdroplets.webp']) expect(listing).toContain(file);
+    for (const file of ['LICENSE', 'CHANGELOG.md', 'custom-elements.json', ...STANDALONE_FILES.map((f) => `dist/lib/${f}`)]) expect(listing).toContain(file);
 
     const lib = join(work, 'node_modules/windshield-rain/dist/lib');
     const gzip = (file: string): number => gzipSync(readFileSync(file), { level: 9 }).length;
@@ -317,6 +377,15 @@ describe('the packed package, installed into fresh apps', () => {
     const app = readdirSync(join(work, 'app/dist/assets')).filter((f) => f.endsWith('.js')).reduce((sum, f) => sum + gzip(join(work, 'app/dist/assets', f)), 0);
     const figures = { simOnlyAppGzip: simOnly, viteAppGzip: app, standaloneGzip: standalone, map, standaloneFirstLoad: standalone + map };
     console.log('package sizes (bytes):', JSON.stringify(figures));
+    // the README's figures (KB) in the order it gives them, each within 10 % of what was measured
+    const kb = (bytes: number): string => (bytes / 1000).toFixed(1);
+    const sizes = /<!-- sizes:start -->([\s\S]*?)<!-- sizes:end -->/.exec(readme)?.[1] ?? '';
+    const stated = Array.from(sizes.replace(/\[[^\]]*\]/g, '').matchAll(/([\d.]+) KB/g), (m) => Number(m[1]));
+    const measured = [simOnly, app, standalone, map, standalone + map];
+    expect(stated, `the README's sizes, now: ${measured.map(kb).join(', ')} KB`).toHaveLength(measured.length);
+    for (let k = 0; k < measured.length; k++) {
+      expect(Math.abs(stated[k] * 1000 - measured[k]) / measured[k], `README size ${stated[k]} KB, measured ${kb(measured[k])} KB (all now: ${measured.map(kb).join(', ')} KB)`).toBeLessThan(0.1);
+    }
     expect(simOnly).toBeLessThan(30_000);
     expect(standalone + map).toBeLessThanOrEqual(600_000);
     expect(map).toBeLessThan(300_000);
