@@ -184,17 +184,20 @@ interface SharedMap {
  * The maps loaded on this page, by cap and address: every windshield (they draw with one shared
  * renderer) uses one fetch, one decode and one texture per map; the last release disposes it.
  */
-const sharedMaps = new Map<string, { texture: Promise<Texture>; users: number }>();
+const sharedMaps = new Map<string, { texture: Promise<Texture>; users: number; loaded: Texture | null }>();
 
 function acquireMap(url: string, maxSize: number): SharedMap {
   const key = `${maxSize} ${url}`;
   let entry = sharedMaps.get(key);
   if (entry === undefined) {
-    const made = { texture: loadMicroDropletTexture(url, maxSize), users: 0 };
-    // a failed load is forgotten, so that the next load() asks again
-    made.texture.catch(() => {
-      if (sharedMaps.get(key) === made) sharedMaps.delete(key);
-    });
+    const made = { texture: loadMicroDropletTexture(url, maxSize), users: 0, loaded: null as Texture | null };
+    made.texture.then(
+      (texture) => (made.loaded = texture),
+      // a failed load is forgotten, so that the next load() asks again
+      () => {
+        if (sharedMaps.get(key) === made) sharedMaps.delete(key);
+      },
+    );
     sharedMaps.set(key, (entry = made));
   }
   const held = entry;
@@ -207,10 +210,9 @@ function acquireMap(url: string, maxSize: number): SharedMap {
       released = true;
       if (--held.users > 0) return;
       if (sharedMaps.get(key) === held) sharedMaps.delete(key);
-      held.texture.then(
-        (texture) => texture.dispose(),
-        () => {},
-      );
+      // a loaded map goes at once, with the windshield that held it last; one still loading when it arrives
+      if (held.loaded !== null) held.loaded.dispose();
+      else held.texture.then((texture) => texture.dispose(), () => {});
     },
   };
 }
@@ -218,6 +220,13 @@ function acquireMap(url: string, maxSize: number): SharedMap {
 /** How many maps the page holds now (tests). */
 export function heldMicroDropletMaps(): number {
   return sharedMaps.size;
+}
+
+/** How many of them have loaded (tests). */
+export function loadedMicroDropletMaps(): number {
+  let n = 0;
+  for (const entry of sharedMaps.values()) if (entry.loaded !== null) n++;
+  return n;
 }
 
 /** A map that could not be scaled down to the cap here. */

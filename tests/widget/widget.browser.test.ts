@@ -3,6 +3,7 @@
 import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { createWindshield, defineWindshieldElement, type WindshieldRainElement } from '../../src/entries';
 import { rendererUsers } from '../../src/widget/sharedRenderer';
+import { loadedMicroDropletMaps } from '../../src/render/microDroplets';
 import { cleanup, framesAbove, mountWindshield, onCleanup } from '../helpers/widgetHelpers';
 
 beforeAll(() => {
@@ -140,6 +141,10 @@ describe('<windshield-rain> lifecycle', () => {
     // warmed up, then paused: a running windshield's GPU objects come and go, which would blur
     // the counts of what each mount leaves behind
     await framesAbove(sentinel, 2);
+    // the page's one micro-droplet map is the sentinel's too: drawn with it before the counts, so
+    // that a mount's first frames do not upload what the sentinel keeps
+    await expect.poll(() => loadedMicroDropletMaps(), { timeout: 60_000 }).toBe(1);
+    await framesAbove(sentinel, sentinel.stats().frames + 2);
     sentinel.controller.pause();
     const shared = sentinel.controller.renderer!;
     const sentinelGl = shared.getContext();
