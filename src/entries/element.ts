@@ -7,4 +7,4 @@ import { defineWindshieldElement } from '../widget/element';
 defineWindshieldElement();
 
 export { WindshieldRainElement, defineWindshieldElement, WINDSHIELD_TAG } from '../widget/element';
-export type { WindshieldRainAttributes } from './jsx';
+export type { WindshieldRainAttributes, WindshieldRainOwnAttributes, WindshieldRainProps } from './jsx';

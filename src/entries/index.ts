@@ -64,5 +64,5 @@ export {
   type ImageSourceOptions,
 } from '../background';
 export type { LoadStatus } from '../background/loadStatus';
-export type { WindshieldRainAttributes } from './jsx';
+export type { WindshieldRainAttributes, WindshieldRainOwnAttributes, WindshieldRainProps } from './jsx';
 

@@ -5,7 +5,7 @@
 import type { GlassPresetName, WiperMode } from '../sim/params';
 import type { WindshieldRainElement } from '../widget/element';
 
-export interface WindshieldRainAttributes {
+export interface WindshieldRainOwnAttributes {
   /** Rain rate, mm/h (0–500). */
   rain?: number | `${number}`;
   /** Car speed, km/h (0–400). */
@@ -31,6 +31,10 @@ export interface WindshieldRainAttributes {
   'micro-droplet-url'?: string;
   /** Simulated seconds a fresh glass is rained on before it is shown, 0–600 (default 20; 0: a dry glass at once). */
   settle?: number | `${number}`;
+}
+
+/** The tag's attributes with the generic ones of any element, for a JSX without its own element props. */
+export interface WindshieldRainAttributes extends WindshieldRainOwnAttributes {
   id?: string;
   class?: string;
   className?: string;
@@ -40,9 +44,18 @@ export interface WindshieldRainAttributes {
   children?: unknown;
 }
 
+/**
+ * The tag's props in a framework whose JSX has element props of its own (React 19's
+ * `React.JSX.IntrinsicElements` lives in the 'react' module, not the global namespace): its
+ * props for an HTML element (`key`, `ref`, `onClick`, `style`, …) with the tag's attributes in
+ * place of any of the same name. In React:
+ * `'windshield-rain': WindshieldRainProps<React.DetailedHTMLProps<React.HTMLAttributes<WindshieldRainElement>, WindshieldRainElement>>`.
+ */
+export type WindshieldRainProps<ElementProps> = Omit<ElementProps, keyof WindshieldRainOwnAttributes> & WindshieldRainOwnAttributes;
+
 declare global {
   // JSX with a global JSX namespace (Preact's and React's classic runtimes, Vue, Solid through
-  // their own augmentation); React 19's namespace is the module's: see the README.
+  // their own augmentation); React 19's namespace is the module's: WindshieldRainProps, the README.
   namespace JSX {
     interface IntrinsicElements {
       'windshield-rain': WindshieldRainAttributes;

@@ -5,7 +5,8 @@
 //     under a sub-path, and type-checked under moduleResolution bundler, node16 and nodenext with
 //     skipLibCheck false, including a file of typos that must each fail to compile;
 //   - a plain page that loads only the standalone file (the README's HTML example);
-//   - the ES modules with an older three.js (the low end of the peer range) through an import map;
+//   - the README's import-map page with the oldest and the newest three.js of the peer range;
+//   - React 19's JSX types for the tag, as the README declares them;
 //   - an app that imports only windshield-rain/sim (its bundle must hold no three.js);
 //   - the README's Node examples under plain `node`, and require() from CommonJS.
 // three, lil-gui, vite and typescript are linked from this repository's node_modules (the peers
@@ -30,8 +31,6 @@ const readme = readFileSync(resolve(root, 'README.md'), 'utf8');
 const MINUTES = 60_000;
 /** What the README says to copy next to a plain page: the standalone file, the map and the recorder's encoder. */
 const STANDALONE_FILES = ['windshield-rain.js', 'microdroplets.webp', RECORD_MODULE_FILE];
-/** The newest three.js the peer range admits, installed as `three-latest` (the registry's latest when last bumped; `npm run check:three` compares). */
-const latestThree = JSON.parse(readFileSync(resolve(root, 'node_modules/three-latest/package.json'), 'utf8')) as { version: string };
 
 /** The code block between `<!-- name:start -->` and `<!-- name:end -->` in a markdown text (the README by default). */
 function readmeBlock(name: string, text = readme, where = 'README'): string {
@@ -154,6 +153,16 @@ async function expectAnimates(page: Page, selector: string): Promise<void> {
   expect(Math.max(...grey) - Math.min(...grey), `${selector} draws more than one flat colour`).toBeGreaterThan(8);
 }
 
+/** The README's import-map page under `prefix`, with its node_modules: `three` from the folder given. */
+function importMapRoutes(prefix: string, three: string): Record<string, string> {
+  return {
+    [`${prefix}node_modules/three/`]: three,
+    [`${prefix}node_modules/lil-gui/`]: resolve(root, 'node_modules/lil-gui'),
+    [`${prefix}node_modules/windshield-rain/`]: join(work, 'node_modules/windshield-rain'),
+    [prefix]: join(work, 'importmap'),
+  };
+}
+
 /** The map was asked for under `prefix`, answered 200 as image/webp, and nothing 404'd or came back as HTML. */
 function expectMapServed(prefix: string): void {
   const map = served.filter((r) => r.path.startsWith(prefix) && /microdroplets[^/]*\.webp$/.test(r.path));
@@ -170,21 +179,21 @@ beforeAll(async () => {
   const packed = JSON.parse(await sh('npm', ['pack', '--json', '--ignore-scripts', '--pack-destination', work], root)) as Array<{ filename: string }>;
   tarball = join(work, packed[0].filename);
 
-  for (const name of ['app', 'sim-only', 'three-r170']) cpSync(join(fixtures, name), join(work, name), { recursive: true });
-  // the same import-map page with the newest three the peer range admits
-  cpSync(join(fixtures, 'three-r170'), join(work, 'three-latest'), { recursive: true });
-  const mapPage = join(work, 'three-latest/index.html');
-  writeFileSync(mapPage, readFileSync(mapPage, 'utf8').replaceAll('../modules/three/', '../modules/three-latest/'));
+  for (const name of ['app', 'sim-only']) cpSync(join(fixtures, name), join(work, name), { recursive: true });
   writeFileSync(join(work, 'package.json'), JSON.stringify({ name: 'consumer', private: true, type: 'module' }));
   // the tarball alone (its peers are linked below instead of downloaded)
   await sh('npm', ['install', '--offline', '--legacy-peer-deps', '--no-audit', '--no-fund', '--ignore-scripts', tarball], work);
-  for (const name of ['three', 'lil-gui', 'vite', 'typescript', '@types/three']) {
+  for (const name of ['three', 'lil-gui', 'vite', 'typescript', '@types/three', '@types/react', 'csstype']) {
     mkdirSync(resolve(work, 'node_modules', name, '..'), { recursive: true });
     symlinkSync(resolve(root, 'node_modules', name), resolve(work, 'node_modules', name), 'dir');
   }
   // the README's examples, as printed
   writeFileSync(join(work, 'app/src/main.ts'), readmeBlock('install-bundler'));
   writeFileSync(join(work, 'app/src/own.ts'), readmeBlock('own-scene'));
+  // React 19: the README's declaration, and a component that uses React's props on the tag
+  writeFileSync(join(work, 'app/src/windshield-rain.d.ts'), readmeBlock('react-types'));
+  mkdirSync(join(work, 'importmap'));
+  writeFileSync(join(work, 'importmap/index.html'), readmeBlock('install-importmap'));
   // docs/recording.md's recorder example, type-checked with the app (a module of its own)
   writeFileSync(join(work, 'app/src/record.ts'), readmeBlock('record-canvas', readFileSync(resolve(root, 'docs/recording.md'), 'utf8'), 'docs/recording.md'));
   mkdirSync(join(work, 'static'));
@@ -204,12 +213,9 @@ beforeAll(async () => {
     '/static/': join(work, 'static'),
     '/static-no-record/': join(work, 'static-no-record'),
     '/sim-only/': join(work, 'sim-only/dist'),
-    '/r170/': join(work, 'three-r170'),
-    '/modules/three/': resolve(root, 'node_modules/three-r170'),
-    '/latest/': join(work, 'three-latest'),
-    '/modules/three-latest/': resolve(root, 'node_modules/three-latest'),
-    '/modules/lil-gui/': resolve(root, 'node_modules/lil-gui'),
-    '/modules/windshield-rain/': join(work, 'node_modules/windshield-rain'),
+    // the README's import-map page, once with the oldest three of the peer range, once with the newest
+    ...importMapRoutes('/r170/', resolve(root, 'node_modules/three-r170')),
+    ...importMapRoutes('/latest/', resolve(root, 'node_modules/three-latest')),
   });
   browser = await chromium.launch({
     executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
@@ -280,24 +286,20 @@ describe('the packed package, installed into fresh apps', () => {
     await bare.page.close();
   }, 8 * MINUTES);
 
-  it('the ES modules with three 0.170.0 (the low end of the peer range) through an import map', async () => {
-    const { page, problems } = await open('/r170/');
-    await page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: 3 * MINUTES });
-    await expectAnimates(page, 'windshield-rain');
-    expect(await page.evaluate(() => (window as unknown as { threeRevision?: string }).threeRevision)).toBe('170');
-    expectMapServed('/modules/windshield-rain/');
-    expect(problems).toEqual([]);
-    await page.close();
-  }, 4 * MINUTES);
-
-  it('the ES modules with the newest three the peer range admits, through the same import map', async () => {
-    const { page, problems } = await open('/latest/');
-    await page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: 3 * MINUTES });
-    await expectAnimates(page, 'windshield-rain');
-    expect(await page.evaluate(() => (window as unknown as { threeRevision?: string }).threeRevision)).toBe(latestThree.version.split('.')[1]);
-    expect(problems).toEqual([]);
-    await page.close();
-  }, 4 * MINUTES);
+  for (const [prefix, folder] of [['/r170/', 'three-r170'], ['/latest/', 'three-latest']] as const) {
+    const version = JSON.parse(readFileSync(resolve(root, 'node_modules', folder, 'package.json'), 'utf8')).version as string;
+    it(`the README's import-map page with three ${version} (${folder === 'three-r170' ? 'the low end of the peer range' : 'the newest it admits'}): the tag animates, the map loads`, async () => {
+      const { page, problems } = await open(prefix);
+      await page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: 3 * MINUTES });
+      await expectAnimates(page, 'windshield-rain');
+      // three records its revision on the window when it loads
+      expect(await page.evaluate(() => (window as unknown as { __THREE__?: string }).__THREE__)).toBe(version.split('.')[1]);
+      expect(served.some((r) => r.path === `${prefix}node_modules/three/build/three.module.js` && r.status === 200)).toBe(true);
+      expectMapServed(`${prefix}node_modules/windshield-rain/`);
+      expect(problems).toEqual([]);
+      await page.close();
+    }, 4 * MINUTES);
+  }
 
   it('an app that imports only windshield-rain/sim bundles no three.js and runs', async () => {
     const js = readdirSync(join(work, 'sim-only/dist/assets')).filter((f) => f.endsWith('.js'));
