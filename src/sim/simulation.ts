@@ -164,7 +164,7 @@ export class Simulation {
    * A name known only at run time (a GUI, a query string), checked when called. A literal name
    * must be a parameter's, with a value of its type: `set('rainRat', 20)` does not compile.
    */
-  set<N extends string>(name: string extends N ? N : never, value: unknown): SetResult;
+  set<N extends string>(name: string extends N ? N : ParamName & {}, value: unknown): SetResult; // & {}: a typo's error lists the names
   set(name: string, value: unknown): SetResult {
     if (typeof name !== 'string') {
       const r = { ok: false as const, message: `set: a parameter name is a string, got ${describeValue(name)}` };

@@ -97,7 +97,7 @@ export class WindshieldController {
    */
   set<K extends WindshieldValueName>(name: K, value: WindshieldValues[K]): SetResult;
   /** A name known only at run time, checked when called; a literal name must be a known one. */
-  set<N extends string>(name: string extends N ? N : never, value: unknown): SetResult;
+  set<N extends string>(name: string extends N ? N : WindshieldValueName & {}, value: unknown): SetResult; // & {}: a typo's error lists the names
   set(name: string, value: unknown): SetResult {
     if (this.inert('set')) return { ok: false, message: DISPOSED('set') };
     return this.player.set(name, value);
@@ -140,7 +140,7 @@ export class WindshieldController {
 
   /** A parameter or look setting by name. */
   get<K extends WindshieldValueName>(name: K): WindshieldValues[K];
-  get<N extends string>(name: string extends N ? N : never): unknown;
+  get<N extends string>(name: string extends N ? N : WindshieldValueName & {}): unknown;
   get(name: string): unknown {
     return this.player.get(name);
   }
@@ -210,7 +210,7 @@ export class WindshieldController {
    */
   preset(name: ScenePresetName): SetResult;
   /** A name known only at run time, checked when called; a literal must be a preset's. */
-  preset<N extends string>(name: string extends N ? N : never): SetResult;
+  preset<N extends string>(name: string extends N ? N : ScenePresetName & {}): SetResult;
   preset(name: string): SetResult {
     if (this.inert('preset')) return { ok: false, message: DISPOSED('preset') };
     if (!isPreset(name)) {
