@@ -162,9 +162,10 @@ export class Simulation {
   set<K extends ParamName>(name: K, value: SimParams[K]): SetResult;
   /**
    * A name known only at run time (a GUI, a query string), checked when called. A literal name
-   * must be a parameter's, with a value of its type: `set('rainRat', 20)` does not compile.
+   * must be a parameter's, with a value of its type: `set('rainRat', 20)` does not compile, and
+   * its error lists the names (`& {}` keeps the union spelt out).
    */
-  set<N extends string>(name: string extends N ? N : ParamName & {}, value: unknown): SetResult; // & {}: a typo's error lists the names
+  set<N extends string>(name: string extends N ? N : N extends ParamName ? N : ParamName & {}, value: string extends N ? unknown : N extends ParamName ? SimParams[N] : unknown): SetResult;
   set(name: string, value: unknown): SetResult {
     if (typeof name !== 'string') {
       const r = { ok: false as const, message: `set: a parameter name is a string, got ${describeValue(name)}` };

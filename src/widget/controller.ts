@@ -96,8 +96,8 @@ export class WindshieldController {
    * {ok, message}; a rejected value is reported and the value in force kept.
    */
   set<K extends WindshieldValueName>(name: K, value: WindshieldValues[K]): SetResult;
-  /** A name known only at run time, checked when called; a literal name must be a known one. */
-  set<N extends string>(name: string extends N ? N : WindshieldValueName & {}, value: unknown): SetResult; // & {}: a typo's error lists the names
+  /** A name known only at run time, checked when called; a literal name must be a known one (a typo's error lists them: `& {}` keeps the union spelt out). */
+  set<N extends string>(name: string extends N ? N : N extends WindshieldValueName ? N : WindshieldValueName & {}, value: string extends N ? unknown : N extends WindshieldValueName ? WindshieldValues[N] : unknown): SetResult;
   set(name: string, value: unknown): SetResult {
     if (this.inert('set')) return { ok: false, message: DISPOSED('set') };
     return this.player.set(name, value);
@@ -140,7 +140,7 @@ export class WindshieldController {
 
   /** A parameter or look setting by name. */
   get<K extends WindshieldValueName>(name: K): WindshieldValues[K];
-  get<N extends string>(name: string extends N ? N : WindshieldValueName & {}): unknown;
+  get<N extends string>(name: string extends N ? N : Exclude<WindshieldValueName, N> & {}): unknown; // a typo's error lists the names
   get(name: string): unknown {
     return this.player.get(name);
   }
@@ -210,7 +210,7 @@ export class WindshieldController {
    */
   preset(name: ScenePresetName): SetResult;
   /** A name known only at run time, checked when called; a literal must be a preset's. */
-  preset<N extends string>(name: string extends N ? N : ScenePresetName & {}): SetResult;
+  preset<N extends string>(name: string extends N ? N : Exclude<ScenePresetName, N> & {}): SetResult;
   preset(name: string): SetResult {
     if (this.inert('preset')) return { ok: false, message: DISPOSED('preset') };
     if (!isPreset(name)) {

@@ -1,16 +1,19 @@
 /**
- * Soak benchmark: `npm run bench:soak [-- --minutes 60 --rain 100 --speed 100 --wiper low --hz 60]`.
+ * Soak benchmark: `npm run bench:soak [-- --minutes 60 --rain 100 --speed 100 --wiper low --hz 60 --mechanisms]`.
  * Simulates an hour (by default) of heavy rain on the default glass with the wiper running, at 60
  * fixed steps a second by default (a game's step, coarser than the default 240: the harsher test
  * of stability, and an hour in a few minutes; `--hz 240` for the default step), and
  * prints one JSON line per five simulated minutes: the most drops on the glass (the pool bound is
  * the capacity), the worst relative water-budget error seen, the count of non-finite drop values,
- * wall ms per step (mean and 99th percentile) and the heap in use. Then one line for the hostile
+ * wall ms per step (mean and 99th percentile), the heap in use and a digest of the whole state
+ * (tests/sim/stateDigest.ts); then whether a second simulation replaying the first window reaches
+ * the same digest. `--mechanisms` turns every mechanism beyond the paper on (REAL_GLASS). Then one line for the hostile
  * link of the work budget (5 × 5 m vertical glass, 400 km/h, 500 mm/h, 1/30 s steps, 1 s frames):
  * steps and wall ms per update(). Checks run every simulated second. Takes a few minutes.
  * `--markdown`: then also both as markdown tables (markdown.ts), for docs/performance.md.
  */
-import { createSimulation, type SimParams } from '../../src/sim';
+import { createSimulation, REAL_GLASS, type SimParams } from '../../src/sim';
+import { stateDigest } from '../sim/stateDigest';
 import { grouped, MARKDOWN, markdownTable, printMarkdown } from './markdown';
 
 const argv = process.argv.slice(2);
@@ -19,7 +22,9 @@ const option = (name: string, fallback: string): string => {
   return i >= 0 && argv[i + 1] ? argv[i + 1] : fallback;
 };
 const minutes = Number(option('minutes', '60'));
+const mechanisms = argv.includes('--mechanisms');
 const params: Partial<SimParams> = {
+  ...(mechanisms ? REAL_GLASS : {}),
   rainRate: Number(option('rain', '100')),
   carSpeed: Number(option('speed', '100')),
   crosswind: 10,
@@ -67,11 +72,19 @@ for (let w = 0; w < (minutes * 60) / window; w++) {
     p99msPerStep: +sorted[Math.floor(k * 0.99)].toFixed(4),
     heapMB: +(process.memoryUsage().heapUsed / 2 ** 20).toFixed(1),
     wallSeconds: +((performance.now() - started) / 1000).toFixed(1),
+    digest: stateDigest(sim),
   };
-  windows.push(line);
+  windows.push(line as unknown as Record<string, number>);
   console.log(JSON.stringify(line));
 }
 console.log(JSON.stringify({ warnings: warnings.length, first: warnings.slice(0, 3) }));
+
+// determinism: a second simulation of the same parameters, stepped through the first window,
+// must reach the first line's state bit for bit
+const replay = createSimulation(params, { onWarning: () => {} });
+for (let k = window * stepsPerSecond; k > 0; k--) replay.step();
+const deterministic = windows.length > 0 && stateDigest(replay) === (windows[0] as unknown as { digest: string }).digest;
+console.log(JSON.stringify({ deterministic, replayedSeconds: window }));
 
 // the work budget against the link that froze the tab (each step had ~570,000 impacts)
 const hostile = createSimulation(
@@ -106,6 +119,7 @@ if (MARKDOWN) {
       { title: 'ms per step (mean)', cell: (r) => r.msPerStep },
       { title: 'p99', cell: (r) => r.p99msPerStep },
       { title: 'heap MB', cell: (r) => r.heapMB },
+      { title: 'state digest', cell: (r) => (r as unknown as { digest: string }).digest },
     ],
     windows,
   );
@@ -120,6 +134,6 @@ if (MARKDOWN) {
     ],
     [hostileLine],
   );
-  const setup = `${params.rainRate} mm/h, ${params.carSpeed} km/h, wiper ${params.wiperMode}, ${stepsPerSecond} steps/s, ${warnings.length} warnings`;
+  const setup = `${params.rainRate} mm/h, ${params.carSpeed} km/h, wiper ${params.wiperMode}, ${stepsPerSecond} steps/s${mechanisms ? ', every mechanism on (REAL_GLASS)' : ''}, ${warnings.length} warnings, replay of the first ${window} s ${deterministic ? 'identical' : 'DIFFERENT'}`;
   printMarkdown(`${soak}\n\n${link}`, `npm run bench:soak -- ${argv.join(' ')}`.trim(), setup);
 }

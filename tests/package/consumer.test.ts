@@ -341,9 +341,9 @@ describe('the packed package, installed into fresh apps', () => {
     const lines = new Set(Array.from(failed.matchAll(/src\/typos\.ts\((\d+),\d+\): error/g), (m) => m[1]));
     expect(lines.size).toBe(expected);
     // a misspelt name's error lists the valid names, not a parameter of type 'never'
-    expect(failed).not.toContain("parameter of type 'never'");
-    expect(failed).toContain(`Argument of type '"monsoon"' is not assignable to parameter of type '"default" | `);
-    expect(failed).toMatch(/Argument of type '"rainRat"' is not assignable to parameter of type '"seed" \| "timeStep" \|/);
+    expect(failed).not.toMatch(/Argument of type '"(rainRat|monsoon)"' is not assignable to parameter of type 'never'/);
+    expect(failed).toMatch(/Argument of type '"monsoon"' is not assignable to parameter of type '"[\w-]+" \| .*"drizzle-parked"/);
+    expect(failed).toMatch(/Argument of type '"rainRat"' is not assignable to parameter of type '"\w+" \| .*"carSpeed"/);
   }, 4 * MINUTES);
 
   it('publint and attw --pack report no problems on the tarball', async () => {

@@ -134,7 +134,7 @@ describe('hostile calls never throw (issue: TypeErrors from null and hostile obj
     expect(sim.params.rainRate).toBe(5);
     expect(sim.addDrop({ get u(): number { throw new Error('bad u'); }, v: 0.1, volume: 1e-9 })).toBe(-1);
     expect(warnings.at(-1)).toBe('addDrop: bad u; no drop added');
-    expect(sim.set(Symbol('s') as never, 1).ok).toBe(false);
+    expect(sim.set(Symbol('s') as unknown as string, 1).ok).toBe(false);
     expect(() => sim.update(Symbol('t') as never)).not.toThrow();
     expect(() => createSimulation({}, new Proxy({}, { get: () => { throw new Error('opts'); } }))).not.toThrow();
   });
