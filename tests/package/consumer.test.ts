@@ -194,7 +194,9 @@ beforeAll(async () => {
   writeFileSync(join(work, 'app/src/windshield-rain.d.ts'), readmeBlock('react-types'));
   mkdirSync(join(work, 'importmap'));
   writeFileSync(join(work, 'importmap/index.html'), readmeBlock('install-importmap'));
-  // docs/recording.md's recorder example, type-checked with the app (a module of its own)
+  // the controller and recorder examples of the README and docs/, type-checked with the app (a module each)
+  writeFileSync(join(work, 'app/src/createExample.ts'), readmeBlock('create-windshield'));
+  writeFileSync(join(work, 'app/src/widgetDoc.ts'), readmeBlock('widget-controller', readFileSync(resolve(root, 'docs/widget.md'), 'utf8'), 'docs/widget.md'));
   writeFileSync(join(work, 'app/src/record.ts'), readmeBlock('record-canvas', readFileSync(resolve(root, 'docs/recording.md'), 'utf8'), 'docs/recording.md'));
   mkdirSync(join(work, 'static'));
   writeFileSync(join(work, 'static/index.html'), readmeBlock('install-html'));
