@@ -2,6 +2,7 @@
 // a size cap, and reported like a link, at most MAX_LINK_WARNINGS messages and one count, every
 // value in them clipped.
 import { afterEach, describe, expect, it, vi } from 'vitest';
+import { resolveScene, type OfflineScene } from '../../src/record/scene';
 import { MAX_SCENE_FILE_CHARS, readSceneFile, sceneFileText } from '../../src/record/sceneFile';
 import { MAX_LINK_WARNINGS } from '../../src/widget/sceneState';
 import { defaultWindshieldSettings } from '../../src/render/settings';
@@ -72,5 +73,27 @@ describe('readSceneFile, hostile files', () => {
     expect(state).toBeNull();
     expect(warnings).toHaveLength(1);
     expect(warnings[0].length).toBeLessThan(200);
+  });
+});
+
+describe('scene files and scenes: no prototype pollution (issue 25, item 7)', () => {
+  const hostile = '{"__proto__": {"polluted": 1}, "constructor": {"prototype": {"polluted": 2}}, "params": {"__proto__": {"polluted": 3, "rainRate": 999}, "constructor": {"prototype": {"polluted": 4}}, "prototype": {"polluted": 5}, "rainRate": 7}, "look": {"__proto__": {"exposure": 9}}}';
+
+  it('readSceneFile: __proto__, constructor and prototype keys set nothing on any object, and the rest is read', () => {
+    const warnings: string[] = [];
+    const state = readSceneFile(hostile, (m) => warnings.push(m));
+    expect(({} as Record<string, unknown>).polluted).toBeUndefined();
+    expect(Object.prototype.hasOwnProperty.call(Object.prototype, 'polluted')).toBe(false);
+    expect(state!.params.rainRate).toBe(7);
+    expect((state!.params as unknown as Record<string, unknown>).polluted).toBeUndefined();
+    expect(warnings.length).toBeGreaterThan(0); // the odd keys are reported, not taken
+  });
+
+  it('resolveScene: the same keys in a scene object set nothing either', () => {
+    const scene = JSON.parse(hostile) as OfflineScene;
+    const resolved = resolveScene(scene);
+    expect(({} as Record<string, unknown>).polluted).toBeUndefined();
+    expect(resolved.params.rainRate).toBe(7);
+    expect((resolved.params as unknown as Record<string, unknown>).polluted).toBeUndefined();
   });
 });
