@@ -762,8 +762,8 @@ export function mountValidationPage(container: HTMLElement, initial: Partial<Val
       code('δ = σ √(2/8) Σ cos(k·x − ωt + φ)'),
       ', ',
       code('σ = I |V∞|'),
-      ', with Taylor’s frozen turbulence ',
-      code('ω = |k| |V∞|'),
+      ', carried by the mean flow (Taylor’s frozen turbulence) while each eddy turns over: ',
+      code('ω = k·V∞ ± |k| σ'),
       ' (L = 2 m). Line: σ from the parameters at 100 km/h with a 10 km/h crosswind; dots: the standard deviation of each component over two minutes at one point on the glass (GustField, as the simulation reads it).',
     )],
   );

@@ -228,6 +228,34 @@ describe('gusts', () => {
     expect(Array.from(a.result)).toEqual(Array.from(b.result));
   });
 
+  it('gusts travel with the wind (frozen turbulence): what a point sees now is seen downstream a moment later', () => {
+    const g = new GustField();
+    const I = 0.05;
+    const L = 2;
+    const [freeU, freeV] = [8, 30]; // a crosswind across, the car's speed up the glass, m/s
+    g.configure(3, I, L, freeU, freeV, 1, 0.5);
+    const sigma = g.sigma;
+    const tau = 0.01; // s: 0.31 m downstream, a small fraction of the eddies' life L/σ ≈ 1.3 s
+    let downstream = 0;
+    let sideways = 0;
+    let inPlace = 0;
+    for (let k = 0; k < 200; k++) {
+      const t = 0.05 * k;
+      const [u, v] = [-0.3 + 0.003 * k, 0.05 + 0.001 * k];
+      for (const c of [0, 1] as const) {
+        const now = g.exact(c, u, v, t);
+        downstream = Math.max(downstream, Math.abs(g.exact(c, u + freeU * tau, v + freeV * tau, t + tau) - now));
+        sideways = Math.max(sideways, Math.abs(g.exact(c, u + freeV * tau, v - freeU * tau, t + tau) - now));
+        inPlace = Math.max(inPlace, Math.abs(g.exact(c, u, v, t + tau) - now));
+      }
+    }
+    // carried along: only the eddies' turnover (|k| σ τ ≈ 1 % of a radian) changes it
+    expect(downstream).toBeLessThan(0.05 * sigma);
+    // the same distance across the wind, or staying put, sees a different gust
+    expect(sideways).toBeGreaterThan(0.3 * sigma);
+    expect(inPlace).toBeGreaterThan(0.3 * sigma);
+  });
+
   it('no car speed and no crosswind: no gusts', () => {
     const g = new GustField();
     g.configure(1, 0.1, 2, 0, 0, 1, 0.5);

@@ -5,7 +5,7 @@ import { DIGEST_RUNS, DIGEST_STEPS, runDigests } from './stateDigest';
 const fixture = JSON.parse(readFileSync(new URL('../fixtures/real-glass-state.json', import.meta.url), 'utf8')) as { steps: number; digests: Record<string, string> };
 
 describe('REAL_GLASS state digest', () => {
-  it('three regimes with every mechanism on reproduce the state before the stages were split, bit for bit', () => {
+  it('three regimes with every mechanism on reproduce the fixture\'s state bit for bit (the stages split without changing it)', () => {
     expect(fixture.steps).toBe(DIGEST_STEPS);
     expect(Object.keys(fixture.digests)).toEqual(Object.keys(DIGEST_RUNS));
     expect(runDigests()).toEqual(fixture.digests);

@@ -2,8 +2,9 @@
  * The whole state of REAL_GLASS runs, digested: every per-drop array of the pool (found by
  * enumeration, so a field added later is hashed too), the water budget, the mist rates, the
  * wiper, the wetness field and the splash log. tests/fixtures/real-glass-state.json holds the
- * digests main gave at f7b7754, before the simulation was split into stages; a refactor must
- * reproduce them bit for bit. `npx tsx tests/sim/stateDigest.ts` prints them for the current code.
+ * digests of the current physics (first taken at f7b7754, before the simulation was split into
+ * stages; taken again when a mechanism's physics changes, the commit saying which); a refactor
+ * must reproduce them bit for bit. `npx tsx tests/sim/stateDigest.ts` prints them for the current code.
  */
 import { createSimulation, REAL_GLASS, type SimParams, type Simulation } from '../../src/sim';
 import { seededRandom } from '../bench/isolate';

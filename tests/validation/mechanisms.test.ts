@@ -42,7 +42,9 @@ describe('validation data: the mechanisms beyond the paper', () => {
 
 describe('validation data: gusts, wet trails, detachment, pearling, spray against their formulas', () => {
   it('gusts: the standard deviation at a point is I |V∞| (within 3 %), the mean 0', () => {
-    const g = gustSeries(100, [0, 0.05, 0.2], 60);
+    // 120 s, the validation page's span: the waves across the flow change at a point only as fast as
+    // their eddies turn over (|k| σ), so a minute is too short to average them out at I = 5 %
+    const g = gustSeries(100, [0, 0.05, 0.2], 120);
     expect([g.simulatedU[0], g.simulatedV[0]]).toEqual([0, 0]);
     for (let k = 1; k < 3; k++) {
       expect(g.simulatedU[k] / g.predicted[k]).toBeGreaterThan(0.97);

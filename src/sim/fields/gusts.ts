@@ -7,10 +7,14 @@
  * with I the turbulence intensity, V∞ the free stream over the glass (car speed up, crosswind
  * across). Wavenumbers |k_m| are the M stratified quantiles (m + ½)/M of the Rayleigh distribution
  * of a 2-D Gaussian spectrum with standard deviation 1/L per axis (L the length scale), in seeded
- * random directions; each wave travels at |V∞| (ω_m = |k_m| |V∞|, Taylor's frozen turbulence: a
- * gust of size L passes in L/|V∞|); phases are seeded and uniform. Every wave averages to 0 and its
- * square to ½ over time, so at any point the long-time mean is 0 and the variance σ² exactly
- * (distinct ω_m, no cross terms); each component is bounded by σ √(2M) (`bound`).
+ * random directions; phases are seeded and uniform. The pattern is carried by the mean flow V∞
+ * (Taylor's frozen turbulence, δ(x, t) ≈ f(x − V∞ t): a gust seen at one point is seen downstream
+ * a moment later) and each eddy evolves meanwhile at its turnover rate |k_m| σ (random sweeping,
+ * Kraichnan 1964), so ω_m = k_m · V∞ ± |k_m| σ with the sign of k_m · V∞: a gust of size L crosses a
+ * point in about L/|V∞| and lives about L/σ. Every wave averages to 0 and its square to ½ over time,
+ * so at any point the long-time mean is 0 and the variance σ² (over a time long against L/σ for the
+ * waves across the flow, which only their turnover changes at a point); each component is bounded
+ * by σ √(2M) (`bound`).
  *
  * On-road turbulence: intensities of 2–10 % and integral length scales of 1–10 m (Wordley &
  * Saunders, SAE Int. J. Passeng. Cars 2008, "On-road turbulence"); traffic ahead raises both.
@@ -114,7 +118,10 @@ export class GustField {
       const dir = 2 * Math.PI * rng.next();
       this.kU[w] = k * Math.cos(dir);
       this.kV[w] = k * Math.sin(dir);
-      this.omega[w] = k * speed;
+      // frozen turbulence carried by the mean flow, δ = f(x − V t), each eddy evolving meanwhile at
+      // its turnover rate |k| σ: ω = k · V ± |k| σ, the sign that of k · V
+      const advected = this.kU[w] * freeU + this.kV[w] * freeV;
+      this.omega[w] = advected + (advected < 0 ? -1 : 1) * k * c[0];
       this.phase[w] = 2 * Math.PI * rng.next();
       for (let col = 0; col < cols; col++) {
         const u = c[2] + col / c[3];
@@ -125,8 +132,8 @@ export class GustField {
     let rateU = 0;
     let rateV = 0;
     for (let m = 0; m < M; m++) {
-      rateU += this.omega[m];
-      rateV += this.omega[M + m];
+      rateU += Math.abs(this.omega[m]);
+      rateV += Math.abs(this.omega[M + m]);
     }
     c[11] = c[1] * Math.sqrt(rateU * rateU + rateV * rateV);
   }
