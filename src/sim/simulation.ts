@@ -181,11 +181,12 @@ export class Simulation {
    * Sets several parameters at once. Each value is checked on its own, then the cross rules
    * (θ_r ≤ θ_a, Dmin < Dmax, curvature) on the whole result, so `{ advancingAngle: 40,
    * recedingAngle: 8 }` works in any key order. If the cross rules fail, none of the batch is
-   * applied. Results by name.
+   * applied. Results by name. A batch built at run time (`Record<string, unknown>`) is checked
+   * when called; an object literal must use parameter names.
    */
-  setParams(values: Partial<SimParams>): Record<string, SetResult>;
-  /** A batch built at run time (`Record<string, unknown>`); an object literal must use parameter names. */
   setParams<T extends Record<string, unknown>>(values: T & (string extends keyof T ? unknown : never)): Record<string, SetResult>;
+  /** The typed batch, declared last: a misspelt name's error is this one's, naming the property. */
+  setParams(values: Partial<SimParams>): Record<string, SetResult>;
   setParams(values: Partial<SimParams> | Record<string, unknown>): Record<string, SetResult> {
     return this.applyBatch(values);
   }

@@ -116,11 +116,13 @@ export class WindshieldController {
   /**
    * Sets several values at once, in whatever order the cross rules (θ_r ≤ θ_a, D_min < D_max)
    * need: simulation parameters, `glass` (applied first) and look settings. Each bad value is
-   * reported once and the value in force kept; the others apply. Returns each result by name.
+   * reported once and the value in force kept; the others apply. Returns each result by name. A
+   * batch built at run time (`Record<string, unknown>`) is checked when called; an object literal
+   * must use known names.
    */
-  setParams(values: Partial<WindshieldValues>): Record<string, SetResult>;
-  /** A batch built at run time (`Record<string, unknown>`); an object literal must use known names. */
   setParams<T extends Record<string, unknown>>(values: T & (string extends keyof T ? unknown : never)): Record<string, SetResult>;
+  /** The typed batch, declared last: a misspelt name's error is this one's, naming the property. */
+  setParams(values: Partial<WindshieldValues>): Record<string, SetResult>;
   setParams(values: Partial<WindshieldValues> | Record<string, unknown>): Record<string, SetResult> {
     if (this.inert('setParams')) return {};
     // each value read once, without throwing (a getter or a Proxy's trap may)

@@ -346,6 +346,9 @@ describe('the packed package, installed into fresh apps', () => {
     expect(failed).not.toMatch(/Argument of type '"(rainRat|monsoon)"' is not assignable to parameter of type 'never'/);
     expect(failed).toMatch(/Argument of type '"monsoon"' is not assignable to parameter of type '"[\w-]+" \| .*"drizzle-parked"/);
     expect(failed).toMatch(/Argument of type '"rainRat"' is not assignable to parameter of type '"\w+" \| .*"carSpeed"/);
+    // and a batch's misspelt key is named, with the spelling it was meant to be
+    expect(failed).toContain("'rainRat' does not exist in type 'Partial<SimParams>'. Did you mean to write 'rainRate'?");
+    expect(failed).not.toContain("'{ rainRat: number; }' is not assignable to parameter of type 'never'");
   }, 4 * MINUTES);
 
   it('publint and attw --pack report no problems on the tarball', async () => {
