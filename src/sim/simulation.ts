@@ -295,6 +295,44 @@ export class Simulation {
     return out;
   }
 
+  /**
+   * Takes the drop with this id off the glass, as if it had left (budget.removedCount and
+   * removedVolume count it). Returns false, with a warning, when no such drop is on the glass.
+   * Between steps only (O(n)); the last drop moves into its slot, so follow drops by id.
+   */
+  removeDrop(id: number): boolean {
+    const i = typeof id === 'number' && Number.isInteger(id) ? this.indexOf(id) : -1;
+    if (i < 0) {
+      this.warn(`removeDrop: no drop ${describeValue(id)} on the glass`);
+      return false;
+    }
+    const pool = this.pool;
+    const b = this.budget;
+    b.removedCount++;
+    b.removedVolume += pool.volume[i];
+    b.onGlassVolume -= pool.volume[i];
+    const dead = this.frame.dead;
+    dead[i] = dead[pool.count - 1];
+    pool.swapRemove(i);
+    b.onGlassCount = pool.count;
+    return true;
+  }
+
+  /**
+   * The mean air velocity over the glass at (u, v) (m), m/s: [across, up the slope] relative to
+   * the glass, from the airflow model (`airflowModel`) without the gusts' fluctuation. A point off
+   * the glass is read at the nearest edge; a non-finite one gives [NaN, NaN] and a warning.
+   */
+  airAt(u: number, v: number): [number, number] {
+    if (!(typeof u === 'number' && Number.isFinite(u) && typeof v === 'number' && Number.isFinite(v))) {
+      this.warn(`airAt: (${describeValue(u)}, ${describeValue(v)}) is not a point of finite numbers`);
+      return [NaN, NaN];
+    }
+    const g = this.glass;
+    this.airflow.airAt(Math.min(Math.max(u, -0.5 * g.width), 0.5 * g.width), Math.min(Math.max(v, 0), g.height));
+    return [this.airflow.result[0], this.airflow.result[1]];
+  }
+
   /** Index of the drop with this id, or −1 (O(n)). */
   indexOf(id: number): number {
     const ids = this.pool.id;
