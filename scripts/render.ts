@@ -89,10 +89,13 @@ try {
   const base = server.resolvedUrls?.local[0] ?? 'http://127.0.0.1:5290/';
   origin = new URL(base).origin;
   const { chromium } = await import('playwright-core');
-  browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
-    args: ['--no-sandbox', '--disable-background-networking', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'],
-  });
+  const executablePath = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+  browser = await chromium
+    .launch({ executablePath, args: ['--no-sandbox', '--disable-background-networking', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'] })
+    .catch((error: unknown) => {
+      const why = ((error as Error)?.message ?? String(error)).split('\n')[0].replace(/^browserType\.launch: /, '');
+      throw new Error(`Chromium did not start from ${executablePath} (${why}); set CHROMIUM_PATH to a Chromium or Chrome executable`);
+    });
   const page = await browser.newPage();
   page.on('console', (message) => {
     if (message.type() === 'warning' || message.type() === 'error') console.error(`\n[page] ${message.text()}`);
