@@ -196,6 +196,8 @@ describe('offline rendering', () => {
 
   it('says what is wrong with a bad input or size', async () => {
     await expect(renderOffline({ input: new Blob([new Uint8Array(1000)]) })).rejects.toThrow(/could not be read as a video|no video track/);
+    // a WebM of no frames declares no track: the same message, nothing rendered
+    await expect(renderOffline({ input: await makeFixtureVideo(64, 36, 0, 10) })).rejects.toThrow('The input has no video track');
     const video = await makeFixtureVideo(64, 36, 2, 10);
     await expect(renderOffline({ input: video, width: 101, height: 50 })).rejects.toThrow('width 101 must be an even whole number of pixels in [16, 4096]');
     const controller = new AbortController();
