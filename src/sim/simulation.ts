@@ -63,6 +63,12 @@ export class Simulation {
   readonly wetness: Fields['wetness'];
   /** Recent splashes and where their mist landed (`splash: 'on'`), for the renderer's mist layer. */
   readonly splashes: RainStage['splashes'];
+  /**
+   * Every rain impact drawn (mist-sized ones included), newest last, as a ring of 8192: where (m),
+   * its water (m³; a lumped draw's, over the work budget, stands for several impacts), the
+   * raindrop's radius (m) and the simulated time. Read it; only the simulation writes it.
+   */
+  readonly impacts: RainStage['impactLog'];
   /** Fixed steps taken. */
   steps = 0;
 
@@ -132,6 +138,7 @@ export class Simulation {
     this.gusts = fields.gusts;
     this.wetness = fields.wetness;
     this.splashes = this.stages.rain.splashes;
+    this.impacts = this.stages.rain.impactLog;
     this.derive();
     this.wiper.reset();
   }
@@ -355,6 +362,7 @@ export class Simulation {
     this.wiper.reset();
     this.wetness.clear();
     this.splashes.clear();
+    this.impacts.clear();
   }
 
   /**

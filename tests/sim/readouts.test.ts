@@ -71,3 +71,41 @@ describe('airAt', () => {
     expect(warnings).toEqual(['airAt: (NaN, 0.1) is not a point of finite numbers']);
   });
 });
+
+describe('impacts', () => {
+  it('logs every impact drawn, mist included, with its place, water, raindrop radius and time', () => {
+    const sim = createSimulation({ rainRate: 20, carSpeed: 40, seed: 3 }, { onWarning: () => {} });
+    for (let k = 0; k < 60; k++) sim.step(); // a quarter second: about 3,400 impacts, within the ring
+    const b = sim.budget;
+    const log = sim.impacts;
+    expect(b.lumpedCount).toBe(0);
+    // one entry per impact: the drops, the mist and what overflowed
+    expect(log.written).toBe(b.rainedCount + b.mistCount + b.overflowCount);
+    expect(log.written).toBeGreaterThan(100);
+    expect(log.written).toBeLessThan(log.capacity);
+    const { dropDiameterMin, dropDiameterMax, mistDiameter } = sim.params;
+    let mist = 0;
+    let mistWater = 0;
+    let previous = 0;
+    for (let k = 0; k < log.written; k++) {
+      const d = 2000 * log.radius[k]; // mm
+      expect(d).toBeGreaterThanOrEqual(dropDiameterMin * (1 - 1e-6));
+      expect(d).toBeLessThanOrEqual(dropDiameterMax * (1 + 1e-6));
+      // a raindrop's water is its sphere, (π/6) D³ (float32 in the log)
+      expect(log.volume[k] / ((Math.PI / 6) * (d * 1e-3) ** 3)).toBeCloseTo(1, 4);
+      expect(Math.abs(log.u[k])).toBeLessThanOrEqual(0.5 * sim.glass.width + 1e-6);
+      expect(log.v[k]).toBeGreaterThanOrEqual(0);
+      expect(log.v[k]).toBeLessThanOrEqual(sim.glass.height + 1e-6);
+      expect(log.time[k]).toBeGreaterThanOrEqual(previous);
+      previous = log.time[k];
+      if (d < mistDiameter) {
+        mist++;
+        mistWater += log.volume[k];
+      }
+    }
+    expect(mist).toBe(b.mistCount);
+    expect(mistWater / b.mistVolume).toBeCloseTo(1, 4);
+    sim.reset();
+    expect(sim.impacts.written).toBe(0);
+  });
+});

@@ -52,18 +52,19 @@ export function splashFraction(k: number, threshold: number, xi: number): number
 }
 
 /**
- * Recent splash deposits, newest last, as a ring of `capacity` entries: read entries
- * `written − min(written, capacity)` … `written − 1`, entry k at slot k % capacity. Renderers read
- * it and never write it.
+ * Recent events on the glass, newest last, as a ring of `capacity` entries: read entries
+ * `written − min(written, capacity)` … `written − 1`, entry k at slot k % capacity. The simulation
+ * keeps two: its splash deposits (`sim.splashes`) and every rain impact (`sim.impacts`). Renderers
+ * and callers read them and never write them.
  */
 export class ImpactLog {
   readonly capacity: number;
   /** Where, m (surface coordinates). */
   readonly u: Float32Array;
   readonly v: Float32Array;
-  /** Mist volume deposited, m³. */
+  /** Water, m³: a splash's mist deposited, an impact's raindrop(s). */
   readonly volume: Float32Array;
-  /** Spread radius of the deposit, m. */
+  /** Radius, m: a splash deposit's spread, an impact's raindrop. */
   readonly radius: Float32Array;
   /** Simulated time of the impact, s. */
   readonly time: Float32Array;

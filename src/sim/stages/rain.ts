@@ -32,6 +32,8 @@ const SIZE = 4;
 export class RainStage {
   /** Recent splashes and where their mist landed, for the renderer's mist layer. */
   readonly splashes = new ImpactLog(1024);
+  /** Every impact drawn, mist included: where, its water (m³, all the impacts a lumped draw stands for), the raindrop's radius (m) and when. */
+  readonly impactLog = new ImpactLog(8192);
   private readonly c = new Float64Array(SIZE);
   /** Whether the step has rain impacts to draw, and spray to add. */
   private raining = false;
@@ -206,6 +208,12 @@ export class RainStage {
       rng.nextInto(draws, 1);
       const u = impactAcross(g, draws[0]);
       const v = draws[1] * g.height;
+      const entry = this.impactLog.claim();
+      this.impactLog.u[entry] = u;
+      this.impactLog.v[entry] = v;
+      this.impactLog.volume[entry] = vol;
+      this.impactLog.radius[entry] = 0.5 * dm;
+      this.impactLog.time[entry] = this.frame.time;
       if (d < mistDiameter) {
         b.mistCount += impacts;
         b.mistVolume += vol;
