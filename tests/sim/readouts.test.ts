@@ -75,7 +75,7 @@ describe('airAt', () => {
 describe('impacts', () => {
   it('logs every impact drawn, mist included, with its place, water, raindrop radius and time', () => {
     const sim = createSimulation({ rainRate: 20, carSpeed: 40, seed: 3 }, { onWarning: () => {} });
-    for (let k = 0; k < 60; k++) sim.step(); // a quarter second: about 3,400 impacts, within the ring
+    for (let k = 0; k < 60; k++) sim.step(); // a quarter second: within the ring (a second here is 13,598 impacts)
     const b = sim.budget;
     const log = sim.impacts;
     expect(b.lumpedCount).toBe(0);
