@@ -69,4 +69,9 @@ export async function framesAbove(target: { stats(): { frames: number } }, count
   await expect.poll(() => target.stats().frames, { timeout: 60_000, interval: 50 }).toBeGreaterThan(count);
 }
 
+/** Waits until every one of `targets` has drawn more frames than its entry in `counts` (up to `timeout` ms). */
+export async function allFramesAbove(targets: { stats(): { frames: number } }[], counts: number[], timeout = 60_000): Promise<void> {
+  await expect.poll(() => targets.filter((t, i) => t.stats().frames > counts[i]).length, { timeout, interval: 50 }).toBe(targets.length);
+}
+
 export const sleep = (ms: number): Promise<void> => new Promise((done) => setTimeout(done, ms));

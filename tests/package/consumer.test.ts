@@ -5,7 +5,7 @@
 //     under a sub-path, and type-checked under moduleResolution bundler, node16 and nodenext with
 //     skipLibCheck false, including a file of typos that must each fail to compile;
 //   - a plain page that loads only the standalone file (the README's HTML example);
-//   - the README's import-map page with the oldest and the newest three.js of the peer range;
+//   - docs/install.md's import-map page with the oldest and the newest three.js of the peer range;
 //   - React 19's JSX types for the tag, as the README declares them;
 //   - an app that imports only windshield-rain/sim (its bundle must hold no three.js);
 //   - the README's Node examples under plain `node`, and require() from CommonJS.
@@ -28,6 +28,8 @@ const run = promisify(execFile);
 const root = resolve(import.meta.dirname, '../..');
 const fixtures = resolve(import.meta.dirname, 'fixtures');
 const readme = readFileSync(resolve(root, 'README.md'), 'utf8');
+/** docs/install.md: the import map, React 19's types and the sizes. */
+const install = readFileSync(resolve(root, 'docs/install.md'), 'utf8');
 const MINUTES = 60_000;
 /** What the README says to copy next to a plain page: the standalone file, the map and the recorder's encoder. */
 const STANDALONE_FILES = ['windshield-rain.js', 'microdroplets.webp', RECORD_MODULE_FILE];
@@ -153,7 +155,7 @@ async function expectAnimates(page: Page, selector: string): Promise<void> {
   expect(Math.max(...grey) - Math.min(...grey), `${selector} draws more than one flat colour`).toBeGreaterThan(8);
 }
 
-/** The README's import-map page under `prefix`, with its node_modules: `three` from the folder given. */
+/** docs/install.md's import-map page under `prefix`, with its node_modules: `three` from the folder given. */
 function importMapRoutes(prefix: string, three: string): Record<string, string> {
   return {
     [`${prefix}node_modules/three/`]: three,
@@ -190,10 +192,10 @@ beforeAll(async () => {
   // the README's examples, as printed
   writeFileSync(join(work, 'app/src/main.ts'), readmeBlock('install-bundler'));
   writeFileSync(join(work, 'app/src/own.ts'), readmeBlock('own-scene'));
-  // React 19: the README's declaration, and a component that uses React's props on the tag
-  writeFileSync(join(work, 'app/src/windshield-rain.d.ts'), readmeBlock('react-types'));
+  // React 19: docs/install.md's declaration, and a component that uses React's props on the tag
+  writeFileSync(join(work, 'app/src/windshield-rain.d.ts'), readmeBlock('react-types', install, 'docs/install.md'));
   mkdirSync(join(work, 'importmap'));
-  writeFileSync(join(work, 'importmap/index.html'), readmeBlock('install-importmap'));
+  writeFileSync(join(work, 'importmap/index.html'), readmeBlock('install-importmap', install, 'docs/install.md'));
   // the controller and recorder examples of the README and docs/, type-checked with the app (a module each)
   writeFileSync(join(work, 'app/src/createExample.ts'), readmeBlock('create-windshield'));
   writeFileSync(join(work, 'app/src/widgetDoc.ts'), readmeBlock('widget-controller', readFileSync(resolve(root, 'docs/widget.md'), 'utf8'), 'docs/widget.md'));
@@ -215,7 +217,7 @@ beforeAll(async () => {
     '/static/': join(work, 'static'),
     '/static-no-record/': join(work, 'static-no-record'),
     '/sim-only/': join(work, 'sim-only/dist'),
-    // the README's import-map page, once with the oldest three of the peer range, once with the newest
+    // docs/install.md's import-map page, once with the oldest three of the peer range, once with the newest
     ...importMapRoutes('/r170/', resolve(root, 'node_modules/three-r170')),
     ...importMapRoutes('/latest/', resolve(root, 'node_modules/three-latest')),
   });
@@ -290,7 +292,7 @@ describe('the packed package, installed into fresh apps', () => {
 
   for (const [prefix, folder] of [['/r170/', 'three-r170'], ['/latest/', 'three-latest']] as const) {
     const version = JSON.parse(readFileSync(resolve(root, 'node_modules', folder, 'package.json'), 'utf8')).version as string;
-    it(`the README's import-map page with three ${version} (${folder === 'three-r170' ? 'the low end of the peer range' : 'the newest it admits'}): the tag animates, the map loads`, async () => {
+    it(`docs/install.md's import-map page with three ${version} (${folder === 'three-r170' ? 'the low end of the peer range' : 'the newest it admits'}): the tag animates, the map loads`, async () => {
       const { page, problems } = await open(prefix);
       await page.waitForFunction(() => customElements.get('windshield-rain') !== undefined, undefined, { timeout: 3 * MINUTES });
       await expectAnimates(page, 'windshield-rain');
@@ -388,14 +390,14 @@ describe('the packed package, installed into fresh apps', () => {
     const app = readdirSync(join(work, 'app/dist/assets')).filter((f) => f.endsWith('.js')).reduce((sum, f) => sum + gzip(join(work, 'app/dist/assets', f)), 0);
     const figures = { simOnlyAppGzip: simOnly, viteAppGzip: app, standaloneGzip: standalone, map, standaloneFirstLoad: standalone + map };
     console.log('package sizes (bytes):', JSON.stringify(figures));
-    // the README's figures (KB) in the order it gives them, each within 10 % of what was measured
+    // docs/install.md's figures (KB) in the order it gives them, each within 10 % of what was measured
     const kb = (bytes: number): string => (bytes / 1000).toFixed(1);
-    const sizes = /<!-- sizes:start -->([\s\S]*?)<!-- sizes:end -->/.exec(readme)?.[1] ?? '';
+    const sizes = /<!-- sizes:start -->([\s\S]*?)<!-- sizes:end -->/.exec(install)?.[1] ?? '';
     const stated = Array.from(sizes.replace(/\[[^\]]*\]/g, '').matchAll(/([\d.]+) KB/g), (m) => Number(m[1]));
     const measured = [simOnly, app, standalone, map, standalone + map];
-    expect(stated, `the README's sizes, now: ${measured.map(kb).join(', ')} KB`).toHaveLength(measured.length);
+    expect(stated, `docs/install.md's sizes, now: ${measured.map(kb).join(', ')} KB`).toHaveLength(measured.length);
     for (let k = 0; k < measured.length; k++) {
-      expect(Math.abs(stated[k] * 1000 - measured[k]) / measured[k], `README size ${stated[k]} KB, measured ${kb(measured[k])} KB (all now: ${measured.map(kb).join(', ')} KB)`).toBeLessThan(0.1);
+      expect(Math.abs(stated[k] * 1000 - measured[k]) / measured[k], `docs/install.md size ${stated[k]} KB, measured ${kb(measured[k])} KB (all now: ${measured.map(kb).join(', ')} KB)`).toBeLessThan(0.1);
     }
     expect(simOnly).toBeLessThan(30_000);
     expect(standalone + map).toBeLessThanOrEqual(600_000);

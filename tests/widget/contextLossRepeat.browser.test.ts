@@ -4,6 +4,7 @@
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { defineWindshieldElement, type WindshieldRainElement } from '../../src/entries';
 import { rendererUsers } from '../../src/widget/sharedRenderer';
+import { allFramesAbove } from '../helpers/widgetHelpers';
 
 const WIDGETS = 10;
 const LOSSES = 30;
@@ -18,11 +19,6 @@ afterEach(async () => {
   await Promise.resolve();
 });
 
-async function allAbove(elements: WindshieldRainElement[], counts: number[]): Promise<void> {
-  await expect
-    .poll(() => elements.filter((e, i) => e.stats().frames > counts[i]).length, { timeout: 60_000, interval: 50 })
-    .toBe(elements.length);
-}
 
 describe(`${WIDGETS} widgets, ${LOSSES} context losses`, () => {
   it('every loss brings all of them back on one fresh renderer, the old contexts given back', { timeout: 400_000 }, async () => {
@@ -45,7 +41,7 @@ describe(`${WIDGETS} widgets, ${LOSSES} context losses`, () => {
       box.append(element);
       elements.push(element);
     }
-    await allAbove(elements, elements.map(() => 0));
+    await allFramesAbove(elements, elements.map(() => 0));
     const sims = elements.map((e) => e.controller.simulation);
     const contexts: WebGL2RenderingContext[] = [];
     for (let k = 0; k < LOSSES; k++) {
@@ -55,7 +51,7 @@ describe(`${WIDGETS} widgets, ${LOSSES} context losses`, () => {
       const gone = new Promise((done) => renderer.domElement.addEventListener('webglcontextlost', done, { once: true }));
       gl.getExtension('WEBGL_lose_context')!.loseContext();
       await gone;
-      await allAbove(elements, elements.map((e) => e.stats().frames));
+      await allFramesAbove(elements, elements.map((e) => e.stats().frames));
       const fresh = elements[0].controller.renderer!;
       expect(fresh, `loss ${k}: a fresh renderer`).not.toBe(renderer);
       expect(new Set(elements.map((e) => e.controller.renderer)).size, `loss ${k}: one renderer`).toBe(1);

@@ -5,6 +5,7 @@ import { afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { page } from 'vitest/browser';
 import { defineWindshieldElement, type WindshieldRainElement } from '../../src/entries';
 import { rendererUsers } from '../../src/widget/sharedRenderer';
+import { allFramesAbove } from '../helpers/widgetHelpers';
 
 const COUNT = 30;
 const mounted: HTMLElement[] = [];
@@ -33,11 +34,6 @@ const spread = (a: Float64Array): number => {
 };
 const meanDifference = (a: Float64Array, b: Float64Array): number => a.reduce((s, v, i) => s + Math.abs(v - b[i]), 0) / a.length;
 
-async function allAbove(elements: WindshieldRainElement[], counts: number[]): Promise<void> {
-  await expect
-    .poll(() => elements.filter((e, i) => e.stats().frames > counts[i]).length, { timeout: 200_000, interval: 100 })
-    .toBe(elements.length);
-}
 
 describe(`${COUNT} widgets on one page`, () => {
   it('share one renderer, each animates its own picture, and all come back after a context loss', { timeout: 300_000 }, async () => {
@@ -73,7 +69,7 @@ describe(`${COUNT} widgets on one page`, () => {
       box.append(element);
       elements.push(element);
     }
-    await allAbove(elements, elements.map(() => 1));
+    await allFramesAbove(elements, elements.map(() => 1), 200_000);
     stage('all drew 2 frames');
 
     const renderer = elements[0].controller.renderer!;
@@ -85,7 +81,7 @@ describe(`${COUNT} widgets on one page`, () => {
     // each canvas shows a picture (not one flat colour) that changes as it animates
     const before = elements.map(picture);
     const frames = elements.map((e) => e.stats().frames);
-    await allAbove(elements, frames.map((f) => f + 2));
+    await allFramesAbove(elements, frames.map((f) => f + 2), 200_000);
     const after = elements.map(picture);
     stage('all drew 2 more');
     await page.screenshot({ element: box, path: '../../test-results/screenshots/many-widgets.png' });
@@ -105,7 +101,7 @@ describe(`${COUNT} widgets on one page`, () => {
     await gone;
     const drops = sims.map((s) => s.pool.count);
     expect(elements.every((e) => !e.controller.player.running)).toBe(true);
-    await allAbove(elements, elements.map((e) => e.stats().frames));
+    await allFramesAbove(elements, elements.map((e) => e.stats().frames), 200_000);
     const fresh = elements[0].controller.renderer!;
     expect(fresh).not.toBe(renderer);
     expect(new Set(elements.map((e) => e.controller.renderer)).size).toBe(1);
