@@ -16,8 +16,10 @@ export class UsageError extends Error {
 
 export interface RenderCommand {
   help: boolean;
-  /** As given (a path or an http(s) URL). */
+  /** The first --input as given (a path or an http(s) URL). */
   input: string;
+  /** Every --input as given (several: clips, or one per camera of a rig is not supported: clips). */
+  inputs: string[];
   remote: boolean;
   /** The input's absolute path ('' for a URL). */
   inputPath: string;
@@ -30,13 +32,30 @@ export interface RenderCommand {
   warmup?: number;
   maxGap?: number;
   frames?: number;
-  format?: 'webm' | 'mp4';
+  format?: 'webm' | 'mp4' | 'none';
   bitrate?: number;
   groundTruth: boolean;
+  /** Frames per second of an image sequence, or its frames' times (s) from --timestamps. */
+  fps?: number;
+  timestamps?: number[];
+  /** Write the rained frames as PNG images (frames/NNNNNN.png). */
+  outputImages: boolean;
+  /** The camera model (--camera-model, --camera-param), and the rig's offsets (--camera). */
+  camera?: Record<string, number | string>;
+  rig?: { across: number; up: number }[];
+  /** This run's shard, i of n (--shard i/n). */
+  shard?: { index: number; count: number };
 }
 
 const OPTIONS = {
-  input: { type: 'string' },
+  input: { type: 'string', multiple: true },
+  fps: { type: 'string' },
+  timestamps: { type: 'string' },
+  'output-images': { type: 'boolean', default: false },
+  'camera-model': { type: 'string' },
+  'camera-param': { type: 'string', multiple: true },
+  camera: { type: 'string', multiple: true },
+  shard: { type: 'string' },
   out: { type: 'string', default: 'out' },
   preset: { type: 'string' },
   seed: { type: 'string' },
@@ -128,12 +147,13 @@ export function parseRenderArgs(argv: readonly string[], cwd = process.cwd(), fs
   } catch (error) {
     throw new UsageError(`${(error as Error).message.split('\n')[0]} (see --help)`);
   }
-  const command: RenderCommand = { help: values.help === true, input: '', remote: false, inputPath: '', out: values.out ?? 'out', outDir: '', scene: {}, groundTruth: values['ground-truth'] === true };
+  const command: RenderCommand = { help: values.help === true, input: '', inputs: [], remote: false, inputPath: '', out: values.out ?? 'out', outDir: '', scene: {}, groundTruth: values['ground-truth'] === true, outputImages: values['output-images'] === true };
   if (command.help) return command;
-  if (!values.input) throw new UsageError('--input FILE or URL is required (see --help)');
-  command.input = values.input;
-  command.remote = /^https?:\/\//i.test(values.input);
-  command.inputPath = command.remote ? '' : resolve(cwd, values.input);
+  if (!values.input || values.input.length === 0) throw new UsageError('--input FILE or URL is required (see --help)');
+  command.inputs = values.input;
+  command.input = values.input[0];
+  command.remote = /^https?:\/\//i.test(command.input);
+  command.inputPath = command.remote ? '' : resolve(cwd, command.input);
   if (command.out.trim() === '') throw new UsageError('--out is empty: name a folder');
   command.outDir = resolve(cwd, command.out);
 
@@ -194,10 +214,147 @@ export function parseRenderArgs(argv: readonly string[], cwd = process.cwd(), fs
   if (bitrate !== undefined && !(bitrate >= 1000 && bitrate <= 1e9)) throw new UsageError(`--bitrate ${values.bitrate} must be bits per second in [1000, 1e9]`);
   command.bitrate = bitrate;
   if (values.format !== undefined) {
-    if (values.format !== 'webm' && values.format !== 'mp4') throw new UsageError(`--format ${clip(values.format)} is not webm or mp4`);
+    if (values.format !== 'webm' && values.format !== 'mp4' && values.format !== 'none') throw new UsageError(`--format ${clip(values.format)} is not webm, mp4 or none`);
     command.format = values.format;
   }
+  if (command.format === 'none' && !command.outputImages && !command.groundTruth) throw new UsageError('--format none writes no video: ask for --output-images or --ground-truth');
+  const fps = number('fps', values.fps);
+  if (fps !== undefined && !(fps > 0 && fps <= 1000)) throw new UsageError(`--fps ${values.fps} must be frames per second in (0, 1000]`);
+  command.fps = fps;
+  if (values.timestamps !== undefined) command.timestamps = readTimestamps(values.timestamps, cwd, fs);
+  if (values['camera-model'] !== undefined || values['camera-param'] !== undefined || values.camera !== undefined) {
+    const camera: Record<string, number | string> = { preset: values['camera-model'] ?? 'dashcam' };
+    for (const pair of values['camera-param'] ?? []) {
+      const at = pair.indexOf('=');
+      const value = Number(pair.slice(at + 1));
+      if (at < 1 || pair.slice(at + 1).trim() === '' || !Number.isFinite(value)) throw new UsageError(`--camera-param ${clip(pair)} is not name=number`);
+      camera[pair.slice(0, at)] = value;
+    }
+    command.camera = camera;
+  }
+  if (values.camera !== undefined) {
+    command.rig = values.camera.map((text) => {
+      const parts = text.split(',').map((t) => (t.trim() === '' ? NaN : Number(t)));
+      if (parts.length > 2 || !parts.every(Number.isFinite)) throw new UsageError(`--camera ${clip(text)} is not ACROSS[,UP]: metres across and a share of the glass's height up`);
+      return { across: parts[0], up: parts[1] ?? 0 };
+    });
+    if (command.rig.length > 8) throw new UsageError(`--camera is given ${command.rig.length} times: a rig has at most 8 cameras`);
+  }
+  if (values.shard !== undefined) {
+    const match = /^(\d+)\/(\d+)$/.exec(values.shard.trim());
+    const [index, count] = match ? [Number(match[1]), Number(match[2])] : [NaN, NaN];
+    if (!match || !(count >= 1 && index < count)) throw new UsageError(`--shard ${clip(values.shard)} is not i/n with 0 ≤ i < n (e.g. 0/4)`);
+    command.shard = { index, count };
+  }
   return command;
+}
+
+/** The frame times of --timestamps FILE: one number of seconds per line (or a JSON array), increasing. */
+function readTimestamps(name: string, cwd: string, fs: Pick<typeof nodeFs, 'readFileSync' | 'statSync'>): number[] {
+  let text: string;
+  try {
+    if (fs.statSync(resolve(cwd, name)).size > 64 << 20) throw new UsageError(`--timestamps ${clip(name)} is larger than 64 MB`);
+    text = fs.readFileSync(resolve(cwd, name), 'utf8');
+  } catch (error) {
+    if (error instanceof UsageError) throw error;
+    throw new UsageError(`--timestamps ${clip(name)} ${fsReason(error)}`);
+  }
+  let times: unknown[];
+  try {
+    times = text.trim().startsWith('[') ? (JSON.parse(text) as unknown[]) : text.split(/\r?\n/).map((l) => l.trim()).filter((l) => l !== '' && !l.startsWith('#')).map((l) => Number(l.split(/[\s,]+/)[0]));
+  } catch (error) {
+    throw new UsageError(`--timestamps ${clip(name)} is not JSON: ${(error as Error).message.split('\n')[0]}`);
+  }
+  if (!Array.isArray(times) || times.length === 0) throw new UsageError(`--timestamps ${clip(name)} holds no times`);
+  for (let i = 0; i < times.length; i++) {
+    const t = times[i];
+    if (typeof t !== 'number' || !Number.isFinite(t)) throw new UsageError(`--timestamps ${clip(name)}: entry ${i + 1} is not a number of seconds`);
+    if (i > 0 && !(t > (times[i - 1] as number))) throw new UsageError(`--timestamps ${clip(name)}: entry ${i + 1} (${t} s) does not come after the one before`);
+  }
+  return times as number[];
+}
+
+/** The image files a sequence folder is read from, by extension. */
+export const IMAGE_FILE = /\.(?:png|jpe?g|webp|bmp|gif|avif)$/i;
+/** The video files a folder of clips is read from. */
+const VIDEO_FILE = /\.(?:mp4|m4v|mov|webm|mkv)$/i;
+
+/** One clip of a run: a video (a path or URL) or a sequence of images, and the folder its output goes in. */
+export interface Clip {
+  /** The folder under --out (empty for a run of one clip). */
+  name: string;
+  kind: 'video' | 'images';
+  /** The video's path or URL, or the images' paths in name order. */
+  files: string[];
+  /** How the command line named it. */
+  label: string;
+}
+
+const byName = (a: string, b: string): number => a.localeCompare(b, 'en', { numeric: true });
+
+/**
+ * The clips of the run: each --input a video file or URL, a folder of images (one image sequence,
+ * in name order, numbers by value: 2 before 10) or a folder of clips (its videos and image
+ * folders, in name order). Throws a UsageError for an input that is none of these.
+ */
+export function resolveClips(command: Pick<RenderCommand, 'inputs'>, cwd = process.cwd(), fs: Pick<typeof nodeFs, 'statSync' | 'readdirSync' | 'openSync' | 'closeSync'> = nodeFs): Clip[] {
+  const clips: Clip[] = [];
+  const imagesOf = (folder: string): string[] =>
+    (fs.readdirSync(folder) as string[]).filter((f) => IMAGE_FILE.test(f)).sort(byName).map((f) => join(folder, f));
+  for (const input of command.inputs) {
+    if (/^https?:\/\//i.test(input)) {
+      clips.push({ name: '', kind: 'video', files: [input], label: input });
+      continue;
+    }
+    const path = resolve(cwd, input);
+    const label = `--input ${clip(input)}`;
+    let info: nodeFs.Stats;
+    try {
+      info = fs.statSync(path);
+    } catch (error) {
+      throw new UsageError(`${label} ${fsReason(error)}`);
+    }
+    if (!info.isDirectory()) {
+      checkInput({ input, inputPath: path, remote: false }, fs);
+      clips.push({ name: '', kind: 'video', files: [path], label: input });
+      continue;
+    }
+    let images: string[];
+    try {
+      images = imagesOf(path);
+    } catch (error) {
+      throw new UsageError(`${label} cannot be listed: it ${fsReason(error)}`);
+    }
+    if (images.length > 0) {
+      clips.push({ name: '', kind: 'images', files: images, label: input });
+      continue;
+    }
+    // a folder of clips
+    const found = (fs.readdirSync(path) as string[]).sort(byName);
+    for (const entry of found) {
+      const full = join(path, entry);
+      const stem = entry.replace(/\.[^.]*$/, '');
+      if (VIDEO_FILE.test(entry) && fs.statSync(full).isFile()) clips.push({ name: stem, kind: 'video', files: [full], label: join(input, entry) });
+      else if (fs.statSync(full).isDirectory()) {
+        const inner = imagesOf(full);
+        if (inner.length > 0) clips.push({ name: entry, kind: 'images', files: inner, label: join(input, entry) });
+      }
+    }
+    if (clips.length === 0) throw new UsageError(`${label} is a folder with no images (.png, .jpg, .webp…) and no clips (videos or folders of images)`);
+  }
+  if (clips.length > 1) {
+    // every clip its own folder, named after it (made unique)
+    const seen = new Map<string, number>();
+    for (const [k, c] of clips.entries()) {
+      const base = (c.name || c.label.replace(/\/+$/, '').split('/').pop()!.replace(/\.[^.]*$/, '') || `clip${k}`).replace(/[^\w.-]+/g, '_').replace(/^[.]+/, '_').slice(0, 90);
+      const n = seen.get(base) ?? 0;
+      seen.set(base, n + 1);
+      c.name = n === 0 ? base : `${base}_${n}`;
+    }
+  } else {
+    clips[0].name = '';
+  }
+  return clips;
 }
 
 /** The input (a local path) is a regular file this process can read; throws a UsageError. */

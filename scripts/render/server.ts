@@ -18,8 +18,13 @@ import { mkdir, rename, stat, unlink } from 'node:fs/promises';
 import type { IncomingMessage, ServerResponse } from 'node:http';
 import { dirname, join, sep } from 'node:path';
 
-/** The files the render page writes, relative to the output folder. */
-export const OUTPUT_NAME = /^(?:rained\.(?:webm|mp4)|scene\.json|drops\.jsonl|gt\/\d{6}-(?:rained|clean|mask|thickness|normal|density)\.png)$/;
+/**
+ * The files the render page writes, relative to the output folder: in a clip's folder (a run of
+ * several clips) and a camera's (a rig), the run's files (a shard's with its suffix), the frames
+ * and the ground truth.
+ */
+export const OUTPUT_NAME =
+  /^(?:[A-Za-z0-9_][\w.-]{0,99}\/)?(?:cam\d{1,2}\/)?(?:(?:rained|scene|drops|coco)(?:-shard\d{1,5}of\d{1,5})?\.(?:webm|mp4|json|jsonl)|frames\/\d{6}\.png|gt\/\d{6}-(?:rained|clean|mask|thickness|normal|density|instance)\.png)$/;
 
 /** The largest body one write may have, bytes (4 GiB: more than a browser can hold in one buffer). */
 export const MAX_OUTPUT_BYTES = 2 ** 32;
@@ -27,6 +32,10 @@ export const MAX_OUTPUT_BYTES = 2 ** 32;
 export interface RenderIoOptions {
   /** The local input file served at /__render/input; null when the input is a URL. */
   inputPath: string | null;
+  /** The files served at /__render/input?i=N (a clip's images), when given: N-th of the list. */
+  inputFiles?: () => readonly string[];
+  /** Told of each file written, by its name under the output folder. */
+  onWritten?: (name: string) => void;
   /** The output folder (absolute, existing). */
   outDir: string;
   /** The run's secret (newToken()). */
@@ -100,8 +109,10 @@ async function serveInput(req: IncomingMessage, res: ServerResponse, query: URLS
     log(`refused a read of the input without this run's token (origin ${req.headers.origin ?? 'none'})`);
     return answer(res, 403, "the input is served to this run's render page only", true);
   }
-  const path = options.inputPath;
-  if (path === null) return answer(res, 404, 'the input is a URL, not served here');
+  const which = query.get('i');
+  const list = options.inputFiles?.();
+  const path = which !== null && list ? (/^\d{1,9}$/.test(which) ? (list[Number(which)] ?? null) : null) : options.inputPath;
+  if (path === null) return answer(res, 404, which !== null ? `no input ${which.slice(0, 12)}` : 'the input is a URL, not served here');
   let size: number;
   try {
     const info = await stat(path);
@@ -213,6 +224,7 @@ async function writeOutput(req: IncomingMessage, res: ServerResponse, encodedNam
       rename(part, path).then(
         () => {
           settled = true;
+          options.onWritten?.(name);
           answer(res, 200, 'ok');
           done();
         },

@@ -14,6 +14,6 @@ export {
   type DropRecord,
   type GroundTruth,
 } from './offline';
-export { groundTruthPngs, dropsLine, frameStem, encodePngSamples } from './groundTruthFiles';
+export { groundTruthPngs, dropsLine, frameStem, encodePngSamples, rgbPng } from './groundTruthFiles';
 export { resolveScene, offlineFrameSize, type OfflineScene, type ResolvedScene } from './scene';
 export { CanvasRecorder, downloadBlob, recordingSupport, type Recording, type RecordingStatus, type RecordOptions, type RecordFormat, type RecordCodec, type RecordMethod } from '../widget/recorder';

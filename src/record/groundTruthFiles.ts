@@ -52,21 +52,28 @@ export async function encodePngSamples(width: number, height: number, channels: 
   return out;
 }
 
-/** The PNG files of a frame's ground truth, by file name suffix (`rained.png` (lossless), `clean.png`, `mask.png`, …). */
-export async function groundTruthPngs(frame: OfflineFrame): Promise<Record<string, Uint8Array>> {
+/** An RGB PNG (8 bits) of RGBA8 pixels, rows from the top. */
+export function rgbPng(width: number, height: number, rgba: Uint8Array): Promise<Uint8Array> {
+  const n = width * height;
+  const rgb = new Uint8Array(3 * n);
+  for (let p = 0; p < n; p++) {
+    rgb[3 * p] = rgba[4 * p];
+    rgb[3 * p + 1] = rgba[4 * p + 1];
+    rgb[3 * p + 2] = rgba[4 * p + 2];
+  }
+  return encodePngSamples(width, height, 3, 8, rgb);
+}
+
+/**
+ * The PNG files of a frame's ground truth, by file name suffix (`rained.png` (lossless; left out
+ * with `rained: false`, where the frames are written on their own), `clean.png`, `mask.png`,
+ * `instance.png` (16-bit), …).
+ */
+export async function groundTruthPngs(frame: OfflineFrame, what: { rained?: boolean } = {}): Promise<Record<string, Uint8Array>> {
   const truth = frame.groundTruth;
   if (truth === null) return {};
   const { width, height } = frame;
   const n = width * height;
-  const rgbOf = (rgba: Uint8Array): Uint8Array => {
-    const rgb = new Uint8Array(3 * n);
-    for (let p = 0; p < n; p++) {
-      rgb[3 * p] = rgba[4 * p];
-      rgb[3 * p + 1] = rgba[4 * p + 1];
-      rgb[3 * p + 2] = rgba[4 * p + 2];
-    }
-    return rgb;
-  };
   const mask = new Uint8Array(n);
   const density = new Uint8Array(n);
   const thickness = new Uint16Array(n);
@@ -82,15 +89,16 @@ export async function groundTruthPngs(frame: OfflineFrame): Promise<Record<strin
     normal[3 * p + 1] = Math.round((nv * 0.5 + 0.5) * 255);
     normal[3 * p + 2] = Math.round((nn * 0.5 + 0.5) * 255);
   }
-  const [rained, clean, maskPng, thicknessPng, normalPng, densityPng] = await Promise.all([
-    encodePngSamples(width, height, 3, 8, rgbOf(truth.rained)),
-    encodePngSamples(width, height, 3, 8, rgbOf(truth.clean)),
+  const [clean, maskPng, thicknessPng, normalPng, densityPng, instancePng] = await Promise.all([
+    rgbPng(width, height, truth.clean),
     encodePngSamples(width, height, 1, 8, mask),
     encodePngSamples(width, height, 1, 16, thickness),
     encodePngSamples(width, height, 3, 8, normal),
     encodePngSamples(width, height, 1, 8, density),
+    encodePngSamples(width, height, 1, 16, truth.instance),
   ]);
-  return { 'rained.png': rained, 'clean.png': clean, 'mask.png': maskPng, 'thickness.png': thicknessPng, 'normal.png': normalPng, 'density.png': densityPng };
+  const files: Record<string, Uint8Array> = what.rained === false ? {} : { 'rained.png': await rgbPng(width, height, truth.rained) };
+  return { ...files, 'clean.png': clean, 'mask.png': maskPng, 'thickness.png': thicknessPng, 'normal.png': normalPng, 'density.png': densityPng, 'instance.png': instancePng };
 }
 
 /** One line of drops.jsonl: the frame, its time and its visible drops. */

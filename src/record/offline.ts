@@ -1,13 +1,14 @@
 /**
- * Frame-exact offline rendering: every frame of a video through the windshield, at a chosen size,
- * the simulation stepped by exactly the time between the video's frames, as fast as the machine
- * renders (not in real time), encoded to WebM or MP4; optionally with ground truth per frame.
+ * Frame-exact offline rendering: every frame of a video or an image sequence through the
+ * windshield, at a chosen size, the simulation stepped by exactly the time between the frames, as
+ * fast as the machine renders (not in real time), encoded to WebM or MP4 and/or handed over as
+ * images; optionally with ground truth per frame, seen by the eye or by one or more cameras
+ * behind the glass (camera.ts), for a whole clip or a range of its frames (a shard).
  *
- * Decoding: mediabunny's demuxer reads the container (MP4, WebM, MOV, MKV…) and its VideoSampleSink
- * decodes packet by packet with WebCodecs' VideoDecoder. That yields each coded frame exactly once,
- * in presentation order, with its own timestamp and duration; seeking a <video> element frame by
- * frame is not exact (currentTime lands on a frame only by luck of rounding, variable frame rates
- * and B-frames make it worse, and requestVideoFrameCallback may skip frames).
+ * Decoding a video: mediabunny's demuxer reads the container (MP4, WebM, MOV, MKV…) and its
+ * VideoSampleSink decodes packet by packet with WebCodecs' VideoDecoder (frameSource.ts). That
+ * yields each coded frame exactly once, in presentation order, with its own timestamp and duration;
+ * seeking a <video> element frame by frame is not exact.
  */
 import {
   CanvasTexture,
@@ -23,15 +24,36 @@ import {
   type Texture,
 } from 'three';
 import type { BackgroundSource } from '../background/types';
-import { WindshieldRenderer, defaultMicroDropletUrl, loadMicroDropletTexture, type WindshieldSim, type WiperView } from '../render';
-import { DropPool, createSimulation, surfaceFrame, surfacePoint, type Simulation, type Vec3 } from '../sim';
+import {
+  LensDistortion,
+  WindshieldRenderer,
+  cameraLook,
+  cameraMount,
+  defaultMicroDropletUrl,
+  distort,
+  distortionMap,
+  focalPixels,
+  hasDistortion,
+  loadMicroDropletTexture,
+  pinholeFov,
+  remapNearest,
+  resolveCamera,
+  type CameraModel,
+  type CameraPresetName,
+  type DistortionMap,
+  type WindshieldSim,
+  type WiperView,
+} from '../render';
+import { DropPool, createSimulation, surfacePoint, type Simulation, type Vec3 } from '../sim';
+import { imageFrameSource, isImageSequence, videoFrameSource, type FrameSource, type ImageSequence } from './frameSource';
+import { instanceImage, instanceOf, MAX_INSTANCE } from './instances';
 import { FileParts } from '../widget/fileParts';
 import { defaultBitrate, type RecordCodec, type RecordFormat } from '../widget/recorder';
 import { offlineFrameSize, resolveScene, type OfflineScene, type ResolvedScene } from './scene';
 
 export interface OfflineRenderOptions {
-  /** The video: a File/Blob, an ArrayBuffer, or a URL (fetched with range requests). */
-  input: Blob | ArrayBuffer | string;
+  /** The video (a File/Blob, an ArrayBuffer, or a URL fetched with range requests), or an image sequence. */
+  input: Blob | ArrayBuffer | string | ImageSequence;
   scene?: OfflineScene;
   /** Output size, pixels (even numbers, 16…4096); default the input's. */
   width?: number;
@@ -49,8 +71,30 @@ export interface OfflineRenderOptions {
   bitrate?: number;
   /** Render only the first this many frames (default all). */
   maxFrames?: number;
+  /**
+   * Render only frames start ≤ index < end (a shard of a clip): the frames before are simulated and
+   * their trails laid as in a whole run, without drawing, so each frame of the range is the same
+   * as the whole run's. Default every frame.
+   */
+  range?: { start: number; end?: number };
   /** Also compute ground truth per frame (given to onFrame). */
   groundTruth?: boolean;
+  /** Give each frame's picture (RGBA8, rows from the top) to onFrame as `image`. Default false. */
+  images?: boolean;
+  /** Encode the frames to a video (per camera). Default true. */
+  video?: boolean;
+  /**
+   * See through a camera behind the glass (camera.ts: a preset, 'dashcam' or 'adas', and/or its
+   * fields) instead of the eye: its field of view, its mount, its focus and lens distortion. The
+   * picture is then that camera's own image. Default the eye (the scene's fov).
+   */
+  camera?: Partial<CameraModel> & { preset?: CameraPresetName };
+  /**
+   * The cameras of a rig (a stereo pair, …), each the camera above moved across by `across` m and
+   * up by `up` (a share of the glass's height): the same glass, the same drops, ground truth per
+   * camera. Default one camera, not moved. Needs `camera`.
+   */
+  rig?: readonly { across?: number; up?: number }[];
   /** URL of the micro-droplet map (default the package's); null for none. */
   microDropletUrl?: string | null;
   /** Called after each frame with its ground truth (when asked for); awaited (backpressure). */
@@ -93,6 +137,8 @@ export interface DropRecord {
   wiped: boolean;
   /** Volume, µL (mm³). */
   volumeUl: number;
+  /** The drop's value in the instance image (instances.ts instanceOf). */
+  instance: number;
 }
 
 export interface GroundTruth {
@@ -108,23 +154,37 @@ export interface GroundTruth {
   normal: Float32Array;
   /** Micro-droplet (trail) density 0…1 per pixel: 1 covered by micro-droplets, 0 wiped or swept clean by a drop. */
   density: Float32Array;
+  /** Which drop each pixel shows: its `instance`, where the mask (coverage ≥ 0.5) is; 0 elsewhere. */
+  instance: Uint16Array;
+  /** The drops whose centre is in view, and those whose footprint shows in `instance`. */
   drops: DropRecord[];
 }
 
 export interface OfflineFrame {
   index: number;
+  /** The camera of the rig this frame is from (0 with one camera or the eye). */
+  camera: number;
   /** Presentation time of the frame, s (the input's). */
   timestamp: number;
   duration: number;
   width: number;
   height: number;
   groundTruth: GroundTruth | null;
+  /** The frame as encoded, RGBA8, rows from the top (with `images` or ground truth); else null. */
+  image: Uint8Array | null;
 }
 
 export interface OfflineResult {
-  video: Blob;
+  /** The first camera's video (null with `video: false`); `videos` holds every camera's. */
+  video: Blob | null;
+  videos: Blob[];
   mimeType: string;
+  /** Frames rendered (per camera). */
   frames: number;
+  /** The first frame's index (the range's start). */
+  firstFrame: number;
+  /** The camera model in force (null: the eye). */
+  camera: CameraModel | null;
   /** Each output frame's timestamp, s (the input's). */
   timestamps: number[];
   width: number;
@@ -298,39 +358,68 @@ function round(seconds: number): string {
 }
 
 const point: Vec3 = { x: 0, y: 0, z: 0 };
-const tangentU: Vec3 = { x: 0, y: 0, z: 0 };
-const tangentV: Vec3 = { x: 0, y: 0, z: 0 };
-const normal: Vec3 = { x: 0, y: 0, z: 0 };
 
-/** Projects glass point (u, v) into output pixels (top-left origin) into `out`; false behind the eye. */
-function project(view: WindshieldRenderer, sim: Simulation, u: number, v: number, width: number, height: number, out: Vector3): boolean {
+/**
+ * Where a camera's output pixels come from: the pinhole render's pixels (width × height) and, with
+ * lens distortion, the map from them to the output.
+ */
+export interface OutputGeometry {
+  /** The output, pixels. */
+  width: number;
+  height: number;
+  /** The pinhole render, pixels (the output's without distortion). */
+  renderWidth: number;
+  renderHeight: number;
+  distortion: DistortionMap | null;
+  /** The model the distortion is of (with `distortion`). */
+  model: CameraModel | null;
+}
+
+const distorted = { x: 0, y: 0 };
+
+/** Glass point (u, v) in output pixels (top-left origin) into `out`; false behind the camera. */
+function project(view: WindshieldRenderer, sim: Simulation, u: number, v: number, geometry: OutputGeometry, out: Vector3): boolean {
   surfacePoint(sim.glass, u, v, point);
   out.set(point.x, point.y, point.z).project(view.camera);
   if (!(out.z > -1 && out.z < 1)) return false;
-  out.set(((out.x + 1) / 2) * width, ((1 - out.y) / 2) * height, out.z);
+  const { distortion, model } = geometry;
+  if (distortion === null || model === null) {
+    out.set(((out.x + 1) / 2) * geometry.width, ((1 - out.y) / 2) * geometry.height, out.z);
+    return true;
+  }
+  // the pinhole image point, in focal lengths, through the lens's distortion
+  const f = focalPixels(model, geometry.width);
+  distort(model, (out.x * geometry.renderWidth) / 2 / f, (out.y * geometry.renderHeight) / 2 / f, distorted);
+  out.set(geometry.width / 2 + distorted.x * f, geometry.height / 2 - distorted.y * f, out.z);
   return true;
 }
 
-/** The drops of this frame whose centre is on screen. */
-export function visibleDrops(view: WindshieldRenderer, sim: Simulation, width: number, height: number): DropRecord[] {
+/**
+ * The drops of this frame whose centre is in view, and those at the drop-buffer `places` (the
+ * instance pass saw them) whatever their centre: every instance in the image has its record.
+ */
+export function visibleDrops(view: WindshieldRenderer, sim: Simulation, width: number, height: number, geometry?: OutputGeometry, places?: ReadonlySet<number>): DropRecord[] {
+  const shape = geometry ?? { width, height, renderWidth: width, renderHeight: height, distortion: null, model: null };
   const pool = sim.pool;
   const centre = new Vector3();
   const edge = new Vector3();
   const ahead = new Vector3();
   const drops: DropRecord[] = [];
   const eps = 1e-3; // s: velocity on screen by a short step along it
-  for (let i = 0; i < pool.count; i++) {
+  const round = (x: number, digits: number): number => Number(x.toFixed(digits));
+  // the drop buffer's places skip the drops the blade carries (DropBuffer.update)
+  for (let i = 0, place = 0; i < pool.count; i++) {
+    const drawnAt = pool.wiped[i] === 1 ? -1 : place++;
     const u = pool.posU[i];
     const v = pool.posV[i];
-    if (!project(view, sim, u, v, width, height, centre)) continue;
-    if (centre.x < 0 || centre.y < 0 || centre.x >= width || centre.y >= height) continue;
+    const seen = drawnAt >= 0 && places?.has(drawnAt) === true;
+    if (!project(view, sim, u, v, shape, centre) && !seen) continue;
+    if (!seen && (centre.x < 0 || centre.y < 0 || centre.x >= width || centre.y >= height)) continue;
     const r = pool.radius[i];
-    surfaceFrame(sim.glass, u, tangentU, tangentV, normal);
     // radius on screen: across the glass (u), where the view foreshortens least
-    project(view, sim, u + r, v, width, height, edge);
+    project(view, sim, u + r, v, shape, edge);
     const radiusPx = Math.hypot(edge.x - centre.x, edge.y - centre.y);
-    project(view, sim, u + pool.velU[i] * eps, v + pool.velV[i] * eps, width, height, ahead);
-    const round = (x: number, digits: number): number => Number(x.toFixed(digits));
+    project(view, sim, u + pool.velU[i] * eps, v + pool.velV[i] * eps, shape, ahead);
     drops.push({
       id: pool.id[i],
       x: round(centre.x, 2),
@@ -342,6 +431,7 @@ export function visibleDrops(view: WindshieldRenderer, sim: Simulation, width: n
       pinned: pool.pinned[i] === 1,
       wiped: pool.wiped[i] === 1,
       volumeUl: round(pool.volume[i] * 1e9, 5),
+      instance: instanceOf(pool.id[i]),
     });
   }
   return drops;
@@ -356,8 +446,8 @@ function flipRows<T extends Uint8Array | Float32Array>(data: T, width: number, h
 }
 
 const OPTION_NAMES = [
-  'input', 'scene', 'width', 'height', 'warmup', 'maxGap', 'format', 'codec', 'bitrate', 'maxFrames',
-  'groundTruth', 'microDropletUrl', 'onFrame', 'onProgress', 'signal', 'onWarning',
+  'input', 'scene', 'width', 'height', 'warmup', 'maxGap', 'format', 'codec', 'bitrate', 'maxFrames', 'range',
+  'groundTruth', 'images', 'video', 'camera', 'rig', 'microDropletUrl', 'onFrame', 'onProgress', 'signal', 'onWarning',
 ] as const;
 
 /**
@@ -380,14 +470,195 @@ function readOptions(given: OfflineRenderOptions): OfflineRenderOptions {
   return copy as unknown as OfflineRenderOptions;
 }
 
+const SCRATCH = { type: UnsignedByteType, format: RGBAFormat, minFilter: NearestFilter, magFilter: NearestFilter, depthBuffer: true, generateMipmaps: false } as const;
+
 /**
- * Renders `options.input` through the windshield. Resolves with the encoded video when every frame
- * is done; rejects with a clear message for an unreadable input, a bad size, or a browser without
- * WebCodecs, and with an AbortError when cancelled.
+ * One camera of the render (the eye, or one camera of a rig): its view of the simulation, the dry
+ * twin its clean frames come from, the targets it draws through and the canvas it encodes from.
+ * A lone undistorted camera draws straight to the renderer's canvas and encodes it; otherwise each
+ * frame is drawn into a target (through the distortion pass), read back and put on a 2D canvas of
+ * its own.
+ */
+class CameraView {
+  readonly view: WindshieldRenderer;
+  readonly dry: WindshieldRenderer | null = null;
+  readonly canvas: OffscreenCanvas;
+  private readonly context: OffscreenCanvasRenderingContext2D | null = null;
+  private readonly lens: LensDistortion | null = null;
+  /** The pinhole render (not direct). */
+  private readonly pinhole: WebGLRenderTarget | null = null;
+  /** The distorted output (with distortion). */
+  private readonly output: WebGLRenderTarget | null = null;
+  /** What the ground-truth passes draw into, the render's size. */
+  private readonly scratch: WebGLRenderTarget | null = null;
+  private readonly rgba: Uint8Array;
+  private readonly renderRgba: Uint8Array;
+
+  constructor(
+    private readonly renderer: WebGLRenderer,
+    private readonly sim: Simulation,
+    readonly geometry: OutputGeometry,
+    background: BackgroundSource,
+    make: (sim: WindshieldSim, dry: boolean) => WindshieldRenderer,
+    readonly direct: boolean,
+    groundTruth: boolean,
+  ) {
+    const { width, height, renderWidth, renderHeight } = geometry;
+    this.view = make(sim, false);
+    this.view.setSize(renderWidth, renderHeight);
+    this.view.setBackground(background);
+    if (groundTruth) {
+      const drySim: WindshieldSim = { pool: new DropPool(1), glass: sim.glass, wiper: new BorrowedWiper(sim.wiper), mist: { coverageRate: 0 } };
+      this.dry = make(drySim, true);
+      this.dry.setSize(renderWidth, renderHeight);
+      this.dry.setBackground(background);
+      this.scratch = new WebGLRenderTarget(renderWidth, renderHeight, SCRATCH);
+    }
+    this.rgba = new Uint8Array(width * height * 4);
+    this.renderRgba = new Uint8Array(renderWidth * renderHeight * 4);
+    if (direct) {
+      this.canvas = renderer.domElement as unknown as OffscreenCanvas;
+      return;
+    }
+    this.pinhole = new WebGLRenderTarget(renderWidth, renderHeight, { ...SCRATCH, minFilter: LinearFilter, magFilter: LinearFilter });
+    if (geometry.distortion) {
+      this.lens = new LensDistortion(geometry.distortion);
+      this.output = new WebGLRenderTarget(width, height, SCRATCH);
+    }
+    this.canvas = new OffscreenCanvas(width, height);
+    this.context = this.canvas.getContext('2d', { alpha: false })!;
+  }
+
+  /** Draws `shade` (a view's render) to the output pixels: the canvas, or the targets and back. */
+  private draw(shade: () => void): void {
+    const renderer = this.renderer;
+    if (this.direct) {
+      renderer.setRenderTarget(null);
+      shade();
+      return;
+    }
+    renderer.setRenderTarget(this.pinhole);
+    shade();
+    if (this.lens && this.output) {
+      renderer.setRenderTarget(this.output);
+      this.lens.render(renderer, this.pinhole!.texture);
+    }
+    renderer.setRenderTarget(null);
+  }
+
+  /** Reads `target` (null: the canvas) into `buffer`: bytes, or floats from a float or half-float target. */
+  private read(target: WebGLRenderTarget | null, width: number, height: number, buffer: Uint8Array | Float32Array): void {
+    const gl = this.renderer.getContext();
+    this.renderer.setRenderTarget(target);
+    gl.readPixels(0, 0, width, height, gl.RGBA, buffer instanceof Float32Array ? gl.FLOAT : gl.UNSIGNED_BYTE, buffer);
+    this.renderer.setRenderTarget(null);
+  }
+
+  /** The output pixels just drawn, RGBA8, rows from the top (a new array). */
+  private readOutput(): Uint8Array {
+    const { width, height } = this.geometry;
+    this.read(this.direct ? null : (this.output ?? this.pinhole), width, height, this.rgba);
+    return flipRows(this.rgba, width, height, 4);
+  }
+
+  /** Renders the frame after `dt` s and puts it where the encoder reads it; returns its pixels when `keep` (or when they had to be read anyway). */
+  shade(dt: number, keep: boolean): Uint8Array | null {
+    this.draw(() => this.view.render(dt));
+    if (this.direct) return keep ? this.readOutput() : null;
+    const pixels = this.readOutput();
+    const { width, height } = this.geometry;
+    this.context!.putImageData(new ImageData(new Uint8ClampedArray(pixels.buffer as ArrayBuffer), width, height), 0, 0);
+    return pixels;
+  }
+
+  /** A render-size target's pixels, rows from the top, through the distortion (nearest) when there is one. */
+  private readScratch<T extends Uint8Array | Float32Array>(target: WebGLRenderTarget, buffer: T, channels: number): T {
+    const { renderWidth, renderHeight, distortion } = this.geometry;
+    this.read(target, renderWidth, renderHeight, buffer);
+    const rows = flipRows(buffer, renderWidth, renderHeight, channels);
+    return distortion ? remapNearest(distortion, rows, channels) : rows;
+  }
+
+  /** The ground truth of the frame just shaded (`rained` its pixels). */
+  groundTruth(rained: Uint8Array, dt: number, warn: (message: string) => void): GroundTruth {
+    const renderer = this.renderer;
+    const view = this.view;
+    const { width, height, renderWidth, renderHeight } = this.geometry;
+    const n = width * height;
+    // the drop normal map (normal, thickness, coverage) of the drops just drawn
+    view.dropNormals.render(renderer, view.camera);
+    const map = this.readScratch(view.dropNormals.target, new Float32Array(renderWidth * renderHeight * 4), 4);
+    const normals = new Float32Array(2 * n);
+    const thickness = new Float32Array(n);
+    const coverage = new Float32Array(n);
+    for (let p = 0; p < n; p++) {
+      const a = map[4 * p + 3];
+      coverage[p] = Math.min(1, Math.max(0, a));
+      normals[2 * p] = a > 0 ? map[4 * p] : 0;
+      normals[2 * p + 1] = a > 0 ? map[4 * p + 1] : 0;
+      thickness[p] = a > 0 ? Math.max(0, map[4 * p + 2]) : 0;
+    }
+    // which drop each texel belongs to: the drop buffer's places, mapped to the drops' ids
+    const ids = this.readScratch(view.dropNormals.renderIds(renderer, view.camera), this.renderRgba, 4);
+    const pool = this.sim.pool;
+    const drawn = new Int32Array(pool.count);
+    let places = 0;
+    for (let i = 0; i < pool.count; i++) if (pool.wiped[i] !== 1) drawn[places++] = pool.id[i];
+    const instances = instanceImage(ids, width, height, drawn.subarray(0, places), coverage);
+    // the trail density, as the 'trail' debug view shows it (nothing advances: dt = 0)
+    const look = view.settings.debugView;
+    view.settings.debugView = 'trail';
+    renderer.setRenderTarget(this.scratch);
+    view.render(0);
+    view.settings.debugView = look;
+    const trail = this.readScratch(this.scratch!, this.renderRgba, 4);
+    const density = new Float32Array(n);
+    for (let p = 0; p < n; p++) density[p] = trail[4 * p] / 255;
+    // the dry twin: the same picture, camera and wiper, no water, through the same lens
+    this.draw(() => this.dry!.render(dt));
+    const clean = this.readOutput();
+    const drops = visibleDrops(view, this.sim, width, height, this.geometry, instances.places);
+    const numbers = new Set<number>();
+    for (const d of drops) {
+      if (numbers.has(d.instance)) warn(`two drops alive in one frame share instance number ${d.instance} (more than ${MAX_INSTANCE} drops were born in between); instance.png cannot tell them apart`);
+      numbers.add(d.instance);
+    }
+    return { clean, rained, coverage, thickness, normal: normals, density, instance: instances.image, drops };
+  }
+
+  /** The trail passes of a frame not drawn (a shard's frames before its range; the warm-up). */
+  advance(dt: number): void {
+    this.view.updateTrail(dt);
+  }
+
+  dispose(): void {
+    this.view.dispose();
+    this.dry?.dispose();
+    this.lens?.dispose();
+    this.pinhole?.dispose();
+    this.output?.dispose();
+    this.scratch?.dispose();
+  }
+}
+
+/** The output geometry of a camera model (or the eye) at `width` × `height`. */
+function outputGeometry(model: CameraModel | null, width: number, height: number, warn: (message: string) => void): OutputGeometry {
+  if (model === null || !hasDistortion(model)) return { width, height, renderWidth: width, renderHeight: height, distortion: null, model };
+  const distortion = distortionMap(model, width, height);
+  if (distortion.renderWidth === 4096 || distortion.renderHeight === 4096) warn(`the distortion reaches beyond a ${4096}-pixel pinhole render: the output's edge shows black`);
+  return { width, height, renderWidth: distortion.renderWidth, renderHeight: distortion.renderHeight, distortion, model };
+}
+
+/**
+ * Renders `options.input` through the windshield. Resolves when every frame is done (with the
+ * encoded video unless `video: false`); rejects with a clear message for an unreadable input, a
+ * bad size or range, or a browser without WebCodecs, and with an AbortError when cancelled.
  */
 export async function renderOffline(given: OfflineRenderOptions): Promise<OfflineResult> {
   const options = readOptions(given);
-  if (typeof VideoDecoder !== 'function' || typeof VideoEncoder !== 'function') {
+  const encode = options.video !== false;
+  const sequence = isImageSequence(options.input);
+  if ((!sequence && typeof VideoDecoder !== 'function') || (encode && typeof VideoEncoder !== 'function')) {
     throw new Error('Offline rendering needs WebCodecs (VideoDecoder and VideoEncoder): Chrome, Edge, Safari 16.4+ or Firefox 130+, in a secure context');
   }
   const signal = options.signal;
@@ -400,55 +671,55 @@ export async function renderOffline(given: OfflineRenderOptions): Promise<Offlin
       console.warn(`windshield-rain: ${message}`);
     }
   };
+  const maxFrames = options.maxFrames ?? Infinity;
+  if (!(maxFrames >= 1)) throw new RangeError(`maxFrames ${String(options.maxFrames)} must be at least 1`);
   const mb = await import('mediabunny');
-  const source =
-    typeof options.input === 'string'
-      ? new mb.UrlSource(options.input)
-      : options.input instanceof Blob
-        ? new mb.BlobSource(options.input)
-        : new mb.BufferSource(options.input);
-  const input = new mb.Input({ source, formats: mb.ALL_FORMATS });
+  let frames: FrameSource | null = null;
   let renderer: WebGLRenderer | null = null;
-  let view: WindshieldRenderer | null = null;
-  let dry: WindshieldRenderer | null = null;
   let background: FrameBackground | null = null;
   let mist: Texture | null = null;
-  const targets: WebGLRenderTarget[] = [];
-  let output: import('mediabunny').Output | null = null;
+  const cameras: CameraView[] = [];
+  const outputs: import('mediabunny').Output[] = [];
   try {
-    let track: import('mediabunny').InputVideoTrack | null;
-    try {
-      track = await input.getPrimaryVideoTrack();
-    } catch (error) {
-      throw new Error(`The input could not be read as a video: ${(error as Error).message}`);
-    }
-    if (track === null) throw new Error('The input has no video track');
-    if (!(await track.canDecode())) throw new Error(`This browser cannot decode the input's ${track.codec ?? 'unknown'} video`);
-    const inWidth = track.displayWidth;
-    const inHeight = track.displayHeight;
+    const renderWarnings: string[] = [];
+    frames = isImageSequence(options.input)
+      ? await imageFrameSource(options.input, maxFrames, (message) => {
+          renderWarnings.push(message);
+          warn(message);
+        })
+      : await videoFrameSource(options.input, maxFrames);
     // the input's frames drawn at most 4096² (a 16384² video would exceed the texture size), the output sized from them
-    const size = offlineFrameSize(inWidth, inHeight, options.width, options.height);
+    const size = offlineFrameSize(frames.width, frames.height, options.width, options.height);
     if (!size.ok) throw new RangeError(size.message);
     const { width, height, backgroundWidth, backgroundHeight } = size;
     for (const warning of size.warnings) warn(warning);
+    renderWarnings.push(...size.warnings);
     const warmup = options.warmup ?? 5;
     if (!(Number.isFinite(warmup) && warmup >= 0 && warmup <= MAX_SIMULATED_GAP)) throw new RangeError(`warmup ${String(options.warmup)} must be seconds in [0, ${MAX_SIMULATED_GAP}]`);
     const maxGap = options.maxGap ?? DEFAULT_MAX_GAP;
     if (!(Number.isFinite(maxGap) && maxGap > 0 && maxGap <= MAX_SIMULATED_GAP)) throw new RangeError(`maxGap ${String(options.maxGap)} must be seconds in (0, ${MAX_SIMULATED_GAP}]`);
-    const maxFrames = options.maxFrames ?? Infinity;
-    if (!(maxFrames >= 1)) throw new RangeError(`maxFrames ${String(options.maxFrames)} must be at least 1`);
-    const stats = await track.computePacketStats().catch(() => null);
-    const total = stats ? Math.min(stats.packetCount, maxFrames) : Number.isFinite(maxFrames) ? maxFrames : null;
+    const start = options.range?.start ?? 0;
+    const end = Math.min(options.range?.end ?? Infinity, maxFrames);
+    if (!(Number.isInteger(start) && start >= 0 && (end === Infinity || (Number.isInteger(end) && end > start)))) {
+      throw new RangeError(`range ${JSON.stringify(options.range)} must be whole frames 0 ≤ start < end`);
+    }
+    if (frames.total !== null && start >= frames.total) throw new RangeError(`range starts at frame ${start}, but the input has ${frames.total} frames`);
+    const total = frames.total === null ? (end === Infinity ? null : end - start) : Math.min(frames.total, end) - start;
 
     const scene = resolveScene(options.scene);
     for (const warning of scene.warnings) warn(warning);
     const sim = createSimulation(scene.params, { onWarning: warn });
+    const model = options.camera === undefined ? null : resolveCamera(options.camera, warn);
+    const rig = options.rig ?? [{}];
+    if (!Array.isArray(rig) || rig.length < 1 || rig.length > 8) throw new RangeError('rig must list 1 to 8 cameras');
+    if (model === null && rig.length > 1) throw new RangeError('a rig of cameras needs a camera model (options.camera)');
+    const geometry = outputGeometry(model, width, height, warn);
+    const direct = rig.length === 1 && geometry.distortion === null;
 
-    const canvas = new OffscreenCanvas(width, height);
+    const canvas = new OffscreenCanvas(geometry.renderWidth, geometry.renderHeight);
     renderer = new WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true, powerPreference: 'high-performance' });
     renderer.setPixelRatio(1);
-    renderer.setSize(width, height, false);
-    const gl = renderer.getContext();
+    renderer.setSize(geometry.renderWidth, geometry.renderHeight, false);
 
     // the micro-droplet map is loaded before the first frame: the same inputs give the same frames
     const mistUrl = options.microDropletUrl === undefined ? defaultMicroDropletUrl() : options.microDropletUrl;
@@ -461,45 +732,53 @@ export async function renderOffline(given: OfflineRenderOptions): Promise<Offlin
         console.warn(`windshield-rain: micro-droplet map ${mistUrl} did not load${why}; rendering without micro-droplets`);
       }
     }
-    const microDroplets = mist ? { texture: mist } : { url: null };
-    view = new WindshieldRenderer(renderer, sim, { settings: { ...scene.look }, dropPass: scene.dropPass, microDroplets, fov: scene.fov });
-    view.setSize(width, height);
     background = new FrameBackground(backgroundWidth, backgroundHeight);
-    view.setBackground(background);
-
     const groundTruth = options.groundTruth === true;
-    let scratch: WebGLRenderTarget | null = null;
-    if (groundTruth) {
-      const drySim: WindshieldSim = { pool: new DropPool(1), glass: sim.glass, wiper: new BorrowedWiper(sim.wiper), mist: { coverageRate: 0 } };
-      dry = new WindshieldRenderer(renderer, drySim, { settings: { ...scene.look, mist: false, debugView: 'none' }, dropPass: scene.dropPass, microDroplets: { url: null }, capacity: 1, fov: scene.fov });
-      dry.setSize(width, height);
-      dry.setBackground(background);
-      scratch = new WebGLRenderTarget(width, height, { type: UnsignedByteType, format: RGBAFormat, minFilter: NearestFilter, magFilter: NearestFilter, depthBuffer: true, generateMipmaps: false });
-      targets.push(scratch);
+    // a camera's focus, field of view and mount replace the eye's
+    const look = model ? { ...scene.look, ...cameraLook(model) } : scene.look;
+    for (const [k, offset] of rig.entries()) {
+      const mount = model ? { ...cameraMount(model), across: model.across + (offset?.across ?? 0), up: Math.min(1, Math.max(0, model.up + (offset?.up ?? 0))) } : undefined;
+      const shared = renderer;
+      const make = (viewed: WindshieldSim, dry: boolean): WindshieldRenderer =>
+        new WindshieldRenderer(shared, viewed, {
+          settings: dry ? { ...look, mist: false, debugView: 'none' } : { ...look },
+          dropPass: scene.dropPass,
+          microDroplets: dry ? { url: null } : mist ? { texture: mist } : { url: null },
+          capacity: dry ? 1 : undefined,
+          fov: model ? pinholeRenderFov(model, geometry) : scene.fov,
+          mount,
+        });
+      cameras.push(new CameraView(renderer, sim, geometry, background, make, direct && k === 0, groundTruth));
     }
 
-    // the encoder
+    // the encoders, one per camera
     const format = options.format === 'mp4' ? 'mp4' : 'webm';
     const bitrate = options.bitrate ?? 2 * defaultBitrate(width, height, 30);
-    const candidates: RecordCodec[] = format === 'mp4' ? ['avc', 'vp9', 'av1'] : ['vp9', 'vp8', 'av1'];
-    const wanted = options.codec ? [options.codec, ...candidates] : candidates;
-    const codec = await mb.getFirstEncodableVideoCodec(wanted, { width, height, bitrate });
-    if (codec === null) throw new Error(`This browser encodes none of ${wanted.join(', ')} at ${width}×${height}`);
-    // the encoded bytes stream into Blob pieces (FileParts): a long render is held once, never as one
-    // buffer of the whole file beside its copy (MP4 with its index at the end)
-    const file = new FileParts();
-    const target = new mb.StreamTarget(new WritableStream<import('mediabunny').StreamTargetChunk>({ write: (chunk) => file.write(chunk.data, chunk.position) }));
-    output = new mb.Output({ format: format === 'mp4' ? new mb.Mp4OutputFormat({ fastStart: false }) : new mb.WebMOutputFormat(), target });
-    const videoSource = new mb.CanvasSource(canvas, { codec, bitrate, keyFrameInterval: 2 });
-    output.addVideoTrack(videoSource);
-    await output.start();
+    const files: FileParts[] = [];
+    const videoSources: import('mediabunny').CanvasSource[] = [];
+    if (encode) {
+      const candidates: RecordCodec[] = format === 'mp4' ? ['avc', 'vp9', 'av1'] : ['vp9', 'vp8', 'av1'];
+      const wanted = options.codec ? [options.codec, ...candidates] : candidates;
+      const codec = await mb.getFirstEncodableVideoCodec(wanted, { width, height, bitrate });
+      if (codec === null) throw new Error(`This browser encodes none of ${wanted.join(', ')} at ${width}×${height}`);
+      for (const camera of cameras) {
+        // the encoded bytes stream into Blob pieces (FileParts): a long render is held once, never as one
+        // buffer of the whole file beside its copy (MP4 with its index at the end)
+        const file = new FileParts();
+        const target = new mb.StreamTarget(new WritableStream<import('mediabunny').StreamTargetChunk>({ write: (chunk) => file.write(chunk.data, chunk.position) }));
+        const output = new mb.Output({ format: format === 'mp4' ? new mb.Mp4OutputFormat({ fastStart: false }) : new mb.WebMOutputFormat(), target });
+        const source = new mb.CanvasSource(camera.canvas, { codec, bitrate, keyFrameInterval: 2 });
+        output.addVideoTrack(source);
+        await output.start();
+        files.push(file);
+        outputs.push(output);
+        videoSources.push(source);
+      }
+    }
 
-    const rgba = groundTruth ? new Uint8Array(width * height * 4) : null;
-    const floats = groundTruth ? new Float32Array(width * height * 4) : null;
     const timestamps: number[] = [];
     const started = performance.now();
     let firstDone = started;
-    const renderWarnings: string[] = [...size.warnings];
     const clock = new FrameClock(sim, {
       maxGap,
       signal,
@@ -508,105 +787,82 @@ export async function renderOffline(given: OfflineRenderOptions): Promise<Offlin
         warn(message);
       },
     });
-    const readRgba = (): Uint8Array => {
-      gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, rgba!);
-      return flipRows(rgba!, width, height, 4);
-    };
 
-    const sink = new mb.VideoSampleSink(track);
     let index = 0;
-    for await (const sample of sink.samples()) {
-      if (index >= maxFrames) {
-        sample.close();
+    let done = 0;
+    for await (const frame of frames.frames((i) => i >= start && i < end)) {
+      if (index >= end) {
+        if (!('skipped' in frame)) frame.close();
         break;
       }
       try {
         if (signal?.aborted) throw abortError();
-        sample.draw(background.context, 0, 0, backgroundWidth, backgroundHeight);
-        background.show();
         if (index === 0) {
-          // the rain of the warm-up, rendered (trails build up) but not kept
-          const [screen, shown] = [renderer, view];
+          // the rain of the warm-up: its trails build up, nothing is kept
           await clock.warmup(warmup, (simulated) => {
-            screen.setRenderTarget(null);
-            shown.render(simulated);
+            for (const camera of cameras) camera.advance(simulated);
           });
         }
         // the time since the previous frame, at most maxGap, yielding and reading the signal as it goes
-        const simulated = await clock.toFrame(index, sample.timestamp);
-        renderer.setRenderTarget(null);
-        view.render(simulated);
-        const duration = sample.duration > 0 ? sample.duration : 0;
-        await videoSource.add(sample.timestamp, duration);
-        timestamps.push(sample.timestamp);
-
-        let truth: GroundTruth | null = null;
-        if (groundTruth && dry && scratch && floats) {
-          renderer.setRenderTarget(null);
-          const rained = readRgba();
-          // the drop normal map (normal, thickness, coverage) of the drops just drawn
-          view.dropNormals.render(renderer, view.camera);
-          gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, floats);
-          const map = flipRows(floats, width, height, 4);
-          const n = width * height;
-          const normals = new Float32Array(2 * n);
-          const thickness = new Float32Array(n);
-          const coverage = new Float32Array(n);
-          for (let p = 0; p < n; p++) {
-            const a = map[4 * p + 3];
-            coverage[p] = Math.min(1, Math.max(0, a));
-            normals[2 * p] = a > 0 ? map[4 * p] : 0;
-            normals[2 * p + 1] = a > 0 ? map[4 * p + 1] : 0;
-            thickness[p] = a > 0 ? Math.max(0, map[4 * p + 2]) : 0;
-          }
-          // the trail density, as the 'trail' debug view shows it (nothing advances: dt = 0)
-          const look = view.settings.debugView;
-          view.settings.debugView = 'trail';
-          renderer.setRenderTarget(scratch);
-          view.render(0);
-          view.settings.debugView = look;
-          const trail = readRgba();
-          const density = new Float32Array(n);
-          for (let p = 0; p < n; p++) density[p] = trail[4 * p] / 255;
-          // the dry twin: the same picture, camera and wiper, no water
-          renderer.setRenderTarget(scratch);
-          dry.render(simulated);
-          const clean = readRgba();
-          renderer.setRenderTarget(null);
-          truth = { clean, rained, coverage, thickness, normal: normals, density, drops: visibleDrops(view, sim, width, height) };
+        const simulated = await clock.toFrame(index, frame.timestamp);
+        if (index < start || 'skipped' in frame) {
+          // a frame before the range: the glass as the whole run has it, nothing drawn
+          for (const camera of cameras) camera.advance(simulated);
+          continue;
         }
-        if (options.onFrame) await options.onFrame({ index, timestamp: sample.timestamp, duration, width, height, groundTruth: truth });
+        frame.draw(background.context, backgroundWidth, backgroundHeight);
+        background.show();
+        const keep = groundTruth || options.images === true;
+        for (const [k, camera] of cameras.entries()) {
+          const pixels = camera.shade(simulated, keep);
+          if (encode) await videoSources[k].add(frame.timestamp, frame.duration);
+          const truth = groundTruth ? camera.groundTruth(pixels!, simulated, (message) => {
+            renderWarnings.push(`frame ${index}: ${message}`);
+            warn(`frame ${index}: ${message}`);
+          }) : null;
+          if (options.onFrame) await options.onFrame({ index, camera: k, timestamp: frame.timestamp, duration: frame.duration, width, height, groundTruth: truth, image: keep ? pixels : null });
+        }
+        timestamps.push(frame.timestamp);
       } finally {
-        sample.close();
+        if (!('skipped' in frame)) frame.close();
+        index++;
       }
-      index++;
+      done++;
       const now = performance.now();
-      if (index === 1) firstDone = now;
+      if (done === 1) firstDone = now;
       const elapsed = (now - started) / 1000;
       // the speed of the frames after the first (which also pays for shader compiles and the warm-up)
-      const fps = index === 1 ? 1 / Math.max(elapsed, 1e-6) : (index - 1) / Math.max((now - firstDone) / 1000, 1e-6);
-      options.onProgress?.({ done: index, total, fps, remaining: total === null ? NaN : Math.max(0, total - index) / fps, elapsed });
+      const fps = done === 1 ? 1 / Math.max(elapsed, 1e-6) : (done - 1) / Math.max((now - firstDone) / 1000, 1e-6);
+      options.onProgress?.({ done, total, fps, remaining: total === null ? NaN : Math.max(0, total - done) / fps, elapsed });
     }
     if (signal?.aborted) throw abortError();
-    if (index === 0) throw new Error('The input video has no frames');
+    if (done === 0) throw new Error(index === 0 ? 'The input has no frames' : `The input has ${index} frames, none in the range from ${start}`);
     clock.finish();
-    await output.finalize();
-    const mimeType = await output.getMimeType();
-    const end = performance.now();
-    const seconds = (end - started) / 1000;
-    const fps = index > 1 ? (index - 1) / ((end - firstDone) / 1000) : index / seconds;
-    return { video: file.toBlob(mimeType), mimeType, frames: index, timestamps, width, height, seconds, fps, scene, warnings: renderWarnings };
+    const videos: Blob[] = [];
+    let mimeType = '';
+    for (const [k, output] of outputs.entries()) {
+      await output.finalize();
+      mimeType = await output.getMimeType();
+      videos.push(files[k].toBlob(mimeType));
+    }
+    const finished = performance.now();
+    const seconds = (finished - started) / 1000;
+    const fps = done > 1 ? (done - 1) / ((finished - firstDone) / 1000) : done / seconds;
+    return { video: videos[0] ?? null, videos, mimeType, frames: done, firstFrame: start, camera: model, timestamps, width, height, seconds, fps, scene, warnings: renderWarnings };
   } catch (error) {
-    if (output !== null && output.state !== 'finalized' && output.state !== 'canceled') await output.cancel().catch(() => {});
+    for (const output of outputs) if (output.state !== 'finalized' && output.state !== 'canceled') await output.cancel().catch(() => {});
     throw error;
   } finally {
-    input.dispose();
-    view?.dispose();
-    dry?.dispose();
+    frames?.dispose();
+    for (const camera of cameras) camera.dispose();
     background?.dispose();
     mist?.dispose();
-    for (const t of targets) t.dispose();
     renderer?.dispose();
     renderer?.forceContextLoss();
   }
+}
+
+/** The vertical field of view of a camera's pinhole render (wider than the output's with barrel distortion). */
+function pinholeRenderFov(model: CameraModel, geometry: OutputGeometry): number {
+  return geometry.distortion ? geometry.distortion.renderFov : pinholeFov(model, geometry.width, geometry.height);
 }

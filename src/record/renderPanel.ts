@@ -113,7 +113,7 @@ export class RenderPanel {
         },
       });
       const extension = result.mimeType.includes('mp4') ? 'mp4' : 'webm';
-      downloadBlob(result.video, recordingFileName(extension, 'windshield-rain-render'));
+      if (result.video) downloadBlob(result.video, recordingFileName(extension, 'windshield-rain-render'));
       this.readout.textContent = withNotes(`${result.frames} frames at ${result.width} × ${result.height} in ${formatElapsed(result.seconds)} (${result.fps.toFixed(1)} fps)`);
       this.bar.value = 1;
     } catch (error) {

@@ -13,6 +13,9 @@ in vec2 vAxis;
 in float vCoverageScale;
 in float vTip;
 flat in vec4 vOutline;
+#ifdef DROP_ID
+flat in int vDrop;
+#endif
 
 out vec4 fragColor;
 
@@ -20,6 +23,12 @@ void main() {
   dropOutline = vOutline;
   vec4 surface = dropSurfaceShaped(vLocal, vAxes, vHeight, vEta, vAxis, vCoverageScale, vTip);
   if (surface.a <= 0.0) discard;
+#ifdef DROP_ID
+  // the drop's place in the buffer + 1, in three bytes (0: no drop)
+  int k = vDrop + 1;
+  fragColor = vec4(float(k & 255), float((k >> 8) & 255), float((k >> 16) & 255), 255.0) / 255.0;
+#else
   fragColor = vec4(surface.xy, surface.z * 1000.0, surface.a);
+#endif
   gl_FragDepth = dropDepth(surface.z);
 }

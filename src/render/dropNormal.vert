@@ -10,6 +10,9 @@ out vec2 vAxis;           // unit motion direction in (u, v)
 out float vCoverageScale; // < 1 for sub-pixel drops drawn a pixel wide
 flat out vec4 vOutline;   // the contact line's harmonics (dropQuad.glsl pinnedOutline)
 out float vTip;           // rear reach in rear semi-axes (1 rounded; dropQuad.glsl)
+#ifdef DROP_ID
+flat out int vDrop;       // the drop's place in the drop buffer (ground truth's instance pass)
+#endif
 
 void main() {
   fetchDrop();
@@ -23,4 +26,7 @@ void main() {
   vCoverageScale = q.coverageScale;
   vTip = q.tip;
   vOutline = q.outline;
+#ifdef DROP_ID
+  vDrop = gl_VertexID >> 2;
+#endif
 }

@@ -28,6 +28,9 @@ export class DropNormalMap {
   /** HalfFloat RGBA, screen space: RG = normal along the glass tangents (u, v), B = thickness mm, A = coverage. */
   readonly target: WebGLRenderTarget;
   private readonly material: ShaderMaterial;
+  /** The same drops, each writing its place in the drop buffer (renderIds). */
+  private readonly idMaterial: ShaderMaterial;
+  private idTarget: WebGLRenderTarget | null = null;
   private readonly mesh: Mesh;
   /** Radians per pixel at the image centre (dropQuad.glsl); shared with DropLenses. */
   readonly uPixelAngle = { value: 0.001 };
@@ -53,6 +56,10 @@ export class DropNormalMap {
       depthWrite: true,
       depthFunc: LessEqualDepth,
     });
+    this.idMaterial = this.material.clone();
+    this.idMaterial.name = 'DropIds';
+    this.idMaterial.defines = { DROP_ID: '' };
+    this.idMaterial.uniforms = this.material.uniforms;
     this.mesh = new Mesh(drops.geometry, this.material);
     this.mesh.frustumCulled = false;
     this.mesh.matrixAutoUpdate = false;
@@ -83,8 +90,31 @@ export class DropNormalMap {
     renderer.render(this.mesh, camera);
   }
 
+  /**
+   * Draws every drop's place in the drop buffer + 1 (RGB bytes, little end first; 0 where no drop)
+   * into a target of this map's size, the same fragments winning as in the normal map (the same
+   * depth): which drop each texel of the normal map belongs to. Returns the target (made on first
+   * use); the caller reads it and saves state.
+   */
+  renderIds(renderer: WebGLRenderer, camera: PerspectiveCamera): WebGLRenderTarget {
+    const { width, height } = this.target;
+    this.idTarget ??= new WebGLRenderTarget(width, height, { minFilter: NearestFilter, magFilter: NearestFilter, depthBuffer: true, generateMipmaps: false });
+    if (this.idTarget.width !== width || this.idTarget.height !== height) this.idTarget.setSize(width, height);
+    this.updatePixelAngle(camera);
+    renderer.autoClear = false;
+    renderer.setRenderTarget(this.idTarget);
+    renderer.setClearColor(0x000000, 0);
+    renderer.clear(true, true, false);
+    this.mesh.material = this.idMaterial;
+    renderer.render(this.mesh, camera);
+    this.mesh.material = this.material;
+    return this.idTarget;
+  }
+
   dispose(): void {
     this.target.dispose();
+    this.idTarget?.dispose();
+    this.idMaterial.dispose();
     this.material.dispose();
   }
 }

@@ -37,4 +37,23 @@ export { BackgroundBlur } from './backgroundBlur';
 export { FullScreenTriangle } from './fullScreenTriangle';
 export { GlassUniforms, GLASS_GLSL } from './glassUniforms';
 export { RendererStateGuard } from './renderState';
-export { fitFieldOfView, placeWindshieldCamera, type ViewOptions } from './view';
+export { fitFieldOfView, placeMountedCamera, placeWindshieldCamera, type CameraMount, type ViewOptions } from './view';
+export {
+  CAMERA_PRESETS,
+  CAMERA_FIELDS,
+  resolveCamera,
+  cameraLook,
+  cameraMount,
+  distort,
+  undistort,
+  distortionMap,
+  focalPixels,
+  glassBlurPixels,
+  hasDistortion,
+  pinholeFov,
+  remapNearest,
+  type CameraModel,
+  type CameraPresetName,
+  type DistortionMap,
+} from './camera';
+export { LensDistortion } from './lensDistortion';

@@ -30,7 +30,7 @@ import { DROP_PASSES, EYE_DISTANCE, Look, usesHdr, type DropPass, type Windshiel
 import { circleOfConfusion, Focus, MIN_BLUR_PIXELS } from './focus';
 import type { BackgroundSource, WindshieldSim } from './types';
 import { describeValue } from '../sim/describe';
-import { fitFieldOfView, placeWindshieldCamera } from './view';
+import { fitFieldOfView, placeMountedCamera, placeWindshieldCamera, type CameraMount } from './view';
 import { WetnessMap } from './wetnessMap';
 import { WiperMesh } from './wiperMesh';
 
@@ -46,6 +46,12 @@ export interface WindshieldRendererOptions {
   fov?: number | 'fit';
   /** Eye distance from the glass centre along its inward normal, m. Default EYE_DISTANCE (0.5). */
   cameraDistance?: number;
+  /**
+   * A camera behind the glass instead of the eye (a dashcam, a car's front camera): where it sits
+   * and looks. The background picture is then that camera's own image (it fills the view at any
+   * `fov`), and `cameraDistance` is the mount's distance.
+   */
+  mount?: CameraMount;
   /** The micro-droplet map (URL, injected texture, tile size). */
   microDroplets?: MicroDropletOptions;
   /** Resolution and thresholds of the Lotus trail map. */
@@ -113,6 +119,7 @@ export class WindshieldRenderer {
   private readonly fallbackBackground: DataTexture;
   private readonly drawingBuffer = new Vector2();
   private readonly cameraDistance: number;
+  private readonly mount: CameraMount | null;
   private readonly look: Look;
   private dropPassWarned = false;
   /** The glass a drawing-buffer pixel covers at the glass centre this frame, m. */
@@ -132,7 +139,8 @@ export class WindshieldRenderer {
     this.look = options.look ?? new Look(options.settings, (message) => console.warn(`windshield-rain: ${message}`));
     this.settings = this.look.settings;
     this.dropPass = options.dropPass ?? 'lenses';
-    this.cameraDistance = options.cameraDistance ?? EYE_DISTANCE;
+    this.mount = options.mount ? { ...options.mount } : null;
+    this.cameraDistance = this.mount?.distance ?? options.cameraDistance ?? EYE_DISTANCE;
     this.glass.update(sim.glass);
 
     const size = renderer.getDrawingBufferSize(this.drawingBuffer);
@@ -226,6 +234,11 @@ export class WindshieldRenderer {
     if (degrees === this.camera.fov) return;
     this.camera.fov = degrees;
     this.camera.updateProjectionMatrix();
+    if (this.mount) {
+      // a mounted camera's picture is its own image: the picture's camera zooms with it
+      this.backgroundCamera.fov = degrees;
+      this.backgroundCamera.updateProjectionMatrix();
+    }
   }
 
   private placeCamera(): void {
@@ -236,8 +249,13 @@ export class WindshieldRenderer {
     this.lastHeight = g.height;
     this.lastCurvature = g.curvatureRadius;
     this.glass.update(g);
-    placeWindshieldCamera(this.camera, g, this.cameraDistance);
-    placeWindshieldCamera(this.backgroundCamera, g, this.cameraDistance);
+    if (this.mount) {
+      placeMountedCamera(this.camera, g, this.mount);
+      placeMountedCamera(this.backgroundCamera, g, this.mount);
+    } else {
+      placeWindshieldCamera(this.camera, g, this.cameraDistance);
+      placeWindshieldCamera(this.backgroundCamera, g, this.cameraDistance);
+    }
     this.refit();
   }
 

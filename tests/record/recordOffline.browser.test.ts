@@ -100,7 +100,7 @@ describe('offline rendering', () => {
     expect(result.timestamps).toEqual(input.map((f) => f.t));
 
     // the file: the input's frame count and frame times, at the output size
-    const output = await decodeAll(result.video);
+    const output = await decodeAll(result.video!);
     expect(output.length).toBe(FRAMES);
     for (let i = 0; i < FRAMES; i++) {
       expect(output[i].t).toBeCloseTo(input[i].t, 3);
@@ -198,7 +198,7 @@ describe('offline rendering', () => {
     const video = await makeFixtureVideo(IN_W, IN_H, 4, FPS);
     const result = await renderOffline({ input: video, scene: { seed: 3 }, width: OUT_W, height: OUT_H, warmup: 0.2, format: 'mp4', microDropletUrl: null });
     expect(result.mimeType).toContain('video/mp4');
-    const frames = await decodeAll(result.video);
+    const frames = await decodeAll(result.video!);
     expect(frames.length).toBe(4);
     frames.forEach((f, k) => expect(f.t).toBeCloseTo(result.timestamps[k], 3));
     expect(frames[0].width).toBe(OUT_W);
