@@ -7,7 +7,7 @@ import * as fs from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
-import { UsageError, checkInput, parseRenderArgs, prepareOutput, type OutputFs } from '../../scripts/render/args';
+import { UsageError, checkInput, parseRenderArgs, prepareOutput, resolveClips, type OutputFs } from '../../scripts/render/args';
 
 const root = resolve(import.meta.dirname, '../..');
 const folder = fs.mkdtempSync(join(tmpdir(), 'windshield-render-args-'));
@@ -53,7 +53,12 @@ describe('the flags', () => {
     expect(refusal(() => parseRenderArgs(['--input', video, '--max-gap', '0']))).toMatch(/^--max-gap 0 must be seconds/);
     expect(refusal(() => parseRenderArgs(['--input', video, '--size', '15x9']))).toMatch(/even number of pixels/);
     expect(refusal(() => parseRenderArgs(['--input', video, '--bitrate', '-5']))).toMatch(/^--bitrate -5/);
-    expect(refusal(() => parseRenderArgs(['--input', video, '--format', 'gif']))).toBe('--format gif is not webm or mp4');
+    expect(refusal(() => parseRenderArgs(['--input', video, '--format', 'gif']))).toBe('--format gif is not webm, mp4 or none');
+    expect(refusal(() => parseRenderArgs(['--input', video, '--format', 'none']))).toMatch(/--output-images or --ground-truth/);
+    expect(refusal(() => parseRenderArgs(['--input', video, '--shard', '2/2']))).toMatch(/^--shard 2\/2 is not i\/n with 0 ≤ i < n/);
+    expect(refusal(() => parseRenderArgs(['--input', video, '--camera', '0.1,x']))).toMatch(/^--camera 0\.1,x is not ACROSS\[,UP\]/);
+    expect(refusal(() => parseRenderArgs(['--input', video, '--camera-param', 'k1']))).toBe('--camera-param k1 is not name=number');
+    expect(refusal(() => parseRenderArgs(['--input', video, '--fps', '0']))).toMatch(/^--fps 0 must be frames per second/);
   });
 
   it('a --scene that is a folder, not JSON or not an object is one line', () => {
@@ -69,6 +74,35 @@ describe('the flags', () => {
 describe('the input', () => {
   it('a folder is refused in words (not EISDIR out of a read)', () => {
     expect(refusal(() => checkInput(parseRenderArgs(['--input', folder])))).toBe(`--input ${folder} is a folder, not a video file`);
+  });
+
+  it('reads a folder of images in name order (numbers by value), a folder of clips, and refuses an empty one', () => {
+    const frames = join(folder, 'seq');
+    fs.mkdirSync(frames);
+    for (const name of ['f10.png', 'f2.png', 'f1.jpg', 'notes.txt']) fs.writeFileSync(join(frames, name), 'x');
+    const [clip] = resolveClips(parseRenderArgs(['--input', frames], folder), folder);
+    expect(clip.kind).toBe('images');
+    expect(clip.files.map((f) => f.slice(frames.length + 1))).toEqual(['f1.jpg', 'f2.png', 'f10.png']);
+    const clips = join(folder, 'clips');
+    fs.mkdirSync(clips);
+    fs.mkdirSync(join(clips, 'b-seq'));
+    fs.writeFileSync(join(clips, 'b-seq', '0.png'), 'x');
+    fs.writeFileSync(join(clips, 'a.webm'), 'x');
+    fs.mkdirSync(join(clips, 'empty'));
+    const found = resolveClips(parseRenderArgs(['--input', clips], folder), folder);
+    expect(found.map((c) => [c.name, c.kind])).toEqual([['a', 'video'], ['b-seq', 'images']]);
+    expect(refusal(() => resolveClips(parseRenderArgs(['--input', join(clips, 'empty')], folder), folder))).toMatch(/is a folder with no images .* and no clips/);
+  });
+
+  it('reads the camera, the rig, the shard and the timestamps', () => {
+    fs.writeFileSync(join(folder, 'times.txt'), '# s\n0\n0.1 extra\n0.25\n');
+    const command = parseRenderArgs(['--input', video, '--camera-model', 'adas', '--camera-param', 'fNumber=2.8', '--camera', '-0.06', '--camera', '0.06,0.01', '--shard', '1/4', '--timestamps', 'times.txt', '--output-images'], folder);
+    expect(command.camera).toEqual({ preset: 'adas', fNumber: 2.8 });
+    expect(command.rig).toEqual([{ across: -0.06, up: 0 }, { across: 0.06, up: 0.01 }]);
+    expect(command.shard).toEqual({ index: 1, count: 4 });
+    expect(command.timestamps).toEqual([0, 0.1, 0.25]);
+    fs.writeFileSync(join(folder, 'back.txt'), '0\n0.2\n0.1\n');
+    expect(refusal(() => parseRenderArgs(['--input', video, '--timestamps', 'back.txt'], folder))).toMatch(/entry 3 \(0\.1 s\) does not come after/);
   });
 
   it('a missing or empty file is refused; a file is taken', () => {
@@ -134,7 +168,7 @@ describe('the command', () => {
   }
 
   const cases: [string, string[], RegExp][] = [
-    ['an input folder', ['--input', folder], /^render: --input .* is a folder, not a video file$/],
+    ['an input folder with nothing to render', ['--input', fs.mkdtempSync(join(folder, 'nothing-'))], /^render: --input .* is a folder with no images .* and no clips/],
     ['an output file', ['--input', video, '--out', video], /^render: --out .* is a file, not a folder$/],
     ['a negative frame count', ['--input', video, '--frames', '-1'], /^render: --frames -1 must be a whole number of frames, at least 1$/],
     ['an output inside /proc', ['--input', video, '--out', '/proc/self/windshield-out/x'], /^render: --out \/proc\/self\/windshield-out\/x is inside \/proc/],
