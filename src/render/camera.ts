@@ -190,9 +190,12 @@ export function distortionMap(model: CameraModel, width: number, height: number)
       }
     }
   }
+  // one scale for both sides (the render keeps the output's aspect, so the picture is not cropped
+  // differently), with a pixel to spare for the bilinear fetch
+  const scale = Math.max(reachX / (width / 2), reachY / (height / 2));
   const even = (half: number): number => Math.min(MAX_RENDER_SIDE, Math.max(16, 2 * Math.ceil(half + 1)));
-  const renderWidth = even(reachX);
-  const renderHeight = even(reachY);
+  const renderWidth = even((scale * width) / 2);
+  const renderHeight = even((scale * height) / 2);
   for (let k = 0; k < source.length; k += 2) {
     source[k] += renderWidth / 2;
     source[k + 1] += renderHeight / 2;
