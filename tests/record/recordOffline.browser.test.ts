@@ -159,11 +159,14 @@ describe('offline rendering', () => {
       expect(farNoisy / far).toBeLessThan(0.002);
       expect(encodedInsideSum / encodedInside).toBeGreaterThan(6);
 
-      // the drop list: every drop of a pixel or more has its centre inside the mask
+      // the drop list: every drop of a pixel or more has its centre inside the mask; a drop whose
+      // centre is out of the frame is listed because part of it shows in the instance image
       for (const drop of truth.drops) {
-        expect(drop.x).toBeGreaterThanOrEqual(0);
-        expect(drop.y).toBeGreaterThanOrEqual(0);
         expect(drop.radiusMm).toBeGreaterThan(0);
+        if (drop.x < 0 || drop.y < 0 || drop.x >= OUT_W || drop.y >= OUT_H) {
+          expect(truth.instance.includes(drop.instance), `drop ${drop.id} centred out of the frame at (${drop.x}, ${drop.y})`).toBe(true);
+          continue;
+        }
         if (drop.radiusPx < 1) continue;
         const p = Math.floor(drop.y) * OUT_W + Math.floor(drop.x);
         expect(truth.coverage[p], `drop ${drop.id} at (${drop.x}, ${drop.y}), ${drop.radiusPx} px`).toBeGreaterThan(0.5);
