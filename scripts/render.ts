@@ -177,6 +177,9 @@ try {
         (command.outputImages ? `, frames in ${at}/frames ${(summary.imageBytes / 1e6).toFixed(2)} MB` : '') +
         (job.groundTruth ? `, ground truth ${(summary.groundTruthBytes / 1e6).toFixed(2)} MB (${(summary.groundTruthBytes / summary.frames / 1e6).toFixed(2)} MB per frame)` : ''),
     );
+    const perFrame = (s: number): string => `${((1000 * s) / summary.frames).toFixed(1)}`;
+    const t = summary.timings;
+    console.log(`ms per frame: decode ${perFrame(t.decode)}, simulation ${perFrame(t.simulation)}, passes ${perFrame(t.passes)}, read-back ${perFrame(t.readback)}, ground truth ${perFrame(t.groundTruth)}, encode ${perFrame(t.encode)}, files ${perFrame(t.onFrame)}`);
   }
   if (mine.length === 0) console.log(`shard ${shard!.index}/${shard!.count}: none of the ${clips.length} clips is this shard's`);
   const manifest = await writeManifest({ root, outDir: command.outDir, argv: process.argv.slice(2), suffix, written, clips: summaries.map(({ clip, seed, summary }) => ({ name: clip.name, label: clip.label, files: clip.files, seed, frames: summary.frames, firstFrame: summary.firstFrame })) });

@@ -196,6 +196,26 @@ export interface OfflineResult {
   scene: ResolvedScene;
   /** What the render itself reported (gaps between frames shortened to maxGap); the scene's own are in scene.warnings. */
   warnings: string[];
+  /** Where the time of the rendered frames went, seconds in all (the warm-up and skipped frames left out). */
+  timings: OfflineTimings;
+}
+
+/** Seconds spent, over a render's frames, in each of its stages. */
+export interface OfflineTimings {
+  /** Waiting for the next picture and drawing it into the background texture. */
+  decode: number;
+  /** Stepping the simulation to the frame. */
+  simulation: number;
+  /** The renderer's passes (the view, through the lens), to the last pixel. */
+  passes: number;
+  /** Reading the frames back from the GPU (and onto the encoder's canvas, where it is not the renderer's). */
+  readback: number;
+  /** The ground truth's passes and read-backs, and the drop list. */
+  groundTruth: number;
+  /** Handing frames to the video encoder (its queue's wait included). */
+  encode: number;
+  /** The caller's onFrame (writing files: PNG encoding). */
+  onFrame: number;
 }
 
 /** A background whose texture is a 2D canvas that the caller draws each decoded frame into. */
@@ -493,6 +513,7 @@ class CameraView {
   private readonly scratch: WebGLRenderTarget | null = null;
   private readonly rgba: Uint8Array;
   private readonly renderRgba: Uint8Array;
+  private readonly sync = new Uint8Array(4);
 
   constructor(
     private readonly renderer: WebGLRenderer,
@@ -561,13 +582,28 @@ class CameraView {
     return flipRows(this.rgba, width, height, 4);
   }
 
-  /** Renders the frame after `dt` s and puts it where the encoder reads it; returns its pixels when `keep` (or when they had to be read anyway). */
-  shade(dt: number, keep: boolean): Uint8Array | null {
+  /**
+   * Renders the frame after `dt` s and puts it where the encoder reads it; returns its pixels when
+   * `keep` (or when they had to be read anyway). Adds its seconds to `timings`.
+   */
+  shade(dt: number, keep: boolean, timings: OfflineTimings): Uint8Array | null {
+    const t0 = performance.now();
     this.draw(() => this.view.render(dt));
-    if (this.direct) return keep ? this.readOutput() : null;
-    const pixels = this.readOutput();
-    const { width, height } = this.geometry;
-    this.context!.putImageData(new ImageData(new Uint8ClampedArray(pixels.buffer as ArrayBuffer), width, height), 0, 0);
+    // the GPU's work finished here (a one-pixel read waits for every command before it), so that
+    // the passes' time is not counted as the read-back's
+    const gl = this.renderer.getContext();
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, this.sync);
+    const t1 = performance.now();
+    timings.passes += (t1 - t0) / 1000;
+    let pixels: Uint8Array | null = null;
+    if (!this.direct) {
+      pixels = this.readOutput();
+      const { width, height } = this.geometry;
+      this.context!.putImageData(new ImageData(new Uint8ClampedArray(pixels.buffer as ArrayBuffer), width, height), 0, 0);
+    } else if (keep) {
+      pixels = this.readOutput();
+    }
+    timings.readback += (performance.now() - t1) / 1000;
     return pixels;
   }
 
@@ -788,9 +824,12 @@ export async function renderOffline(given: OfflineRenderOptions): Promise<Offlin
       },
     });
 
+    const timings: OfflineTimings = { decode: 0, simulation: 0, passes: 0, readback: 0, groundTruth: 0, encode: 0, onFrame: 0 };
     let index = 0;
     let done = 0;
+    let waited = performance.now();
     for await (const frame of frames.frames((i) => i >= start && i < end)) {
+      const arrived = performance.now();
       if (index >= end) {
         if (!('skipped' in frame)) frame.close();
         break;
@@ -804,28 +843,39 @@ export async function renderOffline(given: OfflineRenderOptions): Promise<Offlin
           });
         }
         // the time since the previous frame, at most maxGap, yielding and reading the signal as it goes
+        const stepped = performance.now();
         const simulated = await clock.toFrame(index, frame.timestamp);
         if (index < start || 'skipped' in frame) {
           // a frame before the range: the glass as the whole run has it, nothing drawn
           for (const camera of cameras) camera.advance(simulated);
           continue;
         }
+        let now = performance.now();
+        timings.simulation += (now - stepped) / 1000;
         frame.draw(background.context, backgroundWidth, backgroundHeight);
         background.show();
+        timings.decode += (arrived - waited + performance.now() - now) / 1000;
         const keep = groundTruth || options.images === true;
         for (const [k, camera] of cameras.entries()) {
-          const pixels = camera.shade(simulated, keep);
+          const pixels = camera.shade(simulated, keep, timings);
+          now = performance.now();
           if (encode) await videoSources[k].add(frame.timestamp, frame.duration);
+          const encoded = performance.now();
+          timings.encode += (encoded - now) / 1000;
           const truth = groundTruth ? camera.groundTruth(pixels!, simulated, (message) => {
             renderWarnings.push(`frame ${index}: ${message}`);
             warn(`frame ${index}: ${message}`);
           }) : null;
+          const truthDone = performance.now();
+          timings.groundTruth += (truthDone - encoded) / 1000;
           if (options.onFrame) await options.onFrame({ index, camera: k, timestamp: frame.timestamp, duration: frame.duration, width, height, groundTruth: truth, image: keep ? pixels : null });
+          timings.onFrame += (performance.now() - truthDone) / 1000;
         }
         timestamps.push(frame.timestamp);
       } finally {
         if (!('skipped' in frame)) frame.close();
         index++;
+        waited = performance.now();
       }
       done++;
       const now = performance.now();
@@ -848,7 +898,7 @@ export async function renderOffline(given: OfflineRenderOptions): Promise<Offlin
     const finished = performance.now();
     const seconds = (finished - started) / 1000;
     const fps = done > 1 ? (done - 1) / ((finished - firstDone) / 1000) : done / seconds;
-    return { video: videos[0] ?? null, videos, mimeType, frames: done, firstFrame: start, camera: model, timestamps, width, height, seconds, fps, scene, warnings: renderWarnings };
+    return { video: videos[0] ?? null, videos, mimeType, frames: done, firstFrame: start, camera: model, timestamps, width, height, seconds, fps, scene, warnings: renderWarnings, timings };
   } catch (error) {
     for (const output of outputs) if (output.state !== 'finalized' && output.state !== 'canceled') await output.cancel().catch(() => {});
     throw error;

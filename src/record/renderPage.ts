@@ -59,6 +59,8 @@ export interface RenderSummary {
   imageBytes: number;
   /** The video files written (one per camera), relative to the output folder. */
   files: string[];
+  /** Where the time went (renderOffline's; onFrame is the PNG encoding and writing). */
+  timings: import('./offline').OfflineTimings;
 }
 
 declare global {
@@ -207,5 +209,5 @@ window.renderJob = async (job: RenderJob): Promise<RenderSummary> => {
     await put(job.token, `${folder(k)}scene${job.suffix ?? ''}.json`, JSON.stringify(scene, null, 2));
   }
   status.textContent = 'done';
-  return { frames: result.frames, firstFrame: result.firstFrame, width: result.width, height: result.height, seconds: result.seconds, fps: result.fps, videoBytes, groundTruthBytes, imageBytes, files };
+  return { frames: result.frames, firstFrame: result.firstFrame, width: result.width, height: result.height, seconds: result.seconds, fps: result.fps, videoBytes, groundTruthBytes, imageBytes, files, timings: result.timings };
 };
