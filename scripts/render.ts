@@ -24,6 +24,8 @@
  * focusDistance m, sensorWidth/sensorHeight mm, glassDistance m, pitch °, across m, up, k1, k2, p1,
  * p2), --camera ACROSS[,UP] (repeatable: a rig, each camera moved across by ACROSS m and up by UP of
  * the glass's height, ground truth per camera in cam0/, cam1/…).
+ * --profile: print the renderer's passes' times after the first frame (for benchmarks: it changes
+ * the frames after it).
  * Batch: --shard i/n: this run's share of the work, for a Kubernetes Indexed Job, a Slurm array or
  * GNU parallel: every n-th clip from the i-th, or, with one clip, its i-th n-th of the frames
  * (the glass at the range's start as the whole run has it; the run's own files named -shardIofN).
@@ -164,6 +166,7 @@ try {
       outputImages: command.outputImages,
       camera: command.camera as RenderJob['camera'],
       rig: command.rig,
+      profile: command.profile,
     };
     if (mine.length > 1) console.log(`clip ${clip.name} (${clip.label})`);
     const summary: RenderSummary = await page.evaluate((j) => window.renderJob(j), job);
@@ -179,6 +182,7 @@ try {
     );
     const perFrame = (s: number): string => `${((1000 * s) / summary.frames).toFixed(1)}`;
     const t = summary.timings;
+    if (summary.profile) console.log(`passes, ms: ${Object.entries(summary.profile).map(([k, v]) => `${k} ${v}`).join(', ')}`);
     console.log(`ms per frame: decode ${perFrame(t.decode)}, simulation ${perFrame(t.simulation)}, passes ${perFrame(t.passes)}, read-back ${perFrame(t.readback)}, ground truth ${perFrame(t.groundTruth)}, encode ${perFrame(t.encode)}, files ${perFrame(t.onFrame)}`);
   }
   if (mine.length === 0) console.log(`shard ${shard!.index}/${shard!.count}: none of the ${clips.length} clips is this shard's`);

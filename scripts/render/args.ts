@@ -45,6 +45,8 @@ export interface RenderCommand {
   rig?: { across: number; up: number }[];
   /** This run's shard, i of n (--shard i/n). */
   shard?: { index: number; count: number };
+  /** Print the renderer's passes' times after the first frame (--profile; benchmarks). */
+  profile: boolean;
 }
 
 const OPTIONS = {
@@ -56,6 +58,7 @@ const OPTIONS = {
   'camera-param': { type: 'string', multiple: true },
   camera: { type: 'string', multiple: true },
   shard: { type: 'string' },
+  profile: { type: 'boolean', default: false },
   out: { type: 'string', default: 'out' },
   preset: { type: 'string' },
   seed: { type: 'string' },
@@ -147,7 +150,7 @@ export function parseRenderArgs(argv: readonly string[], cwd = process.cwd(), fs
   } catch (error) {
     throw new UsageError(`${(error as Error).message.split('\n')[0]} (see --help)`);
   }
-  const command: RenderCommand = { help: values.help === true, input: '', inputs: [], remote: false, inputPath: '', out: values.out ?? 'out', outDir: '', scene: {}, groundTruth: values['ground-truth'] === true, outputImages: values['output-images'] === true };
+  const command: RenderCommand = { help: values.help === true, input: '', inputs: [], remote: false, inputPath: '', out: values.out ?? 'out', outDir: '', scene: {}, groundTruth: values['ground-truth'] === true, outputImages: values['output-images'] === true, profile: values.profile === true };
   if (command.help) return command;
   if (!values.input || values.input.length === 0) throw new UsageError('--input FILE or URL is required (see --help)');
   command.inputs = values.input;

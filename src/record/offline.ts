@@ -84,6 +84,12 @@ export interface OfflineRenderOptions {
   /** Encode the frames to a video (per camera). Default true. */
   video?: boolean;
   /**
+   * Time the renderer's passes one by one after the first frame (WindshieldRenderer.profile, into
+   * the result's `profile`). For benchmarks: the extra passes advance the trails, so the frames
+   * after it differ from a run without.
+   */
+  profile?: boolean;
+  /**
    * See through a camera behind the glass (camera.ts: a preset, 'dashcam' or 'adas', and/or its
    * fields) instead of the eye: its field of view, its mount, its focus and lens distortion. The
    * picture is then that camera's own image. Default the eye (the scene's fov).
@@ -198,6 +204,8 @@ export interface OfflineResult {
   warnings: string[];
   /** Where the time of the rendered frames went, seconds in all (the warm-up and skipped frames left out). */
   timings: OfflineTimings;
+  /** The first camera's passes, ms each (with `profile`). */
+  profile: Record<string, number> | null;
 }
 
 /** Seconds spent, over a render's frames, in each of its stages. */
@@ -467,7 +475,7 @@ function flipRows<T extends Uint8Array | Float32Array>(data: T, width: number, h
 
 const OPTION_NAMES = [
   'input', 'scene', 'width', 'height', 'warmup', 'maxGap', 'format', 'codec', 'bitrate', 'maxFrames', 'range',
-  'groundTruth', 'images', 'video', 'camera', 'rig', 'microDropletUrl', 'onFrame', 'onProgress', 'signal', 'onWarning',
+  'groundTruth', 'images', 'video', 'profile', 'camera', 'rig', 'microDropletUrl', 'onFrame', 'onProgress', 'signal', 'onWarning',
 ] as const;
 
 /**
@@ -824,6 +832,7 @@ export async function renderOffline(given: OfflineRenderOptions): Promise<Offlin
       },
     });
 
+    let profile: Record<string, number> | null = null;
     const timings: OfflineTimings = { decode: 0, simulation: 0, passes: 0, readback: 0, groundTruth: 0, encode: 0, onFrame: 0 };
     let index = 0;
     let done = 0;
@@ -878,6 +887,7 @@ export async function renderOffline(given: OfflineRenderOptions): Promise<Offlin
         waited = performance.now();
       }
       done++;
+      if (done === 1 && options.profile === true) profile = cameras[0].view.profile(3);
       const now = performance.now();
       if (done === 1) firstDone = now;
       const elapsed = (now - started) / 1000;
@@ -898,7 +908,7 @@ export async function renderOffline(given: OfflineRenderOptions): Promise<Offlin
     const finished = performance.now();
     const seconds = (finished - started) / 1000;
     const fps = done > 1 ? (done - 1) / ((finished - firstDone) / 1000) : done / seconds;
-    return { video: videos[0] ?? null, videos, mimeType, frames: done, firstFrame: start, camera: model, timestamps, width, height, seconds, fps, scene, warnings: renderWarnings, timings };
+    return { video: videos[0] ?? null, videos, mimeType, frames: done, firstFrame: start, camera: model, timestamps, width, height, seconds, fps, scene, warnings: renderWarnings, timings, profile };
   } catch (error) {
     for (const output of outputs) if (output.state !== 'finalized' && output.state !== 'canceled') await output.cancel().catch(() => {});
     throw error;

@@ -45,6 +45,8 @@ export interface RenderJob {
   outputImages?: boolean;
   camera?: Partial<CameraModel> & { preset?: CameraPresetName };
   rig?: { across?: number; up?: number }[];
+  /** Time the renderer's passes after the first frame (benchmarks). */
+  profile?: boolean;
 }
 
 export interface RenderSummary {
@@ -61,6 +63,7 @@ export interface RenderSummary {
   files: string[];
   /** Where the time went (renderOffline's; onFrame is the PNG encoding and writing). */
   timings: import('./offline').OfflineTimings;
+  profile: Record<string, number> | null;
 }
 
 declare global {
@@ -142,6 +145,7 @@ window.renderJob = async (job: RenderJob): Promise<RenderSummary> => {
     images: job.outputImages === true,
     camera: job.camera,
     rig: job.rig,
+    profile: job.profile === true,
     onProgress: (p) => window.reportProgress?.(p),
     onFrame: async (frame) => {
       if (failed) throw failed;
@@ -209,5 +213,5 @@ window.renderJob = async (job: RenderJob): Promise<RenderSummary> => {
     await put(job.token, `${folder(k)}scene${job.suffix ?? ''}.json`, JSON.stringify(scene, null, 2));
   }
   status.textContent = 'done';
-  return { frames: result.frames, firstFrame: result.firstFrame, width: result.width, height: result.height, seconds: result.seconds, fps: result.fps, videoBytes, groundTruthBytes, imageBytes, files, timings: result.timings };
+  return { frames: result.frames, firstFrame: result.firstFrame, width: result.width, height: result.height, seconds: result.seconds, fps: result.fps, videoBytes, groundTruthBytes, imageBytes, files, timings: result.timings, profile: result.profile };
 };
