@@ -130,28 +130,24 @@ export async function imageFrameSource(sequence: ImageSequence, maxFrames: numbe
   const count = Math.min(images.length, maxFrames);
   if (count === 0) throw new Error('The image sequence has no images');
   const times = sequenceTimes(sequence, count);
-  const first = await decodeImage(images[0], 0);
+  // the first image sets the size; it is the first frame's picture unless that frame is skipped
+  let first: ImageBitmap | null = await decodeImage(images[0], 0);
   const { width, height } = first;
-  let pending: Promise<ImageBitmap> | null = Promise.resolve(first);
-  const open: ImageBitmap[] = [first];
+  let next: Promise<ImageBitmap> | null = null;
   return {
     width,
     height,
     total: count,
     async *frames(decode) {
       let warned = false;
-      let next: Promise<ImageBitmap> | null = pending;
-      pending = null;
       for (let i = 0; i < count; i++) {
         const duration = i + 1 < count ? times[i + 1] - times[i] : i > 0 ? times[i] - times[i - 1] : 1 / DEFAULT_SEQUENCE_FPS;
         if (!decode(i)) {
-          if (i === 0) void next?.then((b) => b.close());
-          next = null;
           yield { timestamp: times[i], duration, skipped: true };
           continue;
         }
-        const bitmap = await (next ?? decodeImage(images[i], i));
-        open.push(bitmap);
+        const bitmap = i === 0 && first ? first : await (next ?? decodeImage(images[i], i));
+        if (bitmap === first) first = null;
         // the next one decodes while this one renders (a failure is thrown when it is reached)
         next = i + 1 < count && decode(i + 1) ? decodeImage(images[i + 1], i + 1) : null;
         next?.catch(() => {});
@@ -166,11 +162,11 @@ export async function imageFrameSource(sequence: ImageSequence, maxFrames: numbe
           close: () => bitmap.close(),
         };
       }
-      void next?.then((b) => b.close());
     },
     dispose: () => {
-      for (const bitmap of open) bitmap.close();
-      open.length = 0;
+      first?.close();
+      void next?.then((b) => b.close(), () => {});
+      next = null;
     },
   };
 }

@@ -131,6 +131,8 @@ export interface DropRecord {
   /** Centre of the contact area on the glass, output pixels. */
   x: number;
   y: number;
+  /** Centre on the glass, mm: u across from the centre line, v up the slope from the bottom edge. */
+  glassMm: [number, number];
   /** Contact radius, output pixels (across the glass at the drop) and mm. */
   radiusPx: number;
   radiusMm: number;
@@ -452,6 +454,7 @@ export function visibleDrops(view: WindshieldRenderer, sim: Simulation, width: n
       id: pool.id[i],
       x: round(centre.x, 2),
       y: round(centre.y, 2),
+      glassMm: [round(u * 1000, 3), round(v * 1000, 3)],
       radiusPx: round(radiusPx, 3),
       radiusMm: round(r * 1000, 4),
       velocityMm: [round(pool.velU[i] * 1000, 3), round(pool.velV[i] * 1000, 3)],

@@ -4,8 +4,10 @@
 // and a straight line of the picture comes out bent by the Brown–Conrady coefficients given
 // (measured: the line's row in each column against the model's own projection).
 import { afterEach, describe, expect, it } from 'vitest';
-import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType } from 'three';
-import { cameraLook, cameraMount, distort, distortionMap, focalPixels, glassBlurPixels, pinholeFov, resolveCamera, type CameraModel } from '../../src/render';
+import { DataTexture, PerspectiveCamera, RGBAFormat, SRGBColorSpace, UnsignedByteType, Vector3 } from 'three';
+import { createSimulation, surfacePoint } from '../../src/sim';
+import { resolveScene } from '../../src/record/scene';
+import { cameraLook, cameraMount, placeMountedCamera, distort, distortionMap, focalPixels, glassBlurPixels, pinholeFov, resolveCamera, type CameraModel } from '../../src/render';
 import { renderOffline } from '../../src/record/offline';
 import { screenPixel } from '../helpers/picture';
 import { addDrop, createRenderRig, disposeRenderRig, readCanvas, TextureBackground, type RenderRig } from '../helpers/renderHelpers';
@@ -142,5 +144,64 @@ describe('a camera model', () => {
     // undistorted it is straight; k1 −0.3 bends it by pixels
     expect(bent['0']).toBeLessThan(0.5);
     expect(bent['-0.3']).toBeGreaterThan(3);
+  });
+
+  it('a stereo rig sees the same drops from two cameras a baseline apart, ground truth for each', async () => {
+    const canvas = new OffscreenCanvas(W, H);
+    const context = canvas.getContext('2d')!;
+    context.fillStyle = 'rgb(150,160,170)';
+    context.fillRect(0, 0, W, H);
+    const png = await canvas.convertToBlob({ type: 'image/png' });
+    const seen: { index: number; camera: number; drops: Map<number, { x: number; y: number; volumeUl: number; glassMm: [number, number] }>; instance: Uint16Array }[] = [];
+    const baseline = 0.02;
+    const camera = { preset: 'dashcam' as const, k1: 0, k2: 0 };
+    const result = await renderOffline({
+      input: { images: [png, png], fps: 10 },
+      scene: { preset: 'highway-heavy-rain', seed: 4 },
+      warmup: 3,
+      video: false,
+      groundTruth: true,
+      camera,
+      rig: [{ across: -baseline / 2 }, { across: baseline / 2 }],
+      microDropletUrl: null,
+      onFrame: (frame) => {
+        const truth = frame.groundTruth!;
+        expect([frame.width, frame.height, truth.instance.length]).toEqual([W, H, W * H]);
+        seen.push({ index: frame.index, camera: frame.camera, drops: new Map(truth.drops.map((d) => [d.id, d])), instance: truth.instance });
+      },
+    });
+    expect(result.frames).toBe(2);
+    expect(seen.map((f) => `${f.index}/${f.camera}`)).toEqual(['0/0', '0/1', '1/0', '1/1']);
+    const model = resolveCamera(camera, warn);
+    const glass = createSimulation(resolveScene({ preset: 'highway-heavy-rain' }).params).glass;
+    // the rig's middle: its optical axis and where the lens is
+    const middle = new PerspectiveCamera();
+    placeMountedCamera(middle, glass, cameraMount(model));
+    const forward = middle.getWorldDirection(new Vector3());
+    const point = { x: 0, y: 0, z: 0 };
+    // a drop at depth Z along the axis shifts by the baseline times f / Z (the right camera sees it further left)
+    const f = focalPixels(model, W);
+    const ratios: number[] = [];
+    for (const frame of [0, 1]) {
+      const [left, right] = [seen[2 * frame], seen[2 * frame + 1]];
+      for (const [id, a] of left.drops) {
+        const b = right.drops.get(id);
+        if (!b) continue;
+        // the same drop: one pool, one volume
+        expect(b.volumeUl).toBe(a.volumeUl);
+        surfacePoint(glass, a.glassMm[0] / 1000, a.glassMm[1] / 1000, point);
+        const depth = new Vector3(point.x, point.y, point.z).sub(middle.position).dot(forward);
+        const expected = (-baseline * f) / depth;
+        expect(Math.abs(b.y - a.y)).toBeLessThan(0.1 * Math.abs(expected));
+        ratios.push((b.x - a.x) / expected);
+      }
+      expect(right.instance).not.toEqual(left.instance);
+    }
+    ratios.sort((a, b) => a - b);
+    console.log(`stereo rig, 2 cm baseline: ${ratios.length} drops seen by both cameras; disparity over baseline × f / depth: ${ratios[0].toFixed(3)} … ${ratios[ratios.length - 1].toFixed(3)}`);
+    expect(ratios.length).toBeGreaterThan(3);
+    // the disparity law, drop by drop, within 5 % (the drop's centre is its contact area's, the glass curved)
+    expect(ratios[0]).toBeGreaterThan(0.95);
+    expect(ratios[ratios.length - 1]).toBeLessThan(1.05);
   });
 });
