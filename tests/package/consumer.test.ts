@@ -202,6 +202,8 @@ beforeAll(async () => {
   writeFileSync(join(work, 'app/src/record.ts'), readmeBlock('record-canvas', readFileSync(resolve(root, 'docs/recording.md'), 'utf8'), 'docs/recording.md'));
   // windshield-rain/record: docs/recording.md's renderOffline sample, type-checked as a package user's
   writeFileSync(join(work, 'app/src/renderOffline.ts'), readmeBlock('render-offline', readFileSync(resolve(root, 'docs/recording.md'), 'utf8'), 'docs/recording.md'));
+  // and docs/datasets.md's: an image sequence through a camera model, instances as COCO
+  writeFileSync(join(work, 'app/src/renderDataset.ts'), readmeBlock('render-dataset', readFileSync(resolve(root, 'docs/datasets.md'), 'utf8'), 'docs/datasets.md'));
   mkdirSync(join(work, 'static'));
   writeFileSync(join(work, 'static/index.html'), readmeBlock('install-html'));
   for (const file of STANDALONE_FILES) cpSync(join(work, 'node_modules/windshield-rain/dist/lib', file), join(work, 'static', file));
