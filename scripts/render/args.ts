@@ -199,7 +199,9 @@ export function parseRenderArgs(argv: readonly string[], cwd = process.cwd(), fs
     if (!match) throw new UsageError(`--size ${clip(values.size)} is not WIDTHxHEIGHT, e.g. 1280x720`);
     const [width, height] = [Number(match[1]), Number(match[2])];
     for (const side of [width, height]) {
-      if (side < 16 || side > 4096 || side % 2 !== 0) throw new UsageError(`--size ${values.size}: each side must be an even number of pixels in [16, 4096]`);
+      // a video's sides are even; frames alone (--format none) may be any size
+      const even = values.format !== 'none';
+      if (side < 16 || side > 4096 || (even && side % 2 !== 0)) throw new UsageError(`--size ${values.size}: each side must be ${even ? 'an even' : 'a whole'} number of pixels in [16, 4096]${even ? ' (odd sides with --format none)' : ''}`);
     }
     command.width = width;
     command.height = height;

@@ -55,7 +55,7 @@ export interface OfflineRenderOptions {
   /** The video (a File/Blob, an ArrayBuffer, or a URL fetched with range requests), or an image sequence. */
   input: Blob | ArrayBuffer | string | ImageSequence;
   scene?: OfflineScene;
-  /** Output size, pixels (even numbers, 16…4096); default the input's. */
+  /** Output size, pixels (16…4096, even numbers unless `video` is false); default the input's. */
   width?: number;
   height?: number;
   /** Simulated seconds of rain before the first frame (the glass is wet from frame 0). Default 5. */
@@ -736,7 +736,8 @@ export async function renderOffline(given: OfflineRenderOptions): Promise<Offlin
         })
       : await videoFrameSource(options.input, maxFrames);
     // the input's frames drawn at most 4096² (a 16384² video would exceed the texture size), the output sized from them
-    const size = offlineFrameSize(frames.width, frames.height, options.width, options.height);
+    // a video's sides are even (4:2:0 chroma); frames alone keep the input's size, odd or not
+    const size = offlineFrameSize(frames.width, frames.height, options.width, options.height, encode);
     if (!size.ok) throw new RangeError(size.message);
     const { width, height, backgroundWidth, backgroundHeight } = size;
     for (const warning of size.warnings) warn(warning);

@@ -192,12 +192,13 @@ export type OfflineFrameSize =
  * The offline render's output size and the size it draws the input's frames at, for an input
  * whose frames are `inWidth` × `inHeight` (as the video declares them) and the size asked for
  * (each side optional: the input's, and the other side from the input's aspect). A size asked for
- * must be an even whole number of pixels in [16, MAX_OFFLINE_SIDE]; an input larger than that is
+ * must be an even whole number of pixels in [16, MAX_OFFLINE_SIDE] (any whole number with `evenSides`
+ * false: no video is encoded, so a dataset's 1242 × 375 frames stay that size); an input larger than that is
  * drawn scaled down (its aspect kept), and the output defaults to it fitted within
  * MAX_OFFLINE_SIDE², with a warning; an input that declares no picture size or one above
  * MAX_INPUT_SIDE is refused with a message.
  */
-export function offlineFrameSize(inWidth: number, inHeight: number, width?: number, height?: number): OfflineFrameSize {
+export function offlineFrameSize(inWidth: number, inHeight: number, width?: number, height?: number, evenSides = true): OfflineFrameSize {
   const side = (value: number): boolean => typeof value === 'number' && Number.isInteger(value) && value >= 1;
   if (!side(inWidth) || !side(inHeight)) {
     return { ok: false, message: `The input declares ${describeValue(inWidth)}×${describeValue(inHeight)} frames, not a picture size` };
@@ -210,11 +211,12 @@ export function offlineFrameSize(inWidth: number, inHeight: number, width?: numb
   const backgroundWidth = Math.max(1, Math.min(MAX_OFFLINE_SIDE, Math.round(inWidth * fit)));
   const backgroundHeight = Math.max(1, Math.min(MAX_OFFLINE_SIDE, Math.round(inHeight * fit)));
   if (fit < 1) warnings.push(`the input's ${inWidth}×${inHeight} frames are drawn at ${backgroundWidth}×${backgroundHeight} (at most ${MAX_OFFLINE_SIDE} pixels a side)`);
-  const even = (value: number): number => Math.max(16, Math.min(MAX_OFFLINE_SIDE, Math.round(value / 2) * 2));
+  const step = evenSides ? 2 : 1;
+  const even = (value: number): number => Math.max(16, Math.min(MAX_OFFLINE_SIDE, Math.round(value / step) * step));
   const asked = (name: string, value: unknown): string | null =>
-    typeof value === 'number' && Number.isInteger(value) && value >= 16 && value <= MAX_OFFLINE_SIDE && value % 2 === 0
+    typeof value === 'number' && Number.isInteger(value) && value >= 16 && value <= MAX_OFFLINE_SIDE && value % step === 0
       ? null
-      : `${name} ${describeValue(value)} must be an even whole number of pixels in [16, ${MAX_OFFLINE_SIDE}]`;
+      : `${name} ${describeValue(value)} must be ${evenSides ? 'an even' : 'a'} whole number of pixels in [16, ${MAX_OFFLINE_SIDE}]`;
   if (width !== undefined) {
     const bad = asked('width', width);
     if (bad !== null) return { ok: false, message: bad };

@@ -22,13 +22,20 @@ in vec2 vSurf;
 in vec3 vNormal;
 in vec3 vTangentU;
 flat in vec3 vAmbient;
+in float vBlur;
 out vec4 fragColor;
 
 void main() {
   dropOutline = vOutline;
   ambientLight = vAmbient;
   float pixel = length(fwidth(vSurf));
-  vec4 drop = dropSurfaceShaped(vLocal, vAxes, vHeight, vEta, vAxis, vCoverageScale, vTip);
+  // a fast drop smeared over the way it went during the exposure: the surface of where the
+  // fragment lay in it, by the share of the exposure it was there
+  vec2 local = vLocal;
+  float exposed = 1.0;
+  if (vBlur > 0.0) exposed = motionSmear(vLocal, vAxes, vBlur, local);
+  vec4 drop = dropSurfaceShaped(local, vAxes, vHeight, vEta, vAxis, vCoverageScale, vTip);
+  drop.a *= exposed;
   vec3 N = normalize(vNormal);
   vec3 nDrop = normalFromTangential(drop.xy, normalize(vTangentU), glassTangentV(), N);
   vec3 V = normalize(vView);

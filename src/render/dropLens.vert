@@ -19,6 +19,7 @@ out vec2 vSurf;           // surface coordinates, m
 out vec3 vNormal;         // outward glass normal
 out vec3 vTangentU;       // tangent across
 flat out vec3 vAmbient;   // the picture's mean colour (fetched per vertex, not per pixel)
+out float vBlur;          // the way the drop went during the exposure, m (0: sharp)
 
 void main() {
   fetchDrop();
@@ -38,5 +39,6 @@ void main() {
   vNormal = glassNormal(q.surf.x);
   vTangentU = glassTangentU(q.surf.x);
   vAmbient = texelFetch(uAmbient, ivec2(0), 0).rgb;
+  vBlur = q.blur;
   gl_Position = projectionMatrix * viewMatrix * vec4(world, 1.0);
 }

@@ -11,6 +11,7 @@
 #include "dropData.glsl"
 
 uniform float uPixelAngle; // radians per pixel at the image centre (2 tan(fov/2) / height)
+uniform float uShutter;    // exposure time, s: a drop is drawn smeared over the way it went in it (0: none)
 
 // Rear tips, in rear semi-axes: the hull's half-angle at the tip is asin(1 / tip). A corner's
 // full opening angle closes from 180° to 60° as the drop speeds up (Podgorski et al. 2001); drawn
@@ -29,6 +30,7 @@ struct DropQuad {
   float pixels;        // the drop's half-width on screen, px (before the sub-pixel growth)
   float tip;           // how far the rear reaches, in rear semi-axes (1: rounded)
   vec4 outline;        // the contact line's harmonics 2 and 3 (dropShape.glsl dropOutline)
+  float blur;          // how far the drop went during the exposure, m (0 under a pixel: drawn sharp)
 };
 
 // A pinned contact line is held by the glass's defects where it lies, so its outline is no circle:
@@ -71,10 +73,15 @@ DropQuad dropQuad() {
   q.tip = aShape > 1.5 ? CUSP_TIP : aShape > 0.5 ? CORNER_TIP : 1.0;
   q.outline = pinnedOutline(aDrop.xy, eta);
 
+  // motion blur: the way the drop went during the exposure, behind it (the frame shows its end);
+  // less than a pixel is drawn sharp
+  float blur = aMotion.z * uShutter;
+  q.blur = blur >= pixel ? blur : 0.0;
+
   // the antialiased fringe reaches half a pixel past the contact line (an irregular one reaches further)
   float margin = 0.75 * pixel;
   float reach = 1.0 + length(q.outline.xy) + length(q.outline.zw);
-  q.local = vec2(corner.x > 0.0 ? reach * q.axes.x + margin : -(q.tip * reach * q.axes.y + margin), corner.y * (reach * q.axes.z + margin));
+  q.local = vec2(corner.x > 0.0 ? reach * q.axes.x + margin : -(q.tip * reach * q.axes.y + margin + q.blur), corner.y * (reach * q.axes.z + margin));
   q.surf = aDrop.xy + q.local.x * e + q.local.y * p;
   q.axis = e;
   return q;

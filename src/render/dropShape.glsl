@@ -47,6 +47,19 @@ vec4 dropSurface(vec2 local, vec3 axes, float height, float eta, vec2 axis, floa
   return dropSurfaceShaped(local, axes, height, eta, axis, coverageScale, 1.0);
 }
 
+// Motion blur over the exposure: the drop's centre went from −blur to 0 along x (local frame), so
+// the fragment at `local` was covered while the centre was at −s for s in [0, blur] ∩
+// [−rear − x, front − x], front and rear the contact ellipse's reach at this y. Returns that share
+// of the exposure, and in `seen` where in the drop the fragment lay at the middle of it (whose
+// surface it shows, smeared).
+float motionSmear(vec2 local, vec3 axes, float blur, out vec2 seen) {
+  float across = sqrt(max(1.0 - (local.y / axes.z) * (local.y / axes.z), 0.0));
+  float from = max(0.0, -axes.y * across - local.x);
+  float to = min(blur, axes.x * across - local.x);
+  seen = vec2(local.x + 0.5 * (from + to), local.y);
+  return clamp((to - from) / blur, 0.0, 1.0);
+}
+
 // Where drops overlap the thicker water wins (union of heights): depth = 1 − thickness / 1 cm.
 float dropDepth(float thickness) {
   return clamp(1.0 - thickness * 100.0, 0.0, 1.0);

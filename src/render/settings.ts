@@ -73,6 +73,8 @@ export interface WindshieldSettings {
   aperture: number;
   /** Distance of the scene behind the glass, m (what focus 'road' focuses on and 'glass' blurs). */
   sceneDistance: number;
+  /** Exposure as a share of the frame, degrees of a rotary shutter (180: half the frame; 0: no motion blur). */
+  shutterAngle: number;
 }
 
 export type LookName = keyof WindshieldSettings;
@@ -225,6 +227,15 @@ export const LOOK_SPECS = {
     unit: 'm',
     label: 'scene distance',
     description: 'how far away the scene behind the glass is, for the focus (the car ahead: ~20 m)',
+  },
+  shutterAngle: {
+    kind: 'number',
+    default: 180,
+    min: 0,
+    max: 360,
+    unit: '°',
+    label: 'shutter angle',
+    description: "the exposure as a share of the frame's time, in degrees of a film camera's rotary shutter (180: half the frame, at most 1/48 s): a drop that moves more than a pixel in it is drawn smeared over its way (0: none)",
   },
 } as const satisfies { readonly [K in LookName]: LookSpec };
 

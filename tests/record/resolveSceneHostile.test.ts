@@ -111,6 +111,13 @@ describe('offlineFrameSize', () => {
     expect(offlineFrameSize(15, 9)).toMatchObject({ ok: true, width: 16, height: 16, backgroundWidth: 15, backgroundHeight: 9 });
   });
 
+  it("frames without a video keep a dataset's odd size (KITTI's 1242 × 375); a video's sides stay even", () => {
+    expect(offlineFrameSize(1242, 375, undefined, undefined, false)).toMatchObject({ ok: true, width: 1242, height: 375 });
+    expect(offlineFrameSize(1242, 375)).toMatchObject({ ok: true, width: 1242, height: 376 });
+    expect(offlineFrameSize(1242, 375, 621, undefined, false)).toMatchObject({ ok: true, width: 621, height: 188 });
+    expect(offlineFrameSize(1920, 1080, 640, 361, false)).toMatchObject({ ok: true, width: 640, height: 361 });
+  });
+
   it('refuses, with a message, a size asked for outside [16, 4096], and an input without a picture size or beyond 16384', () => {
     expect(offlineFrameSize(1920, 1080, 4098)).toEqual({ ok: false, message: 'width 4098 must be an even whole number of pixels in [16, 4096]' });
     expect(offlineFrameSize(1920, 1080, 640, 361)).toEqual({ ok: false, message: 'height 361 must be an even whole number of pixels in [16, 4096]' });

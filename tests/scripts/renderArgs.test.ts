@@ -52,6 +52,7 @@ describe('the flags', () => {
     expect(refusal(() => parseRenderArgs(['--input', video, '--warmup', '-2']))).toMatch(/^--warmup -2 must be seconds in \[0, 600\]/);
     expect(refusal(() => parseRenderArgs(['--input', video, '--max-gap', '0']))).toMatch(/^--max-gap 0 must be seconds/);
     expect(refusal(() => parseRenderArgs(['--input', video, '--size', '15x9']))).toMatch(/even number of pixels/);
+    expect(parseRenderArgs(['--input', video, '--size', '1242x375', '--format', 'none', '--output-images'])).toMatchObject({ width: 1242, height: 375 });
     expect(refusal(() => parseRenderArgs(['--input', video, '--bitrate', '-5']))).toMatch(/^--bitrate -5/);
     expect(refusal(() => parseRenderArgs(['--input', video, '--format', 'gif']))).toBe('--format gif is not webm, mp4 or none');
     expect(refusal(() => parseRenderArgs(['--input', video, '--format', 'none']))).toMatch(/--output-images or --ground-truth/);
