@@ -30,7 +30,7 @@ export class DropBuffer {
   /** RGBA32F, 2 texels per drop i at texel 2i, 2i+1: (u m, v m, radius m, stretch ≥ 1), (vel u m/s, vel v m/s, speed m/s, ±(η + 2 · outline), negative while pinned). */
   readonly texture: DataTexture;
   /** The uniform of dropData.glsl. */
-  readonly uniforms: { uDropData: { value: DataTexture } };
+  readonly uniforms: { uDropData: { value: DataTexture }; uShutter: { value: number } };
   readonly capacity: number;
   /** Drops uploaded by the last update() (those the wiper carries are left out). */
   count = 0;
@@ -46,7 +46,8 @@ export class DropBuffer {
     this.texture.generateMipmaps = false;
     this.texture.name = 'dropData';
     this.texture.needsUpdate = true;
-    this.uniforms = { uDropData: { value: this.texture } };
+    // uShutter (dropQuad.glsl): the exposure, s, that every pass drawing the drops smears them over
+    this.uniforms = { uDropData: { value: this.texture }, uShutter: { value: 0 } };
 
     const index = new Uint32Array(this.capacity * 6);
     for (let i = 0; i < this.capacity; i++) {
@@ -55,6 +56,12 @@ export class DropBuffer {
     }
     this.geometry.setIndex(new BufferAttribute(index, 1));
     this.geometry.setDrawRange(0, 0);
+  }
+
+  /** The exposure of this frame, s (0: drops drawn sharp): every pass that draws the drops smears them over the way they go in it. */
+  setShutter(seconds: number): void {
+    const value = Number.isFinite(seconds) && seconds > 0 ? seconds : 0;
+    if (this.uniforms.uShutter.value !== value) this.uniforms.uShutter.value = value; // (a float store boxes: only on change)
   }
 
   /** The fastest drop's speed at the last update(), m/s (0 with no drops). */

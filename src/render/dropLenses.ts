@@ -17,8 +17,6 @@ import fragmentShader from './dropLens.frag?raw';
 export class DropLenses {
   readonly mesh: Mesh;
   private readonly material: ShaderMaterial;
-  /** Exposure time, s (dropQuad.glsl uShutter): drops are smeared over the way they go in it. */
-  private readonly uShutter = { value: 0 };
 
   constructor(drops: DropBuffer, lens: LensUniforms, pixelAngle: { value: number }) {
     this.material = new ShaderMaterial({
@@ -26,7 +24,7 @@ export class DropLenses {
       glslVersion: GLSL3,
       vertexShader: resolveIncludes(vertexShader, 'dropLens.vert'),
       fragmentShader: resolveIncludes(fragmentShader, 'dropLens.frag'),
-      uniforms: { ...drops.uniforms, ...lens, uPixelAngle: pixelAngle, uShutter: this.uShutter },
+      uniforms: { ...drops.uniforms, ...lens, uPixelAngle: pixelAngle },
       side: DoubleSide,
       // (three turns NormalBlending off on opaque materials; the lenses must stay in the opaque
       // list, drawn in renderOrder between the glass and the wiper)
@@ -45,12 +43,6 @@ export class DropLenses {
     this.mesh.frustumCulled = false;
     this.mesh.matrixAutoUpdate = false;
     this.mesh.renderOrder = 1; // over the glass, under the wiper
-  }
-
-  /** The exposure of this frame, s (0: drops drawn sharp). */
-  setShutter(seconds: number): void {
-    const value = Number.isFinite(seconds) && seconds > 0 ? seconds : 0;
-    if (this.uShutter.value !== value) this.uShutter.value = value; // (a float store boxes: only on change)
   }
 
   dispose(): void {

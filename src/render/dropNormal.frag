@@ -13,6 +13,7 @@ in vec2 vAxis;
 in float vCoverageScale;
 in float vTip;
 flat in vec4 vOutline;
+in float vBlur;
 #ifdef DROP_ID
 flat in int vDrop;
 #endif
@@ -21,7 +22,12 @@ out vec4 fragColor;
 
 void main() {
   dropOutline = vOutline;
-  vec4 surface = dropSurfaceShaped(vLocal, vAxes, vHeight, vEta, vAxis, vCoverageScale, vTip);
+  // smeared over the exposure as the lenses are (dropLens.frag)
+  vec2 local = vLocal;
+  float exposed = 1.0;
+  if (vBlur > 0.0) exposed = motionSmear(vLocal, vAxes, vBlur, local);
+  vec4 surface = dropSurfaceShaped(local, vAxes, vHeight, vEta, vAxis, vCoverageScale, vTip);
+  surface.a *= exposed;
   if (surface.a <= 0.0) discard;
 #ifdef DROP_ID
   // the drop's place in the buffer + 1, in three bytes (0: no drop)

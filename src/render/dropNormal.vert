@@ -9,6 +9,7 @@ out float vEta;           // cap height over contact radius
 out vec2 vAxis;           // unit motion direction in (u, v)
 out float vCoverageScale; // < 1 for sub-pixel drops drawn a pixel wide
 flat out vec4 vOutline;   // the contact line's harmonics (dropQuad.glsl pinnedOutline)
+out float vBlur;          // the way the drop went during the exposure, m (0: sharp)
 out float vTip;           // rear reach in rear semi-axes (1 rounded; dropQuad.glsl)
 #ifdef DROP_ID
 flat out int vDrop;       // the drop's place in the drop buffer (ground truth's instance pass)
@@ -26,6 +27,7 @@ void main() {
   vCoverageScale = q.coverageScale;
   vTip = q.tip;
   vOutline = q.outline;
+  vBlur = q.blur;
 #ifdef DROP_ID
   vDrop = gl_VertexID >> 2;
 #endif

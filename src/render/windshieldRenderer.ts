@@ -333,7 +333,7 @@ export class WindshieldRenderer {
     const debugView = s.debugView;
     if (debugView !== 'none') this.wiper.mesh.visible = false;
     // the exposure: a share of the frame's time (at most a 24 fps frame's), as a film camera's shutter
-    this.dropLenses.setShutter((Math.min(Math.max(dt, 0), 1 / 24) * s.shutterAngle) / 360);
+    this.drops.setShutter((Math.min(Math.max(dt, 0), 1 / 24) * s.shutterAngle) / 360);
     const dropPass = DROP_PASSES.includes(this.dropPass) ? this.dropPass : this.badDropPass();
     const viaNormalMap = dropPass === 'normal-map' && debugView === 'none' && this.drops.count > 0;
     this.dropLenses.mesh.visible = debugView === 'none' && !viaNormalMap && this.drops.count > 0;

@@ -93,6 +93,9 @@ describe('the look (screenshots)', () => {
   it('drops blown up the glass at speed', async () => {
     const errors = vi.spyOn(console, 'error');
     const { renderer, sim, view, frame } = await setup({ carSpeed: 110, rainRate: 0 });
+    // drawn sharp: the drop mask below (a render that advances no time) must be the drops' pixels
+    // in the frame (tests/render/motionBlur.browser.test.ts covers the smear)
+    view.settings.shutterAngle = 0;
     scatterDrops(sim, 600, 11);
     for (let i = 0; i < 5; i++) {
       sim.update(1 / 30);
