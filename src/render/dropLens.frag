@@ -25,6 +25,10 @@ flat in vec3 vAmbient;
 in float vBlur;
 out vec4 fragColor;
 
+// Steps of the search for where the refracted ray leaves the cap (ballLens.browser.test.ts: the
+// image through a drop seen 31° off the glass's normal against a ray-traced one).
+const int EXIT_STEPS = 2;
+
 void main() {
   dropOutline = vOutline;
   ambientLight = vAmbient;
@@ -37,8 +41,38 @@ void main() {
   vec4 drop = dropSurfaceShaped(local, vAxes, vHeight, vEta, vAxis, vCoverageScale, vTip);
   drop.a *= exposed;
   vec3 N = normalize(vNormal);
-  vec3 nDrop = normalFromTangential(drop.xy, normalize(vTangentU), glassTangentV(), N);
   vec3 V = normalize(vView);
+  // The ray enters the water here but leaves the cap where it meets the surface, beside this point
+  // when it runs slanted through the water (a view off the glass's normal): the point along the
+  // refracted ray whose height over the glass is the cap's there, found by regula falsi (Illinois)
+  // between the entry (below the surface) and the apex's height (above it); the ray leaves through
+  // that point's normal.
+  vec3 Tu = normalize(vTangentU);
+  vec3 Tv = glassTangentV();
+  vec3 inWater = refract(V, -N, 1.0 / WATER_IOR);
+  float rise = max(dot(inWater, N), 0.2); // height gained per unit along the ray
+  vec2 across = vec2(dot(inWater, Tu), dot(inWater, Tv));
+  vec2 step = vec2(dot(across, vAxis), dot(across, vec2(-vAxis.y, vAxis.x))); // in the drop's frame
+  vec4 exit = drop;
+  float a = 0.0;
+  float fa = drop.z;
+  float b = vHeight / rise;
+  float fb = dropSurfaceShaped(local + b * step, vAxes, vHeight, vEta, vAxis, vCoverageScale, vTip).z - vHeight;
+  for (int k = 0; k < EXIT_STEPS; k++) {
+    float c = (a * fb - b * fa) / min(fb - fa, -1e-12);
+    exit = dropSurfaceShaped(local + c * step, vAxes, vHeight, vEta, vAxis, vCoverageScale, vTip);
+    float fc = exit.z - c * rise;
+    if (fc > 0.0) {
+      a = c;
+      fa = fc;
+      fb *= 0.5;
+    } else {
+      b = c;
+      fb = fc;
+      fa *= 0.5;
+    }
+  }
+  vec3 nDrop = normalFromTangential(exit.a > 0.0 ? exit.xy : drop.xy, Tu, Tv, N);
   float t;
   vec3 lens = throughWater(V, N, nDrop, t);
   // Small-drop level of detail: a lens a few pixels wide cannot show its image, only its light.
@@ -48,9 +82,6 @@ void main() {
   // image: the lower half sees the sky above), plus the soft glint; its dark rim fades out with
   // the detail.
   float detail = smoothstep(1.0, 4.0, vPixels);
-  vec3 inWater = refract(V, -N, 1.0 / WATER_IOR);
-  vec3 Tu = normalize(vTangentU);
-  vec3 Tv = glassTangentV();
   vec3 average = vec3(0.0);
   for (int k = 0; k < 4; k++) {
     vec2 slope = 0.55 * vec2(k == 0 ? 1.0 : k == 1 ? -1.0 : 0.0, k == 2 ? 1.0 : k == 3 ? -1.0 : 0.0);
