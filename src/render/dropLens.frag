@@ -25,9 +25,26 @@ flat in vec3 vAmbient;
 in float vBlur;
 out vec4 fragColor;
 
-// Steps of the search for where the refracted ray leaves the cap (ballLens.browser.test.ts: the
-// image through a drop seen 31° off the glass's normal against a ray-traced one).
-const int EXIT_STEPS = 2;
+// Where a ray that enters the water at `local` (the drop's frame, m), going `step` along the glass
+// and `rise` out of it per unit, leaves the cap. The cap (dropShape.glsl) is a sphere in units of
+// the contact ellipse's semi-axes and of the apex height over η, so the exit is a ray-sphere
+// intersection, on the half (front or rear semi-axis) it lands in; the rear tip and a pinned
+// outline's harmonics are left out of it (they reshape the rim, where little is seen through).
+vec2 sphereExit(vec2 local, vec2 step, float rise, float a, float b, float height, float eta) {
+  float rho = (1.0 + eta * eta) / (2.0 * eta);
+  vec3 o = vec3(local.x / a, local.y / b, rho - eta);
+  vec3 d = vec3(step.x / a, step.y / b, rise * eta / height);
+  float p = dot(o, d);
+  float dd = dot(d, d);
+  return local + step * ((-p + sqrt(max(p * p - dd * (dot(o, o) - rho * rho), 0.0))) / dd);
+}
+
+vec2 capExit(vec2 local, vec2 step, float rise, vec3 axes, float height, float eta) {
+  vec2 at = sphereExit(local, step, rise, local.x >= 0.0 ? axes.x : axes.y, axes.z, height, eta);
+  // a ray that crosses into the other half leaves through that half's sphere
+  if ((at.x >= 0.0) != (local.x >= 0.0)) at = sphereExit(local, step, rise, at.x >= 0.0 ? axes.x : axes.y, axes.z, height, eta);
+  return at;
+}
 
 void main() {
   dropOutline = vOutline;
@@ -43,36 +60,20 @@ void main() {
   vec3 N = normalize(vNormal);
   vec3 V = normalize(vView);
   // The ray enters the water here but leaves the cap where it meets the surface, beside this point
-  // when it runs slanted through the water (a view off the glass's normal): the point along the
-  // refracted ray whose height over the glass is the cap's there, found by regula falsi (Illinois)
-  // between the entry (below the surface) and the apex's height (above it); the ray leaves through
+  // when it runs slanted through the water (a view off the glass's normal): it leaves through
   // that point's normal.
   vec3 Tu = normalize(vTangentU);
   vec3 Tv = glassTangentV();
   vec3 inWater = refract(V, -N, 1.0 / WATER_IOR);
-  float rise = max(dot(inWater, N), 0.2); // height gained per unit along the ray
   vec2 across = vec2(dot(inWater, Tu), dot(inWater, Tv));
   vec2 step = vec2(dot(across, vAxis), dot(across, vec2(-vAxis.y, vAxis.x))); // in the drop's frame
-  vec4 exit = drop;
-  float a = 0.0;
-  float fa = drop.z;
-  float b = vHeight / rise;
-  float fb = dropSurfaceShaped(local + b * step, vAxes, vHeight, vEta, vAxis, vCoverageScale, vTip).z - vHeight;
-  for (int k = 0; k < EXIT_STEPS; k++) {
-    float c = (a * fb - b * fa) / min(fb - fa, -1e-12);
-    exit = dropSurfaceShaped(local + c * step, vAxes, vHeight, vEta, vAxis, vCoverageScale, vTip);
-    float fc = exit.z - c * rise;
-    if (fc > 0.0) {
-      a = c;
-      fa = fc;
-      fb *= 0.5;
-    } else {
-      b = c;
-      fb = fc;
-      fa *= 0.5;
-    }
+  // (a drop a few pixels wide shows its light, not its image, below: it is left as it is)
+  vec2 tangential = drop.xy;
+  if (vPixels > 1.0) {
+    vec4 exit = dropSurfaceShaped(capExit(local, step, max(dot(inWater, N), 0.05), vAxes, vHeight, vEta), vAxes, vHeight, vEta, vAxis, vCoverageScale, vTip);
+    if (exit.a > 0.0) tangential = exit.xy;
   }
-  vec3 nDrop = normalFromTangential(exit.a > 0.0 ? exit.xy : drop.xy, Tu, Tv, N);
+  vec3 nDrop = normalFromTangential(tangential, Tu, Tv, N);
   float t;
   vec3 lens = throughWater(V, N, nDrop, t);
   // Small-drop level of detail: a lens a few pixels wide cannot show its image, only its light.

@@ -117,6 +117,8 @@ async function run(): Promise<BenchResult | null> {
   const sim = createSimulation({ carSpeed: 40, rainRate: 0 }, { capacity: Math.max(1024, target * 2) });
   // ?dropPass=normal-map draws the drops through the screen-space normal map (default: lenses)
   const view = new WindshieldRenderer(renderer, sim, { fov: 75, dropPass: query.get('dropPass') === 'normal-map' ? 'normal-map' : 'lenses' });
+  // e.g. shutterAngle=0: the drops drawn without motion blur
+  if (query.has('shutterAngle')) view.settings.shutterAngle = Number(query.get('shutterAngle'));
   // background=night: the night road with the night preset's look (HDR path, bloom, tone mapping)
   const background =
     backgroundKind === 'road' || backgroundKind === 'night'
