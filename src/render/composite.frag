@@ -21,6 +21,27 @@ uniform vec3 uMist;             // (amount 0…1, m per tile, texels per tile)
 uniform sampler2D uWetness;     // glass UV × uWet.xy: R = wetness of the film 0…1 (WetnessMap)
 uniform vec4 uWet;              // (glass UV → wetness UV x, y; film strength; one wetness texel in its UV)
 #endif
+#if BLADE_FILM
+uniform sampler2D uBladeFilm;   // per angle round the wiper's pivot (−π…π over x): when the blade last passed, s (BladeFilm)
+uniform vec4 uFilmWiper;        // (pivot u m, pivot v m, inner radius m, outer radius m)
+uniform vec2 uFilmClock;        // (the renderer's time, s; film strength: the look's wetFilm)
+// The film the blade leaves dries in about a second; its streaks, where the rubber edge chatters,
+// are thicker and last a few (e-folding times, s).
+const float FILM_DRYING = 0.5;
+const float STREAK_DRYING = 1.5;
+// Streaks: thin arcs at a few radii along the blade, 0.6–1.6 mm wide.
+float bladeStreaks(float radius) {
+  float along = (radius - uFilmWiper.z) / max(uFilmWiper.w - uFilmWiper.z, 1e-3);
+  float sum = 0.0;
+  for (int k = 0; k < 5; k++) {
+    float at = fract(0.137 + 0.618034 * float(k) + 0.05 * sin(float(k) * 7.3));
+    float width = (0.0006 + 0.001 * fract(0.37 * float(k) + 0.11)) / max(uFilmWiper.w - uFilmWiper.z, 1e-3);
+    float x = (along - at) / width;
+    sum += exp(-x * x);
+  }
+  return sum;
+}
+#endif
 
 in vec3 vBackground;
 in vec2 vSurf;
@@ -92,6 +113,21 @@ void main() {
   vec3 lens = throughWater(normalize(vView), N, mistNormal(mist, normalize(vTangentU), glassTangentV(), N), t);
   vec3 droplets = mix(dry, lens, mistCover);
   color = mix(color, droplets, resolved);
+#endif
+#if BLADE_FILM
+  {
+    // behind the blade: a film that dries in about a second, thicker streaks that last longer;
+    // it softens and slightly bends the view, its streaks more than the rest
+    vec2 fromPivot = vSurf - uFilmWiper.xy;
+    float radius = length(fromPivot);
+    float age = uFilmClock.x - texture(uBladeFilm, vec2(atan(fromPivot.y, fromPivot.x) / 6.2831853 + 0.5, 0.5)).r;
+    float onBlade = step(uFilmWiper.z, radius) * step(radius, uFilmWiper.w);
+    float streak = age < 6.0 * STREAK_DRYING ? bladeStreaks(radius) * exp(-age / STREAK_DRYING) : 0.0;
+    float film = onBlade * (0.35 * exp(-age / FILM_DRYING) + 0.6 * streak);
+    vec2 bend = 0.01 * vec2(dFdx(film), dFdy(film));
+    vec3 filmView = mix(texture(uDryBackground, bgUv + bend).rgb, mistColor, 0.4);
+    color = mix(color, filmView, clamp(film * uFilmClock.y, 0.0, 1.0));
+  }
 #endif
 #if WET
   // Hydrophilic glass has no Lotus effect: a running drop leaves a film, not clean glass. The film

@@ -77,12 +77,16 @@ export class GlassComposite {
     uFritBand: { value: number };
     uWetness: { value: Texture | null };
     uWet: { value: Vector4 };
+    uBladeFilm: { value: Texture | null };
+    uFilmWiper: { value: Vector4 };
+    uFilmClock: { value: Vector2 };
   };
   private dryBackground: Texture | null = null;
   private debugView = 0;
   private mistResolved = 0;
   private dropMap = 0;
   private wet = 0;
+  private bladeFilm = 0;
   /** Width of the solid black frit band, m (shared with the wiper, which hides behind it). */
   readonly fritSolid = { value: 0.012 };
   /** Width of the dotted fade of the frit inside the solid band, m. */
@@ -132,12 +136,15 @@ export class GlassComposite {
       uFritBand: { value: this.fritSolid.value + this.fritFade },
       uWetness: { value: null },
       uWet: { value: new Vector4(1, 1, 0, 0) },
+      uBladeFilm: { value: null },
+      uFilmWiper: { value: new Vector4() },
+      uFilmClock: { value: new Vector2() },
     };
     const material = (frit: number): ShaderMaterial =>
       new ShaderMaterial({
         name: frit ? 'GlassCompositeBorder' : 'GlassComposite',
         glslVersion: GLSL3,
-        defines: { FRIT: frit, DEBUG_VIEW: 0, MIST_RESOLVED: 0, DROP_MAP: 0, WET: 0 },
+        defines: { FRIT: frit, DEBUG_VIEW: 0, MIST_RESOLVED: 0, DROP_MAP: 0, WET: 0, BLADE_FILM: 0 },
         vertexShader: resolveIncludes(vertexShader, 'composite.vert'),
         fragmentShader: resolveIncludes(fragmentShader, 'composite.frag'),
         uniforms: { ...this.uniforms, ...this.lensUniforms },
@@ -229,12 +236,26 @@ export class GlassComposite {
     this.uniforms.uWet.value.set(scaleU, scaleV, strength, 1 / Math.max(image?.width ?? 1, 1));
   }
 
+  /**
+   * The film the wiper blade leaves (BladeFilm; null: none, compiled out): when the blade last
+   * passed each angle round the pivot, the renderer's time now, the blade's radii and the film's
+   * strength (the look's wetFilm; 0 = not drawn).
+   */
+  setBladeFilm(texture: Texture | null, time: number, pivotU: number, pivotV: number, inner: number, outer: number, strength: number): void {
+    const on = texture !== null && strength > 0 && outer > inner;
+    this.setDefine('bladeFilm', on ? 1 : 0);
+    if (!on) return;
+    this.uniforms.uBladeFilm.value = texture;
+    this.uniforms.uFilmWiper.value.set(pivotU, pivotV, inner, outer);
+    this.uniforms.uFilmClock.value.set(time, strength);
+  }
+
   setDebugView(view: DebugView): void {
     this.setDefine('debugView', DEBUG_VIEW_CODES[view] ?? 0); // an unknown view: the final image
   }
 
   /** Switches a compile-time variant (three keeps each program, so switching back is free). */
-  private setDefine(name: 'debugView' | 'mistResolved' | 'dropMap' | 'wet', value: number): void {
+  private setDefine(name: 'debugView' | 'mistResolved' | 'dropMap' | 'wet' | 'bladeFilm', value: number): void {
     if (this[name] === value) return;
     this[name] = value;
     for (const m of this.materials) {
@@ -242,6 +263,7 @@ export class GlassComposite {
       m.defines.MIST_RESOLVED = this.mistResolved;
       m.defines.DROP_MAP = this.dropMap;
       m.defines.WET = this.wet;
+      m.defines.BLADE_FILM = this.bladeFilm;
       m.needsUpdate = true;
     }
   }

@@ -120,10 +120,13 @@ export class TrailMap {
   private readonly drops: DropBuffer;
   /** Drops slower than this leave no trail, m/s. */
   private readonly minSpeed: number;
+  /** The wiper blade's half-width added to its swept sector, m. */
+  readonly bladeHalfWidth: number;
 
   constructor(quad: FullScreenTriangle, drops: DropBuffer, glass: GlassUniforms, options: TrailMapOptions = {}) {
     this.drops = drops;
     this.minSpeed = options.minSpeed ?? 0.005;
+    this.bladeHalfWidth = options.bladeHalfWidth ?? 0.008;
     this.quad = quad;
     this.refillInterval = Math.max(0, options.refillInterval ?? 1 / 20);
     const width = Math.max(2, Math.round(options.resolution ?? 1024));
@@ -205,7 +208,7 @@ export class TrailMap {
         uGlassSize: glass.uGlassSize,
         uWiper: this.uWiper,
         uSweep: this.uSweep,
-        uBladeHalfWidth: { value: options.bladeHalfWidth ?? 0.008 },
+        uBladeHalfWidth: { value: this.bladeHalfWidth },
       },
       ...minBlend,
     });

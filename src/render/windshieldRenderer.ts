@@ -33,6 +33,7 @@ import { describeValue } from '../sim/describe';
 import { fitFieldOfView, placeMountedCamera, placeWindshieldCamera, type CameraMount } from './view';
 import { WetnessMap } from './wetnessMap';
 import { WiperMesh } from './wiperMesh';
+import { BladeFilm } from './bladeFilm';
 
 export interface WindshieldRendererOptions {
   /** The look to start from (see LOOK_SPECS); a bad value is reported and its default used. */
@@ -110,6 +111,7 @@ export class WindshieldRenderer {
   private readonly wetness = new WetnessMap();
   private readonly hdr: HdrOutput;
   private readonly focus: Focus;
+  private readonly bladeFilm = new BladeFilm();
   /** The HDR path is in force (the materials compiled with HDR_OUTPUT). */
   private hdrOn = false;
   /** The background's copies (dry glass, haze) are half floats. */
@@ -357,6 +359,8 @@ export class WindshieldRenderer {
     // out their surface in place)
     this.dropNormals.updatePixelAngle(this.camera);
     if (debugView === 'drops' || viaNormalMap) this.dropNormals.render(renderer, this.camera);
+    // the sector the blade swept, before the trail map takes it
+    this.bladeFilm.update(dt, sim.wiper, this.trail.bladeHalfWidth);
     this.trail.update(renderer, dt, sim.mist.coverageRate, s.mistRefillGain, sim.wiper, this.glass, this.microDroplets, undefined, this.rainRefill());
 
     const c = this.composite;
@@ -370,6 +374,8 @@ export class WindshieldRenderer {
     c.setDropMap(viaNormalMap);
     this.wetness.update(s.wetFilm > 0 ? sim.wetness : undefined, sim.glass.width, sim.glass.height, renderer);
     c.setWetness(this.wetness.active ? this.wetness.texture : null, this.wetness.scale.x, this.wetness.scale.y, s.wetFilm);
+    const w = sim.wiper;
+    c.setBladeFilm(this.bladeFilm.active && debugView === 'none' ? this.bladeFilm.texture : null, this.bladeFilm.time, w.pivotU, w.pivotV, w.innerRadius, w.outerRadius, s.wetFilm);
 
     // the scene's background clears colour and depth (three sets its own clear colour for it, so
     // the caller's stays untouched)
@@ -426,6 +432,7 @@ export class WindshieldRenderer {
     this.state.save(renderer);
     this.placeCamera();
     this.drops.update(this.sim.pool, renderer);
+    this.bladeFilm.update(dt, this.sim.wiper, this.trail.bladeHalfWidth);
     this.trail.update(renderer, dt, this.sim.mist.coverageRate, this.settings.mistRefillGain, this.sim.wiper, this.glass, this.microDroplets, refillInterval, this.rainRefill());
     this.state.restore(renderer);
   }
@@ -536,6 +543,7 @@ export class WindshieldRenderer {
     this.hdr.dispose();
     this.focus.dispose();
     this.wetness.dispose();
+    this.bladeFilm.dispose();
     this.composite.dispose();
     this.wiper.dispose();
     this.dropLenses.dispose();
