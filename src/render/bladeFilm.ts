@@ -16,8 +16,6 @@ const BINS = 720;
 export class BladeFilm {
   readonly texture: DataTexture;
   private readonly data = new Float32Array(BINS);
-  /** Seconds the renderer has advanced (what the texture's times count). */
-  time = 0;
   /** Whether the blade has passed at all (until it has, there is no film to draw). */
   active = false;
 
@@ -32,19 +30,18 @@ export class BladeFilm {
   }
 
   /**
-   * Advances the clock by `dt` s and records the sector the blade swept since the wiper's last
-   * consumeSweep() (call before the trail map consumes it), widened by the blade's half-width at
-   * mid-radius.
+   * Records the sector the blade swept since the wiper's last consumeSweep() (call before the
+   * trail map consumes it) as passed at `time` (the renderer's clock, s), widened by the blade's
+   * half-width at mid-radius.
    */
-  update(dt: number, wiper: WiperView, bladeHalfWidth: number): void {
-    if (Number.isFinite(dt) && dt > 0) this.time += dt;
+  update(time: number, wiper: WiperView, bladeHalfWidth: number): void {
     const from = wiper.sweptFrom;
     const to = wiper.sweptTo;
     if (!(to >= from)) return;
     const widen = bladeHalfWidth / Math.max(0.5 * (wiper.innerRadius + wiper.outerRadius), 1e-3);
     const first = Math.floor(BladeFilm.bin(from - widen));
     const last = Math.ceil(BladeFilm.bin(to + widen));
-    for (let k = first; k <= last; k++) this.data[((k % BINS) + BINS) % BINS] = this.time;
+    for (let k = first; k <= last; k++) this.data[((k % BINS) + BINS) % BINS] = time;
     this.active = true;
     this.texture.needsUpdate = true;
   }

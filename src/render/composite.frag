@@ -75,6 +75,37 @@ vec3 mistNormal(vec4 mist, vec3 Tu, vec3 Tv, vec3 N) {
 // dark areas a little and grows halos round lights; nothing is absorbed.
 const float WIDE_SCATTER = 0.5;
 
+// Sub-millimetre droplets (issue 24, item 5): the rain's smallest impacts, resolved one by one
+// where a pixel is no wider than a few of them. On a grid of SUB_CELL cells, a cell holds one for
+// its lifetime (uSubDrops.y, s: until it merges into the mist or a running drop takes it), then a
+// new one somewhere else in it, each with probability uSubDrops.x: the rain's rate of such impacts
+// × the lifetime × a cell's area, so that more rain shows more of them. Each appears and fades
+// over a tenth of its life, and only where the trail map says the glass is covered (the trail
+// refilling after a drop or the blade brings them back one by one).
+uniform vec4 uSubDrops;          // (probability per cell and life, lifetime s, renderer time s, 0)
+const float SUB_CELL = 0.002;    // m
+float subHash(vec3 p) {
+  return fract(sin(dot(p, vec3(12.9898, 78.233, 37.719))) * 43758.5453);
+}
+// The droplets' cover at s (glass, m) for a pixel `pixel` m wide, 0…1: one per cell at most,
+// 0.1–0.35 mm in radius, drawn at least most of a pixel wide, their cover scaled by the area ratio.
+float subDroplets(vec2 s, float pixel, float density) {
+  vec2 cell = floor(s / SUB_CELL);
+  float phase = uSubDrops.z / uSubDrops.y + subHash(vec3(cell, 0.5));
+  float life = floor(phase);
+  float age = phase - life;
+  vec3 key = vec3(cell, life);
+  if (subHash(key + 1.7) >= uSubDrops.x) return 0.0;
+  float radius = mix(0.0001, 0.00035, subHash(key + 2.3));
+  float drawn = max(radius, 0.6 * pixel);
+  vec2 centre = (cell + mix(vec2(0.2), vec2(0.8), vec2(subHash(key + 3.1), subHash(key + 4.9)))) * SUB_CELL;
+  float r = length(s - centre);
+  float cover = clamp((drawn - r) / max(pixel, 1e-6) + 0.5, 0.0, 1.0) * (radius * radius) / (drawn * drawn);
+  // born once the trail map has refilled past its own share, fading in and out
+  float present = step(subHash(key + 5.3), density) * smoothstep(0.0, 0.1, age) * (1.0 - smoothstep(0.9, 1.0, age));
+  return cover * present;
+}
+
 void main() {
   ambientLight = vAmbient;
   float pixel = length(fwidth(vSurf)); // footprint of this pixel on the glass, m
@@ -129,6 +160,11 @@ void main() {
     color = mix(color, filmView, clamp(film * uFilmClock.y, 0.0, 1.0));
   }
 #endif
+  if (uSubDrops.x > 0.0 && pixel < 0.0015) {
+    // each a tiny lens: the scene behind it gathered a little brighter, as the small drops' points
+    float sub = subDroplets(vSurf, pixel, density);
+    color = mix(color, mistColor * 1.25 + 0.02 * ambientLight, sub);
+  }
 #if WET
   // Hydrophilic glass has no Lotus effect: a running drop leaves a film, not clean glass. The film
   // is thickest where it was just laid and thins as it dries, so its edges are slopes that bend

@@ -80,6 +80,7 @@ export class GlassComposite {
     uBladeFilm: { value: Texture | null };
     uFilmWiper: { value: Vector4 };
     uFilmClock: { value: Vector2 };
+    uSubDrops: { value: Vector4 };
   };
   private dryBackground: Texture | null = null;
   private debugView = 0;
@@ -139,6 +140,7 @@ export class GlassComposite {
       uBladeFilm: { value: null },
       uFilmWiper: { value: new Vector4() },
       uFilmClock: { value: new Vector2() },
+      uSubDrops: { value: new Vector4(0, 20, 0, 0) },
     };
     const material = (frit: number): ShaderMaterial =>
       new ShaderMaterial({
@@ -248,6 +250,11 @@ export class GlassComposite {
     this.uniforms.uBladeFilm.value = texture;
     this.uniforms.uFilmWiper.value.set(pivotU, pivotV, inner, outer);
     this.uniforms.uFilmClock.value.set(time, strength);
+  }
+
+  /** The sub-millimetre droplets (composite.frag subDroplets): probability per cell and life (0: none), lifetime s, the renderer's time s. */
+  setSubDrops(probability: number, lifetime: number, time: number): void {
+    this.uniforms.uSubDrops.value.set(probability > 0 ? probability : 0, Math.max(lifetime, 1e-3), time, 0);
   }
 
   setDebugView(view: DebugView): void {

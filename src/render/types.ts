@@ -22,6 +22,8 @@ export interface MistView {
   readonly coverageRate: number;
   /** Of the water, the traffic's spray, m/s (no log lists its droplets); absent: none. */
   readonly sprayVolumeRate?: number;
+  /** Rain impacts too small to be drops (mist-sized), per m² per s; absent: none drawn one by one. */
+  readonly impactRate?: number;
 }
 
 /** The wet film moving drops leave on hydrophilic glass (src/sim `WetnessField` satisfies it). */

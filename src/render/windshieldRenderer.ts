@@ -63,6 +63,15 @@ export interface WindshieldRendererOptions {
   dropPass?: DropPass;
 }
 
+/**
+ * How long a sub-millimetre droplet stays on the glass as itself, s, before it merges into the
+ * mist or a running drop takes it (composite.frag subDroplets): with the rain's rate of such
+ * impacts it sets how many show at once.
+ */
+const SUB_DROP_LIFETIME = 20;
+/** The sub-millimetre droplets' grid, m (composite.frag SUB_CELL). */
+const SUB_CELL = 0.002;
+
 /** Linear colour of what surrounds the glass (roof lining, dashboard). */
 const INTERIOR = new Color(0.012, 0.011, 0.01);
 
@@ -112,6 +121,8 @@ export class WindshieldRenderer {
   private readonly hdr: HdrOutput;
   private readonly focus: Focus;
   private readonly bladeFilm = new BladeFilm();
+  /** Seconds rendered (render(dt) and updateTrail(dt) advance it): the clock of the blade's film and the sub-millimetre droplets. */
+  private time = 0;
   /** The HDR path is in force (the materials compiled with HDR_OUTPUT). */
   private hdrOn = false;
   /** The background's copies (dry glass, haze) are half floats. */
@@ -360,7 +371,8 @@ export class WindshieldRenderer {
     this.dropNormals.updatePixelAngle(this.camera);
     if (debugView === 'drops' || viaNormalMap) this.dropNormals.render(renderer, this.camera);
     // the sector the blade swept, before the trail map takes it
-    this.bladeFilm.update(dt, sim.wiper, this.trail.bladeHalfWidth);
+    if (Number.isFinite(dt) && dt > 0) this.time += dt;
+    this.bladeFilm.update(this.time, sim.wiper, this.trail.bladeHalfWidth);
     this.trail.update(renderer, dt, sim.mist.coverageRate, s.mistRefillGain, sim.wiper, this.glass, this.microDroplets, undefined, this.rainRefill());
 
     const c = this.composite;
@@ -370,12 +382,16 @@ export class WindshieldRenderer {
     c.setRefraction(s.refractionContrast, s.brightness);
     c.setMist(s.mist ? 1 : 0, this.microDroplets.tileSize, this.microDroplets.texelsPerTile, this.metresPerPixel);
     c.setSpecular(s.specular ? 1 : 0, this.sunDirection);
+    // the sub-millimetre droplets: the rain's rate of them (impacts below the smallest drop the
+    // simulation keeps) × their lifetime × a cell's area (composite.frag SUB_CELL)
+    const impacts = s.mist ? (sim.mist.impactRate ?? 0) : 0;
+    c.setSubDrops(Math.min(0.9, impacts * SUB_DROP_LIFETIME * SUB_CELL * SUB_CELL), SUB_DROP_LIFETIME, this.time);
     c.setDebugView(debugView);
     c.setDropMap(viaNormalMap);
     this.wetness.update(s.wetFilm > 0 ? sim.wetness : undefined, sim.glass.width, sim.glass.height, renderer);
     c.setWetness(this.wetness.active ? this.wetness.texture : null, this.wetness.scale.x, this.wetness.scale.y, s.wetFilm);
     const w = sim.wiper;
-    c.setBladeFilm(this.bladeFilm.active && debugView === 'none' ? this.bladeFilm.texture : null, this.bladeFilm.time, w.pivotU, w.pivotV, w.innerRadius, w.outerRadius, s.wetFilm);
+    c.setBladeFilm(this.bladeFilm.active && debugView === 'none' ? this.bladeFilm.texture : null, this.time, w.pivotU, w.pivotV, w.innerRadius, w.outerRadius, s.wetFilm);
 
     // the scene's background clears colour and depth (three sets its own clear colour for it, so
     // the caller's stays untouched)
@@ -432,7 +448,8 @@ export class WindshieldRenderer {
     this.state.save(renderer);
     this.placeCamera();
     this.drops.update(this.sim.pool, renderer);
-    this.bladeFilm.update(dt, this.sim.wiper, this.trail.bladeHalfWidth);
+    if (Number.isFinite(dt) && dt > 0) this.time += dt;
+    this.bladeFilm.update(this.time, this.sim.wiper, this.trail.bladeHalfWidth);
     this.trail.update(renderer, dt, this.sim.mist.coverageRate, this.settings.mistRefillGain, this.sim.wiper, this.glass, this.microDroplets, refillInterval, this.rainRefill());
     this.state.restore(renderer);
   }
