@@ -82,7 +82,7 @@ const float WIDE_SCATTER = 0.5;
 // × the lifetime × a cell's area, so that more rain shows more of them. Each appears and fades
 // over a tenth of its life, and only where the trail map says the glass is covered (the trail
 // refilling after a drop or the blade brings them back one by one).
-uniform vec4 uSubDrops;          // (probability per cell and life, lifetime s, renderer time s, 0)
+uniform vec4 uSubDrops;          // (probability per cell and life, lifetime s, renderer time s, defocus radius px: focus 'road')
 const float SUB_CELL = 0.002;    // m
 float subHash(vec3 p) {
   return fract(sin(dot(p, vec3(12.9898, 78.233, 37.719))) * 43758.5453);
@@ -101,6 +101,10 @@ float subDroplets(vec2 s, float pixel, float density) {
   vec2 centre = (cell + mix(vec2(0.2), vec2(0.8), vec2(subHash(key + 3.1), subHash(key + 4.9)))) * SUB_CELL;
   float r = length(s - centre);
   float cover = clamp((drawn - r) / max(pixel, 1e-6) + 0.5, 0.0, 1.0) * (radius * radius) / (drawn * drawn);
+  // defocused (focus 'road'), a droplet's light spreads over the lens's disc: its contrast falls
+  // with the disc's area, and a tenth of a millimetre under a disc of millimetres is gone
+  float blur = uSubDrops.w * pixel;
+  cover *= radius * radius / (radius * radius + blur * blur);
   // born once the trail map has refilled past its own share, fading in and out
   float present = step(subHash(key + 5.3), density) * smoothstep(0.0, 0.1, age) * (1.0 - smoothstep(0.9, 1.0, age));
   return cover * present;

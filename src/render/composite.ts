@@ -252,9 +252,13 @@ export class GlassComposite {
     this.uniforms.uFilmClock.value.set(time, strength);
   }
 
-  /** The sub-millimetre droplets (composite.frag subDroplets): probability per cell and life (0: none), lifetime s, the renderer's time s. */
-  setSubDrops(probability: number, lifetime: number, time: number): void {
-    this.uniforms.uSubDrops.value.set(probability > 0 ? probability : 0, Math.max(lifetime, 1e-3), time, 0);
+  /**
+   * The sub-millimetre droplets (composite.frag subDroplets): probability per cell and life (0:
+   * none), lifetime s, the renderer's time s, and the defocus of what lies on the glass, px (focus
+   * 'road'; 0 sharp).
+   */
+  setSubDrops(probability: number, lifetime: number, time: number, defocus: number): void {
+    this.uniforms.uSubDrops.value.set(probability > 0 ? probability : 0, Math.max(lifetime, 1e-3), time, defocus > 0 ? defocus : 0);
   }
 
   setDebugView(view: DebugView): void {

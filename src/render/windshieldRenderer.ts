@@ -385,7 +385,7 @@ export class WindshieldRenderer {
     // the sub-millimetre droplets: the rain's rate of them (impacts below the smallest drop the
     // simulation keeps) × their lifetime × a cell's area (composite.frag SUB_CELL)
     const impacts = s.mist ? (sim.mist.impactRate ?? 0) : 0;
-    c.setSubDrops(Math.min(0.9, impacts * SUB_DROP_LIFETIME * SUB_CELL * SUB_CELL), SUB_DROP_LIFETIME, this.time);
+    c.setSubDrops(Math.min(0.9, impacts * SUB_DROP_LIFETIME * SUB_CELL * SUB_CELL), SUB_DROP_LIFETIME, this.time, s.focus === 'road' ? blurRadius : 0);
     c.setDebugView(debugView);
     c.setDropMap(viaNormalMap);
     this.wetness.update(s.wetFilm > 0 ? sim.wetness : undefined, sim.glass.width, sim.glass.height, renderer);

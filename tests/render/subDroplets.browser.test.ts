@@ -89,6 +89,14 @@ describe('sub-millimetre droplets', () => {
     console.log(`${area.toFixed(1)} cm² of glass in view: ${counts.join('; ')}`);
     expect(perCm2[1]).toBeGreaterThan(1.2 * perCm2[0]);
     expect(perCm2[2]).toBeGreaterThan(1.2 * perCm2[1]);
+    // defocused with the drops (focus 'road': here a disc of ~5 px), a tenth of a millimetre is gone
+    const sharp = countDots(readCanvas(renderer));
+    view.settings.focus = 'road';
+    view.render(1 / 30);
+    const soft = countDots(readCanvas(renderer));
+    console.log(`35 mm/h under focus 'road': ${soft} droplets (${sharp} sharp)`);
+    expect(soft).toBeLessThan(0.1 * sharp);
+    view.settings.focus = 'none';
     // with the mist off, none
     view.settings.mist = false;
     view.render(1 / 30);
