@@ -169,7 +169,11 @@ describe('offline rendering', () => {
         }
         if (drop.radiusPx < 1) continue;
         const p = Math.floor(drop.y) * OUT_W + Math.floor(drop.x);
-        expect(truth.coverage[p], `drop ${drop.id} at (${drop.x}, ${drop.y}), ${drop.radiusPx} px`).toBeGreaterThan(0.5);
+        // a moving drop is smeared over the exposure (half the frame: the look's shutterAngle 180°):
+        // its centre is covered for the share of it its radius makes of its way
+        const way = Math.hypot(...drop.velocityPx) * (0.5 / FPS);
+        const share = Math.min(1, drop.radiusPx / Math.max(way, 1e-9));
+        expect(truth.coverage[p], `drop ${drop.id} at (${drop.x}, ${drop.y}), ${drop.radiusPx} px, way ${way.toFixed(1)} px`).toBeGreaterThan(0.35 * share); // (its edge antialiased over a pixel)
         checkedDrops++;
       }
     }
