@@ -22,7 +22,7 @@
  * simulated between two frames, default 10), --frames N (the first N only).
  * Camera: --camera-model dashcam|adas, --camera-param name=value (focalLength mm, fNumber,
  * focusDistance m, sensorWidth/sensorHeight mm, glassDistance m, pitch °, across m, up, k1, k2, p1,
- * p2), --camera ACROSS[,UP] (repeatable: a rig, each camera moved across by ACROSS m and up by UP of
+ * p2, exposureTime s), --camera ACROSS[,UP] (repeatable: a rig, each camera moved across by ACROSS m and up by UP of
  * the glass's height, ground truth per camera in cam0/, cam1/…).
  * --profile: print the renderer's passes' times after the first frame (for benchmarks: it changes
  * the frames after it).

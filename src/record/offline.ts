@@ -537,6 +537,8 @@ class CameraView {
   ) {
     const { width, height, renderWidth, renderHeight } = geometry;
     this.view = make(sim, false);
+    // a camera's own exposure smears the moving drops, not the look's share of the frame
+    if (geometry.model) this.view.exposureTime = geometry.model.exposureTime;
     this.view.setSize(renderWidth, renderHeight);
     this.view.setBackground(background);
     if (groundTruth) {

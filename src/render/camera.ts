@@ -32,6 +32,8 @@ export interface CameraModel {
   /** Tangential (decentring) distortion coefficients. */
   p1: number;
   p2: number;
+  /** Exposure time, s: drops that move are smeared over their way in it (a daylight exposure: milliseconds). */
+  exposureTime: number;
 }
 
 export type CameraPresetName = 'dashcam' | 'adas';
@@ -44,10 +46,12 @@ export type CameraPresetName = 'dashcam' | 'adas';
  *   lens with strong barrel distortion, 3 cm behind the glass by the mirror, aimed a little down.
  * - adas: a car's front camera, a 1/2.7-inch 1080p sensor (3 µm, 5.76 × 3.24 mm) behind a 6 mm f/1.6
  *   lens (52° across), little distortion, 2 cm behind the glass in its light shield.
+ * Both expose for a few milliseconds (1/250 s and 1/500 s), as by day: a drop running at 1 m/s
+ * smears over 4 and 2 mm of glass.
  */
 export const CAMERA_PRESETS: Readonly<Record<CameraPresetName, Readonly<CameraModel>>> = {
-  dashcam: { focalLength: 3, fNumber: 1.8, focusDistance: 1.7, sensorWidth: 5.57, sensorHeight: 3.13, glassDistance: 0.03, pitch: -4, across: 0, up: 0.85, k1: -0.28, k2: 0.07, p1: 0, p2: 0 },
-  adas: { focalLength: 6, fNumber: 1.6, focusDistance: 7.5, sensorWidth: 5.76, sensorHeight: 3.24, glassDistance: 0.02, pitch: -2, across: 0, up: 0.85, k1: -0.05, k2: 0.01, p1: 0, p2: 0 },
+  dashcam: { focalLength: 3, fNumber: 1.8, focusDistance: 1.7, sensorWidth: 5.57, sensorHeight: 3.13, glassDistance: 0.03, pitch: -4, across: 0, up: 0.85, k1: -0.28, k2: 0.07, p1: 0, p2: 0, exposureTime: 1 / 250 },
+  adas: { focalLength: 6, fNumber: 1.6, focusDistance: 7.5, sensorWidth: 5.76, sensorHeight: 3.24, glassDistance: 0.02, pitch: -2, across: 0, up: 0.85, k1: -0.05, k2: 0.01, p1: 0, p2: 0, exposureTime: 1 / 500 },
 };
 
 /** The camera's names, in order, and each field's accepted range. */
@@ -65,6 +69,7 @@ export const CAMERA_FIELDS: Readonly<Record<keyof CameraModel, readonly [number,
   k2: [-1, 1],
   p1: [-0.1, 0.1],
   p2: [-0.1, 0.1],
+  exposureTime: [0, 0.1],
 };
 
 /**

@@ -121,6 +121,11 @@ export class WindshieldRenderer {
   private readonly hdr: HdrOutput;
   private readonly focus: Focus;
   private readonly bladeFilm = new BladeFilm();
+  /**
+   * A camera's exposure time, s, for the drops' motion blur (a camera model's); null (default):
+   * the look's shutterAngle share of each frame's time.
+   */
+  exposureTime: number | null = null;
   /** Seconds rendered (render(dt) and updateTrail(dt) advance it): the clock of the blade's film and the sub-millimetre droplets. */
   private time = 0;
   /** The HDR path is in force (the materials compiled with HDR_OUTPUT). */
@@ -346,7 +351,7 @@ export class WindshieldRenderer {
     const debugView = s.debugView;
     if (debugView !== 'none') this.wiper.mesh.visible = false;
     // the exposure: a share of the frame's time (at most a 24 fps frame's), as a film camera's shutter
-    this.drops.setShutter((Math.min(Math.max(dt, 0), 1 / 24) * s.shutterAngle) / 360);
+    this.drops.setShutter(this.exposureTime ?? (Math.min(Math.max(dt, 0), 1 / 24) * s.shutterAngle) / 360);
     const dropPass = DROP_PASSES.includes(this.dropPass) ? this.dropPass : this.badDropPass();
     const viaNormalMap = dropPass === 'normal-map' && debugView === 'none' && this.drops.count > 0;
     this.dropLenses.mesh.visible = debugView === 'none' && !viaNormalMap && this.drops.count > 0;
