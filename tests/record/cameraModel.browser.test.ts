@@ -157,8 +157,7 @@ describe('a camera model', () => {
     const camera = { preset: 'dashcam' as const, k1: 0, k2: 0 };
     const result = await renderOffline({
       input: { images: [png, png], fps: 10 },
-      // drawn sharp: at 90 km/h the drops are smeared over the exposure, fainter than the mask's ½
-      scene: { preset: 'highway-heavy-rain', seed: 4, look: { shutterAngle: 0 } },
+      scene: { preset: 'highway-heavy-rain', seed: 4 },
       warmup: 3,
       video: false,
       groundTruth: true,
