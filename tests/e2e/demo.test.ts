@@ -215,7 +215,7 @@ describe('the demo', () => {
       await framesAbove(garbage, 0);
       const state = await garbage.evaluate(() => ({ params: window.windshield.params, settings: { ...window.windshield.settings } }));
       expect([state.params.rainRate, state.params.carSpeed, state.params.advancingAngle, state.params.recedingAngle]).toEqual([8, 60, 115, 95]);
-      expect(state.settings).toEqual({ refractionContrast: 1.25, brightness: 1.3, mist: true, specular: true, debugView: 'none', mistRefillGain: 1, wetFilm: 1, toneMapping: 'none', exposure: 0, bloomStrength: 0, bloomThreshold: 1, bloomRadius: 0.03, focus: 'glass', aperture: 4, sceneDistance: 20 });
+      expect(state.settings).toEqual({ refractionContrast: 1.25, brightness: 1.3, mist: true, specular: true, debugView: 'none', mistRefillGain: 1, wetFilm: 1, toneMapping: 'none', exposure: 0, bloomStrength: 0, bloomThreshold: 1, bloomRadius: 0.03, focus: 'glass', aperture: 4, sceneDistance: 20, shutterAngle: 180 });
       for (const key of ['rainRate', 'carSpeed', 'glass', 'debugView', 'brightness', 'mist']) {
         expect(warnings.some((w) => w.includes(key)), key).toBe(true);
       }

@@ -10,7 +10,7 @@ import { resolveScene } from '../../src/record/scene';
 
 /** The night preset's look, with every other row away from its default too (exposure, which the preset leaves at 0, included). */
 function nightLook(): WindshieldSettings {
-  return { ...defaultWindshieldSettings(), ...presetLook('night'), exposure: 0.5, refractionContrast: 1.6, brightness: 0.9, mist: false, specular: false, debugView: 'trail', mistRefillGain: 120, wetFilm: 0.4, focus: 'road', aperture: 7, sceneDistance: 40 };
+  return { ...defaultWindshieldSettings(), ...presetLook('night'), exposure: 0.5, refractionContrast: 1.6, brightness: 0.9, mist: false, specular: false, debugView: 'trail', mistRefillGain: 120, wetFilm: 0.4, focus: 'road', aperture: 7, sceneDistance: 40, shutterAngle: 90 };
 }
 
 describe('the look in a scene file', () => {
