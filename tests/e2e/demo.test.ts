@@ -212,6 +212,9 @@ describe('the demo', () => {
         bg: '<b id=injectedBg>clip</b>',
       });
       await garbage.goto(`${site.base}index.html?${query}`, { waitUntil: 'domcontentloaded' });
+      // the toasts say it as text, as the page loads (they leave after a few seconds, which a
+      // loaded machine may spend on the first frames)
+      await expect.poll(() => garbage.locator('.toast').count(), POLL).toBeGreaterThan(0);
       await framesAbove(garbage, 0);
       const state = await garbage.evaluate(() => ({ params: window.windshield.params, settings: { ...window.windshield.settings } }));
       expect([state.params.rainRate, state.params.carSpeed, state.params.advancingAngle, state.params.recedingAngle]).toEqual([8, 60, 115, 95]);
@@ -219,8 +222,6 @@ describe('the demo', () => {
       for (const key of ['rainRate', 'carSpeed', 'glass', 'debugView', 'brightness', 'mist']) {
         expect(warnings.some((w) => w.includes(key)), key).toBe(true);
       }
-      // the toasts say it as text
-      await expect.poll(() => garbage.locator('.toast').count(), POLL).toBeGreaterThan(0);
       expect(await garbage.locator('#injected, #injectedBg, .toast script, .toast img').count()).toBe(0);
       expect(await garbage.evaluate(() => (window as unknown as { __injected?: number }).__injected)).toBeUndefined();
       expect(dialogs).toBe(0);
@@ -300,10 +301,9 @@ describe('the demo', () => {
       await page.locator('#file').setInputFiles(resolve(root, 'tests/fixtures/road.webm'));
       await page.waitForFunction(() => window.windshield.player.backgroundSource?.ready === true && window.windshield.player.backgroundRequest.kind === 'video', undefined, { timeout: 30_000 });
       const videoA = await sampleCanvas(page);
-      await page.waitForTimeout(700);
-      const videoB = await sampleCanvas(page);
       expect(difference(videoA, stillB)).toBeGreaterThan(0.01); // not the road any more
-      expect(difference(videoA, videoB)).toBeGreaterThan(1e-3); // and it plays
+      // and it plays: a later frame differs (polled: a loaded machine may take a while to draw one)
+      await expect.poll(async () => difference(videoA, await sampleCanvas(page)), { timeout: 30_000, interval: 700 }).toBeGreaterThan(1e-3);
       expect(await page.evaluate(() => window.windshield.player.backgroundSource?.fellBack)).toBe(false);
 
       // a broken address: a short message (as text) and the road scene again, still animating
