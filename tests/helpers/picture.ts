@@ -77,3 +77,13 @@ export function screenPixel(view: WindshieldRenderer, glass: GlassShape, u: numb
   point.project(view.camera);
   return { x: (point.x * 0.5 + 0.5) * width, y: (point.y * 0.5 + 0.5) * height, distance };
 }
+
+/** A flat sRGB grey picture of `level`, `width` × `height` texels. */
+export function flatPicture(level: number, width = 64, height = 36): DataTexture {
+  const data = new Uint8Array(width * height * 4).fill(level);
+  for (let k = 3; k < data.length; k += 4) data[k] = 255;
+  const texture = new DataTexture(data, width, height, RGBAFormat, UnsignedByteType);
+  texture.colorSpace = SRGBColorSpace;
+  texture.needsUpdate = true;
+  return texture;
+}

@@ -4,25 +4,17 @@
 // and a straight line of the picture comes out bent by the Brown–Conrady coefficients given
 // (measured: the line's row in each column against the model's own projection).
 import { afterEach, describe, expect, it } from 'vitest';
-import { DataTexture, PerspectiveCamera, RGBAFormat, SRGBColorSpace, UnsignedByteType, Vector3 } from 'three';
+import { PerspectiveCamera, Vector3 } from 'three';
 import { createSimulation, surfacePoint } from '../../src/sim';
 import { resolveScene } from '../../src/record/scene';
 import { cameraLook, cameraMount, placeMountedCamera, distort, distortionMap, focalPixels, glassBlurPixels, pinholeFov, resolveCamera, type CameraModel } from '../../src/render';
 import { renderOffline } from '../../src/record/offline';
-import { screenPixel } from '../helpers/picture';
+import { screenPixel, flatPicture } from '../helpers/picture';
 import { addDrop, createRenderRig, disposeRenderRig, readCanvas, TextureBackground, type RenderRig } from '../helpers/renderHelpers';
 
 const W = 320;
 const H = 180;
 
-function flatPicture(level: number): DataTexture {
-  const data = new Uint8Array(64 * 36 * 4).fill(level);
-  for (let k = 3; k < data.length; k += 4) data[k] = 255;
-  const texture = new DataTexture(data, 64, 36, RGBAFormat, UnsignedByteType);
-  texture.colorSpace = SRGBColorSpace;
-  texture.needsUpdate = true;
-  return texture;
-}
 
 const warn = (message: string): void => {
   throw new Error(message);

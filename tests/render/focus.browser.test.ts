@@ -4,7 +4,7 @@
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, type WebGLRenderer } from 'three';
 import { circleOfConfusion, EYE_DISTANCE, type WindshieldRenderer } from '../../src/render';
-import { screenPixel } from '../helpers/picture';
+import { screenPixel, flatPicture } from '../helpers/picture';
 import { addDrop, createRenderRig, disposeRenderRig, readCanvas, TextureBackground, type TestSim } from '../helpers/renderHelpers';
 
 const W = 320;
@@ -32,14 +32,6 @@ function edgePicture(width = 1024, height = 576): DataTexture {
   return texture;
 }
 
-function flatPicture(level: number): DataTexture {
-  const data = new Uint8Array(64 * 36 * 4).fill(level);
-  for (let k = 3; k < data.length; k += 4) data[k] = 255;
-  const texture = new DataTexture(data, 64, 36, RGBAFormat, UnsignedByteType);
-  texture.colorSpace = SRGBColorSpace;
-  texture.needsUpdate = true;
-  return texture;
-}
 
 /** Circle of confusion radius in drawing-buffer pixels at the view's centre, as the renderer works it out. */
 function cocPixels(view: WindshieldRenderer, apertureMm: number, sceneDistance: number): number {

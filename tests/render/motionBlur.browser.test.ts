@@ -3,23 +3,15 @@
 // keeps its darkness. Measured on a drop that only darkens a flat grey, down the column through its
 // centre: the spread (second moment) grows by L²/12 (a box of length L), and the extent by L.
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
-import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, type WebGLRenderer } from 'three';
+import type { WebGLRenderer } from 'three';
 import type { WindshieldRenderer } from '../../src/render';
-import { screenPixel } from '../helpers/picture';
+import { screenPixel, flatPicture } from '../helpers/picture';
 import { addDrop, createRenderRig, disposeRenderRig, readCanvas, type TestSim, type TextureBackground } from '../helpers/renderHelpers';
 
 const W = 160;
 const H = 240;
 const GREY = 200;
 
-function flatPicture(level: number): DataTexture {
-  const data = new Uint8Array(64 * 36 * 4).fill(level);
-  for (let k = 3; k < data.length; k += 4) data[k] = 255;
-  const texture = new DataTexture(data, 64, 36, RGBAFormat, UnsignedByteType);
-  texture.colorSpace = SRGBColorSpace;
-  texture.needsUpdate = true;
-  return texture;
-}
 
 /** The darkening down the columns x0…x1 (summed), by row (readCanvas rows from the bottom: flipped here). */
 function darkRows(pixels: Uint8Array, x0: number, x1: number): Float64Array {

@@ -3,24 +3,16 @@
 // reflection. Measured as the outline's contrast: the mean luminance difference between the ring
 // at 0.8–1.0 of the contact radius and the glass just outside it, over a flat daylight grey.
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
-import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, type WebGLRenderer } from 'three';
+import type { WebGLRenderer } from 'three';
 import { WindshieldRenderer } from '../../src/render';
 import { DropPool } from '../../src/sim/state/pool';
 import type { GlassShape } from '../../src/sim/formulas/glass';
-import { screenPixel } from '../helpers/picture';
+import { screenPixel, flatPicture } from '../helpers/picture';
 import { createTestRenderer, destroyTestRenderer, readCanvas, TestWiper, TextureBackground } from '../helpers/renderHelpers';
 
 const W = 200;
 const H = 200;
 
-function flatPicture(level: number): DataTexture {
-  const data = new Uint8Array(64 * 64 * 4).fill(level);
-  for (let k = 3; k < data.length; k += 4) data[k] = 255;
-  const texture = new DataTexture(data, 64, 64, RGBAFormat, UnsignedByteType);
-  texture.colorSpace = SRGBColorSpace;
-  texture.needsUpdate = true;
-  return texture;
-}
 
 describe('outline contrast', () => {
   let renderer: WebGLRenderer;
@@ -34,7 +26,7 @@ describe('outline contrast', () => {
     view = new WindshieldRenderer(renderer, { pool, glass, wiper: Object.assign(new TestWiper(), { outerRadius: 0, innerRadius: 0 }), mist: { coverageRate: 0 } }, { fov: 2, microDroplets: { url: null } });
     view.settings.mist = false;
     view.settings.specular = false;
-    background = new TextureBackground(flatPicture(150), 1);
+    background = new TextureBackground(flatPicture(150, 64, 64), 1);
     view.setBackground(background);
   });
   afterEach(() => {

@@ -4,10 +4,10 @@
 // grow with the rain rate. Counted on the rendered glass: bright dots over a flat grey, against the
 // expected number per cm² from the simulation's impact rate.
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
-import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, type WebGLRenderer } from 'three';
+import type { WebGLRenderer } from 'three';
 import type { WindshieldRenderer } from '../../src/render';
 import { createSimulation } from '../../src/sim';
-import { screenPixel } from '../helpers/picture';
+import { screenPixel, flatPicture } from '../helpers/picture';
 import { createRenderRig, disposeRenderRig, readCanvas, type TestSim, type TextureBackground } from '../helpers/renderHelpers';
 
 const W = 320;
@@ -17,14 +17,6 @@ const GREY = 120;
 const CELL = 0.002;
 const LIFETIME = 20;
 
-function flatPicture(level: number): DataTexture {
-  const data = new Uint8Array(64 * 36 * 4).fill(level);
-  for (let k = 3; k < data.length; k += 4) data[k] = 255;
-  const texture = new DataTexture(data, 64, 36, RGBAFormat, UnsignedByteType);
-  texture.colorSpace = SRGBColorSpace;
-  texture.needsUpdate = true;
-  return texture;
-}
 
 /** Bright dots: 4-connected groups of pixels 3 levels or more above the frame's median. */
 function countDots(pixels: Uint8Array): number {
