@@ -62,13 +62,17 @@ import {
 import { merge, streakStrips } from './road/props';
 import { acquireRoadStatics, releaseRoadStatics, type RoadStatics } from './road/statics';
 import { NightLights } from './road/nightLights';
+import { FallingRain } from './road/rain';
 import { Traffic } from './road/traffic';
 import flatVertex from './road/flat.vert?raw';
 import flatFragment from './road/flat.frag?raw';
 import groundVertex from './road/ground.vert?raw';
 import groundFragment from './road/ground.frag?raw';
 import skyVertex from './road/sky.vert?raw';
-import skyFragment from './road/sky.frag?raw';
+import skyFragmentSource from './road/sky.frag?raw';
+import { withNoise } from './road/shaders';
+
+const skyFragment = withNoise(skyFragmentSource);
 
 /** Options of {@link RoadSceneSource}. */
 export interface RoadSceneOptions {
@@ -88,6 +92,8 @@ export interface RoadSceneOptions {
   fov?: number;
   /** Cars ahead with their tail lights on. Default true. */
   traffic?: boolean;
+  /** Rain rate, mm/h: the rain falling in the scene and the cars' spray (the property `rainRate`). Default 0. */
+  rainRate?: number;
   /**
    * 'day' (default): overcast daylight, an 8-bit target. 'night': a dark sky, the median's street
    * lamps lighting the road, the cars' tail lights and oncoming headlights, all far above 1 in a
@@ -136,6 +142,16 @@ interface RepeatingRow {
 export class RoadSceneSource implements BackgroundSource {
   /** Distance driven, m. */
   travel = 0;
+  /** Time the scene has run, s: the falling rain and the spray move with it. */
+  time = 0;
+  /**
+   * Rain rate, mm/h (Marshall–Palmer): the streaks of the rain falling between the eye and the
+   * scene, and the spray behind the cars ahead (which also grows with their speed). 0: no rain
+   * falls, and a car standing still sees a still picture. The player sets it from the simulation's.
+   */
+  rainRate = 0;
+  /** Wind across the view, m/s (+ to the right): it slants the falling rain. */
+  wind = 0;
   /** 'day' or 'night' (see RoadSceneOptions.lighting). */
   readonly lighting: RoadLighting;
 
@@ -165,6 +181,10 @@ export class RoadSceneSource implements BackgroundSource {
   private readonly carLamps: Vector4[] = CARS.map(() => new Vector4(0, 0, 1000, 1));
   private readonly traffic: Traffic | null;
   private readonly nightLights: NightLights | null = null;
+  private readonly rain: FallingRain;
+  /** The speed of the last update(), m/s. */
+  private speed = 0;
+  private renderedTime = Number.NaN;
   private readonly fogColour: Color;
   private readonly skyZenith: Color;
   private readonly skyHorizon: Color;
@@ -222,6 +242,10 @@ export class RoadSceneSource implements BackgroundSource {
     this.groundMaterial = this.addGround(night);
     this.addRoadside(lit, night);
     this.traffic = (options.traffic ?? true) ? this.addTraffic(lit, night) : null;
+    this.rainRate = finiteOr(options.rainRate, 0);
+    this.rain = new FallingRain(night, this.skyHorizon);
+    for (const mesh of this.rain.meshes) this.scene.add(mesh);
+    this.rain.fit(this.camera, width, height, (PITCH_DEGREES * Math.PI) / 180);
     if (night) {
       this.nightLights = new NightLights();
       for (const mesh of this.nightLights.meshes) this.scene.add(mesh);
@@ -294,20 +318,28 @@ export class RoadSceneSource implements BackgroundSource {
     this.camera.aspect = width / height;
     this.camera.updateProjectionMatrix();
     this.updateCullFrustum();
+    this.rain.fit(this.camera, width, height, (PITCH_DEGREES * Math.PI) / 180);
     this.rendered = false;
   }
 
   /**
-   * Drives `speed` m/s for `dt` s and renders the scene into the target. A car standing still
-   * costs nothing: the picture is only redrawn when the travelled distance changed.
+   * Drives `speed` m/s for `dt` s and renders the scene into the target. A car standing still in
+   * dry weather costs nothing: the picture is only redrawn when the travelled distance changed, or,
+   * while rain falls (`rainRate`), when time moved.
    */
   update(renderer: WebGLRenderer, dt: number, speed: number): void {
     if (this.disposed) return;
-    if (dt > 0 && Number.isFinite(dt) && Number.isFinite(speed)) this.travel += speed * dt;
-    if (this.rendered && this.travel === this.renderedTravel) return;
+    if (dt > 0 && Number.isFinite(dt) && Number.isFinite(speed)) {
+      this.travel += speed * dt;
+      this.time += dt;
+      this.speed = speed;
+    }
+    const raining = this.rainRate > 0;
+    if (this.rendered && this.travel === this.renderedTravel && (!raining || this.time === this.renderedTime)) return;
     this.scroll();
     this.render(renderer);
     this.renderedTravel = this.travel;
+    this.renderedTime = this.time;
   }
 
   /** Forces a redraw on the next update() (e.g. after the WebGL context was restored). */
@@ -330,6 +362,7 @@ export class RoadSceneSource implements BackgroundSource {
     for (const texture of this.textures) texture.dispose();
     this.traffic?.dispose();
     this.nightLights?.dispose();
+    this.rain.dispose();
     releaseRoadStatics(this.statics);
     this.scene.clear();
   }
@@ -502,6 +535,9 @@ export class RoadSceneSource implements BackgroundSource {
     }
     this.groundMaterial.uniforms.uTravel.value = this.travel % TRAVEL_WRAP;
     this.traffic?.place(this.travel, (this.scene.fog as FogExp2).density, this.camera.position.z);
+    const rate = finiteOr(this.rainRate, 0);
+    this.traffic?.setWeather(this.time, this.speed, rate);
+    this.rain.update(this.time, rate, this.speed, finiteOr(this.wind, 0));
     this.nightLights?.place(this.travel, (this.scene.fog as FogExp2).density, this.camera.position.z);
   }
 
@@ -587,6 +623,10 @@ export class RoadSceneSource implements BackgroundSource {
     this.lastRenderer = renderer;
     this.state.restore(renderer);
   }
+}
+
+function finiteOr(value: unknown, fallback: number): number {
+  return typeof value === 'number' && Number.isFinite(value) ? value : fallback;
 }
 
 /**

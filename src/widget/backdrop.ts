@@ -89,12 +89,18 @@ export class Backdrop {
    * Once a frame, after the source moved: while the road scene with its cars is shown, its nearest
    * car ahead in our lane is the glasses' scene traffic (the twin's only while split; see
    * Simulation.setSceneTraffic(): it sprays while the user's `trafficDistance` is 0, and a distance
-   * the user sets wins). Another background, or the road without traffic: none. Allocates nothing.
+   * the user sets wins). Another background, or the road without traffic: none. The road's
+   * falling rain and spray follow the simulation's rain rate and crosswind. Allocates nothing.
    */
-  feedTraffic(sim: Simulation, twin: Simulation | null): void {
+  feedScene(sim: Simulation, twin: Simulation | null): void {
     const source = this.source?.current;
     const road = source instanceof RoadSceneSource && source.showsTraffic ? source : null;
     const ahead = road !== null && Number.isFinite(road.travel) && nearestCarAhead(road.travel, this.carAhead);
+    if (source instanceof RoadSceneSource) {
+      // the rain that falls on the glass falls in the scene too, blown by the same crosswind
+      source.rainRate = sim.params.rainRate;
+      source.wind = sim.params.crosswind / 3.6;
+    }
     const distance = ahead ? this.carAhead[0] : 0;
     sim.setSceneTraffic(distance, this.carAhead[1]);
     if (twin !== null) twin.setSceneTraffic(distance, this.carAhead[1]);

@@ -247,7 +247,7 @@ export class WindshieldPlayer {
     const { views, renderer } = this.screen;
     if (views === null || renderer === null || renderer.getContext().isContextLost()) return false;
     // the glass settles under the spray of the road's car ahead, as it will run (draw() feeds it later)
-    this.backdrop.feedTraffic(this.sim, this.glasses.split ? this.twin : null);
+    this.backdrop.feedScene(this.sim, this.glasses.split ? this.twin : null);
     const settled = this.settler.run(this.glasses, views, this.sim.params.timeStep, this.options.settle, budgetMs, this.options.settleBudget);
     this.dirty = true;
     return settled;
@@ -527,7 +527,7 @@ export class WindshieldPlayer {
       // a failing video or image falls back to the road inside; should the road itself fail, the
       // glass is still drawn (over its last picture) and the error reported once
       this.backdrop.update(screen.renderer!, dt, this.sim.params.carSpeed / 3.6);
-      this.backdrop.feedTraffic(this.sim, this.glasses.split ? this.twin : null); // its car ahead sprays
+      this.backdrop.feedScene(this.sim, this.glasses.split ? this.twin : null); // its car ahead sprays; its rain is the sim's
     } catch (error) {
       this.reportError(error);
     }

@@ -48,6 +48,44 @@ export const CAR_COLOURS = ['#5a5f66', '#2b3038', '#7a2a26'];
 export const LIGHT_COUNT = 2 * CARS.length;
 /** A car's tail lamps: half their spacing, height above the ground (× the car's scaleY), how far behind the car's centre, m. */
 export const TAIL_LAMP = { halfSpacing: 0.66, height: 0.88, behind: 2.22 };
+/**
+ * The spray behind a car (road/spray.frag): camera-facing sheets `behind` m behind its rear
+ * bumper, `width` × `height` m, each weighing `weight` of the peak opacity. The peak is `peak` at
+ * `fullSpeed` m/s and above (growing as the speed squared below it) on a road whose film has
+ * built up: 1 − exp(−rain rate / filmRate mm/h). At night the tail lamps light it, `nightGlow` × their radiance.
+ */
+export const SPRAY = {
+  sheets: [
+    { behind: 0.2, width: 2.4, height: 1.0, weight: 0.6 },
+    { behind: 1.4, width: 3.0, height: 1.5, weight: 0.5 },
+    { behind: 3.0, width: 3.8, height: 2.1, weight: 0.4 },
+    { behind: 5.5, width: 4.8, height: 2.8, weight: 0.3 },
+  ],
+  peak: 0.85,
+  fullSpeed: 25,
+  filmRate: 3,
+  nightGlow: 0.04,
+} as const;
+/**
+ * The falling rain (road/rain.ts): layers of streaks at `distance` m ahead, each standing for a slab
+ * `thickness` m deep; cells of `cell` rad (across, up) of the view; drops from `minDiameter` mm,
+ * seen over an `exposure` of 1/60 s (a video frame's). A streak stands for at most `perStreak`
+ * drops. By day a drop shows `skyFraction` of the horizon's radiance (a drop refracts the sky over
+ * it); at night our own low beams light it, `headlight` the radiance of a drop lit 1 m ahead.
+ */
+export const FALLING_RAIN = {
+  layers: [
+    { distance: 1.5, thickness: 1.5 },
+    { distance: 3.5, thickness: 2.5 },
+    { distance: 8, thickness: 6 },
+  ],
+  cell: [0.006, 0.04] as const,
+  minDiameter: 0.5,
+  exposure: 1 / 60,
+  perStreak: 3,
+  skyFraction: 0.9,
+  headlight: [6, 5.6, 5] as const,
+} as const;
 /** How far a car ahead drifts from its place, m, across (period 41 m of travel) and along (97 m). */
 export const CAR_DRIFT = { across: 0.15, along: 2.5 };
 

@@ -31,6 +31,11 @@ export function paint(geometry: BufferGeometry, hex: string): BufferGeometry {
 export function merge(parts: BufferGeometry[]): BufferGeometry {
   // polyhedra are non-indexed, boxes and cones indexed: merge them all as triangle soup
   const soups = parts.map((part) => (part.index === null ? part : part.toNonIndexed()));
+  // positions and colours only: the normals are the faces' (below), and nothing reads uvs
+  for (const soup of soups) {
+    soup.deleteAttribute('normal');
+    soup.deleteAttribute('uv');
+  }
   const merged = mergeGeometries(soups, false);
   for (const part of new Set([...parts, ...soups])) part.dispose();
   if (merged === null) throw new Error('roadScene: could not merge geometries');
@@ -173,30 +178,108 @@ export function delineator(): BufferGeometry {
 }
 
 /**
- * The parts of carBody(), m: width (x), height (y), length (z) and centre; the car's centre is at
- * x = z = 0 on the ground, its rear towards +z. The wheels stand at ±x, ±z.
+ * A box whose top face is narrower and shorter than its bottom (a car's body and cabin): the
+ * bottom spans `width` × z0..z1 at height y0, the top `topWidth` × topZ0..topZ1 at y1, centred on
+ * x = 0. Each face is one colour of `colours` (bottom, top, front (−z), rear (+z), left, right),
+ * its vertices carrying the face's normal (flat shading). Non-indexed.
+ */
+export function taperedBox(
+  bottom: { width: number; z0: number; z1: number; y: number },
+  top: { width: number; z0: number; z1: number; y: number },
+  colours: { bottom: string; top: string; front: string; rear: string; sides: string },
+): BufferGeometry {
+  const b = bottom.width / 2;
+  const t = top.width / 2;
+  // corners: bottom 0–3, top 4–7, each (left front, right front, right rear, left rear)
+  const v = [
+    [-b, bottom.y, bottom.z0], [b, bottom.y, bottom.z0], [b, bottom.y, bottom.z1], [-b, bottom.y, bottom.z1],
+    [-t, top.y, top.z0], [t, top.y, top.z0], [t, top.y, top.z1], [-t, top.y, top.z1],
+  ].map(([x, y, z]) => new Vector3(x, y, z));
+  // quads counter-clockwise seen from outside
+  const faces: Array<[number[], string]> = [
+    [[0, 1, 2, 3], colours.bottom],
+    [[4, 7, 6, 5], colours.top],
+    [[0, 4, 5, 1], colours.front],
+    [[3, 2, 6, 7], colours.rear],
+    [[0, 3, 7, 4], colours.sides],
+    [[1, 5, 6, 2], colours.sides],
+  ];
+  const positions: number[] = [];
+  const colourValues: number[] = [];
+  const colour = new Color();
+  for (const [[a, b1, c, d], hex] of faces) {
+    colour.set(hex);
+    for (const k of [a, b1, c, a, c, d]) {
+      positions.push(v[k].x, v[k].y, v[k].z);
+      colourValues.push(colour.r, colour.g, colour.b);
+    }
+  }
+  const geometry = new BufferGeometry();
+  geometry.setAttribute('position', new Float32BufferAttribute(positions, 3));
+  geometry.setAttribute('color', new Float32BufferAttribute(colourValues, 3));
+  return geometry;
+}
+
+/**
+ * The parts of carBody(), m: the lower body and the cabin (the greenhouse, narrower at the roof,
+ * its windscreen and rear window sloped) as tapered boxes, the bumper, wheels and underbody. The
+ * car's centre is at x = z = 0 on the ground, its rear towards +z.
  */
 export const CAR_PARTS = {
-  body: { width: 1.8, height: 0.75, length: 4.4, y: 0.62, z: 0 },
-  cabin: { width: 1.55, height: 0.55, length: 2.3, y: 1.27, z: 0.35 },
-  rearWindow: { width: 1.3, height: 0.42, length: 0.04, y: 1.29, z: 1.51 },
-  bumper: { width: 1.82, height: 0.18, length: 0.1, y: 0.32, z: 2.2 },
-  wheel: { width: 0.3, height: 0.62, length: 0.7, x: 0.78, y: 0.31, z: 1.35 },
+  body: { width: 1.8, topWidth: 1.7, height: 0.68, y: 0.6, length: 4.4, z0: -2.2, z1: 2.16, topZ0: -2.0, topZ1: 2.08 },
+  cabin: { width: 1.6, topWidth: 1.22, height: 0.5, y: 1.19, z0: -0.95, z1: 1.7, topZ0: -0.15, topZ1: 1.12 },
+  roof: { thickness: 0.05 },
+  bumper: { width: 1.84, height: 0.22, length: 0.12, y: 0.37, z: 2.16 },
+  plate: { width: 0.52, height: 0.12, y: 0.58 },
+  wheel: { radius: 0.31, width: 0.22, x: 0.79, y: 0.31, z: 1.35 },
+  mirror: { x: 0.98, y: 1.0, z: -0.75 },
 } as const;
 
-/** A generic hatchback seen from behind; the rear is at z = +2.2. */
+/**
+ * A generic hatchback: tapered lower body and greenhouse (tinted glass at the sides, front and
+ * rear, the roof and body in the car's colour: vertex colour white × the instance colour), black
+ * bumper and underbody, round wheels, mirrors; the rear is at z = +2.22.
+ */
 export function carBody(): BufferGeometry {
-  const { body, cabin, rearWindow, bumper, wheel } = CAR_PARTS;
-  const part = (p: { width: number; height: number; length: number; y: number; z: number }, hex: string, x = 0, z = p.z) => box(p.width, p.height, p.length, x, p.y, z, hex);
+  const { body, cabin, roof, bumper, plate, wheel, mirror } = CAR_PARTS;
+  const paint_ = '#ffffff';
+  const glass = '#1a2027';
+  const lower = taperedBox(
+    { width: body.width, z0: body.z0, z1: body.z1, y: body.y - body.height / 2 },
+    { width: body.topWidth, z0: body.topZ0, z1: body.topZ1, y: body.y + body.height / 2 },
+    { bottom: '#0b0b0b', top: paint_, front: paint_, rear: paint_, sides: paint_ },
+  );
+  const greenhouse = taperedBox(
+    { width: cabin.width, z0: cabin.z0, z1: cabin.z1, y: cabin.y - cabin.height / 2 },
+    { width: cabin.topWidth, z0: cabin.topZ0, z1: cabin.topZ1, y: cabin.y + cabin.height / 2 },
+    { bottom: glass, top: paint_, front: glass, rear: glass, sides: glass },
+  );
+  const roofTop = cabin.y + cabin.height / 2;
+  const roofSlab = taperedBox(
+    { width: cabin.topWidth + 0.02, z0: cabin.topZ0 - 0.02, z1: cabin.topZ1 + 0.04, y: roofTop },
+    { width: cabin.topWidth - 0.06, z0: cabin.topZ0 + 0.04, z1: cabin.topZ1 - 0.02, y: roofTop + roof.thickness },
+    { bottom: paint_, top: paint_, front: paint_, rear: paint_, sides: paint_ },
+  );
+  const wheels = [-1, 1].flatMap((side) =>
+    [-1, 1].map((end) =>
+      paint(
+        new CylinderGeometry(wheel.radius, wheel.radius, wheel.width, 10, 1, false)
+          .rotateZ(Math.PI / 2)
+          .translate(side * wheel.x, wheel.y, end * wheel.z),
+        '#101010',
+      ),
+    ),
+  );
+  const mirrors = [-1, 1].map((side) => box(0.14, 0.1, 0.08, side * mirror.x, mirror.y, mirror.z, '#ffffff'));
   return merge([
-    part(body, '#ffffff'),
-    part(cabin, '#ffffff'),
-    part(rearWindow, '#101418'),
-    part(bumper, '#222222'),
-    part(wheel, '#111111', -wheel.x, wheel.z),
-    part(wheel, '#111111', wheel.x, wheel.z),
-    part(wheel, '#111111', -wheel.x, -wheel.z),
-    part(wheel, '#111111', wheel.x, -wheel.z),
+    lower,
+    greenhouse,
+    roofSlab,
+    box(bumper.width, bumper.height, bumper.length, 0, bumper.y, bumper.z, '#1e1f21'),
+    box(plate.width, plate.height, 0.02, 0, plate.y, body.z1 + 0.01, '#c9cbc4'),
+    box(body.width - 0.3, 0.14, body.length - 0.6, 0, 0.19, 0, '#080808'),
+    ...wheels,
+    ...mirrors,
   ]);
 }
 

@@ -7,15 +7,21 @@ import {
   MeshBasicMaterial,
   PlaneGeometry,
   Quaternion,
+  ShaderMaterial,
+  UniformsLib,
+  UniformsUtils,
+  Vector2,
   Vector3,
   type BufferGeometry,
   type Material,
   type Object3D,
-  type ShaderMaterial,
   type Texture,
   type Vector4,
 } from 'three';
-import { CAR_COLOURS, CAR_DRIFT, CARS, LIGHT_COUNT, NIGHT_TAIL_LAMP, TAIL_LAMP, type Car } from './layout';
+import { CAR_COLOURS, CAR_DRIFT, CARS, LIGHT_COUNT, NIGHT_TAIL_LAMP, SPRAY, TAIL_LAMP, type Car } from './layout';
+import { withNoise } from './shaders';
+import sprayVertex from './spray.vert?raw';
+import sprayFragment from './spray.frag?raw';
 import { CAR_PARTS, carBody } from './props';
 import { createGlowTexture } from './textures';
 
@@ -49,12 +55,13 @@ const LANE_HALF_WIDTH = 1.8;
 /** From a car's centre to the back of its rear bumper, m (carBody()). */
 const CAR_REAR = CAR_PARTS.bumper.z + CAR_PARTS.bumper.length / 2;
 /**
- * A car's frontal area at scaleY 1, m² (carBody()): the body, the cabin, and the two wheels'
- * height below the body, scaled by the car's scaleY.
+ * A car's frontal area at scaleY 1, m² (carBody()): the body and the cabin (trapezoids seen
+ * end-on), and the two wheels' height below the body, scaled by the car's scaleY.
  */
 const CAR_FRONTAL_AREA = (() => {
   const { body, cabin, wheel } = CAR_PARTS;
-  return body.width * body.height + cabin.width * cabin.height + 2 * wheel.width * (body.y - body.height / 2);
+  const trapezoid = (bottom: number, top: number, height: number) => ((bottom + top) / 2) * height;
+  return trapezoid(body.width, body.topWidth, body.height) + trapezoid(cabin.width, cabin.topWidth, cabin.height) + 2 * wheel.width * (body.y - body.height / 2);
 })();
 
 const scratchAhead = new Vector3();
@@ -62,7 +69,7 @@ const scratchAhead = new Vector3();
 /**
  * The nearest car ahead in our lane after `travel` m: writes its distance (m, from the eye at z = 0
  * to its rear) and frontal area (m²) into out[0], out[1]; false (out untouched) when none is
- * ahead. The road scene's traffic as the simulation's spray source (Backdrop.feedTraffic()).
+ * ahead. The road scene's traffic as the simulation's spray source (Backdrop.feedScene()).
  * Allocates nothing.
  */
 export function nearestCarAhead(travel: number, out: Float64Array): boolean {
@@ -82,6 +89,17 @@ export function nearestCarAhead(travel: number, out: Float64Array): boolean {
 }
 
 /**
+ * The peak opacity of a car's spray at `speed` m/s on a road wet from `rainRate` mm/h: the water
+ * thrown off a tyre grows with the speed and with the film on the road (its depth saturating with
+ * the rain rate, SPRAY.filmRate); none on a dry road or from a car standing still.
+ */
+export function sprayDensity(speed: number, rainRate: number): number {
+  if (!(speed > 0) || !(rainRate > 0)) return 0;
+  const film = 1 - Math.exp(-rainRate / SPRAY.filmRate);
+  return SPRAY.peak * Math.min(1, (speed / SPRAY.fullSpeed) ** 2) * film;
+}
+
+/**
  * The cars ahead (CARS) with their tail lights on: bodies, lamps, the lamps' halos and the spray
  * behind the wheels, one instanced mesh each; owns their geometries, materials and textures.
  * The halos are unfogged (additive, over the fog): they fade with the scene's own fog density.
@@ -91,6 +109,7 @@ export class Traffic {
   readonly lamps: InstancedMesh;
   readonly halos: InstancedMesh;
   readonly spray: InstancedMesh;
+  private readonly sprayMaterial: ShaderMaterial;
   private readonly resources: Array<BufferGeometry | Material | Texture> = [];
 
   /**
@@ -121,16 +140,33 @@ export class Traffic {
     );
     this.halos = new InstancedMesh(this.own(new PlaneGeometry(1.7, 1.3)), haloMaterial, LIGHT_COUNT);
     // road spray thrown up behind each car, lit grey by the overcast sky (at night: by the tail lamps)
-    const sprayMaterial = this.own(
-      new MeshBasicMaterial({
-        map: glow,
-        color: night ? new Color(0.05, 0.012, 0.01) : new Color('#9aa0a6'),
+    this.sprayMaterial = this.own(
+      new ShaderMaterial({
+        uniforms: UniformsUtils.merge([
+          UniformsLib.fog,
+          {
+            uTime: { value: 0 },
+            uDensity: { value: 0 },
+            uColour: { value: night ? new Color(0.004, 0.004, 0.005) : new Color('#9aa0a6').multiplyScalar(0.95) },
+            uLampColour: { value: night ? new Color(...NIGHT_TAIL_LAMP.radiance).multiplyScalar(SPRAY.nightGlow) : new Color(0, 0, 0) },
+            uLamp: { value: new Vector2(TAIL_LAMP.halfSpacing, TAIL_LAMP.height) },
+          },
+        ]),
+        vertexShader: sprayVertex,
+        fragmentShader: withNoise(sprayFragment),
         transparent: true,
-        opacity: 0.55,
         depthWrite: false,
+        fog: true,
       }),
     );
-    this.spray = new InstancedMesh(this.own(new PlaneGeometry(3.4, 1.4)), sprayMaterial, CARS.length);
+    // a sheet's plane stands on the road (y from 0 to its height), centred across
+    const sheet = this.own(new PlaneGeometry(1, 1).translate(0, 0.5, 0));
+    this.spray = new InstancedMesh(sheet, this.sprayMaterial, CARS.length * SPRAY.sheets.length);
+    CARS.forEach((_, car) =>
+      SPRAY.sheets.forEach(({ weight }, k) =>
+        this.spray.setColorAt(car * SPRAY.sheets.length + k, new Color(weight, (car * 3 + k) / 7, k / (SPRAY.sheets.length - 1))),
+      ),
+    );
     for (const mesh of this.meshes) mesh.frustumCulled = false;
     this.halos.renderOrder = 2;
     this.spray.renderOrder = 1;
@@ -153,9 +189,13 @@ export class Traffic {
       const z = scratchPosition.z;
       scratchScale.set(1, car.scaleY, 1);
       this.bodies.setMatrixAt(i, scratchMatrix.compose(scratchPosition, scratchQuaternion, scratchScale));
-      // spray: low and wide behind the rear wheels, thinning with distance
+      // spray: sheets behind the rear wheels, wider and taller the further behind
+      for (let k = 0; k < SPRAY.sheets.length; k++) {
+        const sheet = SPRAY.sheets[k];
+        scratchScale.set(sheet.width, sheet.height * car.scaleY, 1);
+        this.spray.setMatrixAt(i * SPRAY.sheets.length + k, scratchMatrix.compose(scratchPosition.set(x, 0, z + CAR_REAR + sheet.behind), scratchQuaternion, scratchScale));
+      }
       scratchScale.set(1, 1, 1);
-      this.spray.setMatrixAt(i, scratchMatrix.compose(scratchPosition.set(x, 0.55, z + 2.9), scratchQuaternion, scratchScale));
       const lampY = TAIL_LAMP.height * car.scaleY;
       const lampZ = z + TAIL_LAMP.behind;
       const haloZ = lampZ + 0.1;
@@ -177,6 +217,15 @@ export class Traffic {
     this.halos.instanceMatrix.needsUpdate = true;
     if (this.halos.instanceColor !== null) this.halos.instanceColor.needsUpdate = true;
     this.spray.instanceMatrix.needsUpdate = true;
+  }
+
+  /**
+   * The spray at `time` s (its churn) for cars at `speed` m/s on a road wet from `rainRate` mm/h
+   * (sprayDensity()).
+   */
+  setWeather(time: number, speed: number, rainRate: number): void {
+    this.sprayMaterial.uniforms.uTime.value = time % 1000;
+    this.sprayMaterial.uniforms.uDensity.value = sprayDensity(speed, rainRate);
   }
 
   dispose(): void {
