@@ -6,7 +6,7 @@ import {
   Color,
   ConeGeometry,
   CylinderGeometry,
-  DodecahedronGeometry,
+  IcosahedronGeometry,
   Float32BufferAttribute,
   type Matrix4,
   Vector3,
@@ -136,19 +136,38 @@ export function cone(radius: number, height: number, segments: number): BufferGe
 // Trunks and poles are open cylinders: their bottom faces the ground below the eye, a trunk's top
 // is inside the foliage and a pole's above the eye facing up (never seen, but every triangle costs).
 export function conifer(): BufferGeometry {
+  // five whorls of branches, each tier twisted against the one below and a little lopsided, so
+  // that the outline is ragged rather than a stack of cones
+  const tiers = [
+    { radius: 1.55, height: 2.2, y: 2.2, shade: '#243b29' },
+    { radius: 1.3, height: 2.0, y: 3.3, shade: '#27402c' },
+    { radius: 1.05, height: 1.8, y: 4.35, shade: '#2a442f' },
+    { radius: 0.8, height: 1.6, y: 5.3, shade: '#2e4a33' },
+    { radius: 0.5, height: 1.5, y: 6.2, shade: '#31503a' },
+  ];
   return merge([
     paint(new CylinderGeometry(0.12, 0.16, 1.6, 5, 1, true).translate(0, 0.8, 0), '#3b3128'),
-    paint(cone(1.5, 3.6, 7).translate(0, 3.0, 0), '#27402c'),
-    paint(cone(1.1, 3.0, 7).translate(0, 4.8, 0), '#2c4630'),
-    paint(cone(0.7, 2.2, 7).translate(0, 6.4, 0), '#31503a'),
+    ...tiers.map(({ radius, height, y, shade }, k) =>
+      paint(cone(radius, height, 7).rotateY(k * 0.9).scale(1 + 0.08 * ((k % 2) * 2 - 1), 1, 1).translate(0.05 * ((k % 3) - 1), y, 0), shade),
+    ),
   ]);
 }
 
 export function broadleaf(): BufferGeometry {
+  // a crown of clumps of foliage round the top of the trunk, lighter where the sky lights it
+  const clumps = [
+    { r: 1.7, x: 0, y: 3.7, z: 0, shade: '#3b4f2e' },
+    { r: 1.25, x: 1.1, y: 4.5, z: 0.3, shade: '#44583a' },
+    { r: 1.2, x: -1.0, y: 4.3, z: -0.2, shade: '#3f5532' },
+    { r: 1.0, x: 0.2, y: 5.3, z: 0.1, shade: '#4a5f3e' },
+    { r: 0.9, x: -0.3, y: 3.2, z: 0.9, shade: '#374a2c' },
+  ];
   return merge([
     paint(new CylinderGeometry(0.14, 0.2, 2.4, 5, 1, true).translate(0, 1.2, 0), '#3d342b'),
-    paint(new DodecahedronGeometry(2.0, 0).scale(1, 1.15, 1).translate(0, 3.9, 0), '#3b4f2e'),
-    paint(new DodecahedronGeometry(1.3, 0).translate(0.9, 4.9, 0.4), '#44583a'),
+    paint(new CylinderGeometry(0.05, 0.08, 1.2, 4, 1, true).rotateZ(0.7).translate(0.45, 2.6, 0), '#3d342b'),
+    ...clumps.map(({ r, x, y, z, shade }, k) =>
+      paint(new IcosahedronGeometry(r, 0).rotateY(k * 1.3).rotateX(k * 0.7).scale(1, 0.85, 1).translate(x, y, z), shade),
+    ),
   ]);
 }
 
