@@ -243,9 +243,9 @@ export class RoadSceneSource implements BackgroundSource {
     this.addRoadside(lit, night);
     this.traffic = (options.traffic ?? true) ? this.addTraffic(lit, night) : null;
     this.rainRate = finiteOr(options.rainRate, 0);
-    this.rain = new FallingRain(night, this.skyHorizon);
+    this.rain = new FallingRain(night, this.skyHorizon, options.seed ?? 1);
     for (const mesh of this.rain.meshes) this.scene.add(mesh);
-    this.rain.fit(this.camera, width, height, (PITCH_DEGREES * Math.PI) / 180);
+    this.rain.fit(this.camera, width, height);
     if (night) {
       this.nightLights = new NightLights();
       for (const mesh of this.nightLights.meshes) this.scene.add(mesh);
@@ -318,7 +318,7 @@ export class RoadSceneSource implements BackgroundSource {
     this.camera.aspect = width / height;
     this.camera.updateProjectionMatrix();
     this.updateCullFrustum();
-    this.rain.fit(this.camera, width, height, (PITCH_DEGREES * Math.PI) / 180);
+    this.rain.fit(this.camera, width, height);
     this.rendered = false;
   }
 

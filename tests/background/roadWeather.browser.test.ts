@@ -114,15 +114,19 @@ describe('falling rain', () => {
     expect(dropsLargerThan(0.5, 8)).toBeGreaterThan(dropsLargerThan(0.5, 2));
   });
 
-  it('draws more streaks the harder it rains, none when dry', async () => {
+  it('draws more rain the harder it rains, none when dry', async () => {
     const options = { lighting: 'night', traffic: false } as const;
     const dry = shoot({ ...options, rainRate: 0 }, 0);
     expect(fraction(changed(dry, shoot({ ...options, rainRate: 0 }, 0)))).toBe(0);
-    const fractions = [2, 8, 35].map((rainRate) => fraction(changed(dry, shoot({ ...options, rainRate }, 0))));
-    console.log(`streak pixels at 2, 8, 35 mm/h: ${fractions.map((f) => (100 * f).toFixed(2)).join(', ')} %`);
-    expect(fractions[0]).toBeGreaterThan(0.002);
+    const wets = [2, 8, 35].map((rainRate) => shoot({ ...options, rainRate }, 0));
+    const fractions = wets.map((wet) => fraction(changed(dry, wet)));
+    // the light the streaks add: more drops to a streak (and, in light rain, more streaks)
+    const light = wets.map((wet) => wet.luma.reduce((sum, y, i) => sum + Math.abs(y - dry.luma[i]), 0) / (W * H));
+    console.log(`streak pixels at 2, 8, 35 mm/h: ${fractions.map((f) => (100 * f).toFixed(2)).join(', ')} %; mean change ${light.map((l) => l.toFixed(3)).join(', ')} levels`);
+    expect(fractions[0]).toBeGreaterThan(0.005);
     expect(fractions[1]).toBeGreaterThan(fractions[0] * 1.2);
-    expect(fractions[2]).toBeGreaterThan(fractions[1] * 1.2);
+    expect(light[1]).toBeGreaterThan(light[0] * 1.3);
+    expect(light[2]).toBeGreaterThan(light[1] * 1.3);
     await save(shoot({ ...options, rainRate: 35 }, 25), 'road-rain-night');
   });
 

@@ -67,22 +67,20 @@ export const SPRAY = {
   nightGlow: 0.04,
 } as const;
 /**
- * The falling rain (road/rain.ts): layers of streaks at `distance` m ahead, each standing for a slab
- * `thickness` m deep; cells of `cell` rad (across, up) of the view; drops from `minDiameter` mm,
- * seen over an `exposure` of 1/60 s (a video frame's). A streak stands for at most `perStreak`
- * drops. By day a drop shows `skyFraction` of the horizon's radiance (a drop refracts the sky over
- * it); at night our own low beams light it, `headlight` the radiance of a drop lit 1 m ahead.
+ * The falling rain (road/rain.ts): in each box of air from `near` to `far` m ahead, `streaks`
+ * instanced streaks of the drops over `minDiameter` mm, seen over an `exposure` of 1/60 s (a video
+ * frame's). A streak stands for at most `perStreak` drops. By day a drop shows `skyFraction` of
+ * the horizon's radiance (a drop refracts the sky over it); at night our own low beams light it,
+ * `headlight` the radiance of a drop lit 1 m ahead.
  */
 export const FALLING_RAIN = {
-  layers: [
-    { distance: 1.5, thickness: 1.5 },
-    { distance: 3.5, thickness: 2.5 },
-    { distance: 8, thickness: 6 },
+  boxes: [
+    { near: 1.5, far: 4, streaks: 1500 },
+    { near: 4, far: 12, streaks: 2000 },
   ],
-  cell: [0.006, 0.04] as const,
   minDiameter: 0.5,
   exposure: 1 / 60,
-  perStreak: 3,
+  perStreak: 16,
   skyFraction: 0.9,
   headlight: [6, 5.6, 5] as const,
 } as const;

@@ -225,7 +225,9 @@ export class Traffic {
    */
   setWeather(time: number, speed: number, rainRate: number): void {
     this.sprayMaterial.uniforms.uTime.value = time % 1000;
-    this.sprayMaterial.uniforms.uDensity.value = sprayDensity(speed, rainRate);
+    const density = sprayDensity(speed, rainRate);
+    this.sprayMaterial.uniforms.uDensity.value = density;
+    this.spray.visible = density > 0; // a dry road or a standing car: nothing to draw
   }
 
   dispose(): void {

@@ -2,7 +2,8 @@
 // target with parts of the scene hidden or replaced, each frame timed to GPU completion (a 1-pixel
 // readRenderTargetPixels after the render waits for SwiftShader to finish), variants interleaved.
 //   ?variants=full,empty,no-sky,no-ground+no-fog,...&rounds=4&frames=4&size=1024x512
-// A variant is `+`-joined edits (see EDITS) and options `samples=N`, `mipmaps=0|1`, `seed=N`. To
+// A variant is `+`-joined edits (see EDITS) and options `samples=N`, `mipmaps=0|1`, `seed=N`,
+// `rain=MM_PER_H` (the falling rain and, driving at 25 m/s, the spray). To
 // compare with an earlier version of the scene, run this page from a worktree of that commit.
 import {
   BackSide,
@@ -33,6 +34,7 @@ interface Internals {
   rows: Array<{ mesh?: InstancedMesh; chunks?: Mesh[]; period: number }>;
   groundMaterial: ShaderMaterial;
   traffic: { bodies: InstancedMesh; lamps: InstancedMesh; halos: InstancedMesh; spray: InstancedMesh } | null;
+  rain?: { meshes: Mesh[] };
 }
 
 function meshes(scene: Scene): Mesh[] {
@@ -123,6 +125,7 @@ const EDITS: Record<string, (s: Internals) => void> = {
   'no-cars': (s) => hide([s.traffic?.bodies]),
   'no-halos': (s) => hide([s.traffic?.halos]),
   'no-spray': (s) => hide([s.traffic?.spray]),
+  'no-rain': (s) => hide(s.rain?.meshes ?? []),
   'no-fog': (s) => {
     s.scene.fog = null;
     for (const m of meshes(s.scene)) (m.material as Material).needsUpdate = true;
@@ -178,6 +181,7 @@ function makeVariant(name: string, width: number, height: number): Variant {
     if (key === 'samples') options.samples = Number(value);
     else if (key === 'mipmaps') options.mipmaps = value === '1';
     else if (key === 'seed') options.seed = Number(value);
+    else if (key === 'rain') options.rainRate = Number(value);
     else if (key !== 'full') edits.push(key);
   }
   const constructStart = performance.now();
@@ -193,7 +197,9 @@ function makeVariant(name: string, width: number, height: number): Variant {
 function frame(renderer: WebGLRenderer, variant: Variant, travel: number): number {
   const t0 = performance.now();
   variant.source.travel = travel;
-  variant.source.update(renderer, 0, 0);
+  // in the rain, a 60th of a second at 25 m/s: the rain falls and the cars spray
+  if (variant.source.rainRate > 0) variant.source.update(renderer, 1 / 60, 25);
+  else variant.source.update(renderer, 0, 0);
   // the target drawn into (renderTarget may be a read-back copy)
   renderer.readRenderTargetPixels((variant.source as unknown as { target: WebGLRenderTarget }).target, 0, 0, 1, 1, pixel);
   return performance.now() - t0;
