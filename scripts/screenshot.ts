@@ -15,6 +15,12 @@ const option = (name: string, fallback: string): string => {
   return i >= 0 && argv[i + 1] !== undefined ? argv[i + 1] : fallback;
 };
 const presets = option('presets', Object.keys(SCENE_PRESETS).join(',')).split(',');
+const unknown = presets.filter((name) => !Object.hasOwn(SCENE_PRESETS, name));
+if (unknown.length > 0) {
+  // the demo would quietly open its default scene under the name asked for
+  console.error(`screenshot: no scene preset ${unknown.join(', ')} (there are ${Object.keys(SCENE_PRESETS).join(', ')})`);
+  process.exit(2);
+}
 const sizes = option('sizes', '1280x720,1920x1080').split(',').map((size) => size.split('x').map(Number) as [number, number]);
 const seconds = Number(option('seconds', '3'));
 const quality = Number(option('quality', '80'));
