@@ -24,12 +24,39 @@ uniform vec4 uWet;              // (glass UV → wetness UV x, y; film strength;
 #if BLADE_FILM
 uniform sampler2D uBladeFilm;   // per angle round the wiper's pivot (−π…π over x): when the blade last passed, s (BladeFilm)
 uniform vec4 uFilmWiper;        // (pivot u m, pivot v m, inner radius m, outer radius m)
-uniform vec2 uFilmClock;        // (the renderer's time, s; film strength: the look's wetFilm)
+uniform vec4 uFilmClock;        // (the renderer's time, s; film strength: the look's wetFilm; arc glare 0 or 1: the HDR path; the view's height, px)
 // The film the blade leaves dries in about a second; its streaks, where the rubber edge chatters,
 // are thicker and last a few (e-folding times, s).
 const float FILM_DRYING = 0.5;
 const float STREAK_DRYING = 1.5;
 // Streaks: thin arcs at a few radii along the blade, 0.6–1.6 mm wide.
+// Arc glare: the film and streaks lie along the blade's arcs, fine parallel lines that scatter a
+// light's rays across themselves (as a grating does), so through freshly wiped glass a light is
+// drawn out into a line along the radius through the pivot. What is scattered: a fraction
+// ARC_GLARE_FRACTION of the light above 1 (the picture's lights, in the HDR path) spread over
+// ARC_GLARE_REACH of the view's height either side, falling off as 1 / (d + 2 px).
+const float ARC_GLARE_FRACTION = 0.12;
+const float ARC_GLARE_REACH = 0.3;
+const int ARC_GLARE_TAPS = 10;
+// Each tap reads the picture's mip level half as wide as the stretch of line it stands for, so
+// that a small light makes a line, not a row of dots.
+vec3 arcGlare(vec2 uv, vec2 uvPerPixel, float heightPx) {
+  float reach = ARC_GLARE_REACH * heightPx;
+  float norm = ARC_GLARE_FRACTION / (2.0 * log((reach + 2.0) / 2.0));
+  float texelsPerPixel = length(uvPerPixel * vec2(textureSize(uBackground, 0)));
+  vec3 sum = vec3(0.0);
+  for (int k = 1; k <= ARC_GLARE_TAPS; k++) {
+    float f = float(k) / float(ARC_GLARE_TAPS);
+    float d = reach * f * f;
+    float width = reach * (2.0 * float(k) - 1.0) / float(ARC_GLARE_TAPS * ARC_GLARE_TAPS);
+    float lod = log2(max(0.5 * width * texelsPerPixel, 1.0));
+    vec3 ahead = max(textureLod(uBackground, foldUv(uv + uvPerPixel * d), lod).rgb - 1.0, 0.0);
+    vec3 behind = max(textureLod(uBackground, foldUv(uv - uvPerPixel * d), lod).rgb - 1.0, 0.0);
+    sum += (ahead + behind) * width / (d + 2.0);
+  }
+  return sum * norm;
+}
+
 float bladeStreaks(float radius) {
   float along = (radius - uFilmWiper.z) / max(uFilmWiper.w - uFilmWiper.z, 1e-3);
   float sum = 0.0;
@@ -162,6 +189,11 @@ void main() {
     vec2 bend = 0.01 * vec2(dFdx(film), dFdy(film));
     vec3 filmView = mix(texture(uDryBackground, bgUv + bend).rgb, mistColor, 0.4);
     color = mix(color, filmView, clamp(film * uFilmClock.y, 0.0, 1.0));
+    // the radius through the pivot, one screen pixel long, in the picture's UV
+    mat2 surfPerPixel = mat2(dFdx(vSurf), dFdy(vSurf));
+    vec2 radialPx = inverse(surfPerPixel) * (fromPivot / max(radius, 1e-6));
+    vec2 uvPerPixel = mat2(dFdx(bgUv), dFdy(bgUv)) * (radialPx / max(length(radialPx), 1e-6));
+    if (uFilmClock.z > 0.0 && film > 0.002) color += film * uFilmClock.y * arcGlare(bgUv, uvPerPixel, uFilmClock.w);
   }
 #endif
   if (uSubDrops.x > 0.0 && pixel < 0.0015) {

@@ -79,7 +79,7 @@ export class GlassComposite {
     uWet: { value: Vector4 };
     uBladeFilm: { value: Texture | null };
     uFilmWiper: { value: Vector4 };
-    uFilmClock: { value: Vector2 };
+    uFilmClock: { value: Vector4 };
     uSubDrops: { value: Vector4 };
   };
   private dryBackground: Texture | null = null;
@@ -139,7 +139,7 @@ export class GlassComposite {
       uWet: { value: new Vector4(1, 1, 0, 0) },
       uBladeFilm: { value: null },
       uFilmWiper: { value: new Vector4() },
-      uFilmClock: { value: new Vector2() },
+      uFilmClock: { value: new Vector4() },
       uSubDrops: { value: new Vector4(0, 20, 0, 0) },
     };
     const material = (frit: number): ShaderMaterial =>
@@ -241,15 +241,27 @@ export class GlassComposite {
   /**
    * The film the wiper blade leaves (BladeFilm; null: none, compiled out): when the blade last
    * passed each angle round the pivot, the renderer's time now, the blade's radii and the film's
-   * strength (the look's wetFilm; 0 = not drawn).
+   * strength (the look's wetFilm; 0 = not drawn). `arcGlare`: the lights above 1 (the HDR path)
+   * are drawn out along the radius through the pivot where the film lies, over a reach scaled to
+   * the view's height (`viewHeight`, px; composite.frag arcGlare).
    */
-  setBladeFilm(texture: Texture | null, time: number, pivotU: number, pivotV: number, inner: number, outer: number, strength: number): void {
+  setBladeFilm(
+    texture: Texture | null,
+    time: number,
+    pivotU: number,
+    pivotV: number,
+    inner: number,
+    outer: number,
+    strength: number,
+    arcGlare = false,
+    viewHeight = 1,
+  ): void {
     const on = texture !== null && strength > 0 && outer > inner;
     this.setDefine('bladeFilm', on ? 1 : 0);
     if (!on) return;
     this.uniforms.uBladeFilm.value = texture;
     this.uniforms.uFilmWiper.value.set(pivotU, pivotV, inner, outer);
-    this.uniforms.uFilmClock.value.set(time, strength);
+    this.uniforms.uFilmClock.value.set(time, strength, arcGlare ? 1 : 0, viewHeight);
   }
 
   /**

@@ -396,7 +396,17 @@ export class WindshieldRenderer {
     this.wetness.update(s.wetFilm > 0 ? sim.wetness : undefined, sim.glass.width, sim.glass.height, renderer);
     c.setWetness(this.wetness.active ? this.wetness.texture : null, this.wetness.scale.x, this.wetness.scale.y, s.wetFilm);
     const w = sim.wiper;
-    c.setBladeFilm(this.bladeFilm.active && debugView === 'none' ? this.bladeFilm.texture : null, this.time, w.pivotU, w.pivotV, w.innerRadius, w.outerRadius, s.wetFilm);
+    c.setBladeFilm(
+      this.bladeFilm.active && debugView === 'none' ? this.bladeFilm.texture : null,
+      this.time,
+      w.pivotU,
+      w.pivotV,
+      w.innerRadius,
+      w.outerRadius,
+      s.wetFilm,
+      this.hdrOn, // the lights are above 1 only in the HDR path
+      this.dropNormals.target.height,
+    );
 
     // the scene's background clears colour and depth (three sets its own clear colour for it, so
     // the caller's stays untouched)
