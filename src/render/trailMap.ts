@@ -99,6 +99,7 @@ export class TrailMap {
   private readonly uSplatGain = { value: 1 };
   private readonly uPrevious = { value: null as Texture | null };
   private readonly uRefill = { value: 0 };
+  private readonly uKeep = { value: 1 };
   private readonly uMistMap = { value: null as Texture | null };
   private readonly dryMist: DataTexture;
   private mistTexture: Texture | null = null;
@@ -170,7 +171,7 @@ export class TrailMap {
       glslVersion: GLSL3,
       vertexShader: fullscreenVert,
       fragmentShader: resolveIncludes(restoreFrag, 'trailRestore.frag'),
-      uniforms: { uPrevious: this.uPrevious, uRefill: this.uRefill },
+      uniforms: { uPrevious: this.uPrevious, uRefill: this.uRefill, uKeep: this.uKeep },
       blending: NoBlending,
       depthTest: false,
       depthWrite: false,
@@ -345,6 +346,12 @@ export class TrailMap {
    * colour and autoClear: the caller saves state. `refillInterval` overrides the option's for this
    * update (the even refill is exact for any interval: it adds up the time since the last one).
    */
+  /**
+   * Once the rain has stopped, the fraction of the micro-droplets that evaporate per second, 1/s
+   * (the simulation's `mist.evaporationRate`): the even pass takes them off with the refill's timing.
+   */
+  evaporationRate = 0;
+
   update(renderer: WebGLRenderer, dt: number, coverageRate: number, gain: number, wiper: WiperView | null, glass: GlassUniforms, mist: TrailMistSource | null = null, refillInterval = this.refillInterval, rain: RainRefill | null = null): void {
     renderer.autoClear = false;
     // the soft copy holds the map's mean coverage: redrawn when the map or its contents change
@@ -375,10 +382,12 @@ export class TrailMap {
       evenRate = Math.max(0, coverageRate) * Math.max(gain - 1, 0) + Math.max(0, rain.unloggedCoverageRate + rain.loggedCoverageRate * lost) * splatGain;
     }
     this.refillTime += step;
-    const refillDue = this.refillTime >= refillInterval && evenRate > 0;
+    const evaporation = this.evaporationRate > 0 ? this.evaporationRate : 0;
+    const refillDue = this.refillTime >= refillInterval && (evenRate > 0 || evaporation > 0);
     if (refillDue) {
       this.uPrevious.value = this.read.texture;
       this.uRefill.value = 1 - Math.exp(-evenRate * this.refillTime);
+      this.uKeep.value = Math.exp(-evaporation * this.refillTime);
       renderer.setRenderTarget(this.write);
       this.quad.render(renderer, this.restoreMaterial);
       const swap = this.read;
@@ -387,7 +396,7 @@ export class TrailMap {
       this.refillTime = 0;
       this.softStale = true;
     }
-    if (evenRate <= 0) {
+    if (evenRate <= 0 && evaporation <= 0) {
       this.refillTime = 0;
     }
 

@@ -24,6 +24,8 @@ export interface MistView {
   readonly sprayVolumeRate?: number;
   /** Rain impacts too small to be drops (mist-sized), per m² per s; absent: none drawn one by one. */
   readonly impactRate?: number;
+  /** Once the rain stops, the fraction of the micro-droplets that evaporate per second, 1/s; absent: none. */
+  readonly evaporationRate?: number;
 }
 
 /** The wet film moving drops leave on hydrophilic glass (src/sim `WetnessField` satisfies it). */

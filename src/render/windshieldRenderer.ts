@@ -378,6 +378,7 @@ export class WindshieldRenderer {
     // the sector the blade swept, before the trail map takes it
     if (Number.isFinite(dt) && dt > 0) this.time += dt;
     this.bladeFilm.update(this.time, sim.wiper, this.trail.bladeHalfWidth);
+    this.trail.evaporationRate = sim.mist.evaporationRate ?? 0;
     this.trail.update(renderer, dt, sim.mist.coverageRate, s.mistRefillGain, sim.wiper, this.glass, this.microDroplets, undefined, this.rainRefill());
 
     const c = this.composite;
@@ -465,6 +466,7 @@ export class WindshieldRenderer {
     this.drops.update(this.sim.pool, renderer);
     if (Number.isFinite(dt) && dt > 0) this.time += dt;
     this.bladeFilm.update(this.time, this.sim.wiper, this.trail.bladeHalfWidth);
+    this.trail.evaporationRate = this.sim.mist.evaporationRate ?? 0;
     this.trail.update(renderer, dt, this.sim.mist.coverageRate, this.settings.mistRefillGain, this.sim.wiper, this.glass, this.microDroplets, refillInterval, this.rainRefill());
     this.state.restore(renderer);
   }

@@ -25,9 +25,12 @@ export interface WaterBudget {
   /** Particle impacts lost because the pool was full. */
   overflowCount: number;
   overflowVolume: number;
-  /** Drops that left the glass (over an edge, pushed off by the wiper, or removed with a non-finite state). */
+  /** Drops that left the glass (over an edge, pushed off by the wiper, evaporated, or removed with a non-finite state), and the water that left it (with what evaporated from the drops still on it). */
   removedCount: number;
   removedVolume: number;
+  /** Of those, drops that evaporated (`humidity` below 1 once the rain stops), and the water evaporated from every drop. */
+  evaporatedCount: number;
+  evaporatedVolume: number;
   /** Of those, drops the wiper pushed off. */
   wipedOffCount: number;
   /** Of those, drops that left the glass because the normal force turned negative (`detachment: 'on'`). */
@@ -55,6 +58,12 @@ export interface WaterBudget {
  * glass area, averaged over the glass (a bent glass catches cos φ of the centreline's flux at u).
  */
 export interface MistRate {
+  /**
+   * Once the rain stops, the fraction of the micro-droplets that evaporate per second, 1/s: one
+   * over the lifetime of a micro-droplet MIST_DROPLET_RADIUS wide at the glass's evaporation rate
+   * (stages/evaporate.ts); 0 while it rains or in saturated air.
+   */
+  evaporationRate: number;
   /** Fraction of glass area newly covered by micro-droplets per second, 1/s. */
   coverageRate: number;
   /** Micro-droplet water deposited per unit area and time, m³ m⁻² s⁻¹ (= m/s). */
@@ -77,11 +86,11 @@ export function emptyBudget(): WaterBudget {
   return {
     addedCount: 0, addedVolume: 0, rainedCount: 0, rainedVolume: 0, mistCount: 0, mistVolume: 0,
     lumpedCount: 0, sprayVolume: 0, splashCount: 0, splashVolume: 0, overflowCount: 0, overflowVolume: 0, removedCount: 0,
-    removedVolume: 0, wipedOffCount: 0, detachedCount: 0, detachedVolume: 0, filmVolume: 0, filmCount: 0, pearlCount: 0, pearlVolume: 0, mergedCount: 0,
+    removedVolume: 0, evaporatedCount: 0, evaporatedVolume: 0, wipedOffCount: 0, detachedCount: 0, detachedVolume: 0, filmVolume: 0, filmCount: 0, pearlCount: 0, pearlVolume: 0, mergedCount: 0,
     mergedVolume: 0, onGlassCount: 0, onGlassVolume: 0,
   };
 }
 
 export function emptyMistRate(): MistRate {
-  return { coverageRate: 0, volumeRate: 0, impactRate: 0, splashVolumeRate: 0, sprayVolumeRate: 0 };
+  return { coverageRate: 0, volumeRate: 0, impactRate: 0, splashVolumeRate: 0, sprayVolumeRate: 0, evaporationRate: 0 };
 }

@@ -8,3 +8,7 @@ export const GRAVITY = 9.81; // g, m/s²
 export const WATER_REFRACTIVE_INDEX = 1.333;
 /** Capillary length √(γ / ρ_w g), m (≈ 2.73 mm): below it surface tension shapes the drop. */
 export const CAPILLARY_LENGTH = Math.sqrt(SURFACE_TENSION / (WATER_DENSITY * GRAVITY));
+/** Diffusivity of water vapour in air, m²/s (20 °C). */
+export const VAPOUR_DIFFUSIVITY = 2.5e-5;
+/** Density of saturated water vapour, kg/m³ (20 °C). */
+export const SATURATED_VAPOUR_DENSITY = 0.0173;

@@ -111,6 +111,8 @@ export interface SimParams {
   trafficVehicleArea: number;
   /** Depth of the water film on the road that the traffic ahead throws up, mm. */
   roadFilmDepth: number;
+  /** Relative humidity of the air once the rain has stopped (0–1; 1: nothing evaporates); while it rains the air is saturated (evaporate.ts). */
+  humidity: number;
 
   /** Wiper mode. */
   wiperMode: WiperMode;
@@ -218,6 +220,7 @@ export const PARAM_SPECS: { readonly [K in ParamName]: SimParams[K] extends numb
   trafficDistance: n('rain', 0, 0, 1000, 'm', 'spray: distance to the vehicle ahead (0 = no traffic, no spray)'),
   trafficVehicleArea: n('rain', 2.5, 0.5, 20, 'm²', 'spray: frontal area of the vehicle ahead (car about 2.5, truck about 10)'),
   roadFilmDepth: n('rain', 0.5, 0, 5, 'mm', 'spray: depth of the water film on the road'),
+  humidity: n('rain', 1, 0, 1, '', 'relative humidity once the rain stops: drops evaporate, small ones first (1 = none, the paper; saturated while it rains)'),
 
   wiperMode: { kind: 'choice', default: 'off', options: WIPER_MODES, unit: '', group: 'wiper', description: 'wiper mode' },
   wiperInterval: n('wiper', 4, 0, 60, 's', 'pause between strokes in intermittent mode'),
@@ -260,7 +263,8 @@ export type GlassPresetName = keyof typeof GLASS_PRESETS;
  * The mechanisms beyond the paper at typical values for a coated windshield on the road: a
  * contact-angle spread of 3° (coatings vary by a few degrees over a glass), the windshield
  * airflow, 5 % gusts (on-road turbulence), splashing, wet trails (on untreated glass),
- * detachment and pearling. `createSimulation({ ...REAL_GLASS })` opts in; the defaults stay the paper's model.
+ * detachment, pearling, and air at 75 % humidity once the rain stops (drops evaporate).
+ * `createSimulation({ ...REAL_GLASS })` opts in; the defaults stay the paper's model.
  */
 export const REAL_GLASS: Readonly<Partial<SimParams>> = {
   contactAngleSpread: 3,
@@ -270,6 +274,7 @@ export const REAL_GLASS: Readonly<Partial<SimParams>> = {
   wetTrails: 'on',
   detachment: 'on',
   pearling: 'on',
+  humidity: 0.75,
 };
 
 export type ValidationResult = { ok: true } | { ok: false; message: string };

@@ -19,6 +19,7 @@ import { defaultParams, PARAM_SPECS, type ParamName, type SimParams, type Valida
 import { primeShapes } from './prime';
 import { Random } from './random';
 import { CullStage } from './stages/cull';
+import { EvaporateStage } from './stages/evaporate';
 import { IntegrateStage } from './stages/integrate';
 import { MergeStage } from './stages/merge';
 import { PearlStage } from './stages/pearls';
@@ -52,8 +53,8 @@ const SET_OK: SetResult = Object.freeze({ ok: true });
 const PAIR_TESTS_PER_UNIT = 8;
 
 /** The stages in step order; the names are what a failure report says. */
-const WIPER = 0, INTEGRATE = 1, PUSH = 2, MERGE = 3, PEARLS = 4, RAIN = 5, CULL = 6;
-const STAGE_NAMES = ['wiper', 'integrate', 'wiper push', 'merge', 'pearls', 'rain', 'clean-up'] as const;
+const WIPER = 0, INTEGRATE = 1, PUSH = 2, MERGE = 3, PEARLS = 4, RAIN = 5, EVAPORATE = 6, CULL = 7;
+const STAGE_NAMES = ['wiper', 'integrate', 'wiper push', 'merge', 'pearls', 'rain', 'evaporation', 'clean-up'] as const;
 
 export class Simulation {
   readonly pool: DropPool;
@@ -100,7 +101,7 @@ export class Simulation {
   private readonly frame: StepFrame;
   private readonly shape = new DropShape();
   private readonly fields = new Fields();
-  private readonly stages: { integrate: IntegrateStage; merge: MergeStage; pearls: PearlStage; rain: RainStage; cull: CullStage };
+  private readonly stages: { integrate: IntegrateStage; merge: MergeStage; pearls: PearlStage; rain: RainStage; evaporate: EvaporateStage; cull: CullStage };
   /** update()'s warning given once: the work budget. */
   private warnedWork = false;
   /** Simulated time update() dropped over its work budget, s. */
@@ -140,6 +141,7 @@ export class Simulation {
       merge: new MergeStage(pool, frame, shape, this.wiper, budget, opts.pairTestsPerStep, this.warn),
       pearls: new PearlStage(pool, frame, shape, budget),
       rain: new RainStage(pool, frame, shape, this.glass, budget, this.mist, this.rng, this.splashRng, opts.impactsPerStep, this.warn),
+      evaporate: new EvaporateStage(pool, frame, budget, shape, this.mist),
       cull: new CullStage(pool, frame, this.glass, budget, this.warn),
     };
     this.contactField = fields.contact;
@@ -241,6 +243,7 @@ export class Simulation {
     s.integrate.configure(p, g, angles);
     s.pearls.configure(p, angles);
     s.cull.configure(p, s.pearls.cornerSpeed);
+    s.evaporate.configure(p, angles);
     this.shape.configure(p, angles);
     for (let i = 0; i < this.pool.count; i++) this.shape.refresh(this.pool, i);
   }
@@ -489,6 +492,8 @@ export class Simulation {
       s.pearls.run(); //                                  running drops' cusps leave pearls behind
       stage = RAIN;
       s.rain.run(); //                                    impacts and traffic spray: new drops and mist
+      stage = EVAPORATE;
+      s.evaporate.run(); //                               once the rain stops: drops shrink, small ones vanish
       stage = CULL;
       s.cull.run(); //                                    departed drops out, render fields, water budget
     } catch (error) {

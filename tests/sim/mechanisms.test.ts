@@ -21,7 +21,9 @@ describe('mechanisms beyond the paper, switched off', () => {
       const on = paperDigests(create, { [name]: value }, 300);
       // wet trails and pearls only act on untreated glass (the second run: coated glass pearls above
       // 4.4 m/s), detachment only at high lateral speed
-      if (name === 'wetTrails' || name === 'pearling') expect(on[1]).not.toEqual(offRun[1]);
+      // (evaporation acts once the rain stops, and these runs rain throughout: tests/sim/evaporation.test.ts)
+      if (name === 'humidity') expect(on).toEqual(offRun);
+      else if (name === 'wetTrails' || name === 'pearling') expect(on[1]).not.toEqual(offRun[1]);
       else if (name !== 'detachment') expect(on[0]).not.toEqual(offRun[0]);
     }
   });
