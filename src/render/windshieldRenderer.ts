@@ -103,6 +103,8 @@ export class WindshieldRenderer {
   readonly microDroplets: MicroDropletMap;
   readonly composite: GlassComposite;
   readonly wiper: WiperMesh;
+  /** The blade's angle at the last render(), rad (its angular speed for the motion blur). */
+  private lastWiperAngle = Number.NaN;
   /** The drops over the glass. */
   readonly dropLenses: DropLenses;
   /** Sun direction for the glint, world (unit, towards the sun). */
@@ -347,11 +349,17 @@ export class WindshieldRenderer {
     this.placeCamera();
     this.fitToDrawingBuffer();
     this.drops.update(sim.pool, renderer);
-    this.wiper.update(sim.wiper, sim.pool);
+    // the exposure: a share of the frame's time (at most a 24 fps frame's), as a film camera's shutter
+    const exposure = this.exposureTime ?? (Math.min(Math.max(dt, 0), 1 / 24) * s.shutterAngle) / 360;
+    this.drops.setShutter(exposure);
+    // the blade's motion blur: its angular speed over this frame × the exposure
+    const turned = sim.wiper.angle - this.lastWiperAngle;
+    this.lastWiperAngle = sim.wiper.angle;
+    const smear = dt > 0 && Number.isFinite(turned) && Math.abs(turned) < Math.PI ? (turned / dt) * exposure : 0;
+    // a blade whose tip moves less than a pixel in the exposure is drawn sharp
+    this.wiper.update(sim.wiper, sim.pool, Math.abs(smear) * sim.wiper.outerRadius >= this.metresPerPixel ? smear : 0);
     const debugView = s.debugView;
     if (debugView !== 'none') this.wiper.mesh.visible = false;
-    // the exposure: a share of the frame's time (at most a 24 fps frame's), as a film camera's shutter
-    this.drops.setShutter(this.exposureTime ?? (Math.min(Math.max(dt, 0), 1 / 24) * s.shutterAngle) / 360);
     const dropPass = DROP_PASSES.includes(this.dropPass) ? this.dropPass : this.badDropPass();
     const viaNormalMap = dropPass === 'normal-map' && debugView === 'none' && this.drops.count > 0;
     this.dropLenses.mesh.visible = debugView === 'none' && !viaNormalMap && this.drops.count > 0;

@@ -5,8 +5,10 @@
 
 uniform vec4 uWiper;      // (pivot u m, pivot v m, inner radius m, outer radius m)
 uniform float uWiperAngle; // rad from +u towards +v
+uniform float uWiperSmear; // rad the blade turned during the exposure (signed; 0: drawn sharp)
 
 out vec2 vSurf;      // surface coordinates, m
+out float vHalfWidth; // the part's half-width, m
 out float vAcross;   // −1…1 across the part
 flat out int vPart;
 
@@ -22,7 +24,11 @@ void main() {
   if (part == 0) r = position.x * mix(inner, outer, 0.5); // the arm reaches the blade's middle
   else if (part == 1) r = mix(inner + 0.01, outer - 0.01, position.x);
   else r = mix(inner, outer, position.x);
-  vec2 along = vec2(cos(uWiperAngle), sin(uWiperAngle));
+  // motion blur: the trailing side of each strip stays where the blade was when the exposure
+  // began, so the strip covers the whole sector it swept (wiper.frag shares its darkness out)
+  bool trailing = uWiperSmear * position.y < 0.0;
+  float angle = trailing ? uWiperAngle - uWiperSmear : uWiperAngle;
+  vec2 along = vec2(cos(angle), sin(angle));
   vec2 across = vec2(-along.y, along.x);
   float halfWidth = HALF_WIDTH[part];
   vec2 s = uWiper.xy + r * along + EDGE * position.y * halfWidth * across;
@@ -31,4 +37,5 @@ void main() {
   vSurf = s;
   vAcross = EDGE * position.y;
   vPart = part;
+  vHalfWidth = halfWidth;
 }

@@ -45,6 +45,8 @@ export class WiperMesh {
   private readonly ridgeMaterial: ShaderMaterial;
   private readonly uWiper = { value: new Vector4() };
   private readonly uWiperAngle = { value: 0 };
+  /** rad the blade turned during the exposure (signed; 0: sharp). */
+  private readonly uWiperSmear = { value: 0 };
   /** The bead's contact half-width at each of RIDGE_BINS points along the blade, m. */
   private readonly uRidge = { value: new Float32Array(RIDGE_BINS) };
   /** (leading side ±1, η = cap height over half-width, rubber half-width m). */
@@ -85,6 +87,7 @@ export class WiperMesh {
         uGlassSize: glass.uGlassSize,
         uWiper: this.uWiper,
         uWiperAngle: this.uWiperAngle,
+        uWiperSmear: this.uWiperSmear,
         uFritSolid: fritSolid,
       },
       side: DoubleSide,
@@ -149,10 +152,15 @@ export class WiperMesh {
     return this.carried[0];
   }
 
-  /** Follows the blade, and shapes the bead from the drops of `pool` it carries. */
-  update(wiper: WiperView, pool?: DropPool): void {
+  /**
+   * Follows the blade, and shapes the bead from the drops of `pool` it carries. `smear`: the angle
+   * the blade turned during the exposure, rad (its motion blur; 0 draws it sharp).
+   */
+  update(wiper: WiperView, pool?: DropPool, smear = 0): void {
     this.uWiper.value.set(wiper.pivotU, wiper.pivotV, wiper.innerRadius, wiper.outerRadius);
     this.uWiperAngle.value = wiper.angle;
+    const turned = Number.isFinite(smear) ? smear : 0;
+    if (this.uWiperSmear.value !== turned) this.uWiperSmear.value = turned;
     this.mesh.visible = wiper.outerRadius > wiper.innerRadius;
     this.ridge.visible = this.mesh.visible && pool !== undefined && this.shapeRidge(wiper, pool);
   }
