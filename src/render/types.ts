@@ -10,6 +10,8 @@ export interface WiperView {
   readonly innerRadius: number;
   readonly outerRadius: number;
   readonly angle: number;
+  /** rad/s (+ towards +v); absent: the blade is drawn sharp (its motion blur is this × the exposure). */
+  readonly angularVelocity?: number;
   /** Smallest / largest angle swept since the last consumeSweep(); NaN when none. */
   readonly sweptFrom: number;
   readonly sweptTo: number;

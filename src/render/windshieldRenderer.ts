@@ -103,8 +103,6 @@ export class WindshieldRenderer {
   readonly microDroplets: MicroDropletMap;
   readonly composite: GlassComposite;
   readonly wiper: WiperMesh;
-  /** The blade's angle at the last render(), rad (its angular speed for the motion blur). */
-  private lastWiperAngle = Number.NaN;
   /** The drops over the glass. */
   readonly dropLenses: DropLenses;
   /** Sun direction for the glint, world (unit, towards the sun). */
@@ -352,10 +350,9 @@ export class WindshieldRenderer {
     // the exposure: a share of the frame's time (at most a 24 fps frame's), as a film camera's shutter
     const exposure = this.exposureTime ?? (Math.min(Math.max(dt, 0), 1 / 24) * s.shutterAngle) / 360;
     this.drops.setShutter(exposure);
-    // the blade's motion blur: its angular speed over this frame × the exposure
-    const turned = sim.wiper.angle - this.lastWiperAngle;
-    this.lastWiperAngle = sim.wiper.angle;
-    const smear = dt > 0 && Number.isFinite(turned) && Math.abs(turned) < Math.PI ? (turned / dt) * exposure : 0;
+    // the blade's motion blur: its angular speed × the exposure
+    const omega = sim.wiper.angularVelocity ?? 0;
+    const smear = Number.isFinite(omega) ? omega * exposure : 0;
     // a blade whose tip moves less than a pixel in the exposure is drawn sharp
     this.wiper.update(sim.wiper, sim.pool, Math.abs(smear) * sim.wiper.outerRadius >= this.metresPerPixel ? smear : 0);
     const debugView = s.debugView;

@@ -135,13 +135,13 @@ describe('falling rain', () => {
     const dryParked = shoot({ ...options, rainRate: 0 }, 0);
     const wetParked = shoot(options, 0);
     const parked = changed(dryParked, wetParked, 2, W / 3, (2 * W) / 3);
-    // 3 px away: along a streak (tens of pixels long) or beside it (one or two wide)
+    // 3 px away: along a streak (about ten pixels long here) or beside it (one or two wide)
     const down = neighbour(parked, 0, 3);
     const across = neighbour(parked, 3, 0);
     const still = [streakAngle(dryParked, wetParked, W / 6, W / 2), streakAngle(dryParked, wetParked, W / 2, (5 * W) / 6)];
     console.log(`parked: P(below) ${down.toFixed(2)}, P(beside) ${across.toFixed(2)}; angles ${still.map((x) => x.toFixed(1)).join(', ')}°`);
-    expect(down).toBeGreaterThan(0.5);
-    expect(down).toBeGreaterThan(1.5 * across);
+    expect(down).toBeGreaterThan(0.3);
+    expect(down).toBeGreaterThan(3 * across);
     for (const angle of still) expect(Math.abs(angle)).toBeLessThan(4);
     // at 25 m/s a streak left of the heading runs down to the left, one right of it down to the
     // right (within the low beams' reach, where the night shows them)

@@ -30,6 +30,8 @@ export class TestWiper {
   innerRadius = 0.05;
   outerRadius = 0.55;
   angle = (15 * Math.PI) / 180;
+  /** rad/s: the blade's motion blur (the simulation's wiper sets its own each step). */
+  angularVelocity = 0;
   sweptFrom = NaN;
   sweptTo = NaN;
   consumeSweep(): void {

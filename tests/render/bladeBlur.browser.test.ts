@@ -49,13 +49,11 @@ describe('motion blur of the blade', () => {
     return { width: Math.max(...inside) - Math.min(...inside), sum: dark.reduce((s, d) => s + d, 0) };
   }
 
-  /** The blade drawn at 70° after turning `step` rad in a 1/30 s frame, at `shutterAngle`. */
+  /** The blade drawn at 70° turning `step` rad a 1/30 s frame, at `shutterAngle`. */
   function frame(step: number, shutterAngle: number): Uint8Array {
     view.settings.shutterAngle = shutterAngle;
-    const at = (70 * Math.PI) / 180;
-    sim.wiper.angle = at - step;
-    view.render(1 / 30);
-    sim.wiper.angle = at;
+    sim.wiper.angle = (70 * Math.PI) / 180;
+    sim.wiper.angularVelocity = step * 30;
     view.render(1 / 30);
     return readCanvas(renderer);
   }

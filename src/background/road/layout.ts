@@ -68,19 +68,20 @@ export const SPRAY = {
 } as const;
 /**
  * The falling rain (road/rain.ts): in each box of air from `near` to `far` m ahead, `streaks`
- * instanced streaks of the drops over `minDiameter` mm, seen over an `exposure` of 1/60 s (a video
+ * instanced streaks of the drops over `minDiameter` mm (none nearer than 2.5 m: the air over the
+ * bonnet carries the drops there up over the car), seen over an `exposure` of 1/60 s (a video
  * frame's). A streak stands for at most `perStreak` drops. By day a drop shows `skyFraction` of
  * the horizon's radiance (a drop refracts the sky over it); at night our own low beams light it,
  * `headlight` the radiance of a drop lit 1 m ahead.
  */
 export const FALLING_RAIN = {
   boxes: [
-    { near: 1.5, far: 4, streaks: 1500 },
-    { near: 4, far: 12, streaks: 2000 },
+    { near: 2.5, far: 5, streaks: 800 },
+    { near: 5, far: 14, streaks: 1000 },
   ],
   minDiameter: 0.5,
   exposure: 1 / 60,
-  perStreak: 16,
+  perStreak: 24,
   skyFraction: 0.9,
   headlight: [6, 5.6, 5] as const,
 } as const;

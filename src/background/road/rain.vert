@@ -73,6 +73,7 @@ void main() {
   vOpacity = min(d / sqrt(travel * travel + d * d) * min(diameterPx, 1.0) * uPerStreak, 1.0);
   if (vOpacity < 0.002) gl_Position = vec4(2.0, 2.0, 2.0, 1.0); // under a level in 8 bits: not drawn
   vec2 angle = vec2(x, y) / z;
-  float beam = exp(-pow(angle.x / 0.35, 2.0) - pow((angle.y + 0.12) / 0.12, 2.0)) / (z * z);
+  vec2 offBeam = vec2(angle.x / 0.35, (angle.y + 0.12) / 0.12);
+  float beam = exp(-dot(offBeam, offBeam)) / (z * z);
   vRadiance = uRadiance + uHeadlight * beam;
 }

@@ -126,6 +126,8 @@ const EDITS: Record<string, (s: Internals) => void> = {
   'no-halos': (s) => hide([s.traffic?.halos]),
   'no-spray': (s) => hide([s.traffic?.spray]),
   'no-rain': (s) => hide(s.rain?.meshes ?? []),
+  'no-near-rain': (s) => hide([s.rain?.meshes[0]]),
+  'no-far-rain': (s) => hide([s.rain?.meshes[1]]),
   'no-fog': (s) => {
     s.scene.fog = null;
     for (const m of meshes(s.scene)) (m.material as Material).needsUpdate = true;
