@@ -11,11 +11,15 @@
 // A pointed rear (tip > 1) replaces the contact circle's distance |q| by the gauge of the convex
 // hull of the circle and the point (−tip, 0): behind the tangent points it is the distance to the
 // tangent lines, g = −q.x / tip + |q.y| √(1 − 1/tip²), so the cap rises from a straight-sided
-// wedge with a ridge along its axis. The normal follows z(g): it uses g ∇g where |q| uses q.
+// wedge; |q.y| is softened to √(q.y² + c²) − c (TAIL_ROUND), so its two sides meet in a rounded
+// crest rather than a ridge, and the point is rounded. The normal follows z(g): it uses g ∇g where
+// |q| uses q.
 // The contact line's harmonics 2 and 3 (dropQuad.glsl pinnedOutline: (a₂ cos ψ₂, a₂ sin ψ₂, a₃ cos ψ₃,
 // a₃ sin ψ₃)): main() sets it from its flat varying before dropSurfaceShaped(). The outline
 // r(θ) = 1 + a₂ cos(2θ − ψ₂) + a₃ cos(3θ − ψ₃) rescales q radially, so the cap follows it.
 vec4 dropOutline = vec4(0.0);
+// How far from its axis the tail's sides round off into each other, in contact radii.
+const float TAIL_ROUND = 0.25;
 
 vec4 dropSurfaceShaped(vec2 local, vec3 axes, float height, float eta, vec2 axis, float coverageScale, float tip) {
   float a = local.x >= 0.0 ? axes.x : axes.y;
@@ -28,9 +32,15 @@ vec4 dropSurfaceShaped(vec2 local, vec3 axes, float height, float eta, vec2 axis
   r /= outline;
   vec2 slope = q; // g ∇g
   if (tip > 1.0 && -tip * q.x > r) {
+    // |q.y| softened over TAIL_ROUND: the water narrows smoothly into the tail, with no ridge
+    // along its axis and a rounded point, as a running drop's does
     float side = sqrt(1.0 - 1.0 / (tip * tip));
-    r = -q.x / tip + abs(q.y) * side;
-    slope = r * vec2(-1.0 / tip, sign(q.y) * side);
+    float across = sqrt(q.y * q.y + TAIL_ROUND * TAIL_ROUND);
+    float wedge = -q.x / tip + (across - TAIL_ROUND) * side;
+    if (wedge < r) {
+      r = wedge;
+      slope = r * vec2(-1.0 / tip, q.y / across * side);
+    }
   }
   float coverage = clamp((1.0 - r) / max(fwidth(r), 1e-5) + 0.5, 0.0, 1.0);
   q = slope / max(r, 1.0); // the antialiased fringe outside the contact line keeps the rim's normal

@@ -5,7 +5,7 @@ import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, type WebGLRe
 import type { WindshieldRenderer } from '../../src/render';
 import { defaultParams } from '../../src/sim/params';
 import { capGeometry, type CapGeometry } from '../../src/sim/formulas/forces';
-import { brightPicture, lumaAt, renderDropMask, screenPixel } from '../helpers/picture';
+import { brightPicture, dropMask, lumaAt, renderDropMask, screenPixel } from '../helpers/picture';
 import { addDrop, createRenderRig, disposeRenderRig, readCanvas, TextureBackground, type TestSim } from '../helpers/renderHelpers';
 
 const W = 320;
@@ -191,6 +191,40 @@ describe('legible drops', () => {
     // and narrows to a point
     expect(corner.taper).toBeLessThan(rounded.taper);
     expect(cusp.taper).toBeLessThan(rounded.taper * 0.7);
+  });
+
+  it('a cusp narrows smoothly into its tail: no ridge along its axis (test-results/screenshots/cusp-tail.png)', async () => {
+    view.fov = 5;
+    sim.pool.clear();
+    const i = addDrop(sim.pool, 0, 0.25, 0.0015, 0, 0.6, 1.3); // climbing: its tail below it on screen
+    sim.pool.shape[i] = 2;
+    view.settings.debugView = 'drops';
+    view.render(0);
+    const pixels = readCanvas(renderer);
+    view.settings.debugView = 'none';
+    view.render(0);
+    await page.screenshot({ element: renderer.domElement, path: '../../test-results/screenshots/cusp-tail.png' });
+    const mask = dropMask(pixels);
+    const rows: number[] = [];
+    for (let y = 0; y < H; y++) if (mask.subarray(y * W, (y + 1) * W).some((m) => m)) rows.push(y);
+    const [bottom, top] = [rows[0], rows[rows.length - 1]];
+    // the tail's rows (the lower third of the outline), wide enough to see a crest: how much of
+    // the across-normal's (R, ½ + ½ n_u) change across a row happens between two neighbours
+    const jumps: number[] = [];
+    for (let y = bottom + 2; y < bottom + (top - bottom) / 3; y++) {
+      const across: number[] = [];
+      for (let x = 0; x < W; x++) if (mask[y * W + x]) across.push(pixels[4 * (y * W + x)]);
+      if (across.length < 6) continue;
+      const inner = across.slice(1, -1); // the antialiased edge pixels left out
+      let jump = 0;
+      for (let k = 1; k < inner.length; k++) jump = Math.max(jump, Math.abs(inner[k] - inner[k - 1]));
+      jumps.push(jump / Math.max(Math.max(...inner) - Math.min(...inner), 1));
+    }
+    const worst = Math.max(...jumps);
+    console.log(`tail rows ${jumps.length}: largest share of the across-normal's change between neighbours ${worst.toFixed(2)}`);
+    expect(jumps.length).toBeGreaterThan(3);
+    // a ridge turns the normal from one side to the other between two pixels (a share near 1)
+    expect(worst).toBeLessThan(0.5);
   });
 
   it('a flat cap on untreated glass: a smaller rim and a weaker lens than a hemisphere of its volume', () => {
