@@ -1,7 +1,7 @@
 // What the renderer tests measure in a rendered picture: its luma, the drops' footprint in the
 // 'drops' debug view, where a point of the glass lands on screen, and the bright picture behind
 // the glass that several of them use.
-import { DataTexture, RGBAFormat, SRGBColorSpace, UnsignedByteType, Vector3, type WebGLRenderer } from 'three';
+import { DataTexture, DataUtils, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, LinearSRGBColorSpace, RGBAFormat, SRGBColorSpace, UnsignedByteType, Vector3, type WebGLRenderer } from 'three';
 import type { WindshieldRenderer } from '../../src/render';
 import { surfacePoint, type GlassShape } from '../../src/sim';
 import { readCanvas } from './renderHelpers';
@@ -84,6 +84,29 @@ export function flatPicture(level: number, width = 64, height = 36): DataTexture
   for (let k = 3; k < data.length; k += 4) data[k] = 255;
   const texture = new DataTexture(data, width, height, RGBAFormat, UnsignedByteType);
   texture.colorSpace = SRGBColorSpace;
+  texture.needsUpdate = true;
+  return texture;
+}
+
+/**
+ * A dark HDR picture (linear half floats, 0.01) with one light of 40 (a disc of 2 texels' radius)
+ * at (lx, ly), rows bottom up, mipmapped as the night road is.
+ */
+export function pointOfLight(width: number, height: number, lx: number, ly: number): DataTexture {
+  const data = new Uint16Array(width * height * 4);
+  const [dark, light, one] = [0.01, 40, 1].map((v) => DataUtils.toHalfFloat(v));
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const k = 4 * (y * width + x);
+      data[k] = data[k + 1] = data[k + 2] = (x + 0.5 - lx) ** 2 + (y + 0.5 - ly) ** 2 <= 4 ? light : dark;
+      data[k + 3] = one;
+    }
+  }
+  const texture = new DataTexture(data, width, height, RGBAFormat, HalfFloatType);
+  texture.colorSpace = LinearSRGBColorSpace;
+  texture.generateMipmaps = true;
+  texture.minFilter = LinearMipmapLinearFilter;
+  texture.magFilter = LinearFilter;
   texture.needsUpdate = true;
   return texture;
 }

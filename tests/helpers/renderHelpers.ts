@@ -138,6 +138,11 @@ export class TextureBackground implements BackgroundSource {
   }
 }
 
+/** A TextureBackground that says its texture is HDR (linear half floats, lights above 1). */
+export class HdrBackground extends TextureBackground {
+  readonly hdr = true;
+}
+
 /** The canvas as RGBA8 rows, bottom row first. */
 export function readCanvas(renderer: WebGLRenderer): Uint8Array {
   const gl = renderer.getContext();

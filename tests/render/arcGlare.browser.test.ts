@@ -3,40 +3,14 @@
 // scatter its rays across themselves; composite.frag arcGlare). Measured on a dark HDR picture with
 // one light: the light added beside it along the radius and across it, before the stroke, just after
 // it and once the film has dried, and in the 8-bit path.
-import { DataTexture, DataUtils, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, LinearSRGBColorSpace, RGBAFormat } from 'three';
 import { afterEach, describe, expect, it } from 'vitest';
 import { page } from 'vitest/browser';
 import { WindshieldRenderer } from '../../src/render';
-import { TextureBackground, createTestMicroDroplets, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas } from '../helpers/renderHelpers';
-import { lumaAt, screenPixel } from '../helpers/picture';
+import { HdrBackground, createTestMicroDroplets, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas } from '../helpers/renderHelpers';
+import { lumaAt, pointOfLight, screenPixel } from '../helpers/picture';
 
 const W = 320;
 const H = 180;
-
-class HdrBackground extends TextureBackground {
-  readonly hdr = true;
-}
-
-/** Dark (0.01) with one light of 40 (a disc of 2 texels' radius) at (lx, ly), rows bottom up. */
-function onePointOfLight(lx: number, ly: number): DataTexture {
-  const data = new Uint16Array(W * H * 4);
-  const [dark, light, one] = [0.01, 40, 1].map((v) => DataUtils.toHalfFloat(v));
-  for (let y = 0; y < H; y++) {
-    for (let x = 0; x < W; x++) {
-      const k = 4 * (y * W + x);
-      data[k] = data[k + 1] = data[k + 2] = (x + 0.5 - lx) ** 2 + (y + 0.5 - ly) ** 2 <= 4 ? light : dark;
-      data[k + 3] = one;
-    }
-  }
-  const texture = new DataTexture(data, W, H, RGBAFormat, HalfFloatType);
-  texture.colorSpace = LinearSRGBColorSpace;
-  // mipmapped, as the night road is: the glare reads coarser levels further out
-  texture.generateMipmaps = true;
-  texture.minFilter = LinearMipmapLinearFilter;
-  texture.magFilter = LinearFilter;
-  texture.needsUpdate = true;
-  return texture;
-}
 
 describe('arc glare', () => {
   const cleanups: (() => void)[] = [];
@@ -49,7 +23,7 @@ describe('arc glare', () => {
     const sim = createTestSim(8);
     const mist = createTestMicroDroplets();
     const view = new WindshieldRenderer(renderer, sim, { fov: 75, settings: { mist: false, specular: false }, microDroplets: { texture: mist, tileSize: 0.02 } });
-    const background = new HdrBackground(onePointOfLight(0.66 * W, 0.62 * H), W / H);
+    const background = new HdrBackground(pointOfLight(W, H, 0.66 * W, 0.62 * H), W / H);
     cleanups.push(() => {
       view.dispose();
       background.dispose();

@@ -2,37 +2,13 @@
 // light's rays, so through misted glass a light has a halo that clear glass does not give it (the
 // haze's blend towards the blurred picture, composite.frag, carries lights above 1 in the HDR path).
 // Measured on a dark HDR picture with one light: the mean light on rings round it, misted and clear.
-import { DataTexture, DataUtils, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, LinearSRGBColorSpace, RGBAFormat } from 'three';
 import { afterEach, describe, expect, it } from 'vitest';
 import { WindshieldRenderer } from '../../src/render';
-import { TextureBackground, createTestMicroDroplets, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas } from '../helpers/renderHelpers';
-import { lumaAt } from '../helpers/picture';
+import { HdrBackground, createTestMicroDroplets, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas } from '../helpers/renderHelpers';
+import { lumaAt, pointOfLight } from '../helpers/picture';
 
 const W = 320;
 const H = 180;
-
-class HdrBackground extends TextureBackground {
-  readonly hdr = true;
-}
-
-function onePointOfLight(lx: number, ly: number): DataTexture {
-  const data = new Uint16Array(W * H * 4);
-  const [dark, light, one] = [0.01, 40, 1].map((v) => DataUtils.toHalfFloat(v));
-  for (let y = 0; y < H; y++) {
-    for (let x = 0; x < W; x++) {
-      const k = 4 * (y * W + x);
-      data[k] = data[k + 1] = data[k + 2] = (x + 0.5 - lx) ** 2 + (y + 0.5 - ly) ** 2 <= 4 ? light : dark;
-      data[k + 3] = one;
-    }
-  }
-  const texture = new DataTexture(data, W, H, RGBAFormat, HalfFloatType);
-  texture.colorSpace = LinearSRGBColorSpace;
-  texture.generateMipmaps = true;
-  texture.minFilter = LinearMipmapLinearFilter;
-  texture.magFilter = LinearFilter;
-  texture.needsUpdate = true;
-  return texture;
-}
 
 describe('glare round lights', () => {
   const cleanups: (() => void)[] = [];
@@ -46,7 +22,7 @@ describe('glare round lights', () => {
     sim.wiper.outerRadius = sim.wiper.innerRadius; // no blade
     const mist = createTestMicroDroplets();
     const view = new WindshieldRenderer(renderer, sim, { fov: 75, settings: { specular: false }, microDroplets: { texture: mist, tileSize: 0.02 } });
-    const background = new HdrBackground(onePointOfLight(0.5 * W, 0.55 * H), W / H);
+    const background = new HdrBackground(pointOfLight(W, H, 0.5 * W, 0.55 * H), W / H);
     cleanups.push(() => {
       view.dispose();
       background.dispose();
