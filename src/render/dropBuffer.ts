@@ -5,6 +5,9 @@ import dropShapeChunk from './dropShape.glsl?raw';
 import { chunkAlone } from './shaderIncludes';
 import { uploadRows } from './textureUpload';
 
+/** At or below this speed, m/s, the drop quad takes its frame at rest (dropQuad.glsl). */
+const STILL_SPEED = 1e-4;
+
 /** GLSL of the drop fetch (fetchDrop(), aDrop, aMotion, corner); prepend it to a drop vertex shader. */
 export const DROP_DATA_GLSL = dropDataChunk;
 /** GLSL of a drop's quad (dropQuad(), uPixelAngle); after GLASS_GLSL and DROP_DATA_GLSL. */
@@ -78,7 +81,7 @@ export class DropBuffer {
   update(pool: DropPool, renderer?: WebGLRenderer): void {
     const n = Math.min(pool.count, this.capacity);
     const d = this.data;
-    const { posU, posV, radius, height, stretch, velU, velV, speed, pinned, wiped, shape } = pool;
+    const { posU, posV, radius, height, stretch, velU, velV, speed, pinned, wiped, shape, peanut, peanutAxis } = pool;
     let fastest = 0;
     let drawn = 0;
     for (let i = 0, k = 0; i < n; i++) {
@@ -91,6 +94,14 @@ export class DropBuffer {
       d[k + 4] = velU[i];
       d[k + 5] = velV[i];
       d[k + 6] = speed[i];
+      if (pinned[i] === 1 && peanut[i] > 0 && speed[i] <= STILL_SPEED) {
+        // a pinned merged drop's oval, in its velocity's place (it has none): the outline's second
+        // harmonic (a₂ cos 2θ, a₂ sin 2θ) in the drop's frame at rest, x up the glass and y to −u
+        // (dropQuad.glsl), where the long axis at φ from +u lies at θ = atan2(−cos φ, sin φ)
+        const theta = Math.atan2(-Math.cos(peanutAxis[i]), Math.sin(peanutAxis[i]));
+        d[k + 4] = peanut[i] * Math.cos(2 * theta);
+        d[k + 5] = peanut[i] * Math.sin(2 * theta);
+      }
       // the cap's height over its contact radius (a pool filled without heights: hemispheres)
       // plus twice its outline, negative while pinned (dropData.glsl)
       const eta = height[i] > 0 && radius[i] > 0 ? Math.min(height[i] / radius[i], 1) : 1;

@@ -47,7 +47,9 @@ vec4 pinnedOutline(vec2 surf, float eta) {
   float a3 = 0.6 * amplitude * h.y;
   float p2 = 6.2831853 * h.z;
   float p3 = 6.2831853 * h.w;
-  return vec4(a2 * cos(p2), a2 * sin(p2), a3 * cos(p3), a3 * sin(p3));
+  // a merged drop's oval (DropBuffer: in the velocity's place while it is still)
+  vec2 oval = aMotion.z <= 1e-4 ? aMotion.xy : vec2(0.0);
+  return vec4(a2 * cos(p2) + oval.x, a2 * sin(p2) + oval.y, a3 * cos(p3), a3 * sin(p3));
 }
 
 DropQuad dropQuad() {

@@ -227,6 +227,30 @@ describe('legible drops', () => {
     expect(worst).toBeLessThan(0.5);
   });
 
+  it('a pinned merged drop is drawn as its oval, along its axis', () => {
+    view.fov = 5;
+    const a2 = 0.3;
+    /** The footprint's width across the screen (along u), px, with the oval's long axis at `axis` from +u. */
+    const width = (axis: number | null): number => {
+      sim.pool.clear();
+      const i = addDrop(sim.pool, 0, 0.25, 0.0015); // at rest, pinned
+      if (axis !== null) {
+        sim.pool.peanut[i] = a2;
+        sim.pool.peanutAxis[i] = axis;
+      }
+      const mask = renderDropMask(view, renderer);
+      const columns = new Set<number>();
+      for (let k = 0; k < mask.length; k++) if (mask[k]) columns.add(k % W);
+      return columns.size;
+    };
+    const [round, along, across] = [width(null), width(0), width(Math.PI / 2)];
+    console.log(`footprint width across the screen: round ${round} px, oval along u ${along} px, across ${across} px (a₂ ${a2}: ${(1 + a2).toFixed(2)} and ${(1 - a2).toFixed(2)} × round)`);
+    expect(along / round).toBeGreaterThan((1 + a2) * 0.9);
+    expect(along / round).toBeLessThan((1 + a2) * 1.1);
+    expect(across / round).toBeGreaterThan((1 - a2) * 0.85);
+    expect(across / round).toBeLessThan((1 - a2) * 1.15);
+  });
+
   it('a flat cap on untreated glass: a smaller rim and a weaker lens than a hemisphere of its volume', () => {
     view.fov = 3; // one 8 µL drop, ~30 px across
     view.setBackground(new TextureBackground(stripes(), 16 / 9));

@@ -49,7 +49,7 @@ export class CullStage {
     const c = this.c;
     const stretchPerSpeed = c[STRETCH_PER_SPEED];
     const maxStretch = c[MAX_STRETCH];
-    const { posU, posV, velU, velV, volume, speed, stretch, id, wiped, settled, shape } = pool;
+    const { posU, posV, velU, velV, volume, speed, stretch, id, wiped, settled, shape, pinned, peanut } = pool;
     const dead = this.frame.dead;
     // the outline of running drops (pearling.ts): a corner above U_c, a cusp above 2 U_c
     const outline = c[OUTLINE] === 1;
@@ -74,6 +74,8 @@ export class CullStage {
           speed[i] = s;
           stretch[i] = Math.min(1 + stretchPerSpeed * s, maxStretch);
           if (outline) shape[i] = s >= cuspSpeed ? SHAPE_CUSP : s >= cornerSpeed ? SHAPE_CORNER : SHAPE_ROUNDED;
+          // a merged drop released from its pin relaxes round (in milliseconds, within a step)
+          if (pinned[i] === 0) peanut[i] = 0;
           sums[VOLUME_ON_GLASS] += volume[i];
           continue;
         }

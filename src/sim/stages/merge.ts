@@ -192,12 +192,16 @@ export class MergeStage {
    */
   private coalesce(a: number, b: number): number {
     const pool = this.pool;
-    const { posU, posV, velU, velV, volume, mass, pinned, wiped, settled } = pool;
+    const { posU, posV, velU, velV, volume, mass, pinned, wiped, settled, radius, peanut, peanutAxis } = pool;
     const kept = volume[a] >= volume[b] ? a : b;
     const gone = kept === a ? b : a;
     const mb = mass[kept];
     const ms = mass[gone];
     const mt = mb + ms;
+    // the two footprints end to end, before the centre moves: the oval a pinned result keeps
+    const du = posU[gone] - posU[kept];
+    const dv = posV[gone] - posV[kept];
+    const span = Math.sqrt(du * du + dv * dv) + radius[kept] + radius[gone];
     posU[kept] = (mb * posU[kept] + ms * posU[gone]) / mt;
     posV[kept] = (mb * posV[kept] + ms * posV[gone]) / mt;
     velU[kept] = (mb * velU[kept] + ms * velU[gone]) / mt;
@@ -211,6 +215,18 @@ export class MergeStage {
     volume[gone] = 0;
     this.frame.dead[gone] = 1;
     this.shape.refresh(pool, kept);
+    // pinned, the larger oval stays (a small drop joining a long one leaves it as it was)
+    // peanutHarmonic(span, radius[kept]) written out (a float passed to a call can box; the
+    // peanut test holds the two to each other)
+    const footprint = radius[kept];
+    const half = span / 2;
+    const aspect = footprint > 0 ? Math.max((half * half) / (footprint * footprint), 1) : 1;
+    const oval = pinned[kept] === 1 ? Math.min((aspect - 1) / (aspect + 1), PEANUT_MAX) : 0;
+    if (pinned[kept] === 0) peanut[kept] = 0;
+    else if (oval > peanut[kept]) {
+      peanut[kept] = oval;
+      peanutAxis[kept] = Math.atan2(dv, du);
+    }
     return kept;
   }
 
@@ -244,6 +260,23 @@ export class MergeStage {
     return true;
   }
 
+}
+
+/** The largest outline harmonic a peanut is drawn with (an oval about 2 : 1). */
+export const PEANUT_MAX = 0.35;
+
+/**
+ * The outline harmonic a₂ of the oval a merged drop keeps while pinned: the neck between the two
+ * footprints fills in at once (in the capillary time √(ρR³/γ), milliseconds), leaving an ellipse
+ * as long as the two footprints end to end (`span`, m) and of the merged footprint's area (radius
+ * `footprint`): aspect A = (span/2)² / footprint², and r(θ) = 1 + a₂ cos 2θ with
+ * a₂ = (A − 1)/(A + 1), at most PEANUT_MAX. The contact line holds it until the drop moves.
+ */
+export function peanutHarmonic(span: number, footprint: number): number {
+  if (!(footprint > 0) || !(span > 0)) return 0;
+  const half = span / 2;
+  const aspect = Math.max((half * half) / (footprint * footprint), 1);
+  return Math.min((aspect - 1) / (aspect + 1), PEANUT_MAX);
 }
 
 /** Whether the sorted list[from … to−1] holds x (binary search). */

@@ -95,6 +95,12 @@ export class DropPool {
   readonly shape: Uint8Array;
   /** Water the cusp's tail has drawn since the last pearl, m³ (pearling.ts). */
   readonly tail: Float64Array;
+  /**
+   * A merged drop that stays pinned keeps the oval of the two footprints it joined (stages/merge.ts):
+   * its outline's second harmonic a₂ (0: round) and the long axis, rad from +u. For rendering.
+   */
+  readonly peanut: Float64Array;
+  readonly peanutAxis: Float64Array;
 
   /** Per-drop constants cached when the volume or the parameters change (not per step). */
   /** Retention force magnitude k γ 2R_c Δcos, N. */
@@ -136,6 +142,8 @@ export class DropPool {
     this.wiped = perDrop(Uint8Array, capacity);
     this.settled = perDrop(Uint8Array, capacity);
     this.shape = perDrop(Uint8Array, capacity);
+    this.peanut = perDrop(Float64Array, capacity);
+    this.peanutAxis = perDrop(Float64Array, capacity);
     this.tail = perDrop(Float64Array, capacity);
     this.retention = perDrop(Float64Array, capacity);
     this.holding = perDrop(Float64Array, capacity);
@@ -181,6 +189,8 @@ export class DropPool {
     this.settled[i] = MOVING;
     this.shape[i] = 0;
     this.tail[i] = 0;
+    this.peanut[i] = 0;
+    this.peanutAxis[i] = 0;
     this.holding[i] = -1;
     this.id[i] = this.nextId++;
     if (this.nextId > 0x7fffffff) this.nextId = 1; // stays a small integer
@@ -212,6 +222,8 @@ export class DropPool {
     this.settled[i] = this.settled[last];
     this.shape[i] = this.shape[last];
     this.tail[i] = this.tail[last];
+    this.peanut[i] = this.peanut[last];
+    this.peanutAxis[i] = this.peanutAxis[last];
     this.retention[i] = this.retention[last];
     this.holding[i] = this.holding[last];
     this.dragFactor[i] = this.dragFactor[last];
