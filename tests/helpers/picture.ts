@@ -110,3 +110,18 @@ export function pointOfLight(width: number, height: number, lx: number, ly: numb
   texture.needsUpdate = true;
   return texture;
 }
+
+/**
+ * Where a light shows on a `width` × `height` canvas (readCanvas pixels, rows from the bottom): the
+ * centroid of the pixels at least `level` in luma, and how many there are.
+ */
+export function lightOnScreen(pixels: Uint8Array, width: number, height: number, level = 200): { x: number; y: number; pixels: number } {
+  let [sx, sy, n] = [0, 0, 0];
+  for (let k = 0; k < width * height; k++) {
+    if (lumaAt(pixels, k) < level) continue;
+    sx += (k % width) + 0.5;
+    sy += Math.floor(k / width) + 0.5;
+    n++;
+  }
+  return { x: sx / n, y: sy / n, pixels: n };
+}

@@ -7,7 +7,7 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { page } from 'vitest/browser';
 import { WindshieldRenderer } from '../../src/render';
 import { HdrBackground, createTestMicroDroplets, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas } from '../helpers/renderHelpers';
-import { lumaAt, pointOfLight, screenPixel } from '../helpers/picture';
+import { lightOnScreen, lumaAt, pointOfLight, screenPixel } from '../helpers/picture';
 
 const W = 320;
 const H = 180;
@@ -34,19 +34,19 @@ describe('arc glare', () => {
     view.setBackground(background);
     view.settings.toneMapping = 'aces';
     const parked = sim.wiper.angle;
+    /** One stroke across the glass and back, drawn, and 0.2 s after it. */
+    const wipe = (): void => {
+      sim.wiper.moveTo((170 * Math.PI) / 180);
+      sim.wiper.moveTo(parked);
+      view.render(1 / 60);
+      sim.wiper.angle = parked;
+      view.render(0.2);
+    };
     view.render(1 / 30);
     const before = readCanvas(renderer);
 
-    // the light on screen: the centroid of its brightest pixels
-    let [sx, sy, n] = [0, 0, 0];
-    for (let k = 0; k < W * H; k++) {
-      if (lumaAt(before, k) < 200) continue;
-      sx += (k % W) + 0.5;
-      sy += Math.floor(k / W) + 0.5;
-      n++;
-    }
-    expect(n).toBeGreaterThan(3);
-    const light = { x: sx / n, y: sy / n };
+    const light = lightOnScreen(before, W, H);
+    expect(light.pixels).toBeGreaterThan(3);
     const pivot = screenPixel(view, sim.glass, sim.wiper.pivotU, sim.wiper.pivotV, W, H);
     const radial = { x: light.x - pivot.x, y: light.y - pivot.y };
     const length = Math.hypot(radial.x, radial.y);
@@ -71,12 +71,7 @@ describe('arc glare', () => {
       return sum / Math.max(count, 1);
     };
 
-    // one stroke across the glass and back
-    sim.wiper.moveTo((170 * Math.PI) / 180);
-    sim.wiper.moveTo(parked);
-    view.render(1 / 60);
-    sim.wiper.angle = parked;
-    view.render(0.2);
+    wipe();
     const wiped = readCanvas(renderer);
     await page.screenshot({ element: renderer.domElement, path: '../../test-results/screenshots/arc-glare.png' });
     const alongRadius = excess(wiped, before, along);
@@ -92,11 +87,7 @@ describe('arc glare', () => {
     view.settings.toneMapping = 'none';
     view.render(0);
     const flat = readCanvas(renderer);
-    sim.wiper.moveTo((170 * Math.PI) / 180);
-    sim.wiper.moveTo(parked);
-    view.render(1 / 60);
-    sim.wiper.angle = parked;
-    view.render(0.2);
+    wipe();
     const flatWiped = readCanvas(renderer);
     const flatGlare = excess(flatWiped, flat, along) - excess(flatWiped, flat, across);
     console.log(`8-bit path: along − across ${flatGlare.toFixed(2)} levels`);

@@ -5,7 +5,7 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import { WindshieldRenderer } from '../../src/render';
 import { HdrBackground, createTestMicroDroplets, createTestRenderer, createTestSim, destroyTestRenderer, readCanvas } from '../helpers/renderHelpers';
-import { lumaAt, pointOfLight } from '../helpers/picture';
+import { lightOnScreen, lumaAt, pointOfLight } from '../helpers/picture';
 
 const W = 320;
 const H = 180;
@@ -39,16 +39,10 @@ describe('glare round lights', () => {
     };
     const clear = shot(false);
     const misted = shot(true);
-    // the light on the clear glass: its brightest pixels' centroid
-    let [sx, sy, n] = [0, 0, 0];
-    for (let k = 0; k < W * H; k++) {
-      if (lumaAt(clear, k) < 200) continue;
-      sx += (k % W) + 0.5;
-      sy += Math.floor(k / W) + 0.5;
-      n++;
-    }
-    expect(n).toBeGreaterThan(3);
-    const [cx, cy] = [sx / n, sy / n];
+    // the light on the clear glass
+    const light = lightOnScreen(clear, W, H);
+    expect(light.pixels).toBeGreaterThan(3);
+    const [cx, cy] = [light.x, light.y];
     const ring = (pixels: Uint8Array, from: number, to: number): number => {
       let sum = 0;
       let count = 0;
