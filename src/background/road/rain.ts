@@ -98,7 +98,9 @@ export class FallingRain {
   update(time: number, rainRate: number, speed: number, wind: number): void {
     const rate = Number.isFinite(rainRate) && rainRate > 0 ? rainRate : 0;
     const perVolume = dropsLargerThan(FALLING_RAIN.minDiameter, rate);
-    FALLING_RAIN.boxes.forEach((box, i) => {
+    // a loop, not forEach: this runs every frame, and a closure would be allocated each time
+    for (let i = 0; i < FALLING_RAIN.boxes.length; i++) {
+      const box = FALLING_RAIN.boxes[i];
       // the box as rain.vert lays it out: the view's cross-section at its far end, down to the road
       const halfX = this.tanHalf.x * box.far * 1.05;
       const top = this.tanHalf.y * box.far * 1.05;
@@ -112,7 +114,7 @@ export class FallingRain {
       u.uPerStreak.value = perStreak;
       u.uShown.value = Math.min(drops / perStreak / box.streaks, 1);
       this.meshes[i].visible = drops > 0;
-    });
+    }
   }
 
   dispose(): void {
